@@ -1,0 +1,24 @@
+# Kokkos: a user's own install first (Kokkos 4.x/5.x from Spack or a module works
+# unchanged); otherwise the patched Kokkos 3.4.01 source that cmake/fetch-kokkos.sh
+# extracts from Debian's trilinos source package, built in-tree.
+find_package(Kokkos 3.4 CONFIG QUIET)
+if(Kokkos_FOUND)
+  message(STATUS "sphfrac: using installed Kokkos ${Kokkos_VERSION} from ${Kokkos_DIR}")
+else()
+  if(NOT EXISTS "${SPHFRAC_KOKKOS_SOURCE}/CMakeLists.txt")
+    message(FATAL_ERROR
+      "sphfrac: no installed Kokkos found and no Kokkos source at SPHFRAC_KOKKOS_SOURCE="
+      "${SPHFRAC_KOKKOS_SOURCE}. Run cmake/setup-deps.sh (or cmake/fetch-kokkos.sh) first.")
+  endif()
+  message(STATUS "sphfrac: building Kokkos in-tree from ${SPHFRAC_KOKKOS_SOURCE}")
+  # Kokkos' own sources are not held to sphfrac's warning flags.
+  add_subdirectory("${SPHFRAC_KOKKOS_SOURCE}" "${CMAKE_BINARY_DIR}/kokkos" EXCLUDE_FROM_ALL)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+if(SPHFRAC_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()

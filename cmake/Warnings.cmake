@@ -1,0 +1,12 @@
+# Warning flags for sphfrac's own targets (not for Kokkos or other dependencies).
+add_library(sphfrac_warnings INTERFACE)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(sphfrac_warnings INTERFACE -Wall -Wextra -Wshadow)
+  if(SPHFRAC_WERROR)
+    target_compile_options(sphfrac_warnings INTERFACE -Werror)
+  endif()
+endif()
+if(SPHFRAC_SANITIZE)
+  target_compile_options(sphfrac_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(sphfrac_warnings INTERFACE -fsanitize=address,undefined)
+endif()

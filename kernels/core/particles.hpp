@@ -1,0 +1,138 @@
+#pragma once
+// Particle state as a structure of arrays of Kokkos Views in one memory space.
+#include "core/tensor.hpp"
+
+#include <string>
+
+namespace sphfrac {
+
+// Stored stress components: 2-D plane strain keeps (xx, yy, xy, zz); 3-D all six.
+template <int Dim>
+inline constexpr int stress_components = Dim == 2 ? 4 : 6;
+
+// What a particle is: solid material, or a rigid boundary (platen) particle whose
+// velocity is prescribed.
+enum ParticleKind : int { kind_solid = 0, kind_boundary = 1 };
+
+template <class MemorySpace, int Dim>
+struct Particles {
+  static constexpr int dim = Dim;
+  static constexpr int n_stress = stress_components<Dim>;
+  using memory_space = MemorySpace;
+  template <class T>
+  using view = Kokkos::View<T, MemorySpace>;
+
+  int count = 0;
+  view<int*> id;             // identity: survives reordering, keys random flaws
+  view<int*> kind;           // ParticleKind
+  view<double* [Dim]> x;     // position, m
+  view<double* [Dim]> v;     // velocity, m/s
+  view<double* [Dim]> a;     // acceleration, m/s^2
+  view<double*> mass;        // kg (per unit thickness in 2-D: kg/m)
+  view<double*> rho;         // density, kg/m^3
+  view<double*> drho;        // density rate, kg/m^3/s (R20)
+  view<double*> h;           // smoothing length, m
+  view<double* [Dim][Dim]> grad_v;  // velocity gradient L (R17), 1/s
+  view<double* [stress_components<Dim>]> stress;          // undamaged stress, Pa
+  view<double* [stress_components<Dim>]> stress_damaged;  // stress used by momentum (R37), Pa
+  view<double* [stress_components<Dim>]> art_stress;      // Gray artificial stress R (R40-41), Pa m^6/kg^2
+  // Fields of the constitutive model (plasticity and damage).
+  view<double*> plastic_multiplier;  // accumulated kappa^p (R30)
+  view<double*> damage_root;         // D^(1/r) (R35)
+  view<double*> flaw_eps_min;        // weakest flaw activation strain (R32)
+  view<double*> flaw_eps_max;        // strongest flaw activation strain
+  view<int*> flaw_count;             // n_tot
+  view<int*> flaw_active;            // n_act (R34), non-decreasing
+
+  Particles() = default;
+  explicit Particles(int n) : count(n) {
+    id = view<int*>("id", n);
+    kind = view<int*>("kind", n);
+    x = view<double* [Dim]>("x", n);
+    v = view<double* [Dim]>("v", n);
+    a = view<double* [Dim]>("a", n);
+    mass = view<double*>("mass", n);
+    rho = view<double*>("rho", n);
+    drho = view<double*>("drho", n);
+    h = view<double*>("h", n);
+    grad_v = view<double* [Dim][Dim]>("grad_v", n);
+    stress = view<double* [stress_components<Dim>]>("stress", n);
+    stress_damaged = view<double* [stress_components<Dim>]>("stress_damaged", n);
+    art_stress = view<double* [stress_components<Dim>]>("art_stress", n);
+    plastic_multiplier = view<double*>("plastic_multiplier", n);
+    damage_root = view<double*>("damage_root", n);
+    flaw_eps_min = view<double*>("flaw_eps_min", n);
+    flaw_eps_max = view<double*>("flaw_eps_max", n);
+    flaw_count = view<int*>("flaw_count", n);
+    flaw_active = view<int*>("flaw_active", n);
+  }
+
+  // Applies f(view_a, view_b) to every pair of corresponding fields of two particle
+  // sets (copies, permutations, comparisons).
+  template <class Other, class F>
+  void for_each_field_with(Other& o, F&& f) {
+    f(id, o.id); f(kind, o.kind); f(x, o.x); f(v, o.v); f(a, o.a); f(mass, o.mass);
+    f(rho, o.rho); f(drho, o.drho); f(h, o.h); f(grad_v, o.grad_v); f(stress, o.stress);
+    f(stress_damaged, o.stress_damaged); f(art_stress, o.art_stress);
+    f(plastic_multiplier, o.plastic_multiplier); f(damage_root, o.damage_root);
+    f(flaw_eps_min, o.flaw_eps_min); f(flaw_eps_max, o.flaw_eps_max);
+    f(flaw_count, o.flaw_count); f(flaw_active, o.flaw_active);
+  }
+};
+
+template <class MemorySpace, int Dim>
+Particles<Kokkos::HostSpace, Dim> create_host_copy(const Particles<MemorySpace, Dim>& p) {
+  Particles<Kokkos::HostSpace, Dim> host(p.count);
+  auto src = p;
+  host.for_each_field_with(src, [](auto& dst, auto& s) { Kokkos::deep_copy(dst, s); });
+  return host;
+}
+
+template <class MemorySpace, int Dim>
+Particles<MemorySpace, Dim> create_device_copy(const Particles<Kokkos::HostSpace, Dim>& host) {
+  Particles<MemorySpace, Dim> p(host.count);
+  auto src = host;
+  p.for_each_field_with(src, [](auto& dst, auto& s) { Kokkos::deep_copy(dst, s); });
+  return p;
+}
+
+// Stored stress components <-> Sym3 (plane strain: xz = yz = 0).
+template <int Dim, class View>
+KOKKOS_INLINE_FUNCTION Sym3 load_sym(const View& s, int i) {
+  Sym3 t;
+  t.xx = s(i, 0);
+  t.yy = s(i, 1);
+  if constexpr (Dim == 2) {
+    t.xy = s(i, 2);
+    t.zz = s(i, 3);
+  } else {
+    t.zz = s(i, 2);
+    t.xy = s(i, 3);
+    t.xz = s(i, 4);
+    t.yz = s(i, 5);
+  }
+  return t;
+}
+template <int Dim, class View>
+KOKKOS_INLINE_FUNCTION void store_sym(const View& s, int i, const Sym3& t) {
+  s(i, 0) = t.xx;
+  s(i, 1) = t.yy;
+  if constexpr (Dim == 2) {
+    s(i, 2) = t.xy;
+    s(i, 3) = t.zz;
+  } else {
+    s(i, 2) = t.zz;
+    s(i, 3) = t.xy;
+    s(i, 4) = t.xz;
+    s(i, 5) = t.yz;
+  }
+}
+// In-plane component (alpha, beta) of a stored stress.
+template <int Dim, class View>
+KOKKOS_INLINE_FUNCTION double sym_component(const View& s, int i, int alpha, int beta) {
+  if (alpha == beta) return s(i, alpha);
+  if constexpr (Dim == 2) return s(i, 2);
+  else return s(i, 2 + alpha + beta);  // xy -> 3, xz -> 4, yz -> 5
+}
+
+}  // namespace sphfrac

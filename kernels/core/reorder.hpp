@@ -1,0 +1,41 @@
+#pragma once
+// Reorders every particle field by a permutation (new i <- old order(i)), used once at
+// set-up to put particles in cell order so neighbour loops touch nearby memory.
+#include "core/particles.hpp"
+
+namespace sphfrac {
+
+template <class ExecSpace, class View, class Order>
+void gather_rows(const View& dst, const View& src, const Order& order) {
+  const int n = static_cast<int>(src.extent(0));
+  if constexpr (View::rank == 1) {
+    Kokkos::parallel_for(
+        "sphfrac::reorder::rank1", Kokkos::RangePolicy<ExecSpace>(0, n),
+        KOKKOS_LAMBDA(int i) { dst(i) = src(order(i)); });
+  } else if constexpr (View::rank == 2) {
+    Kokkos::parallel_for(
+        "sphfrac::reorder::rank2", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+          for (int c = 0; c < static_cast<int>(src.extent(1)); ++c) dst(i, c) = src(order(i), c);
+        });
+  } else {
+    static_assert(View::rank == 3, "particle fields have rank 1 to 3");
+    Kokkos::parallel_for(
+        "sphfrac::reorder::rank3", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+          for (int c = 0; c < static_cast<int>(src.extent(1)); ++c)
+            for (int e = 0; e < static_cast<int>(src.extent(2)); ++e)
+              dst(i, c, e) = src(order(i), c, e);
+        });
+  }
+}
+
+template <class ExecSpace, int Dim>
+Particles<typename ExecSpace::memory_space, Dim> reordered(
+    const Particles<typename ExecSpace::memory_space, Dim>& p,
+    const Kokkos::View<int*, typename ExecSpace::memory_space>& order) {
+  Particles<typename ExecSpace::memory_space, Dim> out(p.count);
+  auto src = p;
+  out.for_each_field_with(src, [&](auto& dst, auto& s) { gather_rows<ExecSpace>(dst, s, order); });
+  return out;
+}
+
+}  // namespace sphfrac

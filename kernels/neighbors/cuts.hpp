@@ -1,0 +1,29 @@
+#pragma once
+// Cuts: line segments across which no particle pair may interact (open flaws whose
+// aperture is smaller than the kernel support, physics.md 2.13).
+#include "core/tensor.hpp"
+
+namespace sphfrac {
+
+struct Segment {
+  double x0, y0, x1, y1;  // m
+};
+
+// Twice the signed area of the triangle (a, b, c): > 0 if counter-clockwise.
+KOKKOS_INLINE_FUNCTION double orientation(double ax, double ay, double bx, double by, double cx,
+                                          double cy) {
+  return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+}
+
+// True if the open segment a-b crosses the cut c (touching endpoints counts as crossing,
+// so a pair whose line passes exactly through a flaw tip is also excluded).
+KOKKOS_INLINE_FUNCTION bool segment_crosses(double ax, double ay, double bx, double by,
+                                            const Segment& c) {
+  const double d1 = orientation(c.x0, c.y0, c.x1, c.y1, ax, ay);
+  const double d2 = orientation(c.x0, c.y0, c.x1, c.y1, bx, by);
+  const double d3 = orientation(ax, ay, bx, by, c.x0, c.y0);
+  const double d4 = orientation(ax, ay, bx, by, c.x1, c.y1);
+  return d1 * d2 <= 0.0 && d3 * d4 <= 0.0 && !(d1 == 0.0 && d2 == 0.0);
+}
+
+}  // namespace sphfrac

@@ -1,0 +1,241 @@
+#pragma once
+// Neighbour search on the device: cell bins (counting sort), a CSR full neighbour list
+// built with parallel_scan, a Verlet skin, and cuts no pair may cross (physics.md 2.1).
+// Pairs are kept if |x_ab| < kappa h_ab + skin with h_ab = (h_a + h_b)/2. The list is
+// deterministic: within a cell particles are ordered by index, cells are visited in a
+// fixed order, so sums over neighbours do not depend on the thread count or backend.
+#include "core/particles.hpp"
+#include "neighbors/cuts.hpp"
+
+namespace sphfrac {
+
+template <class MemorySpace>
+struct NeighborList {
+  Kokkos::View<int*, MemorySpace> offsets;    // size n + 1
+  Kokkos::View<int*, MemorySpace> neighbors;  // capacity >= offsets(n)
+  int total = 0;
+
+  KOKKOS_INLINE_FUNCTION int begin(int i) const { return offsets(i); }
+  KOKKOS_INLINE_FUNCTION int end(int i) const { return offsets(i + 1); }
+  KOKKOS_INLINE_FUNCTION int neighbor(int k) const { return neighbors(k); }
+};
+
+template <class ExecSpace, int Dim>
+class NeighborBuilder {
+ public:
+  using memory_space = typename ExecSpace::memory_space;
+  using ParticlesT = Particles<memory_space, Dim>;
+
+  // support_radius_factor: kappa (2 for both kernels); skin in m.
+  NeighborBuilder(int n_particles, double support_radius_factor, double skin_m,
+                  Kokkos::View<Segment*, memory_space> cuts)
+      : kappa_(support_radius_factor), skin_(skin_m), cuts_(cuts) {
+    list_.offsets = Kokkos::View<int*, memory_space>("neighbors::offsets", n_particles + 1);
+    x_at_build_ = Kokkos::View<double* [Dim], memory_space>("neighbors::x_at_build", n_particles);
+    cell_of_ = Kokkos::View<int*, memory_space>("neighbors::cell_of", n_particles);
+    cell_sorted_ = Kokkos::View<int*, memory_space>("neighbors::cell_sorted", n_particles);
+    counts_ = Kokkos::View<int*, memory_space>("neighbors::counts", n_particles);
+  }
+
+  const NeighborList<memory_space>& list() const { return list_; }
+  double skin() const { return skin_; }
+  int builds() const { return builds_; }
+  const Kokkos::View<double* [Dim], memory_space>& positions_at_build() const { return x_at_build_; }
+  // Particle indices in cell order after the last build (for locality reordering).
+  const Kokkos::View<int*, memory_space>& cell_order() const { return cell_sorted_; }
+
+  // Squared largest displacement allowed before the list must be rebuilt.
+  double rebuild_threshold_squared() const { return 0.25 * skin_ * skin_; }
+
+  void build(const ParticlesT& p) {
+    const int n = p.count;
+    compute_grid(p);
+    bin_particles(p);
+    count_and_fill(p, n);
+    Kokkos::deep_copy(ExecSpace(), x_at_build_, p.x);
+    ++builds_;
+  }
+
+ private:
+  struct Grid {
+    double origin[Dim];
+    double cell_size;
+    int dims[Dim];
+    int cells;
+  };
+
+  void compute_grid(const ParticlesT& p) {
+    const auto x = p.x;
+    const auto h = p.h;
+    double h_max = 0.0;
+    Kokkos::parallel_reduce(
+        "sphfrac::neighbors::max_h", Kokkos::RangePolicy<ExecSpace>(0, p.count),
+        KOKKOS_LAMBDA(int i, double& m) { m = h(i) > m ? h(i) : m; },
+        Kokkos::Max<double>(h_max));
+    grid_.cell_size = kappa_ * h_max + skin_;
+    grid_.cells = 1;
+    for (int d = 0; d < Dim; ++d) {
+      Kokkos::MinMaxScalar<double> bounds;
+      Kokkos::parallel_reduce(
+          "sphfrac::neighbors::bounds", Kokkos::RangePolicy<ExecSpace>(0, p.count),
+          KOKKOS_LAMBDA(int i, Kokkos::MinMaxScalar<double>& b) {
+            b.min_val = x(i, d) < b.min_val ? x(i, d) : b.min_val;
+            b.max_val = x(i, d) > b.max_val ? x(i, d) : b.max_val;
+          },
+          Kokkos::MinMax<double>(bounds));
+      const double lo = bounds.min_val, hi = bounds.max_val;
+      grid_.origin[d] = lo - 0.5 * grid_.cell_size;
+      grid_.dims[d] = static_cast<int>((hi - grid_.origin[d]) / grid_.cell_size) + 2;
+      grid_.cells *= grid_.dims[d];
+    }
+    if (static_cast<int>(cell_start_.extent(0)) < grid_.cells + 1) {
+      cell_start_ = Kokkos::View<int*, memory_space>("neighbors::cell_start", grid_.cells + 1);
+      cell_cursor_ = Kokkos::View<int*, memory_space>("neighbors::cell_cursor", grid_.cells + 1);
+    }
+  }
+
+  KOKKOS_INLINE_FUNCTION static int cell_coordinate(const Grid& g, double xi, int d) {
+    int c = static_cast<int>((xi - g.origin[d]) / g.cell_size);
+    return c < 0 ? 0 : (c >= g.dims[d] ? g.dims[d] - 1 : c);
+  }
+
+  void bin_particles(const ParticlesT& p) {
+    const Grid g = grid_;
+    const auto x = p.x;
+    const auto cell_of = cell_of_;
+    const auto start = cell_start_;
+    const auto cursor = cell_cursor_;
+    const auto sorted = cell_sorted_;
+    const int n = p.count;
+    Kokkos::deep_copy(ExecSpace(), Kokkos::subview(start, Kokkos::make_pair(0, g.cells + 1)), 0);
+    Kokkos::parallel_for(
+        "sphfrac::neighbors::count_per_cell", Kokkos::RangePolicy<ExecSpace>(0, n),
+        KOKKOS_LAMBDA(int i) {
+          int c = 0;
+          for (int d = Dim - 1; d >= 0; --d) c = c * g.dims[d] + cell_coordinate(g, x(i, d), d);
+          cell_of(i) = c;
+          Kokkos::atomic_increment(&start(c + 1));
+        });
+    Kokkos::parallel_scan(
+        "sphfrac::neighbors::cell_offsets", Kokkos::RangePolicy<ExecSpace>(0, g.cells + 1),
+        KOKKOS_LAMBDA(int c, int& partial, bool final) {
+          partial += start(c);
+          if (final) {
+            start(c) = partial;
+            cursor(c) = partial;
+          }
+        });
+    Kokkos::parallel_for(
+        "sphfrac::neighbors::fill_cells", Kokkos::RangePolicy<ExecSpace>(0, n),
+        KOKKOS_LAMBDA(int i) { sorted(Kokkos::atomic_fetch_add(&cursor(cell_of(i)), 1)) = i; });
+    // Atomic fills leave an arbitrary order inside a cell; sort it for determinism.
+    Kokkos::parallel_for(
+        "sphfrac::neighbors::sort_within_cells", Kokkos::RangePolicy<ExecSpace>(0, g.cells),
+        KOKKOS_LAMBDA(int c) {
+          for (int k = start(c) + 1; k < start(c + 1); ++k) {
+            const int value = sorted(k);
+            int j = k - 1;
+            while (j >= start(c) && sorted(j) > value) {
+              sorted(j + 1) = sorted(j);
+              --j;
+            }
+            sorted(j + 1) = value;
+          }
+        });
+  }
+
+  // Visits every candidate b of particle i that lies within range and no cut separates.
+  template <class Visit>
+  KOKKOS_INLINE_FUNCTION static void for_each_candidate(const Grid& g, int i, const ParticlesT& p,
+                                                        const Kokkos::View<int*, memory_space>& start,
+                                                        const Kokkos::View<int*, memory_space>& sorted,
+                                                        const Kokkos::View<Segment*, memory_space>& cuts,
+                                                        double kappa, double skin, Visit&& visit) {
+    int home[Dim];
+    for (int d = 0; d < Dim; ++d) home[d] = cell_coordinate(g, p.x(i, d), d);
+    constexpr int stencil = Dim == 1 ? 3 : (Dim == 2 ? 9 : 27);
+    const int n_cuts = static_cast<int>(cuts.extent(0));
+    for (int s = 0; s < stencil; ++s) {
+      int c = 0;
+      bool inside = true;
+      int rest = s;
+      int cell_index[Dim];
+      for (int d = 0; d < Dim; ++d) {
+        cell_index[d] = home[d] + rest % 3 - 1;
+        rest /= 3;
+        inside = inside && cell_index[d] >= 0 && cell_index[d] < g.dims[d];
+      }
+      if (!inside) continue;
+      for (int d = Dim - 1; d >= 0; --d) c = c * g.dims[d] + cell_index[d];
+      for (int k = start(c); k < start(c + 1); ++k) {
+        const int j = sorted(k);
+        if (j == i) continue;
+        double r2 = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+          const double dx = p.x(i, d) - p.x(j, d);
+          r2 += dx * dx;
+        }
+        const double reach = kappa * 0.5 * (p.h(i) + p.h(j)) + skin;
+        if (r2 >= reach * reach) continue;
+        bool blocked = false;
+        if constexpr (Dim == 2) {
+          for (int q = 0; q < n_cuts && !blocked; ++q)
+            blocked = segment_crosses(p.x(i, 0), p.x(i, 1), p.x(j, 0), p.x(j, 1), cuts(q));
+        }
+        if (!blocked) visit(j);
+      }
+    }
+  }
+
+  void count_and_fill(const ParticlesT& p, int n) {
+    const Grid g = grid_;
+    const auto start = cell_start_;
+    const auto sorted = cell_sorted_;
+    const auto cuts = cuts_;
+    const double kappa = kappa_, skin = skin_;
+    const auto counts = counts_;
+    const auto offsets = list_.offsets;
+    // Visiting particles in cell order keeps neighbouring threads on nearby memory.
+    Kokkos::parallel_for(
+        "sphfrac::neighbors::count", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
+          const int i = sorted(k);
+          int c = 0;
+          for_each_candidate(g, i, p, start, sorted, cuts, kappa, skin, [&](int) { ++c; });
+          counts(i) = c;
+        });
+    int total = 0;
+    Kokkos::parallel_scan(
+        "sphfrac::neighbors::offsets", Kokkos::RangePolicy<ExecSpace>(0, n + 1),
+        KOKKOS_LAMBDA(int i, int& partial, bool final) {
+          if (final) offsets(i) = partial;
+          if (i < n) partial += counts(i);
+        },
+        total);
+    list_.total = total;
+    if (static_cast<int>(list_.neighbors.extent(0)) < total) {
+      // Headroom so a slowly growing neighbour count does not reallocate at every rebuild.
+      list_.neighbors = Kokkos::View<int*, memory_space>(
+          Kokkos::view_alloc(Kokkos::WithoutInitializing, "neighbors::indices"),
+          static_cast<size_t>(total * 1.2) + 16);
+    }
+    const auto neighbors = list_.neighbors;
+    Kokkos::parallel_for(
+        "sphfrac::neighbors::fill", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
+          const int i = sorted(k);
+          int slot = offsets(i);
+          for_each_candidate(g, i, p, start, sorted, cuts, kappa, skin,
+                             [&](int j) { neighbors(slot++) = j; });
+        });
+  }
+
+  double kappa_;
+  double skin_;
+  Kokkos::View<Segment*, memory_space> cuts_;
+  NeighborList<memory_space> list_;
+  Kokkos::View<double* [Dim], memory_space> x_at_build_;
+  Kokkos::View<int*, memory_space> cell_of_, cell_sorted_, counts_, cell_start_, cell_cursor_;
+  Grid grid_{};
+  int builds_ = 0;
+};
+
+}  // namespace sphfrac

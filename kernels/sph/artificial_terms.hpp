@@ -1,0 +1,45 @@
+#pragma once
+// Artificial viscosity (Monaghan 1992) and artificial stress (Gray, Monaghan & Swift 2001).
+#include "core/tensor.hpp"
+
+namespace sphfrac {
+
+// (R43) Pi_ab = (-alpha c_ab mu_ab + beta mu_ab^2) / rho_ab for approaching pairs,
+// mu_ab = h_ab v_ab.x_ab / (r_ab^2 + eta^2), eta^2 = eta2_factor h_ab^2.
+KOKKOS_INLINE_FUNCTION double monaghan_viscosity(double v_dot_x, double r2, double h_ab,
+                                                 double c_ab, double rho_ab, double alpha,
+                                                 double beta, double eta2_factor) {
+  if (v_dot_x >= 0.0) return 0.0;
+  const double mu = h_ab * v_dot_x / (r2 + eta2_factor * h_ab * h_ab);
+  return (-alpha * c_ab * mu + beta * mu * mu) / rho_ab;
+}
+
+// (R38-R41) Gray artificial stress of one particle from its (damaged) in-plane stress:
+// rotate to the principal frame (R38, R39), R'_ii = -epsilon sigma'_ii / rho^2 where
+// sigma'_ii > 0 (R40), rotate back (R41). Only in-plane components are non-zero.
+KOKKOS_INLINE_FUNCTION Sym3 gray_artificial_stress(const Sym3& s, double rho, double epsilon) {
+  Sym3 R;
+  if (epsilon == 0.0) return R;
+  const double theta = 0.5 * atan2_(2.0 * s.xy, s.xx - s.yy);  // (R38)
+  const double c = cos_(theta), sn = sin_(theta);
+  const double c2 = c * c, s2 = sn * sn, sc = sn * c;
+  const double p_xx = c2 * s.xx + 2.0 * sc * s.xy + s2 * s.yy;  // (R39)
+  const double p_yy = s2 * s.xx - 2.0 * sc * s.xy + c2 * s.yy;
+  const double inv_rho2 = 1.0 / (rho * rho);
+  const double r_xx = p_xx > 0.0 ? -epsilon * p_xx * inv_rho2 : 0.0;  // (R40)
+  const double r_yy = p_yy > 0.0 ? -epsilon * p_yy * inv_rho2 : 0.0;
+  R.xx = c2 * r_xx + s2 * r_yy;  // (R41)
+  R.yy = s2 * r_xx + c2 * r_yy;
+  R.xy = sc * (r_xx - r_yy);
+  return R;
+}
+
+// (R42) f_ab^n with f_ab = W(r_ab, h) / W(dp, h).
+KOKKOS_INLINE_FUNCTION double artificial_stress_factor(double w_r, double w_dp, int n) {
+  const double f = w_r / w_dp;
+  double fn = 1.0;
+  for (int k = 0; k < n; ++k) fn *= f;
+  return fn;
+}
+
+}  // namespace sphfrac

@@ -1,0 +1,91 @@
+#pragma once
+// Leapfrog kick-drift-kick (R45) and the per-step control reduction: CFL time step (R46)
+// and the largest displacement since the neighbour list was built (Verlet skin).
+#include "core/particles.hpp"
+
+namespace sphfrac {
+
+// Half kick v += (dt/2) a for solid particles; boundary particles keep their prescribed
+// velocity.
+template <class ExecSpace, int Dim>
+void kick(const ExecSpace& exec, const Particles<typename ExecSpace::memory_space, Dim>& p,
+          double half_dt) {
+  Kokkos::parallel_for(
+      "sphfrac::integrator::kick", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+      KOKKOS_LAMBDA(int i) {
+        if (p.kind(i) != kind_solid) return;
+        for (int d = 0; d < Dim; ++d) p.v(i, d) += half_dt * p.a(i, d);
+      });
+}
+
+// Drift x += dt v, and rho += dt drho is done in the particle pass (it needs the rates).
+template <class ExecSpace, int Dim>
+void drift(const ExecSpace& exec, const Particles<typename ExecSpace::memory_space, Dim>& p,
+           double dt) {
+  Kokkos::parallel_for(
+      "sphfrac::integrator::drift", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+      KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < Dim; ++d) p.x(i, d) += dt * p.v(i, d);
+      });
+}
+
+struct StepLimits {
+  double dt_max = 0.0;              // s, CFL bound over solid particles (R46)
+  double max_displacement2 = 0.0;   // m^2, since the last neighbour build
+};
+
+// One reduction per step gives both the next time step and the rebuild decision.
+template <class ExecSpace, int Dim>
+struct StepLimitsReduction {
+  using value_type = StepLimits;
+  using memory_space = typename ExecSpace::memory_space;
+  Particles<memory_space, Dim> p;
+  Kokkos::View<double* [Dim], memory_space> x_at_build;
+  double cfl;
+  double p_wave_modulus_Pa;
+
+  KOKKOS_INLINE_FUNCTION void init(value_type& v) const {
+    v.dt_max = Kokkos::reduction_identity<double>::min();
+    v.max_displacement2 = 0.0;
+  }
+  KOKKOS_INLINE_FUNCTION void join(value_type& dst, const value_type& src) const {
+    dst.dt_max = src.dt_max < dst.dt_max ? src.dt_max : dst.dt_max;
+    dst.max_displacement2 =
+        src.max_displacement2 > dst.max_displacement2 ? src.max_displacement2 : dst.max_displacement2;
+  }
+#if KOKKOS_VERSION < 40000
+  KOKKOS_INLINE_FUNCTION void join(volatile value_type& dst, const volatile value_type& src) const {
+    dst.dt_max = src.dt_max < dst.dt_max ? src.dt_max : dst.dt_max;
+    dst.max_displacement2 =
+        src.max_displacement2 > dst.max_displacement2 ? src.max_displacement2 : dst.max_displacement2;
+  }
+#endif
+  KOKKOS_INLINE_FUNCTION void operator()(int i, value_type& v) const {
+    double moved2 = 0.0, speed2 = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      const double dx = p.x(i, d) - x_at_build(i, d);
+      moved2 += dx * dx;
+      speed2 += p.v(i, d) * p.v(i, d);
+    }
+    if (moved2 > v.max_displacement2) v.max_displacement2 = moved2;
+    if (p.kind(i) != kind_solid) return;
+    // (R46) dt = C_cfl h / (c_l + |v|)
+    const double dt = cfl * p.h(i) / (sqrt_(p_wave_modulus_Pa / p.rho(i)) + sqrt_(speed2));
+    if (dt < v.dt_max) v.dt_max = dt;
+  }
+};
+
+template <class ExecSpace, int Dim>
+StepLimits step_limits(const ExecSpace& exec,
+                       const Particles<typename ExecSpace::memory_space, Dim>& p,
+                       const Kokkos::View<double* [Dim], typename ExecSpace::memory_space>& x_at_build,
+                       double cfl, double p_wave_modulus_Pa) {
+  StepLimits result;
+  Kokkos::parallel_reduce("sphfrac::integrator::step_limits",
+                          Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+                          StepLimitsReduction<ExecSpace, Dim>{p, x_at_build, cfl, p_wave_modulus_Pa},
+                          result);
+  return result;
+}
+
+}  // namespace sphfrac

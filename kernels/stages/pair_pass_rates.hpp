@@ -1,0 +1,100 @@
+#pragma once
+// Pair pass 1: density rate (R20) and velocity gradient (R17), full neighbour list, one
+// thread per particle (no atomics: sums are in neighbour order, hence deterministic).
+#include "core/particles.hpp"
+#include "neighbors/neighbor_list.hpp"
+#include "sph/numerics.hpp"
+
+namespace sphfrac {
+
+// Inverse of a small matrix; returns false if it is (nearly) singular, e.g. for a
+// particle that has lost most of its neighbours to cracks.
+template <int Dim>
+KOKKOS_INLINE_FUNCTION bool invert_small(const double m[Dim][Dim], double inv[Dim][Dim]) {
+  if constexpr (Dim == 1) {
+    if (fabs_(m[0][0]) < 1e-3) return false;
+    inv[0][0] = 1.0 / m[0][0];
+    return true;
+  } else if constexpr (Dim == 2) {
+    const double det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    if (fabs_(det) < 1e-3) return false;  // B ~ identity in the bulk
+    inv[0][0] = m[1][1] / det;
+    inv[0][1] = -m[0][1] / det;
+    inv[1][0] = -m[1][0] / det;
+    inv[1][1] = m[0][0] / det;
+    return true;
+  } else {
+    const double c00 = m[1][1] * m[2][2] - m[1][2] * m[2][1];
+    const double c01 = m[1][2] * m[2][0] - m[1][0] * m[2][2];
+    const double c02 = m[1][0] * m[2][1] - m[1][1] * m[2][0];
+    const double det = m[0][0] * c00 + m[0][1] * c01 + m[0][2] * c02;
+    if (fabs_(det) < 1e-3) return false;
+    inv[0][0] = c00 / det;
+    inv[1][0] = c01 / det;
+    inv[2][0] = c02 / det;
+    inv[0][1] = (m[0][2] * m[2][1] - m[0][1] * m[2][2]) / det;
+    inv[1][1] = (m[0][0] * m[2][2] - m[0][2] * m[2][0]) / det;
+    inv[2][1] = (m[0][1] * m[2][0] - m[0][0] * m[2][1]) / det;
+    inv[0][2] = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) / det;
+    inv[1][2] = (m[0][2] * m[1][0] - m[0][0] * m[1][2]) / det;
+    inv[2][2] = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) / det;
+    return true;
+  }
+}
+
+template <class ExecSpace, int Dim, class Kernel>
+void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::memory_space, Dim>& p,
+                   const NeighborList<typename ExecSpace::memory_space>& nl,
+                   const SphNumerics& num, Kernel) {
+  const bool correct = num.gradient_correction;
+  Kokkos::parallel_for(
+      "sphfrac::pair_pass_rates", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+      KOKKOS_LAMBDA(int a) {
+        double G[Dim][Dim] = {};  // sum V_b (v_b - v_a) (x) grad_a W_ab
+        double B[Dim][Dim] = {};  // sum V_b (x_b - x_a) (x) grad_a W_ab
+        double div = 0.0;         // sum V_b (v_a - v_b) . grad_a W_ab
+        for (int k = nl.begin(a); k < nl.end(a); ++k) {
+          const int b = nl.neighbor(k);
+          double xab[Dim];
+          double r2 = 0.0;
+          for (int d = 0; d < Dim; ++d) {
+            xab[d] = p.x(a, d) - p.x(b, d);
+            r2 += xab[d] * xab[d];
+          }
+          const double h_ab = 0.5 * (p.h(a) + p.h(b));
+          if (r2 >= Kernel::support * Kernel::support * h_ab * h_ab || r2 == 0.0) continue;
+          const double r = sqrt_(r2);
+          const double dwdr = Kernel::derivative(r, h_ab);
+          const double volume_b = p.mass(b) / p.rho(b);
+          double grad[Dim];
+          for (int d = 0; d < Dim; ++d) grad[d] = xab[d] / r * dwdr;
+          for (int al = 0; al < Dim; ++al) {
+            const double dv = p.v(b, al) - p.v(a, al);
+            div -= volume_b * dv * grad[al];
+            for (int be = 0; be < Dim; ++be) {
+              G[al][be] += volume_b * dv * grad[be];
+              B[al][be] -= volume_b * xab[al] * grad[be];
+            }
+          }
+        }
+        double Binv[Dim][Dim];
+        const bool use_correction = correct && invert_small<Dim>(B, Binv);
+        double trace = 0.0;
+        for (int al = 0; al < Dim; ++al)
+          for (int be = 0; be < Dim; ++be) {
+            // (R17) L = G, or its corrected form G B^-1.
+            double value = G[al][be];
+            if (use_correction) {
+              value = 0.0;
+              for (int g = 0; g < Dim; ++g) value += G[al][g] * Binv[g][be];
+            }
+            p.grad_v(a, al, be) = value;
+            if (al == be) trace += value;
+          }
+        // (R20) continuity: D rho / Dt = rho_a sum V_b (v_a - v_b) . grad W = -rho tr L;
+        // with the correction, the corrected trace keeps density and strain rate consistent.
+        p.drho(a) = use_correction ? -p.rho(a) * trace : p.rho(a) * div;
+      });
+}
+
+}  // namespace sphfrac

@@ -1,0 +1,36 @@
+#pragma once
+// Test fixtures: square lattices of particles on the host, copied to a backend.
+#include "core/particles.hpp"
+
+#include <random>
+
+namespace sphfrac::testing {
+
+// nx x ny particles at spacing dp, lower-left particle at (x0, y0), density rho0.
+inline Particles<Kokkos::HostSpace, 2> square_lattice(int nx, int ny, double dp, double h_over_dp,
+                                                      double rho0, double x0 = 0.0,
+                                                      double y0 = 0.0) {
+  Particles<Kokkos::HostSpace, 2> p(nx * ny);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int k = j * nx + i;
+      p.id(k) = k;
+      p.kind(k) = kind_solid;
+      p.x(k, 0) = x0 + i * dp;
+      p.x(k, 1) = y0 + j * dp;
+      p.rho(k) = rho0;
+      p.mass(k) = rho0 * dp * dp;
+      p.h(k) = h_over_dp * dp;
+    }
+  return p;
+}
+
+// Shifts every particle by a uniform random offset in [-amplitude, amplitude]^2.
+inline void jitter(Particles<Kokkos::HostSpace, 2>& p, double amplitude, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-amplitude, amplitude);
+  for (int k = 0; k < p.count; ++k)
+    for (int d = 0; d < 2; ++d) p.x(k, d) += u(rng);
+}
+
+}  // namespace sphfrac::testing

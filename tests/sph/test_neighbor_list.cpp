@@ -1,0 +1,123 @@
+// The device neighbour list against a brute-force O(N^2) search on the host.
+#include <algorithm>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "backends.hpp"
+#include "lattice.hpp"
+#include "neighbors/neighbor_list.hpp"
+
+namespace sphfrac {
+namespace {
+
+using PairSet = std::set<std::pair<int, int>>;
+constexpr double kappa = 2.0;
+
+PairSet brute_force_pairs(const Particles<Kokkos::HostSpace, 2>& p, double skin,
+                          const std::vector<Segment>& cuts) {
+  PairSet pairs;
+  for (int i = 0; i < p.count; ++i)
+    for (int j = 0; j < p.count; ++j) {
+      if (i == j) continue;
+      const double dx = p.x(i, 0) - p.x(j, 0), dy = p.x(i, 1) - p.x(j, 1);
+      const double reach = kappa * 0.5 * (p.h(i) + p.h(j)) + skin;
+      if (dx * dx + dy * dy >= reach * reach) continue;
+      bool blocked = false;
+      for (const auto& c : cuts)
+        blocked = blocked || segment_crosses(p.x(i, 0), p.x(i, 1), p.x(j, 0), p.x(j, 1), c);
+      if (!blocked) pairs.insert({i, j});
+    }
+  return pairs;
+}
+
+template <class ExecSpace>
+class NeighborListTest : public ::testing::Test {
+ protected:
+  using Mem = typename ExecSpace::memory_space;
+
+  static Kokkos::View<Segment*, Mem> to_device(const std::vector<Segment>& cuts) {
+    Kokkos::View<Segment*, Mem> d("cuts", cuts.size());
+    auto h = Kokkos::create_mirror_view(d);
+    for (size_t k = 0; k < cuts.size(); ++k) h(k) = cuts[k];
+    Kokkos::deep_copy(d, h);
+    return d;
+  }
+
+  // Pairs in the device list, checking along the way that no particle lists one
+  // neighbour twice.
+  static PairSet device_pairs(const NeighborList<Mem>& nl, int n) {
+    auto offsets = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nl.offsets);
+    auto indices = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nl.neighbors);
+    PairSet pairs;
+    EXPECT_EQ(offsets(n), nl.total);
+    for (int i = 0; i < n; ++i)
+      for (int k = offsets(i); k < offsets(i + 1); ++k)
+        EXPECT_TRUE(pairs.insert({i, indices(k)}).second) << "duplicate pair " << i;
+    return pairs;
+  }
+
+  static void expect_matches_brute_force(Particles<Kokkos::HostSpace, 2>& host, double skin,
+                                         const std::vector<Segment>& cuts) {
+    auto p = create_device_copy<Mem>(host);
+    NeighborBuilder<ExecSpace, 2> builder(p.count, kappa, skin, to_device(cuts));
+    builder.build(p);
+    const PairSet expected = brute_force_pairs(host, skin, cuts);
+    const PairSet actual = device_pairs(builder.list(), p.count);
+    EXPECT_GT(expected.size(), 0u);
+    EXPECT_EQ(actual, expected);
+  }
+};
+TYPED_TEST_SUITE(NeighborListTest, testing::Backends, testing::BackendName);
+
+TYPED_TEST(NeighborListTest, LatticeMatchesBruteForce) {
+  auto host = testing::square_lattice(37, 23, 1e-3, 1.3, 1600.0);
+  this->expect_matches_brute_force(host, 0.13e-3, {});
+}
+
+TYPED_TEST(NeighborListTest, RandomParticlesWithVaryingSmoothingLengthMatchBruteForce) {
+  auto host = testing::square_lattice(30, 30, 1e-3, 1.3, 1600.0);
+  testing::jitter(host, 0.45e-3, 7);
+  for (int k = 0; k < host.count; ++k) host.h(k) *= 1.0 + 0.3 * ((k * 7919) % 13) / 13.0;
+  this->expect_matches_brute_force(host, 0.2e-3, {});
+}
+
+TYPED_TEST(NeighborListTest, CutsRemoveExactlyThePairsThatCrossThem) {
+  auto host = testing::square_lattice(40, 40, 1e-3, 1.3, 1600.0);
+  testing::jitter(host, 0.3e-3, 11);
+  // An inclined flaw through the middle and a vertical one touching a lattice column.
+  const std::vector<Segment> cuts = {{12.3e-3, 14.1e-3, 25.7e-3, 23.9e-3},
+                                     {30e-3, 5e-3, 30e-3, 15e-3}};
+  this->expect_matches_brute_force(host, 0.13e-3, cuts);
+  // The cut must actually remove pairs, or this test would not test it.
+  EXPECT_LT(brute_force_pairs(host, 0.13e-3, cuts).size(),
+            brute_force_pairs(host, 0.13e-3, {}).size());
+}
+
+// After moving less than half the skin the old list still holds every pair within the
+// kernel support; after moving more, a rebuild again equals brute force.
+TYPED_TEST(NeighborListTest, SkinCoversSmallMotionAndRebuildHandlesLargeMotion) {
+  const double dp = 1e-3, skin = 0.3e-3;
+  auto host = testing::square_lattice(25, 25, dp, 1.3, 1600.0);
+  auto p = create_device_copy<typename TypeParam::memory_space>(host);
+  NeighborBuilder<TypeParam, 2> builder(p.count, kappa, skin, this->to_device({}));
+  builder.build(p);
+  const PairSet old_pairs = this->device_pairs(builder.list(), p.count);
+
+  testing::jitter(host, 0.49 * skin / std::sqrt(2.0), 3);  // |displacement| < skin/2
+  for (const auto& pair : brute_force_pairs(host, 0.0, {}))
+    EXPECT_TRUE(old_pairs.count(pair)) << "pair within support lost inside the skin";
+
+  testing::jitter(host, 2.0 * skin, 5);  // beyond the skin: the old list is stale
+  const PairSet in_support = brute_force_pairs(host, 0.0, {});
+  bool stale = false;
+  for (const auto& pair : in_support) stale = stale || !old_pairs.count(pair);
+  EXPECT_TRUE(stale);
+  Kokkos::deep_copy(p.x, host.x);
+  builder.build(p);
+  EXPECT_EQ(this->device_pairs(builder.list(), p.count), brute_force_pairs(host, skin, {}));
+  EXPECT_EQ(builder.builds(), 2);
+}
+
+}  // namespace
+}  // namespace sphfrac
