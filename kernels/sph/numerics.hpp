@@ -15,8 +15,10 @@ struct SphNumerics {
   double cfl = 0.2;                     // C_cfl (R46)
   // Normalise the velocity gradient with B^-1, B = sum V_b (x_b - x_a) (x) grad W (Randles
   // & Libersky 1996), so linear velocity fields are differentiated exactly, also at free
-  // surfaces and cracks. Off: the plain sum of R17.
-  bool gradient_correction = true;
+  // surfaces. Off by default: the plain sum of R17 is the one that is energy-consistent
+  // with the momentum equation R44; with the correction alone an undamped elastic block
+  // gains energy (measured: x43 over 10^4 steps without viscosity).
+  bool gradient_correction = false;
 };
 
 }  // namespace sphfrac

@@ -25,6 +25,7 @@ TYPED_TEST(VelocityGradient, LinearFieldIsExactForCorrectedGradient) {
   NeighborBuilder<TypeParam, 2> builder(p.count, 2.0, 0.1 * dp, Kokkos::View<Segment*, Mem>());
   builder.build(p);
   SphNumerics num;
+  num.gradient_correction = true;
   for (KernelKind kind : {KernelKind::cubic_spline, KernelKind::wendland_c2}) {
     num.kernel = kind;
     with_kernel<2>(kind, [&](auto kernel) { compute_rates(TypeParam(), p, builder.list(), num, kernel); });
@@ -55,6 +56,7 @@ TYPED_TEST(VelocityGradient, DensityRateOfUniformExpansionInTheInterior) {
   builder.build(p);
   const int centre = 15 * 31 + 15;
   SphNumerics num;
+  num.gradient_correction = true;
   compute_rates(TypeParam(), p, builder.list(), num, CubicSpline<2>{});
   auto drho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.drho);
   EXPECT_NEAR(drho(centre), -rho0 * 2.0 * rate, 1e-10 * rho0 * 2.0 * rate);

@@ -1,0 +1,207 @@
+// The elastic SPH solid as a whole: wave speed, objectivity, conservation laws, and
+// backend independence (physics.md 5, checks 1 and 3).
+#include <cmath>
+
+#include "backends.hpp"
+#include "lattice.hpp"
+#include "solver.hpp"
+
+namespace sphfrac {
+namespace {
+
+constexpr double young = 5.96e9, poisson = 0.2, rho0 = 1600.0;
+
+MaterialModel elastic_gypsum() {
+  MaterialModel m;
+  m.elastic = ElasticModuli::from_young_poisson(young, poisson);
+  m.density0_kg_m3 = rho0;
+  m.plasticity = Plasticity::none;
+  m.damage = Damage::none;
+  return m;
+}
+
+SolverConfig elastic_config(double dp) {
+  SolverConfig c;
+  c.numerics.reference_spacing_m = dp;
+  c.material = elastic_gypsum();
+  c.skin_m = 0.1 * 1.3 * dp;
+  return c;
+}
+
+template <class ExecSpace>
+class ElasticSolid : public ::testing::Test {};
+TYPED_TEST_SUITE(ElasticSolid, testing::Backends, testing::BackendName);
+
+// Check 1: a velocity pulse in a bar under uniaxial strain (the 1-D solver, equivalent to
+// a laterally periodic column) travels at c_l = sqrt((K + 4G/3)/rho).
+TYPED_TEST(ElasticSolid, PWaveSpeedInUniaxialStrain) {
+  const double dp = 0.5e-3, length = 1.0, width = 10.0 * dp;  // ~40 particles per wavelength
+  const int n = static_cast<int>(length / dp);
+  Particles<Kokkos::HostSpace, 1> host(n);
+  for (int k = 0; k < n; ++k) {
+    host.id(k) = k;
+    host.x(k, 0) = k * dp;
+    host.rho(k) = rho0;
+    host.mass(k) = rho0 * dp;
+    host.h(k) = 1.3 * dp;
+    const double s = (host.x(k, 0) - 0.5 * length) / width;
+    host.v(k, 0) = 0.01 * std::exp(-0.5 * s * s);
+  }
+  Solver<TypeParam, 1> solver(host, elastic_config(dp));
+  const double c_l = ElasticModuli::from_young_poisson(young, poisson).p_wave_speed(rho0);
+  // Centroid of v^2 over the right-moving half of the split pulse.
+  auto front = [&]() {
+    auto p = create_host_copy(solver.particles());
+    double weighted = 0.0, total = 0.0;
+    for (int k = 0; k < p.count; ++k)
+      if (p.x(k, 0) > 0.5 * length) {
+        const double w = p.v(k, 0) * p.v(k, 0);
+        weighted += w * p.x(k, 0);
+        total += w;
+      }
+    return weighted / total;
+  };
+  while (solver.time() < 0.05 / c_l) solver.step();  // let the pulse split
+  const double t1 = solver.time(), x1 = front();
+  while (solver.time() < 0.25 / c_l) solver.step();
+  const double speed = (front() - x1) / (solver.time() - t1);
+  EXPECT_NEAR(speed / c_l, 1.0, 0.03) << "measured " << speed << " m/s, c_l = " << c_l;
+}
+
+// Check 3: a block pre-stressed to sigma_xx = -10 MPa, driven through a 90 degree rigid
+// rotation, ends with sigma_yy = -10 MPa: the Jaumann rate (R22) rotates the stress.
+TYPED_TEST(ElasticSolid, JaumannRateRotatesStressWithTheBody) {
+  using Mem = typename TypeParam::memory_space;
+  const double dp = 1e-3, omega = 100.0;  // rad/s
+  auto host = testing::square_lattice(20, 20, dp, 1.3, rho0, -9.5 * dp, -9.5 * dp);
+  for (int k = 0; k < host.count; ++k) host.stress(k, 0) = -10e6;
+  auto p = create_device_copy<Mem>(host);
+  NeighborBuilder<TypeParam, 2> builder(p.count, 2.0, 0.0, Kokkos::View<Segment*, Mem>());
+  builder.build(p);  // rigid motion: the neighbour set never changes
+  SolverConfig config = elastic_config(dp);
+  // Corrected gradients make L of a rigid rotation exact at the block's free edges too, so
+  // only the Jaumann update itself is under test.
+  config.numerics.gradient_correction = true;
+  const int steps = 2000;
+  const double dt = 0.5 * M_PI / omega / steps;
+  const double c = std::cos(omega * dt), s = std::sin(omega * dt);
+  for (int n = 0; n < steps; ++n) {
+    Kokkos::parallel_for(
+        "test::rigid_rotation_velocity", Kokkos::RangePolicy<TypeParam>(0, p.count),
+        KOKKOS_LAMBDA(int i) {
+          p.v(i, 0) = -omega * p.x(i, 1);
+          p.v(i, 1) = omega * p.x(i, 0);
+        });
+    compute_rates(TypeParam(), p, builder.list(), config.numerics, CubicSpline<2>{});
+    update_particles<TypeParam, 2>(TypeParam(), p, config.material, config.numerics, dt);
+    Kokkos::parallel_for(
+        "test::rigid_rotation_positions", Kokkos::RangePolicy<TypeParam>(0, p.count),
+        KOKKOS_LAMBDA(int i) {
+          const double x = p.x(i, 0), y = p.x(i, 1);
+          p.x(i, 0) = c * x - s * y;
+          p.x(i, 1) = s * x + c * y;
+        });
+  }
+  auto stress = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.stress);
+  for (int k = 0; k < p.count; ++k) {
+    EXPECT_NEAR(stress(k, 0), 0.0, 0.1e6) << "particle " << k;
+    EXPECT_NEAR(stress(k, 1), -10e6, 0.1e6) << "particle " << k;
+    EXPECT_NEAR(stress(k, 2), 0.0, 0.1e6) << "particle " << k;
+    const double mean = 0.5 * (stress(k, 0) + stress(k, 1));
+    const double radius = std::hypot(0.5 * (stress(k, 0) - stress(k, 1)), stress(k, 2));
+    EXPECT_NEAR(mean - radius, -10e6, 0.1e6);  // principal stresses keep their magnitudes
+    EXPECT_NEAR(mean + radius, 0.0, 0.1e6);
+  }
+}
+
+template <class ExecSpace>
+void random_velocities(Particles<Kokkos::HostSpace, 2>& host, double amplitude) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> u(-amplitude, amplitude);
+  for (int k = 0; k < host.count; ++k)
+    for (int d = 0; d < 2; ++d) host.v(k, d) = u(rng);
+}
+
+// Without boundaries every pair force is equal and opposite: total momentum is
+// conserved to round-off.
+TYPED_TEST(ElasticSolid, LinearMomentumConservedToRoundOff) {
+  const double dp = 1e-3;
+  auto host = testing::square_lattice(16, 16, dp, 1.3, rho0);
+  testing::jitter(host, 0.1 * dp, 9);
+  random_velocities<TypeParam>(host, 1.0);
+  Solver<TypeParam, 2> solver(host, elastic_config(dp));
+  auto momentum = [&](double& px, double& py, double& scale) {
+    auto p = create_host_copy(solver.particles());
+    px = py = scale = 0.0;
+    for (int k = 0; k < p.count; ++k) {
+      px += p.mass(k) * p.v(k, 0);
+      py += p.mass(k) * p.v(k, 1);
+      scale += p.mass(k) * std::hypot(p.v(k, 0), p.v(k, 1));
+    }
+  };
+  double px0, py0, scale0;
+  momentum(px0, py0, scale0);
+  for (int n = 0; n < 300; ++n) solver.step();
+  double px, py, scale;
+  momentum(px, py, scale);
+  EXPECT_NEAR(px, px0, 1e-12 * scale0);
+  EXPECT_NEAR(py, py0, 1e-12 * scale0);
+  EXPECT_GT(solver.neighbors().builds(), 1);  // the particles moved through the skin
+}
+
+// Kinetic + elastic strain energy of a freely vibrating block, without artificial
+// viscosity and artificial stress (both dissipate or add work by design).
+TYPED_TEST(ElasticSolid, TotalEnergyDriftBelowOnePercentOverTenThousandSteps) {
+  const double dp = 1e-3, side = 20;
+  auto host = testing::square_lattice(side, side, dp, 1.3, rho0);
+  for (int k = 0; k < host.count; ++k) host.v(k, 0) = 0.5 * std::sin(M_PI * host.x(k, 1) / (side * dp));
+  SolverConfig config = elastic_config(dp);
+  config.numerics.viscosity_alpha = config.numerics.viscosity_beta = 0.0;
+  config.numerics.art_stress_epsilon = 0.0;
+  Solver<TypeParam, 2> solver(host, config);
+  const ElasticModuli m = config.material.elastic;
+  auto energy = [&]() {
+    auto p = create_host_copy(solver.particles());
+    double e = 0.0;
+    for (int k = 0; k < p.count; ++k) {
+      const Sym3 sigma = load_sym<2>(p.stress, k);
+      const Sym3 dev = sigma.deviator();
+      const double strain_energy_density =
+          dev.ddot(dev) / (4.0 * m.shear_Pa) + sigma.trace() * sigma.trace() / (18.0 * m.bulk_Pa);
+      e += 0.5 * p.mass(k) * (p.v(k, 0) * p.v(k, 0) + p.v(k, 1) * p.v(k, 1)) +
+           p.mass(k) / p.rho(k) * strain_energy_density;
+    }
+    return e;
+  };
+  const double e0 = energy();
+  double worst = 0.0;
+  for (int block = 0; block < 20; ++block) {
+    for (int n = 0; n < 500; ++n) solver.step();
+    worst = std::max(worst, std::abs(energy() - e0) / e0);
+  }
+  EXPECT_LT(worst, 0.01);
+  EXPECT_EQ(solver.steps(), 10000);
+}
+
+// With the default damping and artificial stress on, the same block may only lose energy.
+TYPED_TEST(ElasticSolid, DefaultNumericsNeverGainEnergy) {
+  const double dp = 1e-3, side = 20;
+  auto host = testing::square_lattice(side, side, dp, 1.3, rho0);
+  for (int k = 0; k < host.count; ++k) host.v(k, 0) = 0.5 * std::sin(M_PI * host.x(k, 1) / (side * dp));
+  Solver<TypeParam, 2> solver(host, elastic_config(dp));
+  auto kinetic = [&]() {
+    auto p = create_host_copy(solver.particles());
+    double e = 0.0;
+    for (int k = 0; k < p.count; ++k)
+      e += 0.5 * p.mass(k) * (p.v(k, 0) * p.v(k, 0) + p.v(k, 1) * p.v(k, 1));
+    return e;
+  };
+  const double e0 = kinetic();
+  for (int block = 0; block < 10; ++block) {
+    for (int n = 0; n < 500; ++n) solver.step();
+    EXPECT_LT(kinetic(), e0) << "after " << solver.steps() << " steps";
+  }
+}
+
+}  // namespace
+}  // namespace sphfrac
