@@ -1,0 +1,11 @@
+# Case parsing (no Kokkos) and the sphfrac executable.
+add_library(sphfrac_case STATIC case_config.cpp)
+target_include_directories(sphfrac_case PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sphfrac_case PUBLIC tomlplusplus::tomlplusplus PRIVATE sphfrac_warnings)
+
+add_executable(sphfrac sphfrac.cpp run_case.cpp specimen.cpp model_setup.cpp outputs.cpp)
+target_link_libraries(sphfrac PRIVATE sphfrac_case sphfrac_kernels_headers CLI11::CLI11
+                      HDF5::HDF5 sphfrac_warnings)
+target_compile_definitions(sphfrac PRIVATE
+  SPHFRAC_VERSION="${PROJECT_VERSION}"
+  SPHFRAC_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_results.py")

@@ -6,6 +6,8 @@
 
 #include "core/reorder.hpp"
 #include "neighbors/neighbor_list.hpp"
+#include "stages/boundary.hpp"
+#include "stages/diagnostics.hpp"
 #include "stages/integrator.hpp"
 #include "stages/pair_pass_momentum.hpp"
 #include "stages/pair_pass_rates.hpp"
@@ -18,6 +20,7 @@ struct SolverConfig {
   MaterialModel material;
   double skin_m = 0.0;          // Verlet skin; 0 rebuilds every time anything moves
   double fixed_dt_s = 0.0;      // > 0: constant time step instead of the CFL bound (R46)
+  Contact contact = Contact::frictionless;  // platen contact, if there are boundary particles
   std::vector<Segment> cuts;    // segments no pair may cross (2-D)
 };
 
@@ -37,7 +40,7 @@ class Solver {
     builder_.build(particles_);
     particles_ = reordered<ExecSpace, Dim>(particles_, builder_.cell_order());
     builder_.build(particles_);
-    update_particles<ExecSpace, Dim>(exec_, particles_, config_.material, config_.numerics, 0.0);
+    update_stresses(0.0);
     compute_forces();
     dt_ = next_dt(step_limits<ExecSpace, Dim>(exec_, particles_, builder_.positions_at_build(),
                                               config_.numerics.cfl, p_wave_modulus_));
@@ -54,12 +57,17 @@ class Solver {
     with_kernel<Dim>(config_.numerics.kernel, [&](auto kernel) {
       compute_rates<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.numerics, kernel);
     });
-    update_particles<ExecSpace, Dim>(exec_, particles_, config_.material, config_.numerics, dt);
+    update_stresses(dt);
     compute_forces();
     kick<ExecSpace, Dim>(exec_, particles_, 0.5 * dt);
     time_ += dt;
     ++steps_;
     dt_ = next_dt(limits);
+  }
+
+  // Reductions for the history: platen forces, energy, crack fractions (a host sync).
+  Diagnostics diagnostics() const {
+    return compute_diagnostics<ExecSpace, Dim>(exec_, particles_, config_.material);
   }
 
   const ParticlesT& particles() const { return particles_; }
@@ -76,6 +84,10 @@ class Solver {
     for (size_t k = 0; k < cuts.size(); ++k) h(k) = cuts[k];
     Kokkos::deep_copy(d, h);
     return d;
+  }
+  void update_stresses(double dt) {
+    update_particles<ExecSpace, Dim>(exec_, particles_, config_.material, config_.numerics, dt);
+    update_platen_particles<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.contact);
   }
   void compute_forces() {
     with_kernel<Dim>(config_.numerics.kernel, [&](auto kernel) {

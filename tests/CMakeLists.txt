@@ -1,7 +1,10 @@
 # Every test source is a GoogleTest typed suite instantiated for each backend in the build.
+# Common settings for every test program; test_main.cpp adds the GoogleTest main.
+add_library(sphfrac_test_main_objects INTERFACE)
+target_link_libraries(sphfrac_test_main_objects INTERFACE sphfrac_kernels_headers sphfrac_warnings)
+target_include_directories(sphfrac_test_main_objects INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(sphfrac_test_main STATIC test_main.cpp)
-target_link_libraries(sphfrac_test_main PUBLIC sphfrac_kernels_headers GTest::gtest sphfrac_warnings)
-target_include_directories(sphfrac_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sphfrac_test_main PUBLIC sphfrac_test_main_objects GTest::gtest)
 
 include(GoogleTest)
 function(sphfrac_add_gtest name)
@@ -19,3 +22,28 @@ file(GLOB _sph_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sph/*.cpp)
 if(_sph_tests)
   sphfrac_add_gtest(test_sph ${_sph_tests})
 endif()
+
+# Same case on Serial and on OpenMP with 1 and 2 threads: identical state (1e-12).
+add_executable(determinism_probe determinism_probe.cpp)
+target_link_libraries(determinism_probe PRIVATE sphfrac_test_main_objects)
+set(_det_files "")
+foreach(_run IN ITEMS "serial;1" "openmp;1" "openmp;2")
+  list(GET _run 0 _backend)
+  list(GET _run 1 _threads)
+  if(NOT (_backend STREQUAL "openmp" AND NOT Kokkos_ENABLE_OPENMP))
+    set(_file ${CMAKE_CURRENT_BINARY_DIR}/determinism_${_backend}_${_threads}.bin)
+    add_test(NAME determinism.${_backend}.threads${_threads}
+             COMMAND determinism_probe ${_backend} ${_file} --kokkos-threads=${_threads})
+    set_tests_properties(determinism.${_backend}.threads${_threads} PROPERTIES
+                         FIXTURES_SETUP determinism LABELS unit ENVIRONMENT "OMP_PROC_BIND=false")
+    list(APPEND _det_files ${_file})
+  endif()
+endforeach()
+add_test(NAME determinism.compare COMMAND determinism_probe --compare ${_det_files})
+set_tests_properties(determinism.compare PROPERTIES FIXTURES_REQUIRED determinism LABELS unit)
+
+# Case-file reader tests: no Kokkos, plain GoogleTest main.
+add_executable(test_driver ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_case_config.cpp)
+target_link_libraries(test_driver PRIVATE sphfrac_case GTest::gtest_main sphfrac_warnings)
+target_compile_definitions(test_driver PRIVATE SPHFRAC_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+gtest_discover_tests(test_driver DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -28,6 +28,7 @@ struct Particles {
   view<double* [Dim]> x;     // position, m
   view<double* [Dim]> v;     // velocity, m/s
   view<double* [Dim]> a;     // acceleration, m/s^2
+  view<double*> v_prescribed;  // boundary particles: normal (loading-axis) velocity, m/s
   view<double*> mass;        // kg (per unit thickness in 2-D: kg/m)
   view<double*> rho;         // density, kg/m^3
   view<double*> drho;        // density rate, kg/m^3/s (R20)
@@ -42,7 +43,7 @@ struct Particles {
   view<double*> flaw_eps_min;        // weakest flaw activation strain (R32)
   view<double*> flaw_eps_max;        // strongest flaw activation strain
   view<int*> flaw_count;             // n_tot
-  view<int*> flaw_active;            // n_act (R34), non-decreasing
+  view<double*> flaw_active;         // n_act (R34), non-decreasing; real-valued interpolation
 
   Particles() = default;
   explicit Particles(int n) : count(n) {
@@ -51,6 +52,7 @@ struct Particles {
     x = view<double* [Dim]>("x", n);
     v = view<double* [Dim]>("v", n);
     a = view<double* [Dim]>("a", n);
+    v_prescribed = view<double*>("v_prescribed", n);
     mass = view<double*>("mass", n);
     rho = view<double*>("rho", n);
     drho = view<double*>("drho", n);
@@ -64,14 +66,15 @@ struct Particles {
     flaw_eps_min = view<double*>("flaw_eps_min", n);
     flaw_eps_max = view<double*>("flaw_eps_max", n);
     flaw_count = view<int*>("flaw_count", n);
-    flaw_active = view<int*>("flaw_active", n);
+    flaw_active = view<double*>("flaw_active", n);
   }
 
   // Applies f(view_a, view_b) to every pair of corresponding fields of two particle
   // sets (copies, permutations, comparisons).
   template <class Other, class F>
   void for_each_field_with(Other& o, F&& f) {
-    f(id, o.id); f(kind, o.kind); f(x, o.x); f(v, o.v); f(a, o.a); f(mass, o.mass);
+    f(id, o.id); f(kind, o.kind); f(x, o.x); f(v, o.v); f(a, o.a); f(v_prescribed, o.v_prescribed);
+    f(mass, o.mass);
     f(rho, o.rho); f(drho, o.drho); f(h, o.h); f(grad_v, o.grad_v); f(stress, o.stress);
     f(stress_damaged, o.stress_damaged); f(art_stress, o.art_stress);
     f(plastic_multiplier, o.plastic_multiplier); f(damage_root, o.damage_root);

@@ -1,0 +1,129 @@
+#pragma once
+// A case file (TOML) plus "section.key=value" overrides, read into a plain, validated struct.
+// Every key, its unit, default and allowed range is documented in cases/README.md; the
+// defaults below are the single source of those defaults. No Kokkos here: the driver maps
+// these fields onto the kernels' parameter structs.
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sphfrac {
+
+// Any problem with a case: the message names the offending key and what was allowed.
+struct CaseError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct SpecimenConfig {
+  enum class Shape { rectangle, disc };
+  Shape shape = Shape::rectangle;
+  double width_m = 0.0;     // rectangle only (x extent)
+  double height_m = 0.0;    // rectangle only (y extent, the loading axis)
+  double diameter_m = 0.0;  // disc only
+  double particle_spacing_m = 1.0e-3;
+  double thickness_m = 0.0254;  // out-of-plane: force units and the Weibull volume
+};
+
+// An open flaw: a rectangle of length x aperture, rotated by angle_deg from the horizontal.
+struct FlawConfig {
+  double center_x_m = 0.0;  // relative to the specimen centre
+  double center_y_m = 0.0;
+  double length_m = 0.0;
+  double aperture_m = 0.0;
+  double angle_deg = 0.0;
+};
+
+struct MaterialConfig {
+  enum class Plasticity { none, drucker_prager };
+  enum class DpIntegration { implicit, bui_explicit };
+  enum class Damage { none, grady_kipp };
+  enum class DamageExponent { cube_root, dimension_root };
+  enum class GrowthLength { two_h, h };
+  enum class Coupling { spectral_split, benz_asphaug };
+
+  double density_kg_m3 = 1600.0;
+  double young_modulus_Pa = 5.96e9;
+  double poisson_ratio = 0.2;
+
+  // Drucker-Prager keys are read and validated even when plasticity = none, so an
+  // override can switch the model on or off without editing the file.
+  Plasticity plasticity = Plasticity::none;
+  double friction_angle_deg = 30.0;
+  double dilatancy_angle_deg = 0.0;
+  std::optional<double> cohesion_Pa;  // exactly one of cohesion_Pa and ucs_Pa holds a value
+  std::optional<double> ucs_Pa;
+  DpIntegration dp_integration = DpIntegration::implicit;
+  double softening_modulus_Pa = 0.0;  // 0 = perfect plasticity
+  double residual_cohesion_Pa = 0.0;
+
+  // Grady-Kipp keys, likewise always validated.
+  Damage damage = Damage::none;
+  double weibull_m = 9.0;
+  std::optional<double> weibull_k_per_m3;  // exactly one of these two holds a value
+  std::optional<double> tensile_strength_Pa;
+  double crack_speed_factor = 0.4;
+  DamageExponent damage_exponent = DamageExponent::cube_root;
+  GrowthLength growth_length = GrowthLength::two_h;
+  Coupling coupling = Coupling::spectral_split;
+  bool degrade_cohesion = false;
+  std::uint64_t seed = 1;
+};
+
+struct SphConfig {
+  enum class Kernel { cubic_spline, wendland_c2 };
+  Kernel kernel = Kernel::cubic_spline;
+  double h_over_dp = 1.3;
+  double viscosity_alpha = 1.0;
+  double viscosity_beta = 1.0;
+  double viscosity_eta2_factor = 0.01;  // eta^2 = factor * h^2
+  double artificial_stress_epsilon = 0.3;
+  double artificial_stress_exponent = 4.0;
+  double cfl = 0.2;
+  double skin_over_h = 0.1;
+  bool gradient_correction = false;  // see kernels/sph/numerics.hpp
+};
+
+struct LoadingConfig {
+  enum class Contact { frictionless, bonded };
+  double platen_speed_m_s = 0.05;  // each platen, towards the specimen
+  Contact contact = Contact::frictionless;
+  int platen_rows = 3;
+};
+
+// At least one stop criterion holds a value; the run stops at the first one met.
+struct RunConfig {
+  std::optional<double> end_time_s;
+  std::optional<std::int64_t> max_steps;
+  std::optional<double> target_axial_strain;
+  std::optional<double> stop_after_peak_fraction;  // stop once stress < fraction * peak, after it
+};
+
+struct OutputConfig {
+  std::int64_t history_every_steps = 100;
+  std::int64_t snapshot_every_steps = 0;  // 0 = final snapshot only
+  bool write_png = true;
+};
+
+struct CaseConfig {
+  SpecimenConfig specimen;
+  std::vector<FlawConfig> flaws;
+  MaterialConfig material;
+  SphConfig sph;
+  LoadingConfig loading;
+  RunConfig run;
+  OutputConfig output;
+  std::string name;  // the case file's stem, or what parse_case was given
+};
+
+// Reads the file at path; name becomes the file's stem. Throws CaseError.
+CaseConfig load_case(const std::string& path, const std::vector<std::string>& overrides);
+
+// Each override is "section.key=value" or "flaws[i].key=value"; the value is a TOML value
+// (number, boolean, quoted string) or else taken as a bare string. Throws CaseError.
+CaseConfig parse_case(std::string_view toml_text, const std::vector<std::string>& overrides,
+                      std::string name);
+
+}  // namespace sphfrac

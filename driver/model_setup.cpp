@@ -1,0 +1,88 @@
+#include "model_setup.hpp"
+
+#include <cmath>
+
+#include "material/weibull_flaws.hpp"
+
+namespace sphfrac {
+namespace {
+
+constexpr double degree = M_PI / 180.0;
+
+MaterialModel make_material(const CaseConfig& config) {
+  const auto& m = config.material;
+  MaterialModel model;
+  model.elastic = ElasticModuli::from_young_poisson(m.young_modulus_Pa, m.poisson_ratio);
+  model.density0_kg_m3 = m.density_kg_m3;
+  if (m.plasticity == MaterialConfig::Plasticity::drucker_prager) {
+    model.plasticity = Plasticity::drucker_prager;
+    const double phi = m.friction_angle_deg * degree;
+    const double cohesion = m.cohesion_Pa ? *m.cohesion_Pa : cohesion_from_ucs(*m.ucs_Pa, phi);
+    model.dp = DruckerPragerParams::plane_strain(phi, cohesion, m.dilatancy_angle_deg * degree);
+    model.dp.softening_Pa = m.softening_modulus_Pa;
+    model.dp.residual_cohesion_Pa = m.residual_cohesion_Pa;
+    model.dp.integration = m.dp_integration == MaterialConfig::DpIntegration::bui_explicit
+                               ? DpIntegration::bui_explicit
+                               : DpIntegration::implicit_return;
+  }
+  if (m.damage == MaterialConfig::Damage::grady_kipp) {
+    model.damage = Damage::grady_kipp;
+    model.gk.weibull_m = m.weibull_m;
+    model.gk.crack_speed_factor = m.crack_speed_factor;
+    model.gk.growth_length_factor = m.growth_length == MaterialConfig::GrowthLength::h ? 1.0 : 2.0;
+    model.gk.root_exponent = m.damage_exponent == MaterialConfig::DamageExponent::dimension_root ? 2 : 3;
+  }
+  model.coupling = m.coupling == MaterialConfig::Coupling::benz_asphaug ? Coupling::benz_asphaug
+                                                                         : Coupling::spectral_split;
+  model.degrade_cohesion = m.degrade_cohesion;
+  return model;
+}
+
+}  // namespace
+
+SolverConfig make_solver_config(const CaseConfig& config, const Specimen& specimen) {
+  SolverConfig c;
+  const auto& s = config.sph;
+  const double dp = config.specimen.particle_spacing_m;
+  c.numerics.kernel = s.kernel == SphConfig::Kernel::wendland_c2 ? KernelKind::wendland_c2
+                                                                 : KernelKind::cubic_spline;
+  c.numerics.reference_spacing_m = dp;
+  c.numerics.viscosity_alpha = s.viscosity_alpha;
+  c.numerics.viscosity_beta = s.viscosity_beta;
+  c.numerics.viscosity_eta2_factor = s.viscosity_eta2_factor;
+  c.numerics.art_stress_epsilon = s.artificial_stress_epsilon;
+  c.numerics.art_stress_exponent = static_cast<int>(s.artificial_stress_exponent);
+  c.numerics.cfl = s.cfl;
+  c.numerics.gradient_correction = s.gradient_correction;
+  c.material = make_material(config);
+  c.skin_m = s.skin_over_h * s.h_over_dp * dp;
+  c.contact = config.loading.contact == LoadingConfig::Contact::bonded ? Contact::bonded
+                                                                       : Contact::frictionless;
+  c.cuts = specimen.cuts;
+  return c;
+}
+
+long assign_weibull_flaws(const CaseConfig& config, Specimen& specimen) {
+  const auto& m = config.material;
+  if (m.damage != MaterialConfig::Damage::grady_kipp) return 0;
+  const double dp = config.specimen.particle_spacing_m;
+  const double thickness = config.specimen.thickness_m;
+  auto& p = specimen.particles;
+  // Volumes in m^3 (area x thickness), so k is per m^3 as in physics.md 3.3.
+  std::vector<double> volume_by_id(specimen.solids, dp * dp * thickness);
+  const double total_volume = specimen.solids * dp * dp * thickness;
+  const double k = m.weibull_k_per_m3
+                       ? *m.weibull_k_per_m3
+                       : weibull_k_from_strength(*m.tensile_strength_Pa, m.young_modulus_Pa,
+                                                 m.weibull_m, total_volume);
+  const FlawAssignment flaws = assign_flaws(volume_by_id, m.weibull_m, k, m.seed);
+  for (int i = 0; i < specimen.solids; ++i) {
+    const FlawTriple& t = flaws.per_particle[p.id(i)];
+    p.flaw_eps_min(i) = t.eps_min;
+    p.flaw_eps_max(i) = t.eps_max;
+    p.flaw_count(i) = t.n_flaws;
+  }
+  return static_cast<long>(flaws.total_flaws);
+}
+
+}  // namespace sphfrac

@@ -1,0 +1,15 @@
+#pragma once
+// Maps a validated case onto the kernels' parameter structs and assigns the Weibull flaws.
+#include "case_config.hpp"
+#include "solver.hpp"
+#include "specimen.hpp"
+
+namespace sphfrac {
+
+SolverConfig make_solver_config(const CaseConfig& config, const Specimen& specimen);
+
+// (R31-R32) Benz-Asphaug flaws for the solid particles, keyed by seed and particle id.
+// Returns the total flaw count; does nothing (returns 0) when damage is off.
+long assign_weibull_flaws(const CaseConfig& config, Specimen& specimen);
+
+}  // namespace sphfrac

@@ -1,0 +1,34 @@
+#pragma once
+// Output files, each written to a temporary name and renamed when complete, so a file in
+// the output folder is never half-written.
+#include <string>
+#include <vector>
+
+#include "core/particles.hpp"
+#include "material/material_model.hpp"
+
+namespace sphfrac {
+
+// Writes text to path atomically (path.tmp, then rename).
+void write_text_atomically(const std::string& path, const std::string& text);
+
+struct SnapshotInfo {
+  std::string file;  // name relative to the output folder
+  double time_s;
+  long step;
+  int particles;
+};
+
+// One HDF5 snapshot of every particle field (2-D), written atomically.
+void write_snapshot(const std::string& path, const Particles<Kokkos::HostSpace, 2>& p,
+                    const MaterialModel& model, double time_s, long step);
+
+// XDMF time series over the complete snapshots, for ParaView.
+std::string xdmf_for(const std::vector<SnapshotInfo>& snapshots);
+
+// Minimal JSON building: values are already-formatted JSON text.
+std::string json_number(double v);
+std::string json_string(const std::string& s);
+std::string json_object(const std::vector<std::pair<std::string, std::string>>& fields);
+
+}  // namespace sphfrac

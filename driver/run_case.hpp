@@ -1,0 +1,19 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "case_config.hpp"
+
+namespace sphfrac {
+
+struct RunOptions {
+  std::string output_dir;
+  std::string backend;  // empty: the fastest in the build
+  bool force = false;   // allow writing into a non-empty output folder
+  std::string plot_script;  // path of plot_results.py; empty: no pictures
+};
+
+// Exit codes: 0 done; 3 numerical blow-up (message names step, particle, field).
+int run_case(const CaseConfig& config, const RunOptions& options);
+
+}  // namespace sphfrac

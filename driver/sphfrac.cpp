@@ -1,0 +1,93 @@
+// sphfrac: command-line driver. `sphfrac info` describes the build; `sphfrac run CASE -o
+// OUTDIR` runs a case. Exit codes: 0 success, 2 bad input (nothing written), 3 blow-up.
+#include <CLI/CLI.hpp>
+#include <Kokkos_Core.hpp>
+#include <filesystem>
+#include <iostream>
+
+#include "case_config.hpp"
+#include "core/backends.hpp"
+#include "run_case.hpp"
+
+#ifndef SPHFRAC_VERSION
+#define SPHFRAC_VERSION "unknown"
+#endif
+#ifndef SPHFRAC_PLOT_SCRIPT
+#define SPHFRAC_PLOT_SCRIPT ""
+#endif
+
+namespace {
+
+namespace fs = std::filesystem;
+
+void print_info() {
+  std::cout << "sphfrac " << SPHFRAC_VERSION << "\n"
+            << "Kokkos " << KOKKOS_VERSION / 10000 << "." << (KOKKOS_VERSION / 100) % 100 << "."
+            << KOKKOS_VERSION % 100 << "\n"
+            << "backends:";
+  for (const auto& b : sphfrac::enabled_backends()) std::cout << " " << b;
+  std::cout << " (default " << sphfrac::default_backend() << ")\n";
+#ifdef KOKKOS_ENABLE_OPENMP
+  std::cout << "openmp threads: " << Kokkos::OpenMP().concurrency() << "\n";
+#endif
+#ifdef KOKKOS_ENABLE_CUDA
+  std::cout << "cuda device concurrency: " << Kokkos::Cuda().concurrency() << "\n";
+#endif
+}
+
+bool non_empty_directory(const std::string& path) {
+  std::error_code ec;
+  return fs::is_directory(path, ec) && !fs::is_empty(path, ec);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Kokkos::ScopeGuard kokkos(argc, argv);  // takes its own --kokkos-* arguments out of argv
+  CLI::App app{"sphfrac: SPH fracture of brittle solids (Drucker-Prager + Grady-Kipp)"};
+  app.require_subcommand(1);
+  app.add_subcommand("info", "print version, Kokkos version, backends and threads");
+  auto* run = app.add_subcommand("run", "run a case file");
+  std::string case_path, output_dir, backend;
+  std::vector<std::string> overrides;
+  bool force = false, no_plots = false;
+  run->add_option("case", case_path, "case file (TOML)")->required();
+  run->add_option("-o,--output", output_dir, "output folder")->required();
+  run->add_option("--set", overrides, "override a case key: section.key=value (repeatable)");
+  run->add_option("--backend", backend, "serial | openmp | cuda (default: the fastest in the build)");
+  run->add_flag("--force", force, "write into a non-empty output folder");
+  run->add_flag("--no-plots", no_plots, "do not make PNG pictures");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (app.got_subcommand("info")) {
+    print_info();
+    return 0;
+  }
+  sphfrac::CaseConfig config;
+  try {
+    config = sphfrac::load_case(case_path, overrides);
+    if (!backend.empty()) sphfrac::with_backend(backend, [](auto) {});
+  } catch (const std::exception& e) {
+    std::cerr << "sphfrac: " << e.what() << "\n";
+    return 2;
+  }
+  if (non_empty_directory(output_dir) && !force) {
+    std::cerr << "sphfrac: output folder " << output_dir
+              << " is not empty; choose another or pass --force\n";
+    return 2;
+  }
+  sphfrac::RunOptions options;
+  options.output_dir = output_dir;
+  options.backend = backend;
+  options.force = force;
+  if (!no_plots && config.output.write_png) options.plot_script = SPHFRAC_PLOT_SCRIPT;
+  try {
+    return sphfrac::run_case(config, options);
+  } catch (const std::exception& e) {
+    std::cerr << "sphfrac: " << e.what() << "\n";
+    return 1;
+  }
+}

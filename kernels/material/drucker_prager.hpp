@@ -1,0 +1,186 @@
+#pragma once
+// Drucker-Prager plasticity with non-associated flow (Bui et al. 2008), physics.md 2.5.
+//
+// Default integration: the implicit elastic-predictor / plastic-corrector (R28). It lands
+// exactly on the yield surface in one closed-form step (F = 0 to round-off, no drift to
+// correct), needs no "on the surface" tolerance to decide when to flow, returns along the
+// flow direction also for psi != 0 (Bui's R29 scaling does not) and counts every plastic
+// correction in kappa^p. Bui's explicit rate form (R26-R27 + R29) is kept selectable; the
+// two agree as dt -> 0.
+#include "core/tensor.hpp"
+#include "material/elastic.hpp"
+
+#include <cmath>
+
+namespace sphfrac {
+
+enum class DpIntegration { implicit_return, bui_explicit };
+
+struct DruckerPragerParams {
+  double alpha_phi = 0.0;        // R24 friction coefficient; must be > 0 (apex at k_c/alpha_phi)
+  double kc_per_cohesion = 0.0;  // R24 k_c / c = 3 / sqrt(9 + 12 tan^2 phi)
+  double cohesion_Pa = 0.0;      // intact cohesion c_0
+  double sin_psi = 0.0;          // R25 dilatancy
+  // Optional linear softening c(kappa^p) = max(c_res, c_0 - H kappa^p); H = 0 is perfect
+  // plasticity (the default). H kc_per_cohesion must stay below G.
+  double softening_Pa = 0.0;
+  double residual_cohesion_Pa = 0.0;
+  DpIntegration integration = DpIntegration::implicit_return;
+
+  // (R24) plane-strain Mohr-Coulomb match; angles in radians.
+  static DruckerPragerParams plane_strain(double friction_angle_rad, double cohesion,
+                                          double dilatancy_angle_rad) {
+    const double tan_phi = std::tan(friction_angle_rad);
+    const double root = std::sqrt(9.0 + 12.0 * tan_phi * tan_phi);
+    DruckerPragerParams p;
+    p.alpha_phi = tan_phi / root;
+    p.kc_per_cohesion = 3.0 / root;
+    p.cohesion_Pa = cohesion;
+    p.sin_psi = std::sin(dilatancy_angle_rad);
+    return p;
+  }
+};
+
+// Cohesion whose plane-strain uniaxial limit k_c / (0.5 - 1.5 alpha_phi) equals the UCS
+// (physics.md 3.3, psi = 0). phi = 30 deg, UCS = 34.5 MPa gives 10.77 MPa.
+inline double cohesion_from_ucs(double ucs_Pa, double friction_angle_rad) {
+  const DruckerPragerParams unit = DruckerPragerParams::plane_strain(friction_angle_rad, 1.0, 0.0);
+  return ucs_Pa * (0.5 - 1.5 * unit.alpha_phi) / unit.kc_per_cohesion;
+}
+
+// (R23) F = sqrt(J2) + alpha_phi I1 - k_c; F < 0 is elastic.
+KOKKOS_INLINE_FUNCTION double dp_yield_function(double alpha_phi, double k_c, const Sym3& stress) {
+  return sqrt_(stress.j2()) + alpha_phi * stress.trace() - k_c;
+}
+
+// Current k_c: softened cohesion (optional) times cohesion_scale (1 - D when the damage
+// coupling degrades cohesion, else 1).
+KOKKOS_INLINE_FUNCTION double dp_yield_strength(const DruckerPragerParams& dp, double kappa,
+                                                double cohesion_scale) {
+  const double c = dp.softening_Pa > 0.0
+                       ? max_(dp.residual_cohesion_Pa, dp.cohesion_Pa - dp.softening_Pa * kappa)
+                       : dp.cohesion_Pa;
+  return cohesion_scale * dp.kc_per_cohesion * c;
+}
+
+// -dk_c/dkappa at kappa (0 once the residual cohesion is reached).
+KOKKOS_INLINE_FUNCTION double dp_softening_slope(const DruckerPragerParams& dp, double kappa,
+                                                 double cohesion_scale) {
+  const bool softening = dp.cohesion_Pa - dp.softening_Pa * kappa > dp.residual_cohesion_Pa;
+  return softening ? cohesion_scale * dp.kc_per_cohesion * dp.softening_Pa : 0.0;
+}
+
+// The cone's apex: s = 0, I1 = k_c / alpha_phi.
+KOKKOS_INLINE_FUNCTION Sym3 dp_apex(double alpha_phi, double k_c) {
+  return (k_c / (3.0 * alpha_phi)) * Sym3::identity();
+}
+
+// (R21) + (R22) elastic trial sigma^n + dt (Hooke rate + Jaumann terms at sigma^n).
+KOKKOS_INLINE_FUNCTION Sym3 elastic_trial_stress(const ElasticModuli& m, const Sym3& stress,
+                                                 const Sym3& strain_rate, const Spin& spin,
+                                                 double dt) {
+  return stress + dt * (hooke_rate(m, strain_rate) + jaumann_rotation_rate(stress, spin));
+}
+
+struct PlasticStep {
+  Sym3 stress;
+  double plastic_increment;  // (R30) increment of kappa^p: lambda_dot dt, or Delta lambda
+};
+
+// (R29) Bui's return: (a) tension cracking, shift the normal stresses so I1 = k_c/alpha_phi;
+// (b) scale s by r = (k_c - alpha_phi I1)/sqrt(J2) at fixed I1. After (a), (b) has r = 0,
+// so (a)+(b) is the apex itself. A state on or inside the surface is returned untouched.
+KOKKOS_INLINE_FUNCTION Sym3 bui_return_mapping(const Sym3& stress, double alpha_phi, double k_c) {
+  const double i1 = stress.trace();
+  const double room = k_c - alpha_phi * i1;  // largest admissible sqrt(J2) at this I1
+  if (room < 0.0) return dp_apex(alpha_phi, k_c);
+  const Sym3 s = stress.deviator();
+  const double sqrt_j2 = sqrt_(0.5 * s.ddot(s));
+  if (sqrt_j2 <= room) return stress;
+  return (room / sqrt_j2) * s + (i1 / 3.0) * Sym3::identity();
+}
+
+// (R28) plastic corrector for a trial stress: closed-form Delta lambda on the smooth cone
+// (with linear softening of k_c through kappa^p + Delta lambda), apex return when the
+// deviator would reverse. The apex increment is sqrt(J2_trial)/G, the deviatoric plastic
+// strain actually removed. A trial with F <= 0 is returned untouched.
+KOKKOS_INLINE_FUNCTION PlasticStep dp_implicit_return(const DruckerPragerParams& dp,
+                                                      const ElasticModuli& m, const Sym3& trial,
+                                                      double kappa, double cohesion_scale) {
+  const double alpha = dp.alpha_phi;
+  const double alpha_psi = 3.0 * dp.sin_psi;
+  const double f_trial = dp_yield_function(alpha, dp_yield_strength(dp, kappa, cohesion_scale), trial);
+  if (f_trial <= 0.0) return PlasticStep{trial, 0.0};
+
+  const double stiffness = m.shear_Pa + 9.0 * m.bulk_Pa * alpha * alpha_psi;
+  double dlambda = f_trial / (stiffness - dp_softening_slope(dp, kappa, cohesion_scale));
+  const double k_residual = cohesion_scale * dp.kc_per_cohesion * dp.residual_cohesion_Pa;
+  if (dp.softening_Pa > 0.0 && dp_yield_strength(dp, kappa + dlambda, cohesion_scale) <= k_residual)
+    dlambda = dp_yield_function(alpha, k_residual, trial) / stiffness;  // softening ends in-step
+
+  const Sym3 s_trial = trial.deviator();
+  const double sqrt_j2 = sqrt_(0.5 * s_trial.ddot(s_trial));
+  const double deviator_factor = sqrt_j2 > 0.0 ? 1.0 - m.shear_Pa * dlambda / sqrt_j2 : 0.0;
+  if (deviator_factor <= 0.0) {
+    const double dlambda_apex = sqrt_j2 / m.shear_Pa;
+    return PlasticStep{dp_apex(alpha, dp_yield_strength(dp, kappa + dlambda_apex, cohesion_scale)),
+                       dlambda_apex};
+  }
+  const double i1 = trial.trace() - 9.0 * m.bulk_Pa * alpha_psi * dlambda;
+  return PlasticStep{deviator_factor * s_trial + (i1 / 3.0) * Sym3::identity(), dlambda};
+}
+
+// A state with F >= -tol k_c counts as "on the surface" for R27 (R29 leaves F at round-off).
+constexpr double kDpOnSurfaceTolerance = 1e-10;
+
+// (R27) plastic multiplier rate at stress sigma^n; 0 unless on/over the surface and loading.
+KOKKOS_INLINE_FUNCTION double bui_plastic_multiplier_rate(const DruckerPragerParams& dp,
+                                                          const ElasticModuli& m,
+                                                          const Sym3& stress,
+                                                          const Sym3& strain_rate, double k_c,
+                                                          double softening_slope) {
+  const Sym3 s = stress.deviator();
+  const double sqrt_j2 = sqrt_(0.5 * s.ddot(s));
+  const double f = sqrt_j2 + dp.alpha_phi * stress.trace() - k_c;
+  if (f < -kDpOnSurfaceTolerance * k_c || !(sqrt_j2 > 0.0)) return 0.0;
+  const double loading = 3.0 * dp.alpha_phi * m.bulk_Pa * strain_rate.trace() +
+                         (m.shear_Pa / sqrt_j2) * s.ddot(strain_rate);
+  if (!(loading > 0.0)) return 0.0;
+  return loading /
+         (27.0 * dp.alpha_phi * m.bulk_Pa * dp.sin_psi + m.shear_Pa - softening_slope);
+}
+
+// Bui's explicit step: (R26) elastoplastic rate + (R22) Jaumann terms, forward Euler, then
+// the (R29) return.
+KOKKOS_INLINE_FUNCTION PlasticStep dp_bui_explicit_step(const DruckerPragerParams& dp,
+                                                        const ElasticModuli& m,
+                                                        const Sym3& stress,
+                                                        const Sym3& strain_rate, const Spin& spin,
+                                                        double dt, double kappa,
+                                                        double cohesion_scale) {
+  const double k_c = dp_yield_strength(dp, kappa, cohesion_scale);
+  const double lambda_dot = bui_plastic_multiplier_rate(
+      dp, m, stress, strain_rate, k_c, dp_softening_slope(dp, kappa, cohesion_scale));
+  Sym3 rate = hooke_rate(m, strain_rate) + jaumann_rotation_rate(stress, spin);
+  if (lambda_dot > 0.0) {
+    const Sym3 s = stress.deviator();
+    rate -= lambda_dot * ((m.shear_Pa / sqrt_(0.5 * s.ddot(s))) * s +
+                          (9.0 * m.bulk_Pa * dp.sin_psi) * Sym3::identity());
+  }
+  const double dlambda = lambda_dot * dt;
+  const double k_new = dp_yield_strength(dp, kappa + dlambda, cohesion_scale);
+  return PlasticStep{bui_return_mapping(stress + dt * rate, dp.alpha_phi, k_new), dlambda};
+}
+
+// One Drucker-Prager stress update with the integration chosen in dp.
+KOKKOS_INLINE_FUNCTION PlasticStep dp_step(const DruckerPragerParams& dp, const ElasticModuli& m,
+                                           const Sym3& stress, const Sym3& strain_rate,
+                                           const Spin& spin, double dt, double kappa,
+                                           double cohesion_scale) {
+  if (dp.integration == DpIntegration::bui_explicit)
+    return dp_bui_explicit_step(dp, m, stress, strain_rate, spin, dt, kappa, cohesion_scale);
+  return dp_implicit_return(dp, m, elastic_trial_stress(m, stress, strain_rate, spin, dt), kappa,
+                            cohesion_scale);
+}
+
+}  // namespace sphfrac

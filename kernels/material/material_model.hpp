@@ -1,0 +1,76 @@
+#pragma once
+// The per-particle constitutive update: one plain, trivially copyable model description
+// with runtime switches, applied by the SPH particle pass to each particle's state.
+#include "material/coupling.hpp"
+#include "material/drucker_prager.hpp"
+#include "material/elastic.hpp"
+#include "material/grady_kipp.hpp"
+
+namespace sphfrac {
+
+enum class Plasticity { none, drucker_prager };
+enum class Damage { none, grady_kipp };
+enum class Coupling { spectral_split, benz_asphaug };
+
+struct MaterialModel {
+  ElasticModuli elastic;
+  double density0_kg_m3 = 0.0;  // reference density (set-up); the update takes the current one
+  Plasticity plasticity = Plasticity::none;
+  DruckerPragerParams dp;
+  Damage damage = Damage::none;
+  GradyKippParams gk;
+  Coupling coupling = Coupling::spectral_split;
+  bool degrade_cohesion = false;  // c <- (1 - D) c_0 in the yield strength
+};
+
+struct MaterialState {
+  Sym3 stress;                      // undamaged (effective) stress sigma~
+  double plastic_multiplier = 0.0;  // kappa^p (R30)
+  double damage_root = 0.0;         // D^{1/r}, r = gk.root_exponent
+  double eps_min = 0.0, eps_max = 0.0;  // compact flaw triple (R32)
+  int n_flaws = 0;                      // n_tot
+  double n_active = 0.0;                // non-decreasing n_act (R34; real-valued, see there)
+};
+
+KOKKOS_INLINE_FUNCTION double damage_of(const MaterialModel& model, const MaterialState& state) {
+  if (model.damage == Damage::none) return 0.0;
+  return damage_from_root(state.damage_root, state.n_active, state.n_flaws,
+                          model.gk.root_exponent);
+}
+
+// Elastic trial (R21 + R22) -> Drucker-Prager (R23-R30, if enabled) -> Grady-Kipp
+// (R33-R36 on the new undamaged stress, if enabled). smoothing_length sets R_s.
+KOKKOS_INLINE_FUNCTION void update_material(const MaterialModel& model, MaterialState& state,
+                                            const Sym3& strain_rate, const Spin& spin, double dt,
+                                            double density, double smoothing_length) {
+  if (model.plasticity == Plasticity::drucker_prager) {
+    const double cohesion_scale =
+        model.degrade_cohesion ? degraded_cohesion_scale(damage_of(model, state)) : 1.0;
+    const PlasticStep step = dp_step(model.dp, model.elastic, state.stress, strain_rate, spin, dt,
+                                     state.plastic_multiplier, cohesion_scale);
+    state.stress = step.stress;
+    state.plastic_multiplier += step.plastic_increment;
+  } else {
+    state.stress = elastic_trial_stress(model.elastic, state.stress, strain_rate, spin, dt);
+  }
+
+  if (model.damage == Damage::grady_kipp) {
+    const double strain = local_tensile_strain(state.stress, model.elastic.young_Pa);
+    const double n_now = active_flaws(strain, state.eps_min, state.eps_max, state.n_flaws,
+                                      model.gk.weibull_m);
+    if (n_now > state.n_active) state.n_active = n_now;
+    const double crack_speed = model.gk.crack_speed_factor * model.elastic.p_wave_speed(density);
+    state.damage_root = grow_damage_root(state.damage_root, state.n_active, state.n_flaws,
+                                         model.gk.root_exponent, crack_speed,
+                                         model.gk.growth_length_factor * smoothing_length, dt);
+  }
+}
+
+// (R37) stress seen by the momentum equation, with the chosen coupling.
+KOKKOS_INLINE_FUNCTION Sym3 damaged_stress(const MaterialModel& model, const MaterialState& state) {
+  const double damage = damage_of(model, state);
+  return model.coupling == Coupling::benz_asphaug ? benz_asphaug_damage(state.stress, damage)
+                                                  : spectral_split_damage(state.stress, damage);
+}
+
+}  // namespace sphfrac

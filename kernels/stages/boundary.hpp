@@ -1,0 +1,53 @@
+#pragma once
+// Rigid loading platens made of boundary particles (physics.md 2.13). Boundary particles
+// move with their prescribed velocity (the integrator does not kick them) and carry the
+// stress of the nearest solid particle (Bui-style copy) so the contact transmits load.
+// Frictionless contact: the copied shear stress is dropped and the platen particle takes
+// the tangential velocity of that solid particle, so the platen exerts no shear.
+#include "core/particles.hpp"
+#include "neighbors/neighbor_list.hpp"
+
+namespace sphfrac {
+
+enum class Contact { frictionless, bonded };
+
+// Each boundary particle moves along the loading axis at p.v_prescribed.
+template <class ExecSpace, int Dim>
+void update_platen_particles(const ExecSpace& exec,
+                             const Particles<typename ExecSpace::memory_space, Dim>& p,
+                             const NeighborList<typename ExecSpace::memory_space>& nl,
+                             Contact contact) {
+  constexpr int normal = Dim - 1;  // loading axis: y in 2-D, z in 3-D
+  const bool frictionless = contact == Contact::frictionless;
+  Kokkos::parallel_for(
+      "sphfrac::boundary::platens", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+      KOKKOS_LAMBDA(int i) {
+        if (p.kind(i) != kind_boundary) return;
+        int nearest = -1;
+        double best = 0.0;
+        for (int k = nl.begin(i); k < nl.end(i); ++k) {
+          const int b = nl.neighbor(k);
+          if (p.kind(b) != kind_solid) continue;
+          double r2 = 0.0;
+          for (int d = 0; d < Dim; ++d) r2 += (p.x(i, d) - p.x(b, d)) * (p.x(i, d) - p.x(b, d));
+          if (nearest < 0 || r2 < best) {
+            nearest = b;
+            best = r2;
+          }
+        }
+        for (int d = 0; d < Dim; ++d) p.v(i, d) = 0.0;
+        p.v(i, normal) = p.v_prescribed(i);
+        Sym3 s;  // no solid within reach: a stress-free platen particle
+        if (nearest >= 0) {
+          s = load_sym<Dim>(p.stress_damaged, nearest);
+          if (frictionless) {
+            s.xy = s.xz = s.yz = 0.0;
+            for (int d = 0; d < normal; ++d) p.v(i, d) = p.v(nearest, d);
+          }
+        }
+        store_sym<Dim>(p.stress_damaged, i, s);
+        store_sym<Dim>(p.art_stress, i, Sym3{});
+      });
+}
+
+}  // namespace sphfrac

@@ -1,0 +1,82 @@
+#pragma once
+// Whole-specimen reductions for the history file (run on a cadence, not every step).
+#include "core/particles.hpp"
+#include "material/material_model.hpp"
+
+namespace sphfrac {
+
+struct Diagnostics {
+  double top_platen_force = 0.0;     // loading-axis force on platens moving down, N (per m in 2-D)
+  double bottom_platen_force = 0.0;  // same for platens moving up
+  double kinetic_energy = 0.0;       // J (per m in 2-D), solid particles
+  int solids = 0;
+  int cracked = 0;        // D >= crack_damage
+  int plastic = 0;        // kappa^p > 0
+  int first_nonfinite = -1;  // a solid particle with a NaN/Inf field, or -1
+};
+
+template <class ExecSpace, int Dim>
+struct DiagnosticsReduction {
+  using value_type = Diagnostics;
+  Particles<typename ExecSpace::memory_space, Dim> p;
+  MaterialModel model;
+  double crack_damage;
+
+  KOKKOS_INLINE_FUNCTION void init(value_type& v) const { v = Diagnostics{}; }
+  KOKKOS_INLINE_FUNCTION static void merge(value_type& dst, const value_type& src) {
+    dst.top_platen_force += src.top_platen_force;
+    dst.bottom_platen_force += src.bottom_platen_force;
+    dst.kinetic_energy += src.kinetic_energy;
+    dst.solids += src.solids;
+    dst.cracked += src.cracked;
+    dst.plastic += src.plastic;
+    if (src.first_nonfinite >= 0 && (dst.first_nonfinite < 0 || src.first_nonfinite < dst.first_nonfinite))
+      dst.first_nonfinite = src.first_nonfinite;
+  }
+  KOKKOS_INLINE_FUNCTION void join(value_type& dst, const value_type& src) const { merge(dst, src); }
+#if KOKKOS_VERSION < 40000
+  KOKKOS_INLINE_FUNCTION void join(volatile value_type& dst, const volatile value_type& src) const {
+    value_type d = const_cast<const value_type&>(dst), s = const_cast<const value_type&>(src);
+    merge(d, s);
+    const_cast<value_type&>(dst) = d;
+  }
+#endif
+  KOKKOS_INLINE_FUNCTION void operator()(int i, value_type& v) const {
+    constexpr int normal = Dim - 1;
+    if (p.kind(i) == kind_boundary) {
+      // The solid pushes on the platen: loading-axis force m a (platen-internal pairs cancel).
+      const double f = p.mass(i) * p.a(i, normal);
+      if (p.v_prescribed(i) < 0.0) v.top_platen_force += f;
+      else v.bottom_platen_force += f;
+      return;
+    }
+    double speed2 = 0.0;
+    bool finite = isfinite_(p.rho(i));
+    for (int d = 0; d < Dim; ++d) {
+      speed2 += p.v(i, d) * p.v(i, d);
+      finite = finite && isfinite_(p.x(i, d)) && isfinite_(p.v(i, d));
+    }
+    for (int c = 0; c < static_cast<int>(p.stress.extent(1)); ++c) finite = finite && isfinite_(p.stress(i, c));
+    v.kinetic_energy += 0.5 * p.mass(i) * speed2;
+    v.solids += 1;
+    MaterialState state;
+    state.damage_root = p.damage_root(i);
+    state.n_active = p.flaw_active(i);
+    state.n_flaws = p.flaw_count(i);
+    if (damage_of(model, state) >= crack_damage) v.cracked += 1;
+    if (p.plastic_multiplier(i) > 0.0) v.plastic += 1;
+    if (!finite && (v.first_nonfinite < 0 || i < v.first_nonfinite)) v.first_nonfinite = i;
+  }
+};
+
+template <class ExecSpace, int Dim>
+Diagnostics compute_diagnostics(const ExecSpace& exec,
+                                const Particles<typename ExecSpace::memory_space, Dim>& p,
+                                const MaterialModel& model, double crack_damage = 0.9) {
+  Diagnostics d;
+  Kokkos::parallel_reduce("sphfrac::diagnostics", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+                          DiagnosticsReduction<ExecSpace, Dim>{p, model, crack_damage}, d);
+  return d;
+}
+
+}  // namespace sphfrac

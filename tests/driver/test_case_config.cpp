@@ -1,0 +1,577 @@
+// Case-file reader: the shipped cases parse, defaults are filled, overrides apply, and every
+// malformed or out-of-range input throws CaseError naming the offending key.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "case_config.hpp"
+
+#ifndef SPHFRAC_CASES_DIR
+#error "SPHFRAC_CASES_DIR must point at the repository's cases/ folder"
+#endif
+
+namespace sphfrac {
+namespace {
+
+const std::string kCasesDir = SPHFRAC_CASES_DIR;
+
+const std::string kSpecimen = R"(
+[specimen]
+shape = "rectangle"
+width_m = 0.02
+height_m = 0.04
+particle_spacing_m = 1.0e-3
+)";
+const std::string kRun = R"(
+[run]
+max_steps = 100
+)";
+
+// The smallest valid case, with extra text (dotted keys or other sections) in front.
+std::string minimal_case_with(const std::string& extra = "") { return extra + kSpecimen + kRun; }
+
+// Expects parse_case to throw CaseError whose message contains fragment (usually the key).
+// Any other exception escapes and fails the test: bad input must never crash the reader.
+void expect_case_error(const std::string& text, const std::vector<std::string>& overrides,
+                       const std::string& fragment) {
+  try {
+    parse_case(text, overrides, "test_case");
+    ADD_FAILURE() << "no CaseError; expected one mentioning '" << fragment << "'";
+  } catch (const CaseError& error) {
+    EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos)
+        << "message: " << error.what() << "\nexpected it to mention: " << fragment;
+  }
+}
+
+void expect_case_error(const std::string& text, const std::string& fragment) {
+  expect_case_error(text, {}, fragment);
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream file(path);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+// ---- shipped cases ---------------------------------------------------------------------
+
+const std::vector<std::string> kShippedCases = {"gypsum_intact", "wong_flaw_0",  "wong_flaw_30",
+                                                "wong_flaw_45",  "wong_flaw_60", "wong_flaw_75",
+                                                "wong_flaw_90",  "elastic_block"};
+
+TEST(ShippedCases, EveryCaseParsesAndIsNamedAfterItsFile) {
+  for (const std::string& name : kShippedCases) {
+    SCOPED_TRACE(name);
+    const CaseConfig config = load_case(kCasesDir + "/" + name + ".toml", {});
+    EXPECT_EQ(config.name, name);
+  }
+}
+
+TEST(ShippedCases, WongFlawCasesHaveOneCentredFlawAtTheAngleInTheirName) {
+  for (const double angle_deg : {0.0, 30.0, 45.0, 60.0, 75.0, 90.0}) {
+    const std::string name = "wong_flaw_" + std::to_string(static_cast<int>(angle_deg));
+    SCOPED_TRACE(name);
+    const CaseConfig config = load_case(kCasesDir + "/" + name + ".toml", {});
+    ASSERT_EQ(config.flaws.size(), 1u);
+    EXPECT_DOUBLE_EQ(config.flaws[0].angle_deg, angle_deg);
+    EXPECT_DOUBLE_EQ(config.flaws[0].length_m, 0.0127);
+    EXPECT_DOUBLE_EQ(config.flaws[0].aperture_m, 0.0013);
+    EXPECT_DOUBLE_EQ(config.flaws[0].center_x_m, 0.0);
+    EXPECT_DOUBLE_EQ(config.flaws[0].center_y_m, 0.0);
+  }
+}
+
+TEST(ShippedCases, GypsumIntactIsTheCoupledModelWithoutFlaw) {
+  const CaseConfig config = load_case(kCasesDir + "/gypsum_intact.toml", {});
+  EXPECT_TRUE(config.flaws.empty());
+  EXPECT_DOUBLE_EQ(config.specimen.width_m, 0.0762);
+  EXPECT_DOUBLE_EQ(config.specimen.height_m, 0.1524);
+  EXPECT_DOUBLE_EQ(config.specimen.particle_spacing_m, 1.0e-3);
+  const MaterialConfig& m = config.material;
+  EXPECT_EQ(m.plasticity, MaterialConfig::Plasticity::drucker_prager);
+  EXPECT_DOUBLE_EQ(m.friction_angle_deg, 30.0);
+  EXPECT_DOUBLE_EQ(m.dilatancy_angle_deg, 0.0);
+  EXPECT_EQ(m.ucs_Pa, 34.5e6);
+  EXPECT_FALSE(m.cohesion_Pa.has_value());
+  EXPECT_EQ(m.damage, MaterialConfig::Damage::grady_kipp);
+  EXPECT_DOUBLE_EQ(m.weibull_m, 9.0);
+  EXPECT_EQ(m.tensile_strength_Pa, 3.2e6);
+  EXPECT_EQ(m.coupling, MaterialConfig::Coupling::spectral_split);
+  EXPECT_DOUBLE_EQ(config.loading.platen_speed_m_s, 0.05);
+  EXPECT_EQ(config.loading.contact, LoadingConfig::Contact::frictionless);
+  EXPECT_EQ(config.run.stop_after_peak_fraction, 0.7);
+  EXPECT_EQ(config.run.target_axial_strain, 0.012);
+}
+
+TEST(ShippedCases, ElasticBlockIsASmallElasticSquare) {
+  const CaseConfig config = load_case(kCasesDir + "/elastic_block.toml", {});
+  EXPECT_DOUBLE_EQ(config.specimen.width_m, 0.02);
+  EXPECT_DOUBLE_EQ(config.specimen.height_m, 0.02);
+  EXPECT_EQ(config.material.plasticity, MaterialConfig::Plasticity::none);
+  EXPECT_EQ(config.material.damage, MaterialConfig::Damage::none);
+}
+
+// Truncating a valid file anywhere must give a valid case or a CaseError, nothing else.
+TEST(ShippedCases, EveryTruncationParsesOrThrowsCaseError) {
+  const std::string text = read_text(kCasesDir + "/wong_flaw_30.toml");
+  ASSERT_FALSE(text.empty());
+  for (std::size_t length = 0; length <= text.size(); ++length) {
+    try {
+      parse_case(text.substr(0, length), {}, "truncated");
+    } catch (const CaseError&) {
+    }
+  }
+}
+
+// ---- defaults and overrides ------------------------------------------------------------
+
+TEST(Defaults, MinimalCaseFillsTheDocumentedDefaults) {
+  const CaseConfig config = parse_case(minimal_case_with(), {}, "minimal");
+  EXPECT_EQ(config.name, "minimal");
+  EXPECT_DOUBLE_EQ(config.specimen.thickness_m, 0.0254);
+  EXPECT_TRUE(config.flaws.empty());
+
+  const MaterialConfig& m = config.material;
+  EXPECT_DOUBLE_EQ(m.density_kg_m3, 1600.0);
+  EXPECT_DOUBLE_EQ(m.young_modulus_Pa, 5.96e9);
+  EXPECT_DOUBLE_EQ(m.poisson_ratio, 0.2);
+  EXPECT_EQ(m.plasticity, MaterialConfig::Plasticity::none);
+  EXPECT_DOUBLE_EQ(m.friction_angle_deg, 30.0);
+  EXPECT_EQ(m.ucs_Pa, 34.5e6);
+  EXPECT_FALSE(m.cohesion_Pa.has_value());
+  EXPECT_EQ(m.dp_integration, MaterialConfig::DpIntegration::implicit);
+  EXPECT_DOUBLE_EQ(m.softening_modulus_Pa, 0.0);
+  EXPECT_EQ(m.damage, MaterialConfig::Damage::none);
+  EXPECT_DOUBLE_EQ(m.weibull_m, 9.0);
+  EXPECT_EQ(m.tensile_strength_Pa, 3.2e6);
+  EXPECT_FALSE(m.weibull_k_per_m3.has_value());
+  EXPECT_DOUBLE_EQ(m.crack_speed_factor, 0.4);
+  EXPECT_EQ(m.damage_exponent, MaterialConfig::DamageExponent::cube_root);
+  EXPECT_EQ(m.growth_length, MaterialConfig::GrowthLength::two_h);
+  EXPECT_FALSE(m.degrade_cohesion);
+  EXPECT_EQ(m.seed, 1u);
+
+  const SphConfig& s = config.sph;
+  EXPECT_EQ(s.kernel, SphConfig::Kernel::cubic_spline);
+  EXPECT_DOUBLE_EQ(s.h_over_dp, 1.3);
+  EXPECT_DOUBLE_EQ(s.viscosity_alpha, 1.0);
+  EXPECT_DOUBLE_EQ(s.viscosity_beta, 1.0);
+  EXPECT_DOUBLE_EQ(s.viscosity_eta2_factor, 0.01);
+  EXPECT_DOUBLE_EQ(s.artificial_stress_epsilon, 0.3);
+  EXPECT_DOUBLE_EQ(s.artificial_stress_exponent, 4.0);
+  EXPECT_DOUBLE_EQ(s.cfl, 0.2);
+  EXPECT_DOUBLE_EQ(s.skin_over_h, 0.1);
+  EXPECT_FALSE(s.gradient_correction);
+
+  EXPECT_DOUBLE_EQ(config.loading.platen_speed_m_s, 0.05);
+  EXPECT_EQ(config.loading.contact, LoadingConfig::Contact::frictionless);
+  EXPECT_EQ(config.loading.platen_rows, 3);
+
+  EXPECT_EQ(config.run.max_steps, 100);
+  EXPECT_FALSE(config.run.end_time_s.has_value());
+  EXPECT_EQ(config.output.history_every_steps, 100);
+  EXPECT_EQ(config.output.snapshot_every_steps, 0);
+  EXPECT_TRUE(config.output.write_png);
+}
+
+TEST(Defaults, SpacingDefaultsToOneMillimetre) {
+  const CaseConfig config = parse_case(
+      "[specimen]\nshape = 'rectangle'\nwidth_m = 0.05\nheight_m = 0.05\n" + kRun, {}, "c");
+  EXPECT_DOUBLE_EQ(config.specimen.particle_spacing_m, 1.0e-3);
+}
+
+TEST(Defaults, IntegerValuesAreAcceptedForFloatKeys) {
+  const CaseConfig config =
+      parse_case(minimal_case_with("material.young_modulus_Pa = 6000000000\n"), {}, "c");
+  EXPECT_DOUBLE_EQ(config.material.young_modulus_Pa, 6.0e9);
+}
+
+TEST(Defaults, DiscSpecimenWithCohesionAndWeibullK) {
+  const CaseConfig config = parse_case(R"(
+[specimen]
+shape = "disc"
+diameter_m = 0.05
+particle_spacing_m = 0.5e-3
+[material]
+plasticity = "drucker_prager"
+cohesion_Pa = 10.77e6
+damage = "grady_kipp"
+weibull_k_per_m3 = 9.14e32
+[run]
+end_time_s = 1.0e-3
+)",
+                                       {}, "disc");
+  EXPECT_EQ(config.specimen.shape, SpecimenConfig::Shape::disc);
+  EXPECT_DOUBLE_EQ(config.specimen.diameter_m, 0.05);
+  EXPECT_EQ(config.material.cohesion_Pa, 10.77e6);
+  EXPECT_FALSE(config.material.ucs_Pa.has_value());
+  EXPECT_EQ(config.material.weibull_k_per_m3, 9.14e32);
+  EXPECT_FALSE(config.material.tensile_strength_Pa.has_value());
+  EXPECT_EQ(config.run.end_time_s, 1.0e-3);
+}
+
+TEST(Overrides, ReplaceFileValuesAndFillMissingSections) {
+  const CaseConfig config = parse_case(
+      minimal_case_with("[sph]\ncfl = 0.3\n"),
+      {"sph.cfl=0.1", "sph.kernel=\"wendland_c2\"", "output.write_png=false", "run.max_steps=7",
+       " material.plasticity = drucker_prager ", "loading.contact=bonded"},
+      "c");
+  EXPECT_DOUBLE_EQ(config.sph.cfl, 0.1);
+  EXPECT_EQ(config.sph.kernel, SphConfig::Kernel::wendland_c2);
+  EXPECT_FALSE(config.output.write_png);
+  EXPECT_EQ(config.run.max_steps, 7);
+  EXPECT_EQ(config.material.plasticity, MaterialConfig::Plasticity::drucker_prager);
+  EXPECT_EQ(config.loading.contact, LoadingConfig::Contact::bonded);
+}
+
+TEST(Overrides, LastOverrideOfAKeyWins) {
+  const CaseConfig config = parse_case(minimal_case_with(), {"sph.cfl=0.1", "sph.cfl=0.15"}, "c");
+  EXPECT_DOUBLE_EQ(config.sph.cfl, 0.15);
+}
+
+TEST(Overrides, FlawKeysAreAddressedByIndex) {
+  const CaseConfig config = load_case(kCasesDir + "/wong_flaw_30.toml", {"flaws[0].angle_deg=60"});
+  ASSERT_EQ(config.flaws.size(), 1u);
+  EXPECT_DOUBLE_EQ(config.flaws[0].angle_deg, 60.0);
+}
+
+// ---- errors: files, syntax, structure ---------------------------------------------------
+
+TEST(CaseErrors, MissingFile) {
+  EXPECT_THROW(load_case(kCasesDir + "/no_such_case.toml", {}), CaseError);
+  EXPECT_THROW(load_case(kCasesDir, {}), CaseError);  // a directory
+}
+
+TEST(CaseErrors, SyntaxErrorNamesTheLine) {
+  expect_case_error(minimal_case_with("[sph\ncfl = 0.1\n"), "line 1");
+}
+
+TEST(CaseErrors, DuplicateKeyIsASyntaxError) {
+  expect_case_error(minimal_case_with("[sph]\ncfl = 0.1\ncfl = 0.2\n"), "line 3");
+}
+
+TEST(CaseErrors, UnknownSection) {
+  expect_case_error(minimal_case_with("[solver]\ncfl = 0.1\n"), "unknown section 'solver'");
+}
+
+TEST(CaseErrors, UnknownTopLevelKey) {
+  expect_case_error(minimal_case_with("title = 'x'\n"), "unknown key 'title'");
+}
+
+TEST(CaseErrors, UnknownKeyInSection) {
+  expect_case_error(minimal_case_with("[sph]\nkernal = 'cubic_spline'\n"),
+                    "unknown key 'sph.kernal'");
+}
+
+TEST(CaseErrors, MisspeltRequiredKeyIsReportedAsUnknownFirst) {
+  expect_case_error("[specimen]\nshape = 'rectangle'\nwidht_m = 0.02\nheight_m = 0.02\n" + kRun,
+                    "unknown key 'specimen.widht_m'");
+}
+
+TEST(CaseErrors, SectionThatIsNotATable) {
+  expect_case_error(minimal_case_with("sph = 3\n"), "'sph' must be a table");
+}
+
+TEST(CaseErrors, MissingSpecimenShape) {
+  expect_case_error("[specimen]\nwidth_m = 0.02\nheight_m = 0.02\n" + kRun,
+                    "missing required key 'specimen.shape'");
+}
+
+TEST(CaseErrors, MissingRectangleHeight) {
+  expect_case_error("[specimen]\nshape = 'rectangle'\nwidth_m = 0.02\n" + kRun,
+                    "missing required key 'specimen.height_m'");
+}
+
+TEST(CaseErrors, DiameterOfARectangle) {
+  expect_case_error(
+      "[specimen]\nshape = 'rectangle'\nwidth_m = 0.02\nheight_m = 0.02\ndiameter_m = 0.02\n" +
+          kRun,
+      "specimen.diameter_m");
+}
+
+TEST(CaseErrors, MissingStopCriterion) { expect_case_error(kSpecimen, "run.max_steps"); }
+
+// ---- errors: types ------------------------------------------------------------------------
+
+TEST(CaseErrors, StringForANumber) {
+  expect_case_error(minimal_case_with("material.young_modulus_Pa = 'big'\n"),
+                    "material.young_modulus_Pa must be a number");
+}
+
+TEST(CaseErrors, FloatForAnInteger) {
+  expect_case_error(minimal_case_with("loading.platen_rows = 3.0\n"),
+                    "loading.platen_rows must be an integer");
+}
+
+TEST(CaseErrors, FractionalMaxSteps) {
+  expect_case_error(kSpecimen + "[run]\nmax_steps = 10.5\n", "run.max_steps must be an integer");
+}
+
+TEST(CaseErrors, IntegerForABoolean) {
+  expect_case_error(minimal_case_with("output.write_png = 1\n"),
+                    "output.write_png must be a boolean");
+}
+
+TEST(CaseErrors, StringForABoolean) {
+  expect_case_error(minimal_case_with("material.degrade_cohesion = 'yes'\n"),
+                    "material.degrade_cohesion");
+}
+
+TEST(CaseErrors, NumberForAChoice) {
+  expect_case_error(minimal_case_with("sph.kernel = 2\n"), "sph.kernel must be a string");
+}
+
+TEST(CaseErrors, FlawsAsATableInsteadOfAnArray) {
+  expect_case_error(minimal_case_with("[flaws]\nlength_m = 0.001\n"), "flaws must be an array");
+}
+
+// ---- errors: enumerations -------------------------------------------------------------------
+
+TEST(CaseErrors, UnknownKernel) {
+  expect_case_error(minimal_case_with("sph.kernel = 'gaussian'\n"), "sph.kernel = \"gaussian\"");
+}
+
+TEST(CaseErrors, UnknownPlasticity) {
+  expect_case_error(minimal_case_with("material.plasticity = 'von_mises'\n"),
+                    "material.plasticity");
+}
+
+TEST(CaseErrors, UnknownShape) {
+  expect_case_error("[specimen]\nshape = 'square'\nwidth_m = 0.02\n" + kRun, "specimen.shape");
+}
+
+TEST(CaseErrors, EnumStringsAreCaseSensitive) {
+  expect_case_error(minimal_case_with("loading.contact = 'Bonded'\n"), "loading.contact");
+}
+
+// ---- errors: ranges ---------------------------------------------------------------------
+
+TEST(CaseErrors, ZeroYoungModulus) {
+  expect_case_error(minimal_case_with("material.young_modulus_Pa = 0.0\n"),
+                    "material.young_modulus_Pa = 0 is outside the allowed range (0, inf)");
+}
+
+TEST(CaseErrors, NegativeYoungModulus) {
+  expect_case_error(minimal_case_with("material.young_modulus_Pa = -5.96e9\n"),
+                    "material.young_modulus_Pa");
+}
+
+TEST(CaseErrors, InfiniteYoungModulus) {
+  expect_case_error(minimal_case_with("material.young_modulus_Pa = inf\n"),
+                    "material.young_modulus_Pa must be a finite number");
+}
+
+TEST(CaseErrors, ZeroDensity) {
+  expect_case_error(minimal_case_with("material.density_kg_m3 = 0\n"), "material.density_kg_m3");
+}
+
+TEST(CaseErrors, PoissonRatioOfOneHalf) {
+  expect_case_error(minimal_case_with("material.poisson_ratio = 0.5\n"),
+                    "material.poisson_ratio = 0.5 is outside the allowed range (-1, 0.5)");
+}
+
+TEST(CaseErrors, PoissonRatioNotANumber) {
+  expect_case_error(minimal_case_with("material.poisson_ratio = nan\n"), "material.poisson_ratio");
+}
+
+TEST(CaseErrors, FrictionAngleOf70Degrees) {
+  expect_case_error(minimal_case_with("material.friction_angle_deg = 70\n"),
+                    "material.friction_angle_deg");
+}
+
+TEST(CaseErrors, DilatancyAboveFriction) {
+  expect_case_error(
+      minimal_case_with("material.friction_angle_deg = 30\nmaterial.dilatancy_angle_deg = 31\n"),
+      "material.dilatancy_angle_deg");
+}
+
+TEST(CaseErrors, BothCohesionAndUcs) {
+  expect_case_error(minimal_case_with("material.cohesion_Pa = 1e7\nmaterial.ucs_Pa = 3e7\n"),
+                    "material.ucs_Pa");
+}
+
+TEST(CaseErrors, BothWeibullKAndTensileStrength) {
+  expect_case_error(
+      minimal_case_with("material.weibull_k_per_m3 = 1e30\nmaterial.tensile_strength_Pa = 3e6\n"),
+      "material.tensile_strength_Pa");
+}
+
+TEST(CaseErrors, ResidualCohesionAboveCohesion) {
+  expect_case_error(
+      minimal_case_with("material.cohesion_Pa = 1e6\nmaterial.residual_cohesion_Pa = 2e6\n"),
+      "material.residual_cohesion_Pa");
+}
+
+TEST(CaseErrors, SofteningFasterThanShearModulus) {
+  expect_case_error(minimal_case_with("material.softening_modulus_Pa = 1e10\n"),
+                    "material.softening_modulus_Pa");
+}
+
+TEST(CaseErrors, WeibullExponentBelowOne) {
+  expect_case_error(minimal_case_with("material.weibull_m = 0.5\n"), "material.weibull_m");
+}
+
+TEST(CaseErrors, ZeroCrackSpeedFactor) {
+  expect_case_error(minimal_case_with("material.crack_speed_factor = 0\n"),
+                    "material.crack_speed_factor");
+}
+
+TEST(CaseErrors, NegativeSeed) {
+  expect_case_error(minimal_case_with("material.seed = -1\n"), "material.seed");
+}
+
+TEST(CaseErrors, SmoothingLengthRatioAboveTwo) {
+  expect_case_error(minimal_case_with("sph.h_over_dp = 2.5\n"), "sph.h_over_dp");
+}
+
+TEST(CaseErrors, ZeroCfl) {
+  expect_case_error(minimal_case_with("sph.cfl = 0\n"),
+                    "sph.cfl = 0 is outside the allowed range (0, 0.5]");
+}
+
+TEST(CaseErrors, CflAboveOneHalf) {
+  expect_case_error(minimal_case_with("sph.cfl = 0.6\n"), "sph.cfl");
+}
+
+TEST(CaseErrors, ZeroHistoryCadence) {
+  expect_case_error(minimal_case_with("output.history_every_steps = 0\n"),
+                    "output.history_every_steps");
+}
+
+TEST(CaseErrors, PeakFractionOfOne) {
+  expect_case_error(kSpecimen + "[run]\nstop_after_peak_fraction = 1.0\n",
+                    "run.stop_after_peak_fraction");
+}
+
+TEST(CaseErrors, PlatenTooFastForQuasiStaticLoading) {
+  expect_case_error(minimal_case_with("loading.platen_speed_m_s = 30.0\n"), "quasi-static");
+  expect_case_error(minimal_case_with("loading.platen_speed_m_s = 30.0\n"),
+                    "loading.platen_speed_m_s");
+}
+
+TEST(CaseErrors, TooFewPlatenRowsForTheKernelSupport) {
+  expect_case_error(minimal_case_with("sph.h_over_dp = 2.0\n"), "loading.platen_rows");
+}
+
+TEST(CaseErrors, TwoPlatenRows) {
+  expect_case_error(minimal_case_with("loading.platen_rows = 2\n"), "loading.platen_rows");
+}
+
+// ---- errors: specimen resolution and flaws -----------------------------------------------
+
+TEST(CaseErrors, SpacingCoarserThanATenthOfTheSpecimen) {
+  expect_case_error(minimal_case_with(), {"specimen.particle_spacing_m=0.003"},
+                    "specimen.particle_spacing_m");
+}
+
+TEST(CaseErrors, TooManyParticles) {
+  expect_case_error(
+      "[specimen]\nshape = 'rectangle'\nwidth_m = 1.0\nheight_m = 1.0\nparticle_spacing_m = "
+      "1e-4\n" +
+          kRun,
+      "specimen.particle_spacing_m = 0.0001 gives about 1e+08 particles");
+}
+
+const std::string kFlawHeader = "[[flaws]]\nlength_m = 0.005\naperture_m = 0.001\n";
+
+TEST(CaseErrors, FlawOutsideTheSpecimen) {
+  expect_case_error(minimal_case_with(kFlawHeader + "angle_deg = 0\ncenter_x_m = 0.009\n"),
+                    "flaws[0] reaches outside the specimen");
+}
+
+TEST(CaseErrors, FlawThatOnlyFitsWhenUnrotated) {
+  // 30 mm long: fits vertically in the 20 x 40 mm specimen, not horizontally.
+  const std::string flaw = "[[flaws]]\nlength_m = 0.03\naperture_m = 0.001\nangle_deg = ";
+  EXPECT_NO_THROW(parse_case(minimal_case_with(flaw + "90\n"), {}, "vertical"));
+  expect_case_error(minimal_case_with(flaw + "0\n"), "flaws[0] reaches outside");
+}
+
+TEST(CaseErrors, CrossingFlawsOverlap) {
+  expect_case_error(
+      minimal_case_with(kFlawHeader + "angle_deg = 45\n" + kFlawHeader + "angle_deg = 135\n"),
+      "flaws[1] overlaps flaws[0]");
+}
+
+TEST(CaseErrors, SeparateFlawsDoNotOverlap) {
+  const CaseConfig config =
+      parse_case(minimal_case_with(kFlawHeader + "angle_deg = 45\ncenter_y_m = -0.01\n" +
+                                   kFlawHeader + "angle_deg = 45\ncenter_y_m = 0.01\n"),
+                 {}, "two flaws");
+  EXPECT_EQ(config.flaws.size(), 2u);
+}
+
+TEST(CaseErrors, ZeroFlawLength) {
+  expect_case_error(minimal_case_with("[[flaws]]\nlength_m = 0\naperture_m = 0\nangle_deg = 0\n"),
+                    "flaws[0].length_m");
+}
+
+TEST(CaseErrors, NegativeFlawAperture) {
+  expect_case_error(
+      minimal_case_with("[[flaws]]\nlength_m = 0.005\naperture_m = -1e-4\nangle_deg = 0\n"),
+      "flaws[0].aperture_m");
+}
+
+TEST(CaseErrors, FlawAngleOf180Degrees) {
+  expect_case_error(minimal_case_with(kFlawHeader + "angle_deg = 180\n"), "flaws[0].angle_deg");
+}
+
+TEST(CaseErrors, FlawWithoutAngle) {
+  expect_case_error(minimal_case_with(kFlawHeader), "missing required key 'flaws[0].angle_deg'");
+}
+
+TEST(CaseErrors, UnknownFlawKey) {
+  expect_case_error(minimal_case_with(kFlawHeader + "angle_deg = 0\nwidth_m = 0.001\n"),
+                    "unknown key 'flaws[0].width_m'");
+}
+
+// ---- errors: overrides ------------------------------------------------------------------
+
+TEST(CaseErrors, OverrideOfAnUnknownKey) {
+  expect_case_error(minimal_case_with(), {"sph.kernal=cubic_spline"}, "unknown key 'sph.kernal'");
+}
+
+TEST(CaseErrors, OverrideOfAnUnknownSection) {
+  expect_case_error(minimal_case_with(), {"solver.cfl=0.1"}, "unknown key 'solver.cfl'");
+}
+
+TEST(CaseErrors, OverrideWithAnOutOfRangeValue) {
+  expect_case_error(minimal_case_with(), {"material.poisson_ratio=0.7"},
+                    "material.poisson_ratio = 0.7 is outside the allowed range (-1, 0.5) (value "
+                    "set by override)");
+}
+
+TEST(CaseErrors, OverrideWithAWrongType) {
+  expect_case_error(minimal_case_with(), {"loading.platen_rows=3.0"},
+                    "loading.platen_rows must be an integer");
+}
+
+TEST(CaseErrors, OverrideWithUnparsableNumberBecomesAStringAndFails) {
+  expect_case_error(minimal_case_with(), {"sph.cfl=0.1.2"}, "sph.cfl must be a number");
+}
+
+TEST(CaseErrors, OverrideWithBadEnumValue) {
+  expect_case_error(minimal_case_with(), {"material.damage=grady"}, "material.damage");
+}
+
+TEST(CaseErrors, OverrideWithoutEqualsSign) {
+  expect_case_error(minimal_case_with(), {"sph.cfl"}, "override 'sph.cfl'");
+}
+
+TEST(CaseErrors, OverrideWithoutSection) {
+  expect_case_error(minimal_case_with(), {"cfl=0.1"}, "override 'cfl=0.1'");
+}
+
+TEST(CaseErrors, OverrideOfAMissingFlaw) {
+  expect_case_error(minimal_case_with(), {"flaws[0].angle_deg=10"}, "flaws[0].angle_deg");
+}
+
+TEST(CaseErrors, OverrideValueCannotInjectKeys) {
+  expect_case_error(minimal_case_with(), {"sph.cfl=0.1\nviscosity_alpha = 9"}, "sph.cfl");
+}
+
+}  // namespace
+}  // namespace sphfrac

@@ -1,0 +1,258 @@
+// Drucker-Prager (R23-R30): return mapping on random states, apex, plane-strain uniaxial
+// compression against the analytic onset and limit (physics.md 3.3, checks 4 and 5).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "backends.hpp"
+#include "material/drucker_prager.hpp"
+#include "material_test_utils.hpp"
+
+namespace sphfrac::testing {
+namespace {
+
+template <class Exec>
+class DruckerPrager : public ::testing::Test {};
+TYPED_TEST_SUITE(DruckerPrager, Backends, BackendName);
+
+constexpr double kDegree = kPi / 180.0;
+
+TEST(DruckerPragerCalibration, PlaneStrainConstantsAndCohesionFromUcs) {
+  // physics.md 3.3 table, phi = 30 deg row.
+  const auto dp = DruckerPragerParams::plane_strain(30.0 * kDegree, 10.77e6, 0.0);
+  EXPECT_NEAR(dp.alpha_phi, 0.1601, 1e-4);
+  EXPECT_NEAR(dp.kc_per_cohesion * dp.cohesion_Pa, 8.96e6, 0.01e6);
+  EXPECT_NEAR(cohesion_from_ucs(34.5e6, 30.0 * kDegree), 10.77e6, 0.01e6);
+  EXPECT_NEAR(cohesion_from_ucs(34.5e6, 45.0 * kDegree), 9.10e6, 0.01e6);
+}
+
+struct ReturnResult {
+  Sym3 bui;
+  PlasticStep implicit;
+};
+
+template <class Exec>
+std::vector<ReturnResult> run_return_mappings(const DruckerPragerParams& dp,
+                                              const ElasticModuli& moduli,
+                                              const std::vector<Sym3>& states) {
+  auto in = to_backend<Exec>(states);
+  Kokkos::View<ReturnResult*, typename Exec::memory_space> out("out", states.size());
+  const double k_c = dp_yield_strength(dp, 0.0, 1.0);
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<Exec>(0, states.size()), KOKKOS_LAMBDA(const int i) {
+        out(i).bui = bui_return_mapping(in(i), dp.alpha_phi, k_c);
+        out(i).implicit = dp_implicit_return(dp, moduli, in(i), 0.0, 1.0);
+      });
+  return to_host(out);
+}
+
+// Mean stress across the apex, sqrt(J2) up to 1.5x the surface: inside, cone and apex
+// regions all well populated; half plane strain, half 3-D.
+std::vector<Sym3> random_states(double alpha_phi, double k_c, int count) {
+  Xoshiro256 rng(20240611);
+  std::vector<Sym3> states(count);
+  for (int i = 0; i < count; ++i) {
+    const double mean = uniform(rng, -40e6, 25e6);
+    const double room = std::max(k_c - 3.0 * alpha_phi * mean, 1e6);
+    states[i] = uniform(rng, 0.0, 1.5 * room) * random_unit_deviator(rng, i % 2 == 0) +
+                mean * Sym3::identity();
+  }
+  return states;
+}
+
+TYPED_TEST(DruckerPrager, ReturnMappingOnRandomStates) {
+  const auto moduli = ElasticModuli::from_young_poisson(kYoung, kPoisson);
+  for (const double psi_deg : {0.0, 10.0}) {
+    const auto dp = DruckerPragerParams::plane_strain(30.0 * kDegree, kCohesion, psi_deg * kDegree);
+    const double k_c = dp.kc_per_cohesion * dp.cohesion_Pa;
+    const double apex_i1 = k_c / dp.alpha_phi;
+    const auto states = random_states(dp.alpha_phi, k_c, 10000);
+    const auto results = run_return_mappings<TypeParam>(dp, moduli, states);
+
+    int inside = 0, cone = 0, apex = 0;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      const Sym3& in = states[i];
+      const ReturnResult& r = results[i];
+      for (const Sym3& out : {r.bui, r.implicit.stress}) {
+        ASSERT_LE(reference_yield(dp.alpha_phi, k_c, out), 1e-8 * k_c) << "state " << i;
+        ASSERT_LE(out.trace(), apex_i1 * (1.0 + 1e-12)) << "state " << i;
+      }
+      if (reference_yield(dp.alpha_phi, k_c, in) < 0.0) {
+        ++inside;
+        ASSERT_TRUE(bitwise_equal(r.bui, in)) << "state " << i;
+        ASSERT_TRUE(bitwise_equal(r.implicit.stress, in)) << "state " << i;
+        ASSERT_EQ(r.implicit.plastic_increment, 0.0);
+        continue;
+      }
+      const double sqrt_j2_in = std::sqrt(reference_j2(in));
+      if (reference_j2(r.implicit.stress) == 0.0) {
+        ++apex;
+        continue;
+      }
+      ++cone;
+      // Closed-form R28 on the smooth cone: Delta lambda = F / (G + 9 K alpha_phi alpha_psi),
+      // deviator scaled along itself, I1 moved by -9 K alpha_psi Delta lambda.
+      const double alpha_psi = 3.0 * dp.sin_psi;
+      const double dlambda = reference_yield(dp.alpha_phi, k_c, in) /
+                             (moduli.shear_Pa + 9.0 * moduli.bulk_Pa * dp.alpha_phi * alpha_psi);
+      EXPECT_NEAR(r.implicit.plastic_increment, dlambda, 1e-12 * std::fabs(dlambda) + 1e-300);
+      const double factor = 1.0 - moduli.shear_Pa * dlambda / sqrt_j2_in;
+      const Sym3 expected_s = factor * in.deviator();
+      const Sym3 s_out = r.implicit.stress.deviator();
+      EXPECT_NEAR(s_out.xx, expected_s.xx, 1e-9 * sqrt_j2_in);
+      EXPECT_NEAR(s_out.xy, expected_s.xy, 1e-9 * sqrt_j2_in);
+      EXPECT_NEAR(s_out.yz, expected_s.yz, 1e-9 * sqrt_j2_in);
+      EXPECT_NEAR(r.implicit.stress.trace(),
+                  in.trace() - 9.0 * moduli.bulk_Pa * alpha_psi * dlambda, 1e-9 * k_c);
+      // R29 (b) keeps I1 when it only scales the deviator.
+      if (in.trace() < apex_i1) {
+        EXPECT_NEAR(r.bui.trace(), in.trace(), 1e-9 * k_c);
+      }
+    }
+    EXPECT_GT(inside, 1000);
+    EXPECT_GT(cone, 1000);
+    EXPECT_GT(apex, 500);
+  }
+}
+
+template <class Exec>
+std::vector<Sym3> run_hydrostatic_extension(const std::vector<MaterialModel>& models) {
+  auto d_models = to_backend<Exec>(models);
+  Kokkos::View<Sym3*, typename Exec::memory_space> out("out", models.size());
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<Exec>(0, models.size()), KOKKOS_LAMBDA(const int i) {
+        MaterialState state;
+        // Volumetric extension to a total 1% per axis: an elastic mean stress of ~100 MPa,
+        // far past the apex mean stress c cot(phi) = 18.7 MPa.
+        const Sym3 rate = 10.0 * Sym3::identity();
+        for (int step = 0; step < 100; ++step)
+          update_material(d_models(i), state, rate, Spin{}, 1e-5, kDensity, 1e-3);
+        out(i) = state.stress;
+      });
+  return to_host(out);
+}
+
+TYPED_TEST(DruckerPrager, HydrostaticTensionEndsExactlyAtApex) {
+  const std::vector<MaterialModel> models = {
+      gypsum_model(Plasticity::drucker_prager, DpIntegration::implicit_return),
+      gypsum_model(Plasticity::drucker_prager, DpIntegration::bui_explicit)};
+  const auto stresses = run_hydrostatic_extension<TypeParam>(models);
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const double k_c = models[i].dp.kc_per_cohesion * models[i].dp.cohesion_Pa;
+    const Sym3& s = stresses[i];
+    EXPECT_EQ(s.xx, s.yy);
+    EXPECT_EQ(s.yy, s.zz);
+    EXPECT_EQ(s.xy, 0.0);
+    EXPECT_EQ(s.xz, 0.0);
+    EXPECT_EQ(s.yz, 0.0);
+    EXPECT_NEAR(s.trace(), k_c / models[i].dp.alpha_phi, 1e-14 * k_c / models[i].dp.alpha_phi);
+  }
+}
+
+constexpr int kUniaxialSteps = 3000;
+
+template <class Exec>
+std::vector<MaterialState> run_uniaxial_compression(const std::vector<MaterialModel>& models) {
+  auto d_models = to_backend<Exec>(models);
+  Kokkos::View<MaterialState**, Kokkos::LayoutRight, typename Exec::memory_space> history(
+      "history", models.size(), kUniaxialSteps);
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<Exec>(0, models.size()), KOKKOS_LAMBDA(const int i) {
+        MaterialState state;
+        for (int step = 0; step < kUniaxialSteps; ++step) {
+          // 1.5e-5 axial strain per step: ~0.5% of the yield stress per step.
+          state = uniaxial_stress_step(d_models(i), state, -15.0, 1e-6, kDensity, 1e-3);
+          history(i, step) = state;
+        }
+      });
+  auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), history);
+  return std::vector<MaterialState>(host.data(), host.data() + host.size());
+}
+
+TYPED_TEST(DruckerPrager, PlaneStrainUniaxialCompressionOnsetAndLimit) {
+  const std::vector<MaterialModel> models = {
+      gypsum_model(Plasticity::drucker_prager, DpIntegration::implicit_return),
+      gypsum_model(Plasticity::drucker_prager, DpIntegration::bui_explicit)};
+  const auto history = run_uniaxial_compression<TypeParam>(models);
+  const double alpha = models[0].dp.alpha_phi;
+  const double k_c = models[0].dp.kc_per_cohesion * models[0].dp.cohesion_Pa;
+  const double nu = kPoisson;
+  const double onset = k_c / (std::sqrt((1.0 - nu + nu * nu) / 3.0) - alpha * (1.0 + nu));
+  const double limit = k_c / (0.5 - 1.5 * alpha);
+  EXPECT_NEAR(onset, 26.59e6, 0.01e6);  // physics.md 3.3 numbers
+  EXPECT_NEAR(limit, 34.49e6, 0.01e6);
+
+  for (std::size_t m = 0; m < models.size(); ++m) {
+    SCOPED_TRACE(m == 0 ? "implicit" : "bui explicit");
+    const MaterialState* run = history.data() + m * kUniaxialSteps;
+    int first_plastic = -1;
+    double peak = 0.0;
+    for (int n = 0; n < kUniaxialSteps; ++n) {
+      const Sym3& s = run[n].stress;
+      const double axial = -s.yy;
+      ASSERT_LE(std::fabs(s.xx), 1e-3) << "lateral stress not held at 0, step " << n;
+      ASSERT_LE(reference_yield(alpha, k_c, s), 1e-8 * k_c) << "step " << n;
+      peak = std::max(peak, axial);
+      const double increment = run[n].plastic_multiplier - (n > 0 ? run[n - 1].plastic_multiplier : 0.0);
+      if (axial < 0.99 * onset) {
+        ASSERT_EQ(increment, 0.0) << "plastic increment below yield, step " << n;
+        ASSERT_NEAR(s.zz / s.yy, nu, 1e-9) << "elastic plane strain, step " << n;
+      }
+      if (first_plastic < 0 && increment > 0.0) first_plastic = n;
+    }
+    ASSERT_GT(first_plastic, 0);
+    EXPECT_NEAR(-run[first_plastic - 1].stress.yy, onset, 0.01 * onset);
+    EXPECT_LE(peak, limit * (1.0 + 1e-6));
+    const Sym3& last = run[kUniaxialSteps - 1].stress;
+    EXPECT_NEAR(-last.yy, limit, 0.01 * limit);
+    EXPECT_NEAR(last.zz / last.yy, 0.5, 0.005);
+    EXPECT_GT(run[kUniaxialSteps - 1].plastic_multiplier, 0.0);
+  }
+}
+
+template <class Exec>
+std::vector<PlasticStep> run_softening_returns(const DruckerPragerParams& dp,
+                                               const ElasticModuli& moduli,
+                                               const std::vector<Sym3>& trials, double kappa) {
+  auto in = to_backend<Exec>(trials);
+  Kokkos::View<PlasticStep*, typename Exec::memory_space> out("out", trials.size());
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<Exec>(0, trials.size()), KOKKOS_LAMBDA(const int i) {
+        out(i) = dp_implicit_return(dp, moduli, in(i), kappa, 1.0);
+      });
+  return to_host(out);
+}
+
+TYPED_TEST(DruckerPrager, LinearSofteningEndsOnTheSoftenedSurface) {
+  const auto moduli = ElasticModuli::from_young_poisson(kYoung, kPoisson);
+  auto dp = DruckerPragerParams::plane_strain(30.0 * kDegree, kCohesion, 0.0);
+  dp.softening_Pa = 2e8;  // c drops 2 MPa per 1% of kappa^p
+  dp.residual_cohesion_Pa = 2e6;
+  const double kappa = 1e-3;
+  const double k_now = dp_yield_strength(dp, kappa, 1.0);
+  // Two trials on the cone side of the compressive meridian: one softens within the step,
+  // one overshoots the residual cohesion.
+  Xoshiro256 rng(7);
+  const Sym3 direction = random_unit_deviator(rng, true);
+  const Sym3 small_overshoot = (k_now + 3.0 * dp.alpha_phi * 20e6 + 1e6) * direction +
+                               -20e6 * Sym3::identity();
+  const Sym3 large_overshoot = small_overshoot.deviator() * 10.0 + -20e6 * Sym3::identity();
+  const auto out = run_softening_returns<TypeParam>(dp, moduli, {small_overshoot, large_overshoot}, kappa);
+
+  const double k_softened = dp_yield_strength(dp, kappa + out[0].plastic_increment, 1.0);
+  EXPECT_LT(k_softened, k_now);
+  EXPECT_GT(k_softened, dp.kc_per_cohesion * dp.residual_cohesion_Pa);
+  EXPECT_NEAR(reference_yield(dp.alpha_phi, k_softened, out[0].stress), 0.0, 1e-8 * k_now);
+  // Softening needs a larger multiplier than perfect plasticity would.
+  EXPECT_GT(out[0].plastic_increment,
+            reference_yield(dp.alpha_phi, k_now, small_overshoot) / moduli.shear_Pa);
+
+  const double k_residual = dp.kc_per_cohesion * dp.residual_cohesion_Pa;
+  EXPECT_DOUBLE_EQ(dp_yield_strength(dp, kappa + out[1].plastic_increment, 1.0), k_residual);
+  EXPECT_NEAR(reference_yield(dp.alpha_phi, k_residual, out[1].stress), 0.0, 1e-8 * k_now);
+}
+
+}  // namespace
+}  // namespace sphfrac::testing
