@@ -110,7 +110,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   std::cout << "sphfrac: case " << config.name << " on " << backend << " (" << ExecSpace().concurrency()
             << " threads): " << specimen.solids << " solid + "
             << specimen.particles.count - specimen.solids << " platen particles, " << flaws
-            << " flaws, dt = " << solver.dt() << " s\n";
+            << " flaws, dt = " << solver.dt() << " s" << std::endl;
 
   std::vector<HistoryRow> history;
   std::vector<SnapshotInfo> snapshots;
@@ -197,7 +197,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
              << (wall > 0 ? solver.steps() * double(specimen.particles.count) / wall : 0.0)
              << " particle-steps/s";
         if (terminal) std::cout << "\r" << line.str() << "   " << std::flush;
-        else std::cout << line.str() << "\n";
+        else std::cout << line.str() << std::endl;
       }
       if (run.stop_after_peak_fraction && peak_stress > 0.0 && row.axial_strain > strain_at_peak &&
           row.axial_stress_Pa < *run.stop_after_peak_fraction * peak_stress)

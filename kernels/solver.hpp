@@ -90,9 +90,9 @@ class Solver {
     update_platen_particles<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.contact);
   }
   void compute_forces() {
+    prepare_pair_terms<ExecSpace, Dim>(exec_, particles_, p_wave_modulus_);
     with_kernel<Dim>(config_.numerics.kernel, [&](auto kernel) {
-      compute_accelerations<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.numerics,
-                                            p_wave_modulus_, kernel);
+      compute_accelerations<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.numerics, kernel);
     });
   }
   double next_dt(const StepLimits& limits) const {

@@ -10,6 +10,13 @@ namespace sphfrac {
 template <int Dim>
 inline constexpr int stress_components = Dim == 2 ? 4 : 6;
 
+// Per-particle factors the momentum pass reads for every neighbour, packed into one row:
+// sigma^D / rho^2 (in-plane components), the artificial stress R, c_l and rho.
+template <int Dim>
+inline constexpr int inplane_components = Dim * (Dim + 1) / 2;
+template <int Dim>
+inline constexpr int pair_term_count = 2 * inplane_components<Dim> + 2;
+
 // What a particle is: solid material, or a rigid boundary (platen) particle whose
 // velocity is prescribed.
 enum ParticleKind : int { kind_solid = 0, kind_boundary = 1 };
@@ -37,6 +44,7 @@ struct Particles {
   view<double* [stress_components<Dim>]> stress;          // undamaged stress, Pa
   view<double* [stress_components<Dim>]> stress_damaged;  // stress used by momentum (R37), Pa
   view<double* [stress_components<Dim>]> art_stress;      // Gray artificial stress R (R40-41), Pa m^6/kg^2
+  view<double* [pair_term_count<Dim>]> pair_terms;        // packed momentum factors, see above
   // Fields of the constitutive model (plasticity and damage).
   view<double*> plastic_multiplier;  // accumulated kappa^p (R30)
   view<double*> damage_root;         // D^(1/r) (R35)
@@ -61,6 +69,7 @@ struct Particles {
     stress = view<double* [stress_components<Dim>]>("stress", n);
     stress_damaged = view<double* [stress_components<Dim>]>("stress_damaged", n);
     art_stress = view<double* [stress_components<Dim>]>("art_stress", n);
+    pair_terms = view<double* [pair_term_count<Dim>]>("pair_terms", n);
     plastic_multiplier = view<double*>("plastic_multiplier", n);
     damage_root = view<double*>("damage_root", n);
     flaw_eps_min = view<double*>("flaw_eps_min", n);
@@ -76,7 +85,7 @@ struct Particles {
     f(id, o.id); f(kind, o.kind); f(x, o.x); f(v, o.v); f(a, o.a); f(v_prescribed, o.v_prescribed);
     f(mass, o.mass);
     f(rho, o.rho); f(drho, o.drho); f(h, o.h); f(grad_v, o.grad_v); f(stress, o.stress);
-    f(stress_damaged, o.stress_damaged); f(art_stress, o.art_stress);
+    f(stress_damaged, o.stress_damaged); f(art_stress, o.art_stress); f(pair_terms, o.pair_terms);
     f(plastic_multiplier, o.plastic_multiplier); f(damage_root, o.damage_root);
     f(flaw_eps_min, o.flaw_eps_min); f(flaw_eps_max, o.flaw_eps_max);
     f(flaw_count, o.flaw_count); f(flaw_active, o.flaw_active);
@@ -130,12 +139,13 @@ KOKKOS_INLINE_FUNCTION void store_sym(const View& s, int i, const Sym3& t) {
     s(i, 5) = t.yz;
   }
 }
-// In-plane component (alpha, beta) of a stored stress.
-template <int Dim, class View>
-KOKKOS_INLINE_FUNCTION double sym_component(const View& s, int i, int alpha, int beta) {
-  if (alpha == beta) return s(i, alpha);
-  if constexpr (Dim == 2) return s(i, 2);
-  else return s(i, 2 + alpha + beta);  // xy -> 3, xz -> 4, yz -> 5
+// Column of in-plane component (alpha, beta) in a stored stress (and in pair_terms):
+// diagonal first, then xy (2-D) or xy, xz, yz (3-D).
+template <int Dim>
+KOKKOS_INLINE_FUNCTION constexpr int inplane_index(int alpha, int beta) {
+  if (alpha == beta) return alpha;
+  if constexpr (Dim == 2) return 2;
+  else return 2 + alpha + beta;  // xy -> 3, xz -> 4, yz -> 5
 }
 
 }  // namespace sphfrac

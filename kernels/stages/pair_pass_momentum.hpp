@@ -8,61 +8,71 @@
 
 namespace sphfrac {
 
-// p_wave_modulus_Pa: K + 4G/3, so c_l = sqrt(M / rho) per particle (R43 uses c_l).
+// Packs what the momentum pass reads per neighbour into one row (see pair_terms):
+// sigma^D / rho^2, R, c_l = sqrt(M / rho) and rho. Run after all stresses are final.
+template <class ExecSpace, int Dim>
+void prepare_pair_terms(const ExecSpace& exec, const Particles<typename ExecSpace::memory_space, Dim>& p,
+                        double p_wave_modulus_Pa) {
+  constexpr int n_sym = inplane_components<Dim>;
+  Kokkos::parallel_for(
+      "sphfrac::pair_pass_momentum::prepare", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+      KOKKOS_LAMBDA(int i) {
+        const double rho = p.rho(i);
+        const double inv_rho2 = 1.0 / (rho * rho);
+        for (int k = 0; k < n_sym; ++k) {
+          p.pair_terms(i, k) = p.stress_damaged(i, k) * inv_rho2;
+          p.pair_terms(i, n_sym + k) = p.art_stress(i, k);
+        }
+        p.pair_terms(i, 2 * n_sym) = sqrt_(p_wave_modulus_Pa / rho);
+        p.pair_terms(i, 2 * n_sym + 1) = rho;
+      });
+}
+
 template <class ExecSpace, int Dim, class Kernel>
 void compute_accelerations(const ExecSpace& exec,
                            const Particles<typename ExecSpace::memory_space, Dim>& p,
                            const NeighborList<typename ExecSpace::memory_space>& nl,
-                           const SphNumerics& num, double p_wave_modulus_Pa, Kernel) {
+                           const SphNumerics& num, Kernel) {
+  constexpr int n_sym = inplane_components<Dim>;
+  constexpr int col_c = 2 * n_sym, col_rho = 2 * n_sym + 1;
   const double alpha = num.viscosity_alpha, beta = num.viscosity_beta;
   const double eta2 = num.viscosity_eta2_factor, dp = num.reference_spacing_m;
   const int n_exp = num.art_stress_exponent;
   const bool art = num.art_stress_epsilon != 0.0;
+  const auto terms = p.pair_terms;
   Kokkos::parallel_for(
       "sphfrac::pair_pass_momentum", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
       KOKKOS_LAMBDA(int a) {
-        const double rho_a = p.rho(a);
-        const double c_a = sqrt_(p_wave_modulus_Pa / rho_a);
-        double sa[Dim][Dim], ra[Dim][Dim];
-        for (int al = 0; al < Dim; ++al)
-          for (int be = 0; be < Dim; ++be) {
-            sa[al][be] = sym_component<Dim>(p.stress_damaged, a, al, be) / (rho_a * rho_a);
-            ra[al][be] = sym_component<Dim>(p.art_stress, a, al, be);
-          }
+        double own[pair_term_count<Dim>];
+        for (int k = 0; k < pair_term_count<Dim>; ++k) own[k] = terms(a, k);
         double acc[Dim] = {};
         for (int k = nl.begin(a); k < nl.end(a); ++k) {
           const int b = nl.neighbor(k);
-          double xab[Dim], vab[Dim];
+          double xab[Dim];
           double r2 = 0.0, v_dot_x = 0.0;
           for (int d = 0; d < Dim; ++d) {
             xab[d] = p.x(a, d) - p.x(b, d);
-            vab[d] = p.v(a, d) - p.v(b, d);
             r2 += xab[d] * xab[d];
-            v_dot_x += vab[d] * xab[d];
+            v_dot_x += (p.v(a, d) - p.v(b, d)) * xab[d];
           }
           const double h_ab = 0.5 * (p.h(a) + p.h(b));
           if (r2 >= Kernel::support * Kernel::support * h_ab * h_ab || r2 == 0.0) continue;
-          const double r = sqrt_(r2);
-          const double dwdr = Kernel::derivative(r, h_ab);
-          const double rho_b = p.rho(b);
-          const double c_b = sqrt_(p_wave_modulus_Pa / rho_b);
-          const double pi_ab = monaghan_viscosity(v_dot_x, r2, h_ab, 0.5 * (c_a + c_b),
-                                                  0.5 * (rho_a + rho_b), alpha, beta, eta2);
-          const double fn = art ? artificial_stress_factor(Kernel::value(r, h_ab),
-                                                           Kernel::value(dp, h_ab), n_exp)
-                                : 0.0;
-          const double inv_rho_b2 = 1.0 / (rho_b * rho_b);
-          const double mb = p.mass(b);
+          const double inv_h = 1.0 / h_ab;
+          const KernelPair kp = Kernel::pair(sqrt_(r2), inv_h);
+          const double pi_ab =
+              monaghan_viscosity(v_dot_x, r2, h_ab, 0.5 * (own[col_c] + terms(b, col_c)),
+                                 0.5 * (own[col_rho] + terms(b, col_rho)), alpha, beta, eta2);
+          const double fn = art ? artificial_stress_factor(kp.w, Kernel::pair(dp, inv_h).w, n_exp) : 0.0;
+          // (R44) sigma_a/rho_a^2 + sigma_b/rho_b^2 - Pi_ab I + f^n (R_a + R_b), dotted with
+          // grad_a W_ab = x_ab (dW/dr)/r.
+          double t[n_sym];
+          for (int c = 0; c < n_sym; ++c)
+            t[c] = own[c] + terms(b, c) + fn * (own[n_sym + c] + terms(b, n_sym + c));
+          const double scale = p.mass(b) * kp.grad_factor;
           for (int al = 0; al < Dim; ++al) {
-            double t_dot_grad = 0.0;
-            for (int be = 0; be < Dim; ++be) {
-              // (R44) sigma_a/rho_a^2 + sigma_b/rho_b^2 - Pi_ab I + f^n (R_a + R_b)
-              double t = sa[al][be] + sym_component<Dim>(p.stress_damaged, b, al, be) * inv_rho_b2;
-              if (al == be) t -= pi_ab;
-              if (art) t += fn * (ra[al][be] + sym_component<Dim>(p.art_stress, b, al, be));
-              t_dot_grad += t * xab[be];
-            }
-            acc[al] += mb * t_dot_grad * dwdr / r;
+            double t_dot_x = -pi_ab * xab[al];
+            for (int be = 0; be < Dim; ++be) t_dot_x += t[inplane_index<Dim>(al, be)] * xab[be];
+            acc[al] += scale * t_dot_x;
           }
         }
         for (int d = 0; d < Dim; ++d) p.a(a, d) = acc[d];

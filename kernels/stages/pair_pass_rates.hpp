@@ -63,11 +63,10 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
           }
           const double h_ab = 0.5 * (p.h(a) + p.h(b));
           if (r2 >= Kernel::support * Kernel::support * h_ab * h_ab || r2 == 0.0) continue;
-          const double r = sqrt_(r2);
-          const double dwdr = Kernel::derivative(r, h_ab);
+          const double grad_factor = Kernel::pair(sqrt_(r2), 1.0 / h_ab).grad_factor;
           const double volume_b = p.mass(b) / p.rho(b);
           double grad[Dim];
-          for (int d = 0; d < Dim; ++d) grad[d] = xab[d] / r * dwdr;
+          for (int d = 0; d < Dim; ++d) grad[d] = xab[d] * grad_factor;
           for (int al = 0; al < Dim; ++al) {
             const double dv = p.v(b, al) - p.v(a, al);
             div -= volume_b * dv * grad[al];

@@ -63,6 +63,11 @@ void check_derivative_and_antisymmetry() {
       EXPECT_LE(grad_a * e[d], 0.0);  // W decreases outward: grad_a points from a toward b
     }
   }
+  for (double r = 0.013; r < 2.2 * h; r += 0.0371) {
+    const KernelPair both = Kernel::pair(r, 1.0 / h);
+    EXPECT_NEAR(both.w, Kernel::value(r, h), 1e-13 * Kernel::norm(h));
+    EXPECT_NEAR(both.grad_factor, Kernel::derivative(r, h) / r, 1e-12 * Kernel::norm(h) / (h * h));
+  }
   EXPECT_EQ(Kernel::value(2.0 * h, h), 0.0);
   EXPECT_EQ(Kernel::derivative(2.0 * h, h), 0.0);
 }
