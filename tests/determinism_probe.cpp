@@ -10,6 +10,7 @@
 
 #include "core/backends.hpp"
 #include "lattice.hpp"
+#include "material/weibull_flaws.hpp"
 #include "solver.hpp"
 
 namespace {
@@ -21,14 +22,27 @@ std::vector<double> run_case(const std::string& backend) {
   auto host = testing::square_lattice(40, 30, dp, 1.3, 1600.0);
   testing::jitter(host, 0.05 * dp, 17);
   for (int k = 0; k < host.count; ++k) {
-    host.v(k, 0) = 2.0 * std::sin(0.37 * k);
-    host.v(k, 1) = 1.5 * std::cos(0.11 * k);
+    host.v(k, 0) = 12.0 * std::sin(0.37 * k);
+    host.v(k, 1) = 9.0 * std::cos(0.11 * k);
   }
+  // The full model: random velocities of a few m/s load particles past yield and past
+  // their weakest flaws, so plasticity and damage are part of what must agree.
   SolverConfig config;
   config.numerics.reference_spacing_m = dp;
-  config.material.elastic = ElasticModuli::from_young_poisson(5.96e9, 0.2);
-  config.material.density0_kg_m3 = 1600.0;
   config.skin_m = 0.1 * 1.3 * dp;
+  auto& m = config.material;
+  m.elastic = ElasticModuli::from_young_poisson(5.96e9, 0.2);
+  m.density0_kg_m3 = 1600.0;
+  m.plasticity = Plasticity::drucker_prager;
+  m.dp = DruckerPragerParams::plane_strain(0.5236, 10.77e6, 0.0);
+  m.damage = Damage::grady_kipp;
+  const std::vector<double> volumes(host.count, dp * dp * 0.0254);
+  const auto flaws = assign_flaws(volumes, 9.0, weibull_k_from_strength(3.2e6, 5.96e9, 9.0, host.count * volumes[0]), 7);
+  for (int k = 0; k < host.count; ++k) {
+    host.flaw_eps_min(k) = flaws.per_particle[k].eps_min;
+    host.flaw_eps_max(k) = flaws.per_particle[k].eps_max;
+    host.flaw_count(k) = flaws.per_particle[k].n_flaws;
+  }
   std::vector<double> state;
   with_backend(backend, [&](auto exec) {
     using ExecSpace = decltype(exec);
@@ -36,12 +50,18 @@ std::vector<double> run_case(const std::string& backend) {
     for (int n = 0; n < 100; ++n) solver.step();
     auto p = create_host_copy(solver.particles());
     // Rows in particle-identity order, whatever order the solver keeps them in.
-    state.assign(static_cast<size_t>(p.count) * 8, 0.0);
+    constexpr size_t width = 10;
+    state.assign(static_cast<size_t>(p.count) * width, 0.0);
+    int damaged = 0, plastic = 0;
     for (int k = 0; k < p.count; ++k) {
-      double* row = &state[static_cast<size_t>(p.id(k)) * 8];
+      double* row = &state[static_cast<size_t>(p.id(k)) * width];
       row[0] = p.x(k, 0); row[1] = p.x(k, 1); row[2] = p.v(k, 0); row[3] = p.v(k, 1);
       row[4] = p.rho(k); row[5] = p.stress(k, 0); row[6] = p.stress(k, 1); row[7] = p.stress(k, 2);
+      row[8] = p.damage_root(k); row[9] = p.plastic_multiplier(k);
+      damaged += p.damage_root(k) > 0.0;
+      plastic += p.plastic_multiplier(k) > 0.0;
     }
+    std::cout << "determinism_probe: " << damaged << " damaged and " << plastic << " plastic particles\n";
     std::cout << "determinism_probe: " << backend << " with " << exec.concurrency()
               << " threads, " << solver.steps() << " steps, " << solver.neighbors().builds()
               << " neighbour builds\n";
