@@ -2,8 +2,13 @@
 add_library(sphfrac_case STATIC case_config.cpp)
 target_include_directories(sphfrac_case PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sphfrac_case PUBLIC tomlplusplus::tomlplusplus PRIVATE sphfrac_warnings)
+# No Kokkos in it: under nvcc_wrapper (CUDA builds) compile it with the host compiler
+# alone, since nvcc's front end (cudafe++, CUDA 13) mis-parses toml++'s generic lambdas.
+if(CMAKE_CXX_COMPILER MATCHES "nvcc_wrapper$")
+  target_compile_options(sphfrac_case PRIVATE --host-only)
+endif()
 
-add_executable(sphfrac sphfrac.cpp run_case.cpp specimen.cpp model_setup.cpp outputs.cpp)
+add_executable(sphfrac sphfrac.cpp run_case.cpp specimen.cpp model_setup.cpp outputs.cpp crack_analysis.cpp)
 target_link_libraries(sphfrac PRIVATE sphfrac_case sphfrac_kernels_headers CLI11::CLI11
                       HDF5::HDF5 sphfrac_warnings)
 target_compile_definitions(sphfrac PRIVATE

@@ -41,7 +41,8 @@ void write_snapshot(const std::string& path, const Particles<Kokkos::HostSpace, 
   const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file < 0) throw std::runtime_error("HDF5: cannot create " + tmp);
   const hsize_t n = static_cast<hsize_t>(p.count);
-  std::vector<double> xyz(3 * n), vel(3 * n), stress(4 * n), damage(n), kappa(n), kind(n), id(n), rho(n);
+  std::vector<double> xyz(3 * n), vel(3 * n), stress(4 * n), damage(n), kappa(n), kind(n), id(n), rho(n),
+      tensile_time(n), shear_time(n);
   for (hsize_t k = 0; k < n; ++k) {
     const int i = static_cast<int>(k);
     xyz[3 * k] = p.x(i, 0);
@@ -60,6 +61,8 @@ void write_snapshot(const std::string& path, const Particles<Kokkos::HostSpace, 
     kind[k] = p.kind(i);
     id[k] = p.id(i);
     rho[k] = p.rho(i);
+    tensile_time[k] = p.tensile_crack_time(i);
+    shear_time[k] = p.shear_crack_time(i);
   }
   write_dataset(file, "position_m", xyz, n, 3);
   write_dataset(file, "velocity_m_s", vel, n, 3);
@@ -69,6 +72,8 @@ void write_snapshot(const std::string& path, const Particles<Kokkos::HostSpace, 
   write_dataset(file, "kind", kind, n, 1);
   write_dataset(file, "id", id, n, 1);
   write_dataset(file, "density_kg_m3", rho, n, 1);
+  write_dataset(file, "tensile_crack_time_s", tensile_time, n, 1);
+  write_dataset(file, "shear_crack_time_s", shear_time, n, 1);
   write_dataset(file, "time_s", {time_s}, 1, 1);
   write_dataset(file, "step", {static_cast<double>(step)}, 1, 1);
   H5Fclose(file);

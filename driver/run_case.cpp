@@ -3,7 +3,6 @@
 
 #include <unistd.h>
 
-#include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +12,7 @@
 #include <sstream>
 
 #include "core/backends.hpp"
+#include "crack_analysis.hpp"
 #include "model_setup.hpp"
 #include "outputs.hpp"
 #include "solver.hpp"
@@ -22,78 +22,34 @@ namespace sphfrac {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double tensile_crack_damage = 0.9;       // physics.md 2.13
-constexpr double shear_crack_plastic_multiplier = 5e-3;  // kappa^p marking a shear-crack particle
-
 struct HistoryRow {
   double time_s, axial_strain, axial_stress_Pa, platen_force_N, kinetic_energy_J;
   double damaged_fraction, plastic_fraction, dt_s;
   long step;
 };
 
-struct CrackEvent {
-  double time_s, axial_stress_Pa, x_m, y_m, tip_distance_m;
-};
-
-double nearest_tip_distance(const Specimen& s, double x, double y) {
-  double best = INFINITY;
-  for (const auto& t : s.tips) best = std::min(best, std::hypot(x - t.x_m, y - t.y_m));
-  return best;
-}
-
-// First crack of a kind: centroid of the marked particles when they first appear.
-template <class Marked>
-std::optional<CrackEvent> locate_first(const Particles<Kokkos::HostSpace, 2>& p,
-                                       const Specimen& s, double time, double stress, Marked marked) {
-  double sx = 0.0, sy = 0.0;
-  int count = 0;
-  for (int i = 0; i < p.count; ++i)
-    if (p.kind(i) == kind_solid && marked(i)) {
-      sx += p.x(i, 0);
-      sy += p.x(i, 1);
-      ++count;
+// Axial stress at time t, interpolated in the history.
+double stress_at_time(const std::vector<HistoryRow>& history, double t) {
+  if (history.empty()) return NAN;
+  for (size_t k = 1; k < history.size(); ++k)
+    if (history[k].time_s >= t) {
+      const auto &a = history[k - 1], &b = history[k];
+      const double w = b.time_s > a.time_s ? (t - a.time_s) / (b.time_s - a.time_s) : 1.0;
+      return a.axial_stress_Pa + w * (b.axial_stress_Pa - a.axial_stress_Pa);
     }
-  if (count == 0) return std::nullopt;
-  const double x = sx / count, y = sy / count;
-  return CrackEvent{time, stress, x, y, nearest_tip_distance(s, x, y)};
+  return history.back().axial_stress_Pa;
 }
 
-// Orientation of marked particles 1-3 mm from where a crack started (principal axis of
-// their positions), in degrees from vertical; NaN if fewer than 3 such particles.
-template <class Marked>
-double orientation_from_vertical_deg(const Particles<Kokkos::HostSpace, 2>& p, const CrackEvent& e,
-                                     Marked marked) {
-  std::vector<Eigen::Vector2d> pts;
-  for (int i = 0; i < p.count; ++i) {
-    if (p.kind(i) != kind_solid || !marked(i)) continue;
-    const double r = std::hypot(p.x(i, 0) - e.x_m, p.x(i, 1) - e.y_m);
-    if (r >= 1e-3 && r <= 3e-3) pts.emplace_back(p.x(i, 0), p.x(i, 1));
-  }
-  if (pts.size() < 3) return NAN;
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& q : pts) mean += q;
-  mean /= static_cast<double>(pts.size());
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  for (const auto& q : pts) cov += (q - mean) * (q - mean).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
-  const Eigen::Vector2d axis = eig.eigenvectors().col(1);
-  return std::acos(std::min(1.0, std::abs(axis.y()))) * 180.0 / M_PI;
-}
-
-std::string crack_json(const std::optional<CrackEvent>& e, double angle_from_vertical,
-                       double flaw_angle_deg) {
-  if (!e) return "null";
-  // Flaw angle is from horizontal; the crack axis from vertical: fold into [0, 90].
-  double from_flaw = std::fabs(90.0 - angle_from_vertical - flaw_angle_deg);
-  from_flaw = std::fmod(from_flaw, 180.0);
-  if (from_flaw > 90.0) from_flaw = 180.0 - from_flaw;
-  return json_object({{"time_s", json_number(e->time_s)},
-                      {"axial_stress_Pa", json_number(e->axial_stress_Pa)},
-                      {"x_m", json_number(e->x_m)},
-                      {"y_m", json_number(e->y_m)},
-                      {"nearest_flaw_tip_distance_m", json_number(e->tip_distance_m)},
-                      {"angle_from_vertical_deg", json_number(angle_from_vertical)},
-                      {"angle_from_flaw_deg", json_number(std::isnan(angle_from_vertical) ? NAN : from_flaw)}});
+// The summary's view of a crack: where and when it started and how it is oriented.
+std::string crack_json(const Crack* c) {
+  if (!c) return "null";
+  return json_object({{"time_s", json_number(c->initiation_time_s)},
+                      {"axial_stress_Pa", json_number(c->axial_stress_at_initiation_Pa)},
+                      {"x_m", json_number(c->x_m)},
+                      {"y_m", json_number(c->y_m)},
+                      {"nearest_flaw_tip_distance_m", json_number(c->tip_distance_m)},
+                      {"angle_from_vertical_deg", json_number(c->angle_near_initiation_from_vertical_deg)},
+                      {"angle_from_flaw_deg", json_number(c->angle_near_initiation_from_flaw_deg)}});
 }
 
 template <class ExecSpace>
@@ -117,14 +73,6 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   auto host = create_host_copy(solver.particles());  // reused host mirror: no allocation in the loop
   auto peak_state = create_host_copy(solver.particles());
   double peak_stress = 0.0, strain_at_peak = 0.0;
-  std::optional<CrackEvent> first_tensile, first_shear;
-  auto damage_at = [&](const Particles<Kokkos::HostSpace, 2>& p, int i) {
-    MaterialState s;
-    s.damage_root = p.damage_root(i);
-    s.n_active = p.flaw_active(i);
-    s.n_flaws = p.flaw_count(i);
-    return damage_of(model, s);
-  };
   auto copy_state = [&](Particles<Kokkos::HostSpace, 2>& dst) {
     auto device = solver.particles();  // shallow: Views share the solver's data
     dst.for_each_field_with(device, [](auto& d, auto& src) { Kokkos::deep_copy(d, src); });
@@ -174,20 +122,6 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
         strain_at_peak = row.axial_strain;
       }
       if (new_peak) copy_state(peak_state);
-      const bool look_for_tensile = !first_tensile && d.cracked > 0;
-      const bool look_for_shear = !first_shear && d.plastic > 0;
-      if (look_for_tensile || look_for_shear) {
-        copy_state(host);
-        const auto& p = host;
-        if (look_for_tensile)
-          first_tensile = locate_first(p, specimen, row.time_s, row.axial_stress_Pa,
-                                       [&](int i) { return damage_at(p, i) >= tensile_crack_damage; });
-        if (look_for_shear)
-          first_shear = locate_first(p, specimen, row.time_s, row.axial_stress_Pa, [&](int i) {
-            return p.plastic_multiplier(i) >= shear_crack_plastic_multiplier &&
-                   damage_at(p, i) < tensile_crack_damage;
-          });
-      }
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
       if (terminal || wall - last_report > 10.0) {
         last_report = wall;
@@ -248,25 +182,12 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
     if (lo && hi && hi->axial_strain > lo->axial_strain)
       modulus = (hi->axial_stress_Pa - lo->axial_stress_Pa) / (hi->axial_strain - lo->axial_strain);
   }
-  // Crack orientations from the final state near where each crack started.
   copy_state(host);
-  const auto& final_state = host;
-  const double flaw_angle = config.flaws.empty() ? 0.0 : config.flaws.front().angle_deg;
-  const double tensile_angle = first_tensile ? orientation_from_vertical_deg(final_state, *first_tensile, [&](int i) {
-    return damage_at(final_state, i) >= tensile_crack_damage;
-  }) : NAN;
-  const double shear_angle = first_shear ? orientation_from_vertical_deg(final_state, *first_shear, [&](int i) {
-    return final_state.plastic_multiplier(i) >= shear_crack_plastic_multiplier;
-  }) : NAN;
-  int tensile = 0, shear = 0, mixed = 0;
-  for (int i = 0; i < final_state.count; ++i) {
-    if (final_state.kind(i) != kind_solid) continue;
-    const bool t = damage_at(final_state, i) >= tensile_crack_damage;
-    const bool s = final_state.plastic_multiplier(i) >= shear_crack_plastic_multiplier;
-    tensile += t && !s;
-    shear += s && !t;
-    mixed += t && s;
-  }
+  const CrackSet cracks = find_cracks(host, specimen, config.specimen.particle_spacing_m,
+                                      [&](double t) { return stress_at_time(history, t); });
+  write_text_atomically(options.output_dir + "/cracks.json", cracks_json(cracks));
+  int tensile = 0, mixed = 0;
+  for (const auto& c : cracks.tensile) (c.type == "mixed" ? mixed : tensile) += 1;
   const long steps = solver.steps();
   const std::string summary = json_object({
       {"case", json_string(config.name)},
@@ -282,11 +203,11 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
       {"peak_axial_stress_Pa", json_number(peak_stress)},
       {"strain_at_peak", json_number(strain_at_peak)},
       {"apparent_modulus_Pa", json_number(modulus)},
-      {"first_tensile_crack", crack_json(first_tensile, tensile_angle, flaw_angle)},
-      {"first_shear_crack", crack_json(first_shear, shear_angle, flaw_angle)},
-      {"cracks_particles", json_object({{"tensile", std::to_string(tensile)},
-                                        {"shear", std::to_string(shear)},
-                                        {"mixed", std::to_string(mixed)}})},
+      {"first_tensile_crack", crack_json(cracks.tensile.empty() ? nullptr : &cracks.tensile.front())},
+      {"first_shear_crack", crack_json(cracks.shear.empty() ? nullptr : &cracks.shear.front())},
+      {"cracks", json_object({{"tensile", std::to_string(tensile)},
+                              {"shear", std::to_string(cracks.shear.size())},
+                              {"mixed", std::to_string(mixed)}})},
   });
   write_text_atomically(options.output_dir + "/summary.json", summary + "\n");
   std::cout << "sphfrac: " << stop_reason << " after " << steps << " steps, " << wall_s

@@ -87,8 +87,8 @@ Specimen build_specimen(const CaseConfig& config) {
     const double angle = f.angle_deg * M_PI / 180.0;
     const double hx = 0.5 * f.length_m * std::cos(angle), hy = 0.5 * f.length_m * std::sin(angle);
     out.cuts.push_back({f.center_x_m - hx, f.center_y_m - hy, f.center_x_m + hx, f.center_y_m + hy});
-    out.tips.push_back({f.center_x_m - hx, f.center_y_m - hy});
-    out.tips.push_back({f.center_x_m + hx, f.center_y_m + hy});
+    out.tips.push_back({f.center_x_m - hx, f.center_y_m - hy, f.angle_deg});
+    out.tips.push_back({f.center_x_m + hx, f.center_y_m + hy, f.angle_deg});
   }
   return out;
 }

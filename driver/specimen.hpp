@@ -11,6 +11,7 @@ namespace sphfrac {
 
 struct FlawTip {
   double x_m, y_m;
+  double flaw_angle_deg;  // of the flaw it ends, from the horizontal
 };
 
 struct Specimen {

@@ -21,6 +21,7 @@ struct SolverConfig {
   double skin_m = 0.0;          // Verlet skin; 0 rebuilds every time anything moves
   double fixed_dt_s = 0.0;      // > 0: constant time step instead of the CFL bound (R46)
   Contact contact = Contact::frictionless;  // platen contact, if there are boundary particles
+  CrackMarks crack_marks;
   std::vector<Segment> cuts;    // segments no pair may cross (2-D)
 };
 
@@ -58,6 +59,7 @@ class Solver {
       compute_rates<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.numerics, kernel);
     });
     update_stresses(dt);
+    record_crack_times<ExecSpace, Dim>(exec_, particles_, config_.material, config_.crack_marks, time_ + dt);
     compute_forces();
     kick<ExecSpace, Dim>(exec_, particles_, 0.5 * dt);
     time_ += dt;
@@ -67,7 +69,7 @@ class Solver {
 
   // Reductions for the history: platen forces, energy, crack fractions (a host sync).
   Diagnostics diagnostics() const {
-    return compute_diagnostics<ExecSpace, Dim>(exec_, particles_, config_.material);
+    return compute_diagnostics<ExecSpace, Dim>(exec_, particles_);
   }
 
   const ParticlesT& particles() const { return particles_; }

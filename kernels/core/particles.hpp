@@ -52,6 +52,8 @@ struct Particles {
   view<double*> flaw_eps_max;        // strongest flaw activation strain
   view<int*> flaw_count;             // n_tot
   view<double*> flaw_active;         // n_act (R34), non-decreasing; real-valued interpolation
+  view<double*> tensile_crack_time;  // s, first time D >= the tensile-crack mark; 0 = never
+  view<double*> shear_crack_time;    // s, first time kappa^p >= the shear-crack mark; 0 = never
 
   Particles() = default;
   explicit Particles(int n) : count(n) {
@@ -76,6 +78,8 @@ struct Particles {
     flaw_eps_max = view<double*>("flaw_eps_max", n);
     flaw_count = view<int*>("flaw_count", n);
     flaw_active = view<double*>("flaw_active", n);
+    tensile_crack_time = view<double*>("tensile_crack_time", n);
+    shear_crack_time = view<double*>("shear_crack_time", n);
   }
 
   // Applies f(view_a, view_b) to every pair of corresponding fields of two particle
@@ -89,6 +93,7 @@ struct Particles {
     f(plastic_multiplier, o.plastic_multiplier); f(damage_root, o.damage_root);
     f(flaw_eps_min, o.flaw_eps_min); f(flaw_eps_max, o.flaw_eps_max);
     f(flaw_count, o.flaw_count); f(flaw_active, o.flaw_active);
+    f(tensile_crack_time, o.tensile_crack_time); f(shear_crack_time, o.shear_crack_time);
   }
 };
 

@@ -56,7 +56,8 @@ class NeighborBuilder {
     ++builds_;
   }
 
- private:
+  // The steps of build() below are public only because nvcc rejects extended
+  // (KOKKOS_LAMBDA) lambdas in private or protected member functions; not an interface.
   struct Grid {
     double origin[Dim];
     double cell_size;
@@ -228,6 +229,7 @@ class NeighborBuilder {
         });
   }
 
+ private:
   double kappa_;
   double skin_;
   Kokkos::View<Segment*, memory_space> cuts_;

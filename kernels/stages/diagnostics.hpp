@@ -10,17 +10,41 @@ struct Diagnostics {
   double bottom_platen_force = 0.0;  // same for platens moving up
   double kinetic_energy = 0.0;       // J (per m in 2-D), solid particles
   int solids = 0;
-  int cracked = 0;        // D >= crack_damage
+  int cracked = 0;        // tensile cracks: D >= the mark
   int plastic = 0;        // kappa^p > 0
   int first_nonfinite = -1;  // a solid particle with a NaN/Inf field, or -1
 };
+
+// Crack-map thresholds (physics.md 2.13).
+struct CrackMarks {
+  double tensile_damage = 0.9;             // D at which a particle counts as a tensile crack
+  double shear_plastic_multiplier = 5e-3;  // kappa^p at which it counts as a shear crack
+};
+
+// Stamps the time at which each solid particle first crosses a crack mark.
+template <class ExecSpace, int Dim>
+void record_crack_times(const ExecSpace& exec, const Particles<typename ExecSpace::memory_space, Dim>& p,
+                        const MaterialModel& model, const CrackMarks& marks, double time) {
+  Kokkos::parallel_for(
+      "sphfrac::diagnostics::crack_times", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+      KOKKOS_LAMBDA(int i) {
+        if (p.kind(i) != kind_solid) return;
+        if (p.tensile_crack_time(i) == 0.0) {
+          MaterialState state;
+          state.damage_root = p.damage_root(i);
+          state.n_active = p.flaw_active(i);
+          state.n_flaws = p.flaw_count(i);
+          if (damage_of(model, state) >= marks.tensile_damage) p.tensile_crack_time(i) = time;
+        }
+        if (p.shear_crack_time(i) == 0.0 && p.plastic_multiplier(i) >= marks.shear_plastic_multiplier)
+          p.shear_crack_time(i) = time;
+      });
+}
 
 template <class ExecSpace, int Dim>
 struct DiagnosticsReduction {
   using value_type = Diagnostics;
   Particles<typename ExecSpace::memory_space, Dim> p;
-  MaterialModel model;
-  double crack_damage;
 
   KOKKOS_INLINE_FUNCTION void init(value_type& v) const { v = Diagnostics{}; }
   KOKKOS_INLINE_FUNCTION static void merge(value_type& dst, const value_type& src) {
@@ -59,11 +83,7 @@ struct DiagnosticsReduction {
     for (int c = 0; c < static_cast<int>(p.stress.extent(1)); ++c) finite = finite && isfinite_(p.stress(i, c));
     v.kinetic_energy += 0.5 * p.mass(i) * speed2;
     v.solids += 1;
-    MaterialState state;
-    state.damage_root = p.damage_root(i);
-    state.n_active = p.flaw_active(i);
-    state.n_flaws = p.flaw_count(i);
-    if (damage_of(model, state) >= crack_damage) v.cracked += 1;
+    if (p.tensile_crack_time(i) > 0.0) v.cracked += 1;
     if (p.plastic_multiplier(i) > 0.0) v.plastic += 1;
     if (!finite && (v.first_nonfinite < 0 || i < v.first_nonfinite)) v.first_nonfinite = i;
   }
@@ -71,11 +91,10 @@ struct DiagnosticsReduction {
 
 template <class ExecSpace, int Dim>
 Diagnostics compute_diagnostics(const ExecSpace& exec,
-                                const Particles<typename ExecSpace::memory_space, Dim>& p,
-                                const MaterialModel& model, double crack_damage = 0.9) {
+                                const Particles<typename ExecSpace::memory_space, Dim>& p) {
   Diagnostics d;
   Kokkos::parallel_reduce("sphfrac::diagnostics", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
-                          DiagnosticsReduction<ExecSpace, Dim>{p, model, crack_damage}, d);
+                          DiagnosticsReduction<ExecSpace, Dim>{p}, d);
   return d;
 }
 

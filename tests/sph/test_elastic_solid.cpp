@@ -68,6 +68,31 @@ TYPED_TEST(ElasticSolid, PWaveSpeedInUniaxialStrain) {
   EXPECT_NEAR(speed / c_l, 1.0, 0.03) << "measured " << speed << " m/s, c_l = " << c_l;
 }
 
+// Rigid rotation about the origin: v = omega e_z x x, and positions turned by the angle
+// whose cosine and sine are c and s. Free functions, because nvcc allows no KOKKOS_LAMBDA
+// in a test body (a private member function).
+template <class ExecSpace>
+void set_rigid_rotation_velocity(const Particles<typename ExecSpace::memory_space, 2>& p,
+                                 double omega) {
+  Kokkos::parallel_for(
+      "test::rigid_rotation_velocity", Kokkos::RangePolicy<ExecSpace>(0, p.count),
+      KOKKOS_LAMBDA(int i) {
+        p.v(i, 0) = -omega * p.x(i, 1);
+        p.v(i, 1) = omega * p.x(i, 0);
+      });
+}
+template <class ExecSpace>
+void rotate_positions(const Particles<typename ExecSpace::memory_space, 2>& p, double c,
+                      double s) {
+  Kokkos::parallel_for(
+      "test::rigid_rotation_positions", Kokkos::RangePolicy<ExecSpace>(0, p.count),
+      KOKKOS_LAMBDA(int i) {
+        const double x = p.x(i, 0), y = p.x(i, 1);
+        p.x(i, 0) = c * x - s * y;
+        p.x(i, 1) = s * x + c * y;
+      });
+}
+
 // Check 3: a block pre-stressed to sigma_xx = -10 MPa, driven through a 90 degree rigid
 // rotation, ends with sigma_yy = -10 MPa: the Jaumann rate (R22) rotates the stress.
 TYPED_TEST(ElasticSolid, JaumannRateRotatesStressWithTheBody) {
@@ -86,21 +111,10 @@ TYPED_TEST(ElasticSolid, JaumannRateRotatesStressWithTheBody) {
   const double dt = 0.5 * M_PI / omega / steps;
   const double c = std::cos(omega * dt), s = std::sin(omega * dt);
   for (int n = 0; n < steps; ++n) {
-    Kokkos::parallel_for(
-        "test::rigid_rotation_velocity", Kokkos::RangePolicy<TypeParam>(0, p.count),
-        KOKKOS_LAMBDA(int i) {
-          p.v(i, 0) = -omega * p.x(i, 1);
-          p.v(i, 1) = omega * p.x(i, 0);
-        });
+    set_rigid_rotation_velocity<TypeParam>(p, omega);
     compute_rates(TypeParam(), p, builder.list(), config.numerics, CubicSpline<2>{});
     update_particles<TypeParam, 2>(TypeParam(), p, config.material, config.numerics, dt);
-    Kokkos::parallel_for(
-        "test::rigid_rotation_positions", Kokkos::RangePolicy<TypeParam>(0, p.count),
-        KOKKOS_LAMBDA(int i) {
-          const double x = p.x(i, 0), y = p.x(i, 1);
-          p.x(i, 0) = c * x - s * y;
-          p.x(i, 1) = s * x + c * y;
-        });
+    rotate_positions<TypeParam>(p, c, s);
   }
   auto stress = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.stress);
   for (int k = 0; k < p.count; ++k) {

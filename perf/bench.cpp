@@ -1,0 +1,281 @@
+// sphfrac-bench: the performance suite of issue 5. Probes (STREAM triad, gather-only
+// neighbour loop) and every stage of a step, alone and together, per backend and size,
+// measured in one run so the ratios between them are meaningful. perf/README.md explains
+// every number.
+#include <CLI/CLI.hpp>
+#include <Kokkos_Core.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "byte_model.hpp"
+#include "core/backends.hpp"
+#include "probes.hpp"
+#include "report.hpp"
+#include "setup.hpp"
+#include "solver.hpp"
+#include "state_tools.hpp"
+
+#ifndef SPHFRAC_BENCH_DEFAULT_CASE
+#define SPHFRAC_BENCH_DEFAULT_CASE "cases/wong_flaw_45.toml"
+#endif
+
+namespace sphfrac::bench {
+
+struct TimingPlan {
+  int warmup = 2;
+  int min_repeats = 5;
+  int max_repeats = 50;
+  double min_seconds = 0.3;  // keep repeating small cases until this much time is measured
+};
+
+struct Options {
+  std::vector<long> sizes;
+  std::vector<std::string> backends;
+  std::string case_path;
+  std::string json_path;
+  long stream_elements = 0;
+  TimingPlan plan;
+};
+
+// Median over repeats of one call of body, each preceded by an untimed prepare.
+template <class Prepare, class Body>
+double median_seconds(const TimingPlan& plan, Prepare&& prepare, Body&& body) {
+  for (int w = 0; w < plan.warmup; ++w) {
+    prepare();
+    body();
+  }
+  std::vector<double> times;
+  double total = 0.0;
+  while (static_cast<int>(times.size()) < plan.min_repeats ||
+         (total < plan.min_seconds && static_cast<int>(times.size()) < plan.max_repeats)) {
+    prepare();
+    Kokkos::fence();
+    const auto start = std::chrono::steady_clock::now();
+    body();
+    Kokkos::fence();
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    total += times.back();
+  }
+  std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
+  return times[times.size() / 2];
+}
+
+const auto nothing_to_prepare = [] {};
+
+// Fills the fields every record of a particle set shares.
+struct RecordContext {
+  std::string backend;
+  int threads;
+  long particles;
+  double pairs;
+
+  Measurement record(const std::string& benchmark, double seconds, const ByteModel& bytes,
+                     bool pair_loop) const {
+    Measurement m;
+    m.benchmark = benchmark;
+    m.backend = backend;
+    m.threads = threads;
+    m.particles = particles;
+    m.mean_neighbors = pairs / particles;
+    m.seconds = seconds;
+    if (pair_loop) m.pair_interactions_per_s = pairs / seconds;
+    m.gb_per_s = bytes.bytes(particles, pairs) / seconds * 1e-9;
+    return m;
+  }
+};
+
+template <class ExecSpace>
+Measurement measure_stream_triad(const ExecSpace& exec, const std::string& backend,
+                                 const Options& options) {
+  const auto arrays = make_triad_arrays<typename ExecSpace::memory_space>(static_cast<int>(options.stream_elements));
+  const double seconds = median_seconds(options.plan, nothing_to_prepare,
+                                        [&] { stream_triad(exec, arrays, 3.0); });
+  Measurement m;
+  m.benchmark = "stream_triad";
+  m.backend = backend;
+  m.threads = exec.concurrency();
+  m.particles = options.stream_elements;
+  m.seconds = seconds;
+  m.gb_per_s = stream_triad_bytes.bytes(options.stream_elements, 0.0) / seconds * 1e-9;
+  return m;
+}
+
+// Probes and stages on the loaded block; the full step last, each repeat from the same state.
+template <class ExecSpace>
+std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string& backend,
+                                       const BlockSetup& setup, const TimingPlan& plan) {
+  using memory_space = typename ExecSpace::memory_space;
+  Solver<ExecSpace, 2> solver(setup.block.particles, setup.config);
+  const auto p = solver.particles();  // the solver's own (cell-ordered) particles
+  const auto nl = solver.neighbors().list();
+  const auto saved = snapshot_of(p);
+  const auto restore_state = [&] { restore(p, saved); };
+  const RecordContext context{backend, exec.concurrency(), p.count, static_cast<double>(nl.total)};
+  const SphNumerics& numerics = setup.config.numerics;
+  std::vector<Measurement> out;
+
+  Kokkos::View<double*, memory_space> sink("bench::gather_sink", p.count);
+  const double gather_s = median_seconds(plan, nothing_to_prepare,
+                                         [&] { gather_neighbor_positions(exec, p, nl, sink); });
+  out.push_back(context.record("gather_only", gather_s, gather_only_bytes, true));
+  const double gather_pairs_per_s = *out.back().pair_interactions_per_s;
+
+  NeighborBuilder<ExecSpace, 2> builder(p.count, 2.0, setup.config.skin_m,
+                                        Kokkos::View<Segment*, memory_space>("bench::no_cuts", 0));
+  const double build_s = median_seconds(plan, nothing_to_prepare, [&] { builder.build(p); });
+  out.push_back(context.record("neighbor_build", build_s, neighbor_build_bytes, false));
+
+  with_kernel<2>(numerics.kernel, [&](auto kernel) {
+    const double s = median_seconds(plan, nothing_to_prepare, [&] {
+      compute_rates<ExecSpace, 2>(exec, p, nl, numerics, kernel);
+    });
+    out.push_back(context.record("pair_pass_1", s, pair_pass_1_bytes, true));
+  });
+
+  MaterialModel elastic = setup.config.material;
+  elastic.plasticity = Plasticity::none;
+  elastic.damage = Damage::none;
+  MaterialModel drucker_prager = setup.config.material;
+  drucker_prager.damage = Damage::none;
+  const MaterialModel& dp_gk = setup.config.material;
+  const double dt = solver.dt();
+  const std::pair<const char*, MaterialModel> particle_passes[] = {
+      {"particle_pass_elastic", elastic}, {"particle_pass_dp", drucker_prager},
+      {"particle_pass_dp_gk", dp_gk}};
+  for (const auto& [name, model] : particle_passes) {
+    const double s = median_seconds(plan, restore_state, [&, &model = model] {
+      update_particles<ExecSpace, 2>(exec, p, model, numerics, dt);
+    });
+    out.push_back(context.record(name, s, particle_pass_bytes, false));
+  }
+  const PathCoverage coverage = path_coverage<ExecSpace, 2>(p);
+  std::cout << "  [" << backend << ", N=" << p.count << "] after particle_pass_dp_gk: plastic in "
+            << 100.0 * coverage.plastic_fraction << " %, active flaws in "
+            << 100.0 * coverage.active_flaw_fraction << " % of the particles\n";
+
+  restore_state();
+  const auto& moduli = setup.config.material.elastic;
+  const double p_wave_modulus = moduli.bulk_Pa + 4.0 * moduli.shear_Pa / 3.0;
+  with_kernel<2>(numerics.kernel, [&](auto kernel) {
+    // The pass as the solver runs it: pack the per-particle factors, then the pair loop.
+    const double s = median_seconds(plan, nothing_to_prepare, [&] {
+      prepare_pair_terms<ExecSpace, 2>(exec, p, p_wave_modulus);
+      compute_accelerations<ExecSpace, 2>(exec, p, nl, numerics, kernel);
+    });
+    out.push_back(context.record("pair_pass_2", s, pair_pass_2_bytes, true));
+  });
+
+  const double step_s = median_seconds(plan, restore_state, [&] { solver.step(); });
+  out.push_back(context.record("full_step_block_dp_gk", step_s, full_step_bytes, false));
+
+  for (auto& m : out) {
+    m.share_of_step = m.seconds / step_s;
+    if (m.pair_interactions_per_s) m.ratio_to_gather_only = *m.pair_interactions_per_s / gather_pairs_per_s;
+  }
+  std::cout << "  [" << backend << ", N=" << p.count << "] memory per particle: "
+            << particle_bytes(p) / p.count << " B particle Views + "
+            << neighbor_list_bytes(solver.neighbors()) / p.count << " B neighbour list = "
+            << (particle_bytes(p) + neighbor_list_bytes(solver.neighbors())) / p.count << " B\n";
+  return out;
+}
+
+// A loading run of the flawed specimen: consecutive steps, platens moving, no resets.
+template <class ExecSpace>
+Measurement measure_specimen(const ExecSpace& exec, const std::string& backend,
+                             const SpecimenSetup& setup, const TimingPlan& plan) {
+  Solver<ExecSpace, 2> solver(setup.specimen.particles, setup.config);
+  const int builds_before = solver.neighbors().builds();
+  const long steps_before = solver.steps();
+  const double seconds = median_seconds(plan, nothing_to_prepare, [&] { solver.step(); });
+  const RecordContext context{backend, exec.concurrency(), solver.particles().count,
+                              static_cast<double>(solver.neighbors().list().total)};
+  // The platens move at least as far as any particle early in the run, so they bound the
+  // rebuild rate from below: one rebuild per (skin / 2) of platen travel.
+  const double platen_bound =
+      1000.0 * setup.platen_speed_m_s * solver.dt() / (0.5 * setup.config.skin_m);
+  std::cout << "  [" << backend << ", N=" << context.particles << "] specimen loading run: "
+            << solver.neighbors().builds() - builds_before << " neighbour rebuilds in "
+            << solver.steps() - steps_before
+            << " steps; from the platen speed and skin: " << platen_bound
+            << " rebuilds per 1000 steps\n";
+  return context.record("full_step_specimen", seconds, full_step_bytes, false);
+}
+
+int run(const Options& options) {
+  std::cout << "sphfrac-bench: Kokkos " << KOKKOS_VERSION << ", case " << options.case_path << "\n";
+  std::vector<Measurement> all;
+  print_table_header(std::cout);
+  for (const auto& backend : options.backends) {
+    with_backend(backend, [&](auto exec) {
+      all.push_back(measure_stream_triad(exec, backend, options));
+      print_table_row(std::cout, all.back());
+    });
+  }
+  for (const long size : options.sizes) {
+    const BlockSetup block = make_loaded_block(options.case_path, size);
+    const SpecimenSetup specimen = make_flawed_specimen(options.case_path, size);
+    for (const auto& backend : options.backends) {
+      with_backend(backend, [&](auto exec) {
+        auto group = measure_block(exec, backend, block, options.plan);
+        group.push_back(measure_specimen(exec, backend, specimen, options.plan));
+        for (const auto& m : group) print_table_row(std::cout, m);
+        all.insert(all.end(), group.begin(), group.end());
+      });
+    }
+  }
+  if (!options.json_path.empty()) {
+    write_json(options.json_path, all);
+    std::cout << "wrote " << all.size() << " records to " << options.json_path << "\n";
+  }
+  return 0;
+}
+
+}  // namespace sphfrac::bench
+
+int main(int argc, char** argv) {
+  Kokkos::ScopeGuard kokkos(argc, argv);  // takes --kokkos-threads=N and the other --kokkos-* out
+  CLI::App app{"sphfrac-bench: SPH stage and probe benchmarks (perf/README.md)"};
+  sphfrac::bench::Options options;
+  std::vector<double> sizes{1e4, 1e5, 1e6, 4e6};
+  options.backends = sphfrac::enabled_backends();
+  options.case_path = SPHFRAC_BENCH_DEFAULT_CASE;
+  options.stream_elements = 1L << 23;
+  bool quick = false;
+  app.add_option("--sizes", sizes, "particle counts, e.g. 10000,100000")->delimiter(',');
+  app.add_option("--backend", options.backends, "backends, e.g. serial,openmp (default: all in the build)")
+      ->delimiter(',');
+  app.add_option("--json", options.json_path, "write the records to this JSON file");
+  app.add_option("--case", options.case_path, "case file with the specimen and material");
+  app.add_option("--repeats", options.plan.min_repeats, "timed repeats at least (after warm-up)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--min-time", options.plan.min_seconds, "repeat until this many seconds are measured");
+  app.add_option("--stream-elements", options.stream_elements, "STREAM triad array length")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--quick", quick, "smoke test: small sizes, few repeats (< 30 s on 2 cores)");
+  CLI11_PARSE(app, argc, argv);
+
+  const bool sizes_given = app.count("--sizes") > 0;
+  if (quick) {
+    if (!sizes_given) sizes = {1e4, 2e4};
+    options.plan = {1, 3, 3, 0.0};
+    if (app.count("--stream-elements") == 0) options.stream_elements = 1L << 21;
+  }
+  for (const double s : sizes) {
+    if (!(s >= 64 && s <= 5e7)) {
+      std::cerr << "sphfrac-bench: size " << s << " is outside [64, 5e7]\n";
+      return 2;
+    }
+    options.sizes.push_back(std::lround(s));
+  }
+  try {
+    for (const auto& b : options.backends) sphfrac::with_backend(b, [](auto) {});
+    return sphfrac::bench::run(options);
+  } catch (const std::exception& e) {
+    std::cerr << "sphfrac-bench: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# Runs sphfrac-bench on every backend this machine offers (Serial, OpenMP with 1 thread and
+# with all cores, CUDA when build/cuda exists and nvidia-smi sees a GPU) and writes
+# perf/RESULTS.md with side-by-side tables plus PNG plots in perf/plots/.
+#   SIZES=10000,100000,1000000   particle counts (the default)
+#   BENCH_ARGS="--repeats 7"      extra sphfrac-bench arguments for every run
+# Raw JSON and logs go to perf/results/. See perf/README.md.
+set -euo pipefail
+
+perf_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(dirname "$perf_dir")"
+sizes="${SIZES:-10000,100000,1000000}"
+cores="$(nproc)"
+results="$perf_dir/results"
+python=/usr/bin/python3  # the system interpreter has matplotlib; a pyenv python3 may not
+# On a shared machine pinned threads cannot move away from other work; override to pin.
+export OMP_PROC_BIND="${OMP_PROC_BIND:-false}"
+read -r -a extra_args <<< "${BENCH_ARGS:-}"
+
+cd "$root"
+build_preset() {
+  local preset="$1"
+  [[ -f "build/$preset/CMakeCache.txt" ]] || cmake --preset "$preset"
+  cmake --build --preset "$preset" --target sphfrac-bench
+}
+build_preset openmp
+has_cuda=false
+if [[ -d build/cuda ]] && command -v nvidia-smi > /dev/null && nvidia-smi -L > /dev/null 2>&1; then
+  build_preset cuda
+  has_cuda=true
+fi
+
+rm -rf "$results"
+mkdir -p "$results"
+load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
+run_bench() {  # label binary backend [kokkos arguments]
+  local label="$1" binary="$2" backend="$3"
+  shift 3
+  echo "== $label"
+  "$binary" --backend "$backend" --sizes "$sizes" --json "$results/$label.json" \
+    "${extra_args[@]}" "$@" | tee "$results/$label.log"
+}
+run_bench serial build/openmp/bin/sphfrac-bench serial
+run_bench openmp-1 build/openmp/bin/sphfrac-bench openmp --kokkos-threads=1
+if (( cores > 1 )); then
+  run_bench "openmp-$cores" build/openmp/bin/sphfrac-bench openmp --kokkos-threads="$cores"
+fi
+if $has_cuda; then
+  run_bench cuda build/cuda/bin/sphfrac-bench cuda
+fi
+load_after="$(cut -d' ' -f1-3 /proc/loadavg)"
+
+cpu="$(lscpu | sed -n 's/^Model name: *//p' | head -1)"
+gpu="none"
+$has_cuda && gpu="$(nvidia-smi -L | head -1)"
+busy_note="Machine load stayed below the core count"
+if awk -v load="${load_after%% *}" -v cores="$cores" 'BEGIN { exit !(load > cores) }'; then
+  busy_note="WARNING: load average above $cores cores: other work shared the CPUs, so multi-thread runs wait at every barrier and their numbers (and ratios) understate the hardware"
+fi
+"$python" "$perf_dir/plot_bench.py" --markdown "$perf_dir/RESULTS.md" --plots "$perf_dir/plots" \
+  --note "Date: $(date -u '+%Y-%m-%d %H:%M UTC'); git $(git rev-parse --short HEAD 2>/dev/null || echo unknown) (plus uncommitted changes, if any)" \
+  --note "CPU: $cpu, $cores cores; GPU: $gpu; OMP_PROC_BIND=$OMP_PROC_BIND" \
+  --note "Sizes: $sizes; load average (1, 5, 15 min) before: $load_before, after: $load_after" \
+  --note "$busy_note" \
+  --note "Raw data: perf/results/*.json and *.log (also the rebuild counts and memory per particle)" \
+  "$results"/*.json
+echo "wrote $perf_dir/RESULTS.md and $perf_dir/plots/"
