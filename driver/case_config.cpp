@@ -543,6 +543,7 @@ LoadingConfig read_loading(const toml::table& table, const MaterialConfig& mater
   l.contact = reader.choice("contact", l.contact, kContacts);
   l.platen_rows =
       static_cast<int>(reader.integer("platen_rows", l.platen_rows, IntegerRange{3, 100}));
+  l.ramp_time_s = reader.number("ramp_time_s", l.ramp_time_s, Range::closed(0.0, 1.0));
   reader.finish();
 
   const double poisson = material.poisson_ratio;

@@ -91,6 +91,7 @@ struct LoadingConfig {
   double platen_speed_m_s = 0.05;  // each platen, towards the specimen
   Contact contact = Contact::frictionless;
   int platen_rows = 3;
+  double ramp_time_s = 1.5e-4;  // platen speed rises linearly from 0 over this time
 };
 
 // At least one stop criterion holds a value; the run stops at the first one met.

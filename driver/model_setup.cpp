@@ -59,6 +59,7 @@ SolverConfig make_solver_config(const CaseConfig& config, const Specimen& specim
   c.contact = config.loading.contact == LoadingConfig::Contact::bonded ? Contact::bonded
                                                                        : Contact::frictionless;
   c.cuts = specimen.cuts;
+  c.platen_ramp_time_s = config.loading.ramp_time_s;
   return c;
 }
 

@@ -23,7 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 struct HistoryRow {
-  double time_s, axial_strain, axial_stress_Pa, platen_force_N, kinetic_energy_J;
+  double time_s, axial_strain, gauge_axial_strain, axial_stress_Pa, platen_force_N, kinetic_energy_J;
   double damaged_fraction, plastic_fraction, dt_s;
   long step;
 };
@@ -92,7 +92,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   double last_report = 0.0;
   for (;;) {
     if (solver.steps() % history_every == 0) {
-      const Diagnostics d = solver.diagnostics();
+      const Diagnostics d = solver.diagnostics(height / 6.0);
       if (d.first_nonfinite >= 0) {
         auto p = create_host_copy(solver.particles());
         const int i = d.first_nonfinite;
@@ -107,7 +107,8 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
       HistoryRow row;
       row.time_s = solver.time();
       row.step = solver.steps();
-      row.axial_strain = 2.0 * v_p * solver.time() / height;
+      row.axial_strain = 2.0 * v_p * solver.platen_travel_per_speed(solver.time()) / height;
+      row.gauge_axial_strain = d.gauge_strain();
       // Compression positive: the solid pushes the top platen up and the bottom one down.
       row.axial_stress_Pa = 0.5 * (d.top_platen_force - d.bottom_platen_force) / width;
       row.platen_force_N = d.top_platen_force * thickness;
@@ -159,29 +160,36 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   write_snapshot(options.output_dir + "/peak.h5", peak_state, model, 0.0, 0);
 
   std::ostringstream csv;
-  csv << "time_s,step,axial_strain,axial_stress_Pa,platen_force_N,kinetic_energy_J,damaged_fraction,"
-         "plastic_fraction,dt_s\n";
+  csv << "time_s,step,axial_strain,gauge_axial_strain,axial_stress_Pa,platen_force_N,kinetic_energy_J,"
+         "damaged_fraction,plastic_fraction,dt_s\n";
   for (const auto& r : history) {
     char line[512];
-    std::snprintf(line, sizeof line, "%.9e,%ld,%.9e,%.9e,%.9e,%.9e,%.6f,%.6f,%.6e\n", r.time_s, r.step,
-                  r.axial_strain, r.axial_stress_Pa, r.platen_force_N, r.kinetic_energy_J,
+    std::snprintf(line, sizeof line, "%.9e,%ld,%.9e,%.9e,%.9e,%.9e,%.9e,%.6f,%.6f,%.6e\n", r.time_s, r.step,
+                  r.axial_strain, r.gauge_axial_strain, r.axial_stress_Pa, r.platen_force_N, r.kinetic_energy_J,
                   r.damaged_fraction, r.plastic_fraction, r.dt_s);
     csv << line;
   }
   write_text_atomically(options.output_dir + "/history.csv", csv.str());
 
-  // Secant modulus between 10% and 50% of the peak on the rising branch.
-  double modulus = NAN;
-  {
-    const HistoryRow *lo = nullptr, *hi = nullptr;
+  // Apparent modulus: least-squares slope of stress against strain over the rising branch
+  // between 10% and 50% of the peak (a fit, not a two-point secant, so residual stress-wave
+  // ringing averages out). The gauge strain is measured on the specimen's central third,
+  // as strain gauges would; the platen strain also holds the platen-contact compliance.
+  auto modulus_from = [&](double HistoryRow::*strain) {
+    double n = 0, se = 0, ss = 0, see = 0, ses = 0;
     for (const auto& r : history) {
       if (r.axial_strain > strain_at_peak) break;
-      if (!lo && r.axial_stress_Pa >= 0.1 * peak_stress) lo = &r;
-      if (!hi && r.axial_stress_Pa >= 0.5 * peak_stress) hi = &r;
+      if (r.axial_stress_Pa < 0.1 * peak_stress || r.axial_stress_Pa > 0.5 * peak_stress) continue;
+      n += 1;
+      se += r.*strain;
+      ss += r.axial_stress_Pa;
+      see += r.*strain * r.*strain;
+      ses += r.*strain * r.axial_stress_Pa;
     }
-    if (lo && hi && hi->axial_strain > lo->axial_strain)
-      modulus = (hi->axial_stress_Pa - lo->axial_stress_Pa) / (hi->axial_strain - lo->axial_strain);
-  }
+    return n >= 3 && n * see - se * se > 0.0 ? (n * ses - se * ss) / (n * see - se * se) : NAN;
+  };
+  const double modulus = modulus_from(&HistoryRow::gauge_axial_strain);
+  const double platen_modulus = modulus_from(&HistoryRow::axial_strain);
   copy_state(host);
   const CrackSet cracks = find_cracks(host, specimen, config.specimen.particle_spacing_m,
                                       [&](double t) { return stress_at_time(history, t); });
@@ -203,6 +211,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
       {"peak_axial_stress_Pa", json_number(peak_stress)},
       {"strain_at_peak", json_number(strain_at_peak)},
       {"apparent_modulus_Pa", json_number(modulus)},
+      {"apparent_modulus_platen_Pa", json_number(platen_modulus)},
       {"first_tensile_crack", crack_json(cracks.tensile.empty() ? nullptr : &cracks.tensile.front())},
       {"first_shear_crack", crack_json(cracks.shear.empty() ? nullptr : &cracks.shear.front())},
       {"cracks", json_object({{"tensile", std::to_string(tensile)},

@@ -21,6 +21,7 @@ struct SolverConfig {
   double skin_m = 0.0;          // Verlet skin; 0 rebuilds every time anything moves
   double fixed_dt_s = 0.0;      // > 0: constant time step instead of the CFL bound (R46)
   Contact contact = Contact::frictionless;  // platen contact, if there are boundary particles
+  double platen_ramp_time_s = 0.0;  // platen speed rises linearly from 0 over this time
   CrackMarks crack_marks;
   std::vector<Segment> cuts;    // segments no pair may cross (2-D)
 };
@@ -41,6 +42,7 @@ class Solver {
     builder_.build(particles_);
     particles_ = reordered<ExecSpace, Dim>(particles_, builder_.cell_order());
     builder_.build(particles_);
+    Kokkos::deep_copy(exec_, particles_.x_initial, particles_.x);
     update_stresses(0.0);
     compute_forces();
     dt_ = next_dt(step_limits<ExecSpace, Dim>(exec_, particles_, builder_.positions_at_build(),
@@ -67,9 +69,17 @@ class Solver {
     dt_ = next_dt(limits);
   }
 
-  // Reductions for the history: platen forces, energy, crack fractions (a host sync).
-  Diagnostics diagnostics() const {
-    return compute_diagnostics<ExecSpace, Dim>(exec_, particles_);
+  // Reductions for the history: platen forces, energy, crack fractions, strain gauge over
+  // |initial position along the loading axis| < gauge_half_length_m (a host sync).
+  Diagnostics diagnostics(double gauge_half_length_m = 0.0) const {
+    return compute_diagnostics<ExecSpace, Dim>(exec_, particles_, gauge_half_length_m);
+  }
+
+  // Platen displacement per unit prescribed speed up to time t (integral of the ramp).
+  double platen_travel_per_speed(double t) const {
+    const double ramp = config_.platen_ramp_time_s;
+    if (ramp <= 0.0) return t;
+    return t < ramp ? 0.5 * t * t / ramp : t - 0.5 * ramp;
   }
 
   const ParticlesT& particles() const { return particles_; }
@@ -89,13 +99,18 @@ class Solver {
   }
   void update_stresses(double dt) {
     update_particles<ExecSpace, Dim>(exec_, particles_, config_.material, config_.numerics, dt);
-    update_platen_particles<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.contact);
+    update_platen_particles<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.contact,
+                                            platen_speed_scale(time_ + dt));
   }
   void compute_forces() {
     prepare_pair_terms<ExecSpace, Dim>(exec_, particles_, p_wave_modulus_);
     with_kernel<Dim>(config_.numerics.kernel, [&](auto kernel) {
       compute_accelerations<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.numerics, kernel);
     });
+  }
+  double platen_speed_scale(double t) const {
+    const double ramp = config_.platen_ramp_time_s;
+    return ramp > 0.0 && t < ramp ? t / ramp : 1.0;
   }
   double next_dt(const StepLimits& limits) const {
     return config_.fixed_dt_s > 0.0 ? config_.fixed_dt_s : limits.dt_max;

@@ -47,3 +47,30 @@ add_executable(test_driver ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_case_config.c
 target_link_libraries(test_driver PRIVATE sphfrac_case GTest::gtest_main sphfrac_warnings)
 target_compile_definitions(test_driver PRIVATE SPHFRAC_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 gtest_discover_tests(test_driver DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# Validation against the gypsum experiments (physics.md checks 2, 9, 10) at a coarse CI
+# resolution. The criteria asserted here pass; tests/validation/REPORT.md lists all of
+# them, failures included.
+add_test(NAME validation.gypsum_single_flaw
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/validate.py
+                 --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation
+                 --assert check2_apparent_modulus
+                 --assert check9_intact_peak_between_yield_and_limit
+                 --assert check9_half_platen_speed_moves_peak_below_5pct
+                 --assert check10a_beta30_first_tensile_crack_at_a_tip
+                 --assert check10a_beta45_first_tensile_crack_at_a_tip
+                 --assert check10a_beta60_first_tensile_crack_at_a_tip
+                 --assert check10b_beta30_both_tips_point_symmetric
+                 --assert check10b_beta45_both_tips_point_symmetric
+                 --assert check10b_beta60_both_tips_point_symmetric
+                 --assert check10d_beta30_wings_turn_vertical
+                 --assert check10d_beta45_wings_turn_vertical
+                 --assert check10d_beta60_wings_turn_vertical
+                 --assert check10e_beta30_wings_before_shear_and_peak
+                 --assert check10e_beta45_wings_before_shear_and_peak
+                 --assert check10e_beta60_wings_before_shear_and_peak
+                 --assert check10_control_beta0_first_damage_mid_flaw
+                 --assert check10_control_beta90_no_tip_damage_before_90pct_peak
+                 --assert check10_control_peak90_above_peak45)
+set_tests_properties(validation.gypsum_single_flaw PROPERTIES LABELS validation TIMEOUT 1200
+                     ENVIRONMENT "OMP_PROC_BIND=false")

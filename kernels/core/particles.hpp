@@ -33,6 +33,7 @@ struct Particles {
   view<int*> id;             // identity: survives reordering, keys random flaws
   view<int*> kind;           // ParticleKind
   view<double* [Dim]> x;     // position, m
+  view<double* [Dim]> x_initial;  // position at the start of the run, m (strain gauge)
   view<double* [Dim]> v;     // velocity, m/s
   view<double* [Dim]> a;     // acceleration, m/s^2
   view<double*> v_prescribed;  // boundary particles: normal (loading-axis) velocity, m/s
@@ -60,6 +61,7 @@ struct Particles {
     id = view<int*>("id", n);
     kind = view<int*>("kind", n);
     x = view<double* [Dim]>("x", n);
+    x_initial = view<double* [Dim]>("x_initial", n);
     v = view<double* [Dim]>("v", n);
     a = view<double* [Dim]>("a", n);
     v_prescribed = view<double*>("v_prescribed", n);
@@ -86,7 +88,7 @@ struct Particles {
   // sets (copies, permutations, comparisons).
   template <class Other, class F>
   void for_each_field_with(Other& o, F&& f) {
-    f(id, o.id); f(kind, o.kind); f(x, o.x); f(v, o.v); f(a, o.a); f(v_prescribed, o.v_prescribed);
+    f(id, o.id); f(kind, o.kind); f(x, o.x); f(x_initial, o.x_initial); f(v, o.v); f(a, o.a); f(v_prescribed, o.v_prescribed);
     f(mass, o.mass);
     f(rho, o.rho); f(drho, o.drho); f(h, o.h); f(grad_v, o.grad_v); f(stress, o.stress);
     f(stress_damaged, o.stress_damaged); f(art_stress, o.art_stress); f(pair_terms, o.pair_terms);

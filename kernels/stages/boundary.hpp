@@ -11,12 +11,13 @@ namespace sphfrac {
 
 enum class Contact { frictionless, bonded };
 
-// Each boundary particle moves along the loading axis at p.v_prescribed.
+// Each boundary particle moves along the loading axis at speed_scale * p.v_prescribed
+// (speed_scale ramps the loading up from rest).
 template <class ExecSpace, int Dim>
 void update_platen_particles(const ExecSpace& exec,
                              const Particles<typename ExecSpace::memory_space, Dim>& p,
                              const NeighborList<typename ExecSpace::memory_space>& nl,
-                             Contact contact) {
+                             Contact contact, double speed_scale) {
   constexpr int normal = Dim - 1;  // loading axis: y in 2-D, z in 3-D
   const bool frictionless = contact == Contact::frictionless;
   Kokkos::parallel_for(
@@ -36,7 +37,7 @@ void update_platen_particles(const ExecSpace& exec,
           }
         }
         for (int d = 0; d < Dim; ++d) p.v(i, d) = 0.0;
-        p.v(i, normal) = p.v_prescribed(i);
+        p.v(i, normal) = speed_scale * p.v_prescribed(i);
         Sym3 s;  // no solid within reach: a stress-free platen particle
         if (nearest >= 0) {
           s = load_sym<Dim>(p.stress_damaged, nearest);

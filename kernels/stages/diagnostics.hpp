@@ -13,6 +13,15 @@ struct Diagnostics {
   int cracked = 0;        // tensile cracks: D >= the mark
   int plastic = 0;        // kappa^p > 0
   int first_nonfinite = -1;  // a solid particle with a NaN/Inf field, or -1
+  // Strain gauge: sums for the least-squares slope of loading-axis displacement against
+  // initial position, over solid particles within the gauge length about the centre.
+  double gauge_n = 0.0, gauge_y = 0.0, gauge_yy = 0.0, gauge_u = 0.0, gauge_yu = 0.0;
+
+  // Axial strain over the gauge (compression positive); 0 without gauge particles.
+  KOKKOS_INLINE_FUNCTION double gauge_strain() const {
+    const double det = gauge_n * gauge_yy - gauge_y * gauge_y;
+    return det > 0.0 ? (gauge_y * gauge_u - gauge_n * gauge_yu) / det : 0.0;
+  }
 };
 
 // Crack-map thresholds (physics.md 2.13).
@@ -45,6 +54,7 @@ template <class ExecSpace, int Dim>
 struct DiagnosticsReduction {
   using value_type = Diagnostics;
   Particles<typename ExecSpace::memory_space, Dim> p;
+  double gauge_half_length;  // m, along the loading axis about 0
 
   KOKKOS_INLINE_FUNCTION void init(value_type& v) const { v = Diagnostics{}; }
   KOKKOS_INLINE_FUNCTION static void merge(value_type& dst, const value_type& src) {
@@ -54,6 +64,11 @@ struct DiagnosticsReduction {
     dst.solids += src.solids;
     dst.cracked += src.cracked;
     dst.plastic += src.plastic;
+    dst.gauge_n += src.gauge_n;
+    dst.gauge_y += src.gauge_y;
+    dst.gauge_yy += src.gauge_yy;
+    dst.gauge_u += src.gauge_u;
+    dst.gauge_yu += src.gauge_yu;
     if (src.first_nonfinite >= 0 && (dst.first_nonfinite < 0 || src.first_nonfinite < dst.first_nonfinite))
       dst.first_nonfinite = src.first_nonfinite;
   }
@@ -85,16 +100,26 @@ struct DiagnosticsReduction {
     v.solids += 1;
     if (p.tensile_crack_time(i) > 0.0) v.cracked += 1;
     if (p.plastic_multiplier(i) > 0.0) v.plastic += 1;
+    const double y0 = p.x_initial(i, normal);
+    if (y0 > -gauge_half_length && y0 < gauge_half_length) {
+      const double u = p.x(i, normal) - y0;
+      v.gauge_n += 1.0;
+      v.gauge_y += y0;
+      v.gauge_yy += y0 * y0;
+      v.gauge_u += u;
+      v.gauge_yu += y0 * u;
+    }
     if (!finite && (v.first_nonfinite < 0 || i < v.first_nonfinite)) v.first_nonfinite = i;
   }
 };
 
 template <class ExecSpace, int Dim>
 Diagnostics compute_diagnostics(const ExecSpace& exec,
-                                const Particles<typename ExecSpace::memory_space, Dim>& p) {
+                                const Particles<typename ExecSpace::memory_space, Dim>& p,
+                                double gauge_half_length_m) {
   Diagnostics d;
   Kokkos::parallel_reduce("sphfrac::diagnostics", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
-                          DiagnosticsReduction<ExecSpace, Dim>{p}, d);
+                          DiagnosticsReduction<ExecSpace, Dim>{p, gauge_half_length_m}, d);
   return d;
 }
 

@@ -1,0 +1,187 @@
+#!/usr/bin/env python3
+"""Validation against physics.md section 5 (checks 2, 9, 10): runs the shipped gypsum
+cases at a coarse CI resolution and evaluates every criterion over three Weibull seeds.
+
+  validate.py --sphfrac BIN --out DIR [--spacing M] [--assert NAME ...]
+
+Writes DIR/validation.json (every criterion: value, expectation, pass/fail per seed).
+Exits non-zero if a criterion named with --assert fails (CI asserts those; the rest are
+reported in tests/validation/REPORT.md, failures included)."""
+import argparse
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+
+CASES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases")
+SEEDS = (1, 2, 3)
+SIGMA_Y = 26.59e6    # DP yield onset, plane-strain uniaxial (physics.md 3.3, phi = 30 deg)
+SIGMA_LIM = 34.49e6  # DP limit
+E_PLANE_STRAIN = 5.96e9 / (1.0 - 0.2 ** 2)
+
+
+def run(binary, case, outdir, overrides):
+    cmd = [binary, "run", os.path.join(CASES, case + ".toml"), "-o", outdir, "--force", "--no-plots"]
+    for o in overrides:
+        cmd += ["--set", o]
+    result = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if result.returncode != 0:
+        sys.exit(f"validate: {' '.join(cmd)} failed:\n{result.stdout}")
+    return load(outdir)
+
+
+def load(outdir):
+    with open(os.path.join(outdir, "summary.json")) as f:
+        summary = json.load(f)
+    with open(os.path.join(outdir, "cracks.json")) as f:
+        cracks = json.load(f)
+    with open(os.path.join(outdir, "history.csv")) as f:
+        history = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+    return {"summary": summary, "cracks": cracks, "history": history, "dir": outdir}
+
+
+def tensile_cracks(r):
+    return [c for c in r["cracks"] if c["type"] in ("tensile", "mixed")]
+
+
+def first_tip_cracks(r, reach):
+    """Earliest tensile crack starting within `reach` of each flaw tip."""
+    first = {}
+    for c in tensile_cracks(r):
+        tip = c["nearest_flaw_tip"]
+        if tip is not None and c["nearest_flaw_tip_distance_m"] <= reach and tip not in first:
+            first[tip] = c
+    return first
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--sphfrac", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--spacing", type=float, default=2e-3)
+    ap.add_argument("--platen-speed", type=float, default=0.5)
+    ap.add_argument("--assert", dest="asserted", action="append", default=[])
+    args = ap.parse_args()
+    dp = args.spacing
+    h = 1.3 * dp
+    base = [f"specimen.particle_spacing_m={dp}", "run.target_axial_strain=0.008",
+            "output.history_every_steps=20"]
+    checks = []
+
+    def check(name, values, passed, expectation, seeds_needed=None):
+        """values/passed: one entry per seed (or a single one)."""
+        n_pass = sum(1 for p in passed if p)
+        ok = n_pass >= (seeds_needed or len(passed))
+        checks.append({"name": name, "expectation": expectation, "values": values,
+                       "passed_per_run": passed, "pass": ok})
+
+    # Check 2 and 9: intact specimen.
+    speed = args.platen_speed
+    intact = run(args.sphfrac, "gypsum_intact", os.path.join(args.out, "intact"),
+                 base + [f"loading.platen_speed_m_s={speed}"])
+    intact_slow = run(args.sphfrac, "gypsum_intact", os.path.join(args.out, "intact_half_speed"),
+                      base + [f"loading.platen_speed_m_s={speed / 2}"])
+    modulus = intact["summary"]["apparent_modulus_Pa"]
+    check("check2_apparent_modulus", [modulus], [abs(modulus / E_PLANE_STRAIN - 1) <= 0.05],
+          "E_app = E/(1-nu^2) = 6.21 GPa +-5% (frictionless platens)")
+    peak = intact["summary"]["peak_axial_stress_Pa"]
+    check("check9_intact_peak_between_yield_and_limit", [peak], [SIGMA_Y <= peak <= SIGMA_LIM],
+          "26.6 MPa <= peak <= 34.5 MPa")
+    slow_peak = intact_slow["summary"]["peak_axial_stress_Pa"]
+    check("check9_half_platen_speed_moves_peak_below_5pct", [slow_peak / peak],
+          [abs(slow_peak / peak - 1) < 0.05], "|peak(v/2)/peak(v) - 1| < 5%")
+
+    # Check 10: wing cracks at 30, 45, 60 deg; controls at 0 and 90 deg.
+    runs = {}
+    for beta in (0, 30, 45, 60, 90):
+        runs[beta] = [run(args.sphfrac, f"wong_flaw_{beta}", os.path.join(args.out, f"beta{beta}_seed{s}"),
+                          base + [f"loading.platen_speed_m_s={speed}", f"material.seed={s}"])
+                      for s in SEEDS]
+    aperture = 1.3e-3
+    reach = max(2 * h, aperture)
+    for beta in (30, 45, 60):
+        vals_a, pass_a, vals_b, pass_b, vals_c, pass_c, vals_d, pass_d, vals_e, pass_e = ([] for _ in range(10))
+        for r in runs[beta]:
+            cracks = tensile_cracks(r)
+            first = cracks[0] if cracks else None
+            d = first["nearest_flaw_tip_distance_m"] if first else math.inf
+            vals_a.append(d)
+            pass_a.append(d <= reach)
+            tips = first_tip_cracks(r, reach)
+            if len(tips) == 2:
+                a, b = tips[0], tips[1]
+                mismatch = math.hypot(a["x_m"] + b["x_m"], a["y_m"] + b["y_m"])  # flaw centred at 0
+            else:
+                mismatch = math.inf
+            vals_b.append(mismatch)
+            pass_b.append(mismatch <= max(2e-3, dp))
+            kink = [c["angle_near_initiation_from_flaw_deg"] for c in tips.values()]
+            kink = [k for k in kink if k is not None]
+            vals_c.append(kink)
+            pass_c.append(bool(kink) and all(45 <= k <= 95 for k in kink))
+            long_wings = [c for c in tips.values() if c["length_m"] >= 12.7e-3]
+            wing_dir = [c["angle_overall_from_vertical_deg"] for c in long_wings]
+            vals_d.append(wing_dir)
+            pass_d.append(bool(wing_dir) and all(w is not None and w <= 15 for w in wing_dir))
+            shear = [c for c in r["cracks"] if c["type"] == "shear"]
+            wing_stress = min((c["axial_stress_at_initiation_Pa"] for c in tips.values()), default=math.inf)
+            shear_stress = shear[0]["axial_stress_at_initiation_Pa"] if shear else math.inf
+            vals_e.append([wing_stress, shear_stress, r["summary"]["peak_axial_stress_Pa"]])
+            pass_e.append(wing_stress < shear_stress and wing_stress < r["summary"]["peak_axial_stress_Pa"])
+        check(f"check10a_beta{beta}_first_tensile_crack_at_a_tip", vals_a, pass_a,
+              f"distance to nearest tip <= max(2h, w) = {reach * 1e3:.2f} mm", 2)
+        check(f"check10b_beta{beta}_both_tips_point_symmetric", vals_b, pass_b,
+              "both tips crack; mirrored initiation points within max(2 mm, dp)", 2)
+        check(f"check10c_beta{beta}_kink_angle", vals_c, pass_c,
+              "initial kink 70 +- 25 deg from the flaw plane (line fit near initiation)", 2)
+        check(f"check10d_beta{beta}_wings_turn_vertical", vals_d, pass_d,
+              "wings longer than 12.7 mm within 15 deg of vertical", 2)
+        check(f"check10e_beta{beta}_wings_before_shear_and_peak", vals_e, pass_e,
+              "wing initiation stress < first shear crack stress and < peak", 2)
+
+    # Controls.
+    vals, passed = [], []
+    for r in runs[0]:
+        cracks = tensile_cracks(r)
+        first = cracks[0] if cracks else None
+        # Central third of a horizontal 12.7 mm flaw: |x| <= 2.12 mm.
+        x = abs(first["x_m"]) if first else math.inf
+        vals.append(x)
+        passed.append(x <= 12.7e-3 / 6 + dp / 2)
+    check("check10_control_beta0_first_damage_mid_flaw", vals, passed,
+          "first tensile crack within the central third of the flaw faces", 2)
+    vals, passed = [], []
+    for r in runs[90]:
+        peak90 = r["summary"]["peak_axial_stress_Pa"]
+        tip_cracks = [c for c in tensile_cracks(r)
+                      if c["nearest_flaw_tip_distance_m"] <= reach and c["axial_stress_at_initiation_Pa"] < 0.9 * peak90]
+        vals.append(len(tip_cracks))
+        passed.append(not tip_cracks)
+    check("check10_control_beta90_no_tip_damage_before_90pct_peak", vals, passed,
+          "no tensile crack within max(2h, w) of a tip before 90% of peak", 2)
+    p90 = [r["summary"]["peak_axial_stress_Pa"] for r in runs[90]]
+    p45 = [r["summary"]["peak_axial_stress_Pa"] for r in runs[45]]
+    check("check10_control_peak90_above_peak45", [p90, p45], [a > b for a, b in zip(p90, p45)],
+          "sigma_peak(90 deg) > sigma_peak(45 deg)", 2)
+
+    result = {"spacing_m": dp, "platen_speed_m_s": speed, "seeds": SEEDS, "checks": checks}
+    with open(os.path.join(args.out, "validation.json"), "w") as f:
+        json.dump(result, f, indent=1)
+    failed = []
+    for c in checks:
+        mark = "PASS" if c["pass"] else "FAIL"
+        asserted = " (asserted)" if c["name"] in args.asserted else ""
+        print(f"{mark}  {c['name']}{asserted}: {c['values']}  [{c['expectation']}]")
+        if c["name"] in args.asserted and not c["pass"]:
+            failed.append(c["name"])
+    unknown = set(args.asserted) - {c["name"] for c in checks}
+    if unknown:
+        sys.exit(f"validate: unknown check names {sorted(unknown)}")
+    if failed:
+        sys.exit(f"validate: asserted checks failed: {failed}")
+
+
+if __name__ == "__main__":
+    main()
