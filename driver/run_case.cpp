@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -22,6 +23,10 @@ namespace sphfrac {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Set by SIGINT/SIGTERM; the loop stops at the next step and writes complete outputs.
+volatile std::sig_atomic_t interrupt_signal = 0;
+extern "C" void on_interrupt(int signal) { interrupt_signal = signal; }
 struct HistoryRow {
   double time_s, axial_strain, gauge_axial_strain, axial_stress_Pa, platen_force_N, kinetic_energy_J;
   double damaged_fraction, plastic_fraction, dt_s;
@@ -63,6 +68,8 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   const double width = specimen.loaded_width_m, height = specimen.loaded_height_m;
   const double thickness = config.specimen.thickness_m, v_p = config.loading.platen_speed_m_s;
   const bool terminal = isatty(STDOUT_FILENO);
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
   std::cout << "sphfrac: case " << config.name << " on " << backend << " (" << ExecSpace().concurrency()
             << " threads): " << specimen.solids << " solid + "
             << specimen.particles.count - specimen.solids << " platen particles, " << flaws
@@ -93,17 +100,6 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   for (;;) {
     if (solver.steps() % history_every == 0) {
       const Diagnostics d = solver.diagnostics(height / 6.0);
-      if (d.first_nonfinite >= 0) {
-        auto p = create_host_copy(solver.particles());
-        const int i = d.first_nonfinite;
-        std::cerr << "sphfrac: numerical blow-up at step " << solver.steps() << ": particle id "
-                  << p.id(i) << " at (" << p.x(i, 0) << ", " << p.x(i, 1)
-                  << ") m has a non-finite position, velocity, density or stress\n";
-        write_snapshot(options.output_dir + "/blowup.h5", p, model, solver.time(), solver.steps());
-        exit_code = 3;
-        stop_reason = "numerical blow-up";
-        break;
-      }
       HistoryRow row;
       row.time_s = solver.time();
       row.step = solver.steps();
@@ -148,11 +144,26 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
       std::snprintf(name, sizeof name, "snapshot_%08ld.h5", solver.steps());
       snapshot(name);
     }
-    solver.step();
+    if (interrupt_signal != 0) {
+      stop_reason = std::string("interrupted by ") + (interrupt_signal == SIGINT ? "SIGINT" : "SIGTERM");
+      exit_code = 4;
+      break;
+    }
+    try {
+      solver.step();
+    } catch (const NumericalFault& fault) {
+      std::cerr << "sphfrac: " << fault.what() << "\n";
+      copy_state(host);
+      write_snapshot(options.output_dir + "/blowup.h5", host, model, solver.time(), solver.steps());
+      std::cerr << "sphfrac: state at the fault in " << options.output_dir << "/blowup.h5\n";
+      stop_reason = "numerical fault";
+      exit_code = 3;
+      break;
+    }
   }
   if (terminal) std::cout << "\n";
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  if (exit_code == 0) {
+  if (exit_code != 3) {  // after a fault, blowup.h5 holds the last state
     char name[64];
     std::snprintf(name, sizeof name, "snapshot_%08ld.h5", solver.steps());
     snapshot(name);
@@ -222,7 +233,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   std::cout << "sphfrac: " << stop_reason << " after " << steps << " steps, " << wall_s
             << " s; peak axial stress " << peak_stress / 1e6 << " MPa at strain " << strain_at_peak
             << "\nsphfrac: outputs in " << options.output_dir << "\n";
-  if (!options.plot_script.empty() && exit_code == 0) {
+  if (!options.plot_script.empty() && exit_code != 3) {
     const std::string cmd = "/usr/bin/python3 '" + options.plot_script + "' '" + options.output_dir + "'";
     if (std::system(cmd.c_str()) != 0)
       std::cout << "sphfrac: pictures not made (needs python3-h5py and python3-matplotlib)\n";

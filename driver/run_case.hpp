@@ -13,7 +13,8 @@ struct RunOptions {
   std::string plot_script;  // path of plot_results.py; empty: no pictures
 };
 
-// Exit codes: 0 done; 3 numerical blow-up (message names step, particle, field).
+// Exit codes: 0 done; 3 numerical fault (message names step, particle, field; blowup.h5);
+// 4 interrupted by SIGINT/SIGTERM (outputs complete up to the last step).
 int run_case(const CaseConfig& config, const RunOptions& options);
 
 }  // namespace sphfrac

@@ -1,5 +1,6 @@
 // sphfrac: command-line driver. `sphfrac info` describes the build; `sphfrac run CASE -o
-// OUTDIR` runs a case. Exit codes: 0 success, 2 bad input (nothing written), 3 blow-up.
+// OUTDIR` runs a case. Exit codes: 0 success, 1 I/O error, 2 bad input (nothing written),
+// 3 numerical fault, 4 interrupted (SIGINT/SIGTERM; outputs complete).
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 #include <filesystem>

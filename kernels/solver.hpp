@@ -2,6 +2,11 @@
 // The time stepper: owns the particles and the neighbour list of one backend and runs
 // the stages of one step in order (design.md 1). Physics lives in the stages and the
 // material laws; this class only sequences them.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/reorder.hpp"
@@ -26,6 +31,13 @@ struct SolverConfig {
   std::vector<Segment> cuts;    // segments no pair may cross (2-D)
 };
 
+// A numerical blow-up: names the step, the particle and the field that went wrong.
+struct NumericalFault : std::runtime_error {
+  long step;
+  int particle_id;
+  NumericalFault(const std::string& what, long step_, int id) : std::runtime_error(what), step(step_), particle_id(id) {}
+};
+
 template <class ExecSpace, int Dim>
 class Solver {
  public:
@@ -38,6 +50,7 @@ class Solver {
         builder_(initial.count, 2.0, config_.skin_m, cuts_to_device(config_.cuts)) {
     const auto& e = config_.material.elastic;
     p_wave_modulus_ = e.bulk_Pa + 4.0 * e.shear_Pa / 3.0;
+    config_.numerics.uniform_smoothing_length_m = uniform_smoothing_length(initial);
     // Put particles in cell order once, so neighbour loops touch nearby memory.
     builder_.build(particles_);
     particles_ = reordered<ExecSpace, Dim>(particles_, builder_.cell_order());
@@ -45,18 +58,28 @@ class Solver {
     Kokkos::deep_copy(exec_, particles_.x_initial, particles_.x);
     update_stresses(0.0);
     compute_forces();
+    bounds_ = domain_around(initial);
+    initial_max_neighbors_ = builder_.list().max_count;
     dt_ = next_dt(step_limits<ExecSpace, Dim>(exec_, particles_, builder_.positions_at_build(),
-                                              config_.numerics.cfl, p_wave_modulus_));
+                                              config_.numerics.cfl, p_wave_modulus_, bounds_, 0.0));
+    initial_dt_ = dt_;
   }
 
   // One kick-drift-kick step (R45).
   void step() {
     const double dt = dt_;
+    const StepLimits limits = step_limits<ExecSpace, Dim>(
+        exec_, particles_, builder_.positions_at_build(), config_.numerics.cfl, p_wave_modulus_, bounds_, dt);
+    if (limits.first_fault >= 0) fault(limits.first_fault, "");
     kick<ExecSpace, Dim>(exec_, particles_, 0.5 * dt);
     drift<ExecSpace, Dim>(exec_, particles_, dt);
-    const StepLimits limits = step_limits<ExecSpace, Dim>(
-        exec_, particles_, builder_.positions_at_build(), config_.numerics.cfl, p_wave_modulus_);
-    if (limits.max_displacement2 > builder_.rebuild_threshold_squared()) builder_.build(particles_);
+    if (limits.max_displacement2 > builder_.rebuild_threshold_squared()) {
+      builder_.build(particles_);
+      // Particles piling up (tensile instability, a collapsed crack face) before a crash.
+      if (builder_.list().max_count > 4 * initial_max_neighbors_)
+        fault(-1, "neighbour count " + std::to_string(builder_.list().max_count) + " beyond 4x the initial " +
+                      std::to_string(initial_max_neighbors_));
+    }
     with_kernel<Dim>(config_.numerics.kernel, [&](auto kernel) {
       compute_rates<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.numerics, kernel);
     });
@@ -67,6 +90,8 @@ class Solver {
     time_ += dt;
     ++steps_;
     dt_ = next_dt(limits);
+    if (!(dt_ > 1e-3 * initial_dt_))
+      fault(-1, "time step collapsed to " + std::to_string(dt_) + " s (initially " + std::to_string(initial_dt_) + " s)");
   }
 
   // Reductions for the history: platen forces, energy, crack fractions, strain gauge over
@@ -90,6 +115,65 @@ class Solver {
   long steps() const { return steps_; }
 
  private:
+  // Initial bounding box grown by its largest extent on every side.
+  static DomainBounds<Dim> domain_around(const Particles<Kokkos::HostSpace, Dim>& p) {
+    DomainBounds<Dim> b;
+    double extent = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      b.lo[d] = b.hi[d] = p.count ? p.x(0, d) : 0.0;
+      for (int i = 1; i < p.count; ++i) {
+        b.lo[d] = std::min(b.lo[d], p.x(i, d));
+        b.hi[d] = std::max(b.hi[d], p.x(i, d));
+      }
+      extent = std::max(extent, b.hi[d] - b.lo[d]);
+    }
+    for (int d = 0; d < Dim; ++d) {
+      b.lo[d] -= extent;
+      b.hi[d] += extent;
+    }
+    return b;
+  }
+
+  // Throws NumericalFault naming the particle (index i, or the fastest one if i < 0) and
+  // its first non-finite field, or `reason`. Only reached when the run is lost, so the
+  // host copy here costs nothing that matters.
+  [[noreturn]] void fault(int i, const std::string& reason) const {
+    const auto p = create_host_copy(particles_);
+    if (i < 0) {
+      i = 0;
+      for (int k = 1; k < p.count; ++k) {
+        double s = 0.0, best = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+          s += p.v(k, d) * p.v(k, d);
+          best += p.v(i, d) * p.v(i, d);
+        }
+        if (!(s <= best)) i = k;  // NaN speed wins
+      }
+    }
+    std::string field = reason;
+    auto check = [&](const char* name, double value) {
+      if (field.empty() && !std::isfinite(value)) field = std::string(name) + " is " + std::to_string(value);
+    };
+    for (int d = 0; d < Dim; ++d) check("position", p.x(i, d));
+    for (int d = 0; d < Dim; ++d) check("velocity", p.v(i, d));
+    check("density", p.rho(i));
+    for (int c = 0; c < ParticlesT::n_stress; ++c) check("stress", p.stress(i, c));
+    check("damage", p.damage_root(i));
+    check("plastic multiplier", p.plastic_multiplier(i));
+    if (field.empty()) field = "position left the domain (the initial box grown by its size on every side)";
+    std::ostringstream msg;
+    msg << "numerical fault at step " << steps_ << " (t = " << time_ << " s): particle id " << p.id(i) << " at (";
+    for (int d = 0; d < Dim; ++d) msg << (d ? ", " : "") << p.x(i, d);
+    msg << ") m: " << field;
+    throw NumericalFault(msg.str(), steps_, p.id(i));
+  }
+
+  // h if every particle has the same smoothing length, else 0.
+  static double uniform_smoothing_length(const Particles<Kokkos::HostSpace, Dim>& p) {
+    for (int i = 1; i < p.count; ++i)
+      if (p.h(i) != p.h(0)) return 0.0;
+    return p.count > 0 ? p.h(0) : 0.0;
+  }
   static Kokkos::View<Segment*, memory_space> cuts_to_device(const std::vector<Segment>& cuts) {
     Kokkos::View<Segment*, memory_space> d("solver::cuts", cuts.size());
     auto h = Kokkos::create_mirror_view(d);
@@ -121,6 +205,9 @@ class Solver {
   ParticlesT particles_;
   NeighborBuilder<ExecSpace, Dim> builder_;
   double p_wave_modulus_ = 0.0;
+  DomainBounds<Dim> bounds_{};
+  int initial_max_neighbors_ = 0;
+  double initial_dt_ = 0.0;
   double dt_ = 0.0;
   double time_ = 0.0;
   long steps_ = 0;

@@ -14,6 +14,7 @@ struct NeighborList {
   Kokkos::View<int*, MemorySpace> offsets;    // size n + 1
   Kokkos::View<int*, MemorySpace> neighbors;  // capacity >= offsets(n)
   int total = 0;
+  int max_count = 0;  // largest neighbour count of one particle
 
   KOKKOS_INLINE_FUNCTION int begin(int i) const { return offsets(i); }
   KOKKOS_INLINE_FUNCTION int end(int i) const { return offsets(i + 1); }
@@ -213,6 +214,11 @@ class NeighborBuilder {
         },
         total);
     list_.total = total;
+    int max_count = 0;
+    Kokkos::parallel_reduce(
+        "sphfrac::neighbors::max_count", Kokkos::RangePolicy<ExecSpace>(0, n),
+        KOKKOS_LAMBDA(int i, int& m) { m = counts(i) > m ? counts(i) : m; }, Kokkos::Max<int>(max_count));
+    list_.max_count = max_count;
     if (static_cast<int>(list_.neighbors.extent(0)) < total) {
       // Headroom so a slowly growing neighbour count does not reallocate at every rebuild.
       list_.neighbors = Kokkos::View<int*, memory_space>(

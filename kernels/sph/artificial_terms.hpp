@@ -34,9 +34,8 @@ KOKKOS_INLINE_FUNCTION Sym3 gray_artificial_stress(const Sym3& s, double rho, do
   return R;
 }
 
-// (R42) f_ab^n with f_ab = W(r_ab, h) / W(dp, h).
-KOKKOS_INLINE_FUNCTION double artificial_stress_factor(double w_r, double w_dp, int n) {
-  const double f = w_r / w_dp;
+// (R42) f_ab^n given f_ab = W(r_ab, h) / W(dp, h).
+KOKKOS_INLINE_FUNCTION double artificial_stress_factor(double f, int n) {
   double fn = 1.0;
   for (int k = 0; k < n; ++k) fn *= f;
   return fn;

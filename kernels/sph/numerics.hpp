@@ -19,6 +19,31 @@ struct SphNumerics {
   // with the momentum equation R44; with the correction alone an undamped elastic block
   // gains energy (measured: x43 over 10^4 steps without viscosity).
   bool gradient_correction = false;
+  // > 0: every particle has this smoothing length (the solver detects it), so pair loops
+  // skip h_ab = (h_a + h_b)/2 and its divisions. 0: per-pair h_ab.
+  double uniform_smoothing_length_m = 0.0;
+};
+
+// The smoothing length of a pair and what the pair loops derive from it.
+struct PairScale {
+  double h, inv_h, support2;  // h_ab, 1/h_ab, (support h_ab)^2
+};
+
+// Precomputed once per kernel launch when h is uniform; per pair otherwise.
+template <class Kernel>
+struct PairScaleSource {
+  PairScale uniform{0.0, 0.0, 0.0};
+  explicit PairScaleSource(double uniform_h) {
+    if (uniform_h > 0.0)
+      uniform = {uniform_h, 1.0 / uniform_h, Kernel::support * Kernel::support * uniform_h * uniform_h};
+  }
+  // Per-pair scale from the two smoothing lengths (callers use `uniform` when it is set,
+  // which also spares reading h).
+  KOKKOS_INLINE_FUNCTION PairScale operator()(double h_a_of_pair, double h_b_of_pair) const {
+    const double h = 0.5 * (h_a_of_pair + h_b_of_pair);
+    return {h, 1.0 / h, Kernel::support * Kernel::support * h * h};
+  }
+  KOKKOS_INLINE_FUNCTION bool is_uniform() const { return uniform.h > 0.0; }
 };
 
 }  // namespace sphfrac

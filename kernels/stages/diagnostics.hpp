@@ -12,7 +12,6 @@ struct Diagnostics {
   int solids = 0;
   int cracked = 0;        // tensile cracks: D >= the mark
   int plastic = 0;        // kappa^p > 0
-  int first_nonfinite = -1;  // a solid particle with a NaN/Inf field, or -1
   // Strain gauge: sums for the least-squares slope of loading-axis displacement against
   // initial position, over solid particles within the gauge length about the centre.
   double gauge_n = 0.0, gauge_y = 0.0, gauge_yy = 0.0, gauge_u = 0.0, gauge_yu = 0.0;
@@ -69,8 +68,6 @@ struct DiagnosticsReduction {
     dst.gauge_yy += src.gauge_yy;
     dst.gauge_u += src.gauge_u;
     dst.gauge_yu += src.gauge_yu;
-    if (src.first_nonfinite >= 0 && (dst.first_nonfinite < 0 || src.first_nonfinite < dst.first_nonfinite))
-      dst.first_nonfinite = src.first_nonfinite;
   }
   KOKKOS_INLINE_FUNCTION void join(value_type& dst, const value_type& src) const { merge(dst, src); }
 #if KOKKOS_VERSION < 40000
@@ -90,12 +87,7 @@ struct DiagnosticsReduction {
       return;
     }
     double speed2 = 0.0;
-    bool finite = isfinite_(p.rho(i));
-    for (int d = 0; d < Dim; ++d) {
-      speed2 += p.v(i, d) * p.v(i, d);
-      finite = finite && isfinite_(p.x(i, d)) && isfinite_(p.v(i, d));
-    }
-    for (int c = 0; c < static_cast<int>(p.stress.extent(1)); ++c) finite = finite && isfinite_(p.stress(i, c));
+    for (int d = 0; d < Dim; ++d) speed2 += p.v(i, d) * p.v(i, d);
     v.kinetic_energy += 0.5 * p.mass(i) * speed2;
     v.solids += 1;
     if (p.tensile_crack_time(i) > 0.0) v.cracked += 1;
@@ -109,7 +101,6 @@ struct DiagnosticsReduction {
       v.gauge_u += u;
       v.gauge_yu += y0 * u;
     }
-    if (!finite && (v.first_nonfinite < 0 || i < v.first_nonfinite)) v.first_nonfinite = i;
   }
 };
 

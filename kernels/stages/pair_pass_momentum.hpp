@@ -40,6 +40,9 @@ void compute_accelerations(const ExecSpace& exec,
   const int n_exp = num.art_stress_exponent;
   const bool art = num.art_stress_epsilon != 0.0;
   const auto terms = p.pair_terms;
+  const PairScaleSource<Kernel> scale_of(num.uniform_smoothing_length_m);
+  // f_ab = W(r)/W(dp) (R42): 1/W(dp) once per launch when h is uniform.
+  const double inv_w_dp_uniform = scale_of.is_uniform() ? 1.0 / Kernel::pair(dp, scale_of.uniform.inv_h).w : 0.0;
   Kokkos::parallel_for(
       "sphfrac::pair_pass_momentum", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
       KOKKOS_LAMBDA(int a) {
@@ -55,24 +58,28 @@ void compute_accelerations(const ExecSpace& exec,
             r2 += xab[d] * xab[d];
             v_dot_x += (p.v(a, d) - p.v(b, d)) * xab[d];
           }
-          const double h_ab = 0.5 * (p.h(a) + p.h(b));
-          if (r2 >= Kernel::support * Kernel::support * h_ab * h_ab || r2 == 0.0) continue;
-          const double inv_h = 1.0 / h_ab;
-          const KernelPair kp = Kernel::pair(sqrt_(r2), inv_h);
+          const PairScale scale = scale_of.is_uniform() ? scale_of.uniform : scale_of(p.h(a), p.h(b));
+          if (r2 >= scale.support2 || r2 == 0.0) continue;
+          const KernelPair kp = Kernel::pair(sqrt_(r2), scale.inv_h);
           const double pi_ab =
-              monaghan_viscosity(v_dot_x, r2, h_ab, 0.5 * (own[col_c] + terms(b, col_c)),
+              monaghan_viscosity(v_dot_x, r2, scale.h, 0.5 * (own[col_c] + terms(b, col_c)),
                                  0.5 * (own[col_rho] + terms(b, col_rho)), alpha, beta, eta2);
-          const double fn = art ? artificial_stress_factor(kp.w, Kernel::pair(dp, inv_h).w, n_exp) : 0.0;
+          double fn = 0.0;
+          if (art) {
+            const double inv_w_dp =
+                scale_of.is_uniform() ? inv_w_dp_uniform : 1.0 / Kernel::pair(dp, scale.inv_h).w;
+            fn = artificial_stress_factor(kp.w * inv_w_dp, n_exp);
+          }
           // (R44) sigma_a/rho_a^2 + sigma_b/rho_b^2 - Pi_ab I + f^n (R_a + R_b), dotted with
           // grad_a W_ab = x_ab (dW/dr)/r.
           double t[n_sym];
           for (int c = 0; c < n_sym; ++c)
             t[c] = own[c] + terms(b, c) + fn * (own[n_sym + c] + terms(b, n_sym + c));
-          const double scale = p.mass(b) * kp.grad_factor;
+          const double weight = p.mass(b) * kp.grad_factor;
           for (int al = 0; al < Dim; ++al) {
             double t_dot_x = -pi_ab * xab[al];
             for (int be = 0; be < Dim; ++be) t_dot_x += t[inplane_index<Dim>(al, be)] * xab[be];
-            acc[al] += scale * t_dot_x;
+            acc[al] += weight * t_dot_x;
           }
         }
         for (int d = 0; d < Dim; ++d) p.a(a, d) = acc[d];

@@ -47,6 +47,7 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
                    const NeighborList<typename ExecSpace::memory_space>& nl,
                    const SphNumerics& num, Kernel) {
   const bool correct = num.gradient_correction;
+  const PairScaleSource<Kernel> scale_of(num.uniform_smoothing_length_m);
   Kokkos::parallel_for(
       "sphfrac::pair_pass_rates", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
       KOKKOS_LAMBDA(int a) {
@@ -61,9 +62,9 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
             xab[d] = p.x(a, d) - p.x(b, d);
             r2 += xab[d] * xab[d];
           }
-          const double h_ab = 0.5 * (p.h(a) + p.h(b));
-          if (r2 >= Kernel::support * Kernel::support * h_ab * h_ab || r2 == 0.0) continue;
-          const double grad_factor = Kernel::pair(sqrt_(r2), 1.0 / h_ab).grad_factor;
+          const PairScale scale = scale_of.is_uniform() ? scale_of.uniform : scale_of(p.h(a), p.h(b));
+          if (r2 >= scale.support2 || r2 == 0.0) continue;
+          const double grad_factor = Kernel::pair(sqrt_(r2), scale.inv_h).grad_factor;
           const double volume_b = p.mass(b) / p.rho(b);
           double grad[Dim];
           for (int d = 0; d < Dim; ++d) grad[d] = xab[d] * grad_factor;
