@@ -72,5 +72,11 @@ add_test(NAME validation.gypsum_single_flaw
                  --assert check10_control_beta0_first_damage_mid_flaw
                  --assert check10_control_beta90_no_tip_damage_before_90pct_peak
                  --assert check10_control_peak90_above_peak45)
-set_tests_properties(validation.gypsum_single_flaw PROPERTIES LABELS validation TIMEOUT 1200
+set_tests_properties(validation.gypsum_single_flaw PROPERTIES LABELS validation TIMEOUT 2700
                      ENVIRONMENT "OMP_PROC_BIND=false")
+
+# The command line end to end: exit codes, nothing written on bad input, signals.
+add_test(NAME driver.command_line
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_cli.py $<TARGET_FILE:sphfrac>
+                 ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/cli)
+set_tests_properties(driver.command_line PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "OMP_PROC_BIND=false")

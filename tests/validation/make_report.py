@@ -1,16 +1,15 @@
 #!/usr/bin/env python3
-"""Regenerates tests/validation/REPORT.md from a validation run (validate.py's output
-folder) and makes the pictures it refers to.
+"""Regenerates tests/validation/REPORT.md and the pictures it refers to.
 
-  make_report.py VALIDATION_DIR [--fine FINE_DIR]
-
-FINE_DIR: an optional second validate.py run at a finer spacing / lower platen speed,
-for the convergence note."""
+  make_report.py --sphfrac BIN WORK_DIR    runs validate.py twice (the CI resolution, 2 mm,
+                                           three seeds; and 1 mm, one seed) into WORK_DIR
+  make_report.py WORK_DIR                  reuses WORK_DIR/coarse and WORK_DIR/fine"""
 import argparse
 import json
 import os
 import shutil
 import subprocess
+import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
@@ -34,17 +33,23 @@ def fmt_deg(v):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("validation_dir")
-    ap.add_argument("--fine")
+    ap.add_argument("work_dir")
+    ap.add_argument("--sphfrac")
     args = ap.parse_args()
+    args.validation_dir = os.path.join(args.work_dir, "coarse")
+    args.fine = os.path.join(args.work_dir, "fine")
+    if args.sphfrac:
+        validate = [sys.executable, os.path.join(HERE, "validate.py"), "--sphfrac", args.sphfrac]
+        subprocess.run(validate + ["--out", args.validation_dir], check=True)
+        subprocess.run(validate + ["--out", args.fine, "--spacing", "1e-3", "--seeds", "1"], check=True)
     with open(os.path.join(args.validation_dir, "validation.json")) as f:
         val = json.load(f)
     figures = os.path.join(HERE, "figures")
     os.makedirs(figures, exist_ok=True)
 
     lines = ["# Validation report: single-flaw gypsum specimens (physics.md §5, checks 2, 9, 10)", "",
-             "Regenerate with `tests/validation/validate.py --sphfrac build/openmp/bin/sphfrac --out OUT` "
-             "then `tests/validation/make_report.py OUT` (the `validation` ctest label runs the first step).", "",
+             "Regenerate with `tests/validation/make_report.py --sphfrac build/openmp/bin/sphfrac OUT` "
+             "(the `validation` ctest label runs the coarse half and asserts the criteria that pass).", "",
              f"Resolution: particle spacing {val['spacing_m'] * 1e3:.1f} mm, platen speed "
              f"{val['platen_speed_m_s']} m/s per platen, Weibull seeds {val['seeds']}; DP φ = 30°, UCS-calibrated "
              "cohesion 10.77 MPa, ψ = 0, Grady–Kipp m = 9, σ_t = 3.2 MPa, spectral-split coupling.", "",
@@ -76,7 +81,7 @@ def main():
     lines += ["", "Pictures (seed 1, end of run): " + ", ".join(
         f"[β = {b}° damage](figures/beta{b}_damage_final.png)" for b in (0, 30, 45, 60, 90)) + "; "
         "κᵖ maps and stress–strain curves beside them in `figures/`.", ""]
-    if args.fine:
+    if os.path.exists(os.path.join(args.fine, "validation.json")):
         with open(os.path.join(args.fine, "validation.json")) as f:
             fine = json.load(f)
         lines += ["## Convergence", "",

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Validation against physics.md section 5 (checks 2, 9, 10): runs the shipped gypsum
-cases at a coarse CI resolution and evaluates every criterion over three Weibull seeds.
+cases at a coarse CI resolution and evaluates every criterion over three Weibull seeds
+(a criterion on flaw angles passes if it holds for at least 2 of them).
 
-  validate.py --sphfrac BIN --out DIR [--spacing M] [--assert NAME ...]
+  validate.py --sphfrac BIN --out DIR [--spacing M] [--platen-speed V] [--seeds N] [--assert NAME ...]
 
 Writes DIR/validation.json (every criterion: value, expectation, pass/fail per seed).
 Exits non-zero if a criterion named with --assert fails (CI asserts those; the rest are
@@ -16,7 +17,6 @@ import subprocess
 import sys
 
 CASES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases")
-SEEDS = (1, 2, 3)
 SIGMA_Y = 26.59e6    # DP yield onset, plane-strain uniaxial (physics.md 3.3, phi = 30 deg)
 SIGMA_LIM = 34.49e6  # DP limit
 E_PLANE_STRAIN = 5.96e9 / (1.0 - 0.2 ** 2)
@@ -62,8 +62,10 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--spacing", type=float, default=2e-3)
     ap.add_argument("--platen-speed", type=float, default=0.5)
+    ap.add_argument("--seeds", type=int, default=3, help="Weibull seeds 1..N per flaw angle")
     ap.add_argument("--assert", dest="asserted", action="append", default=[])
     args = ap.parse_args()
+    seeds = tuple(range(1, args.seeds + 1))
     dp = args.spacing
     h = 1.3 * dp
     base = [f"specimen.particle_spacing_m={dp}", "run.target_axial_strain=0.008",
@@ -73,7 +75,7 @@ def main():
     def check(name, values, passed, expectation, seeds_needed=None):
         """values/passed: one entry per seed (or a single one)."""
         n_pass = sum(1 for p in passed if p)
-        ok = n_pass >= (seeds_needed or len(passed))
+        ok = n_pass >= min(seeds_needed or len(passed), len(passed))
         checks.append({"name": name, "expectation": expectation, "values": values,
                        "passed_per_run": passed, "pass": ok})
 
@@ -98,7 +100,7 @@ def main():
     for beta in (0, 30, 45, 60, 90):
         runs[beta] = [run(args.sphfrac, f"wong_flaw_{beta}", os.path.join(args.out, f"beta{beta}_seed{s}"),
                           base + [f"loading.platen_speed_m_s={speed}", f"material.seed={s}"])
-                      for s in SEEDS]
+                      for s in seeds]
     aperture = 1.3e-3
     reach = max(2 * h, aperture)
     for beta in (30, 45, 60):
@@ -166,7 +168,7 @@ def main():
     check("check10_control_peak90_above_peak45", [p90, p45], [a > b for a, b in zip(p90, p45)],
           "sigma_peak(90 deg) > sigma_peak(45 deg)", 2)
 
-    result = {"spacing_m": dp, "platen_speed_m_s": speed, "seeds": SEEDS, "checks": checks}
+    result = {"spacing_m": dp, "platen_speed_m_s": speed, "seeds": seeds, "checks": checks}
     with open(os.path.join(args.out, "validation.json"), "w") as f:
         json.dump(result, f, indent=1)
     failed = []

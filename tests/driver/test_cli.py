@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""The sphfrac command line end to end: bad input exits 2 and writes nothing, a non-empty
+output folder is refused, SIGTERM stops a run with exit code 4 and complete outputs, and
+a short run writes every output file.  Usage: test_cli.py SPHFRAC CASES_DIR WORK_DIR"""
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import h5py
+
+sphfrac, cases, work = sys.argv[1:4]
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+failures = []
+
+
+def expect(condition, message):
+    if not condition:
+        failures.append(message)
+        print("FAIL:", message)
+
+
+def run(*args, **kw):
+    return subprocess.run([sphfrac, *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, **kw)
+
+
+# Bad input: exit 2, one message naming the key, no output folder.
+for override, key in (("material.young_modulus_Pa=-1", "material.young_modulus_Pa"),
+                      ("material.poisson_ratio=0.5", "material.poisson_ratio"),
+                      ("sph.kernal=1", "sph.kernal"),
+                      ("flaws[0].center_x_m=0.05", "flaws[0]")):
+    out = os.path.join(work, "bad")
+    r = run("run", os.path.join(cases, "wong_flaw_45.toml"), "-o", out, "--set", override)
+    expect(r.returncode == 2, f"{override}: exit {r.returncode}, expected 2")
+    expect(key in r.stdout, f"{override}: message does not name {key}: {r.stdout!r}")
+    expect(not os.path.exists(out), f"{override}: output folder was created")
+
+# A short complete run writes every output.
+out = os.path.join(work, "short")
+r = run("run", os.path.join(cases, "elastic_block.toml"), "-o", out, "--set", "run.max_steps=200",
+        "--set", "output.history_every_steps=50", "--no-plots")
+expect(r.returncode == 0, f"short run: exit {r.returncode}: {r.stdout[-500:]}")
+for name in ("history.csv", "summary.json", "cracks.json", "particles.xdmf", "peak.h5"):
+    expect(os.path.exists(os.path.join(out, name)), f"short run: {name} missing")
+expect(not [f for f in os.listdir(out) if f.endswith(".tmp")], "short run: temporary files left")
+with open(os.path.join(out, "summary.json")) as f:
+    summary = json.load(f)
+expect(summary["steps"] == 200, f"summary steps {summary['steps']}")
+
+# The same folder again: refused without --force, exit 2.
+r = run("run", os.path.join(cases, "elastic_block.toml"), "-o", out, "--set", "run.max_steps=10")
+expect(r.returncode == 2 and "--force" in r.stdout, f"non-empty folder: exit {r.returncode}: {r.stdout!r}")
+
+# SIGTERM mid-run: exit 4, closed outputs whose snapshot opens.
+out = os.path.join(work, "interrupted")
+p = subprocess.Popen([sphfrac, "run", os.path.join(cases, "gypsum_intact.toml"), "-o", out, "--no-plots",
+                      "--set", "output.history_every_steps=20"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+p.stdout.readline()  # the start line: the solver is built and stepping
+time.sleep(1.0)
+p.send_signal(signal.SIGTERM)
+p.wait(timeout=120)
+expect(p.returncode == 4, f"SIGTERM: exit {p.returncode}, expected 4")
+with open(os.path.join(out, "summary.json")) as f:
+    expect("SIGTERM" in json.load(f)["stop_reason"], "SIGTERM: stop_reason")
+snapshots = [f for f in os.listdir(out) if f.startswith("snapshot_") and f.endswith(".h5")]
+expect(len(snapshots) == 1, f"SIGTERM: snapshots {snapshots}")
+for s in snapshots:
+    with h5py.File(os.path.join(out, s)) as f:
+        expect(f["position_m"].shape[0] > 0, "SIGTERM: empty snapshot")
+
+print("test_cli:", "FAILED" if failures else "all checks passed")
+sys.exit(1 if failures else 0)
