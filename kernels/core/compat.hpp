@@ -24,4 +24,18 @@ KOKKOS_INLINE_FUNCTION bool isfinite_(double x) { return kmath::isfinite(x); }
 KOKKOS_INLINE_FUNCTION double min_(double a, double b) { return a < b ? a : b; }
 KOKKOS_INLINE_FUNCTION double max_(double a, double b) { return a > b ? a : b; }
 
+// Reduction functors define a static merge(dst, src); this supplies the join Kokkos
+// calls: the plain one (Kokkos 4+) and the volatile one Kokkos 3.4 still requires.
+template <class Derived, class Value>
+struct JoinByMerge {
+  KOKKOS_INLINE_FUNCTION void join(Value& dst, const Value& src) const { Derived::merge(dst, src); }
+#if KOKKOS_VERSION < 40000
+  KOKKOS_INLINE_FUNCTION void join(volatile Value& dst, const volatile Value& src) const {
+    Value d = const_cast<const Value&>(dst);
+    Derived::merge(d, const_cast<const Value&>(src));
+    const_cast<Value&>(dst) = d;
+  }
+#endif
+};
+
 }  // namespace sphfrac

@@ -50,7 +50,7 @@ void record_crack_times(const ExecSpace& exec, const Particles<typename ExecSpac
 }
 
 template <class ExecSpace, int Dim>
-struct DiagnosticsReduction {
+struct DiagnosticsReduction : JoinByMerge<DiagnosticsReduction<ExecSpace, Dim>, Diagnostics> {
   using value_type = Diagnostics;
   Particles<typename ExecSpace::memory_space, Dim> p;
   double gauge_half_length;  // m, along the loading axis about 0
@@ -69,14 +69,6 @@ struct DiagnosticsReduction {
     dst.gauge_u += src.gauge_u;
     dst.gauge_yu += src.gauge_yu;
   }
-  KOKKOS_INLINE_FUNCTION void join(value_type& dst, const value_type& src) const { merge(dst, src); }
-#if KOKKOS_VERSION < 40000
-  KOKKOS_INLINE_FUNCTION void join(volatile value_type& dst, const volatile value_type& src) const {
-    value_type d = const_cast<const value_type&>(dst), s = const_cast<const value_type&>(src);
-    merge(d, s);
-    const_cast<value_type&>(dst) = d;
-  }
-#endif
   KOKKOS_INLINE_FUNCTION void operator()(int i, value_type& v) const {
     constexpr int normal = Dim - 1;
     if (p.kind(i) == kind_boundary) {
@@ -110,7 +102,7 @@ Diagnostics compute_diagnostics(const ExecSpace& exec,
                                 double gauge_half_length_m) {
   Diagnostics d;
   Kokkos::parallel_reduce("sphfrac::diagnostics", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
-                          DiagnosticsReduction<ExecSpace, Dim>{p, gauge_half_length_m}, d);
+                          DiagnosticsReduction<ExecSpace, Dim>{{}, p, gauge_half_length_m}, d);
   return d;
 }
 

@@ -44,7 +44,7 @@ struct DomainBounds {
 
 // One reduction per step gives both the next time step and the rebuild decision.
 template <class ExecSpace, int Dim>
-struct StepLimitsReduction {
+struct StepLimitsReduction : JoinByMerge<StepLimitsReduction<ExecSpace, Dim>, StepLimits> {
   using value_type = StepLimits;
   using memory_space = typename ExecSpace::memory_space;
   Particles<memory_space, Dim> p;
@@ -66,14 +66,6 @@ struct StepLimitsReduction {
     if (src.first_fault >= 0 && (dst.first_fault < 0 || src.first_fault < dst.first_fault))
       dst.first_fault = src.first_fault;
   }
-  KOKKOS_INLINE_FUNCTION void join(value_type& dst, const value_type& src) const { merge(dst, src); }
-#if KOKKOS_VERSION < 40000
-  KOKKOS_INLINE_FUNCTION void join(volatile value_type& dst, const volatile value_type& src) const {
-    value_type d = const_cast<const value_type&>(dst), s = const_cast<const value_type&>(src);
-    merge(d, s);
-    const_cast<value_type&>(dst) = d;
-  }
-#endif
   KOKKOS_INLINE_FUNCTION void operator()(int i, value_type& v) const {
     double moved2 = 0.0, speed2 = 0.0;
     bool healthy = true;
@@ -107,7 +99,7 @@ StepLimits step_limits(const ExecSpace& exec,
   StepLimits result;
   Kokkos::parallel_reduce("sphfrac::integrator::step_limits",
                           Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
-                          StepLimitsReduction<ExecSpace, Dim>{p, x_at_build, cfl, p_wave_modulus_Pa, bounds, dt},
+                          StepLimitsReduction<ExecSpace, Dim>{{}, p, x_at_build, cfl, p_wave_modulus_Pa, bounds, dt},
                           result);
   return result;
 }

@@ -1,6 +1,7 @@
 // The elastic SPH solid as a whole: wave speed, objectivity, conservation laws, and
 // backend independence (physics.md 5, checks 1 and 3).
 #include <cmath>
+#include <iostream>
 
 #include "backends.hpp"
 #include "lattice.hpp"
@@ -65,7 +66,8 @@ TYPED_TEST(ElasticSolid, PWaveSpeedInUniaxialStrain) {
   const double t1 = solver.time(), x1 = front();
   while (solver.time() < 0.25 / c_l) solver.step();
   const double speed = (front() - x1) / (solver.time() - t1);
-  EXPECT_NEAR(speed / c_l, 1.0, 0.03) << "measured " << speed << " m/s, c_l = " << c_l;
+  std::cout << "P-wave: measured " << speed << " m/s, c_l = " << c_l << " m/s\n";
+  EXPECT_NEAR(speed / c_l, 1.0, 0.03);
 }
 
 // Rigid rotation about the origin: v = omega e_z x x, and positions turned by the angle
@@ -193,6 +195,7 @@ TYPED_TEST(ElasticSolid, TotalEnergyDriftBelowOnePercentOverTenThousandSteps) {
     for (int n = 0; n < 500; ++n) solver.step();
     worst = std::max(worst, std::abs(energy() - e0) / e0);
   }
+  std::cout << "energy: largest relative drift over 10^4 steps " << worst << "\n";
   EXPECT_LT(worst, 0.01);
   EXPECT_EQ(solver.steps(), 10000);
 }
