@@ -78,8 +78,10 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   std::vector<HistoryRow> history;
   std::vector<SnapshotInfo> snapshots;
   auto host = create_host_copy(solver.particles());  // reused host mirror: no allocation in the loop
-  auto peak_state = create_host_copy(solver.particles());
-  double peak_stress = 0.0, strain_at_peak = 0.0;
+  // The state at peak stress stays on the device until the end (device-to-device copies).
+  Particles<typename ExecSpace::memory_space, 2> peak_state(solver.particles().count);
+  double peak_stress = 0.0, strain_at_peak = 0.0, peak_time = 0.0;
+  long peak_step = 0;
   auto copy_state = [&](Particles<Kokkos::HostSpace, 2>& dst) {
     auto device = solver.particles();  // shallow: Views share the solver's data
     dst.for_each_field_with(device, [](auto& d, auto& src) { Kokkos::deep_copy(d, src); });
@@ -117,8 +119,13 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
       if (new_peak) {
         peak_stress = row.axial_stress_Pa;
         strain_at_peak = row.axial_strain;
+        peak_time = row.time_s;
+        peak_step = row.step;
       }
-      if (new_peak) copy_state(peak_state);
+      if (new_peak) {
+        auto device = solver.particles();
+        peak_state.for_each_field_with(device, [](auto& to, auto& from) { Kokkos::deep_copy(to, from); });
+      }
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
       if (terminal || wall - last_report > 10.0) {
         last_report = wall;
@@ -168,7 +175,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
     std::snprintf(name, sizeof name, "snapshot_%08ld.h5", solver.steps());
     snapshot(name);
   }
-  write_snapshot(options.output_dir + "/peak.h5", peak_state, model, 0.0, 0);
+  write_snapshot(options.output_dir + "/peak.h5", create_host_copy(peak_state), model, peak_time, peak_step);
 
   std::ostringstream csv;
   csv << "time_s,step,axial_strain,gauge_axial_strain,axial_stress_Pa,platen_force_N,kinetic_energy_J,"
