@@ -42,9 +42,4 @@ void with_backend(const std::string& name, F&& f) {
   throw std::invalid_argument("unknown or disabled backend '" + name + "' (this build has: " + known + ")");
 }
 
-template <class ExecSpace>
-int concurrency_of() {
-  return ExecSpace().concurrency();
-}
-
 }  // namespace sphfrac

@@ -19,7 +19,8 @@ void kick(const ExecSpace& exec, const Particles<typename ExecSpace::memory_spac
       });
 }
 
-// Drift x += dt v, and rho += dt drho is done in the particle pass (it needs the rates).
+// Drift x += dt v (all particles; platens move with their prescribed velocity). The
+// density update rho += dt drho sits in the particle pass, after the rates.
 template <class ExecSpace, int Dim>
 void drift(const ExecSpace& exec, const Particles<typename ExecSpace::memory_space, Dim>& p,
            double dt) {

@@ -52,8 +52,7 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
       "sphfrac::pair_pass_rates", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
       KOKKOS_LAMBDA(int a) {
         double G[Dim][Dim] = {};  // sum V_b (v_b - v_a) (x) grad_a W_ab
-        double B[Dim][Dim] = {};  // sum V_b (x_b - x_a) (x) grad_a W_ab
-        double div = 0.0;         // sum V_b (v_a - v_b) . grad_a W_ab
+        double B[Dim][Dim] = {};  // sum V_b (x_b - x_a) (x) grad_a W_ab (correction only)
         for (int k = nl.begin(a); k < nl.end(a); ++k) {
           const int b = nl.neighbor(k);
           double xab[Dim];
@@ -69,13 +68,12 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
           double grad[Dim];
           for (int d = 0; d < Dim; ++d) grad[d] = xab[d] * grad_factor;
           for (int al = 0; al < Dim; ++al) {
-            const double dv = p.v(b, al) - p.v(a, al);
-            div -= volume_b * dv * grad[al];
-            for (int be = 0; be < Dim; ++be) {
-              G[al][be] += volume_b * dv * grad[be];
-              B[al][be] -= volume_b * xab[al] * grad[be];
-            }
+            const double dv = volume_b * (p.v(b, al) - p.v(a, al));
+            for (int be = 0; be < Dim; ++be) G[al][be] += dv * grad[be];
           }
+          if (correct)
+            for (int al = 0; al < Dim; ++al)
+              for (int be = 0; be < Dim; ++be) B[al][be] -= volume_b * xab[al] * grad[be];
         }
         double Binv[Dim][Dim];
         const bool use_correction = correct && invert_small<Dim>(B, Binv);
@@ -91,9 +89,10 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
             p.grad_v(a, al, be) = value;
             if (al == be) trace += value;
           }
-        // (R20) continuity: D rho / Dt = rho_a sum V_b (v_a - v_b) . grad W = -rho tr L;
-        // with the correction, the corrected trace keeps density and strain rate consistent.
-        p.drho(a) = use_correction ? -p.rho(a) * trace : p.rho(a) * div;
+        // (R20) continuity: D rho / Dt = rho_a sum V_b (v_a - v_b) . grad W = -rho tr L
+        // (tr G without the correction; with it, the corrected trace keeps density and
+        // strain rate consistent).
+        p.drho(a) = -p.rho(a) * trace;
       });
 }
 
