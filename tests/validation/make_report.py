@@ -92,6 +92,26 @@ def main():
             lines.append(f"| `{c['name']}` | {'pass' if coarse[c['name']]['pass'] else 'FAIL'} | "
                          f"{'pass' if c['pass'] else 'FAIL'} |")
         lines.append("")
+    failing = [c["name"] for c in val["checks"] if not c["pass"]]
+    lines += ["## Where model and experiment disagree", "",
+              "Failing at the CI resolution: " + (", ".join(f"`{n}`" for n in failing) or "none") + ".", ""]
+    if os.path.exists(os.path.join(args.fine, "validation.json")):
+        fine_failing = [c["name"] for c in fine["checks"] if not c["pass"]]
+        lines += ["Failing at the fine resolution (one seed, so no 2-of-3 allowance): " +
+                  (", ".join(f"`{n}`" for n in fine_failing) or "none") + ". At 1 mm the β = 0° first crack "
+                  "sits just outside the central third, β = 90° grows small tensile cracks at the tips before 90 % "
+                  "of the peak, and the β = 60° wings stop short of 12.7 mm by the 0.8 % safety strain.", ""]
+    lines += [
+              "- The initial kink angle at β = 45° and 60° comes out near the flaw plane (10–30°) instead of "
+              "the 70 ± 25° of a sliding flaw: the line fit 1–3 spacings from the first cracked particle picks up "
+              "damage that runs along the flaw face before the wing turns; the wings themselves turn vertical "
+              "(check 10d) as the experiments show. The open 1.3 mm aperture also lowers the kink of real open "
+              "flaws (physics.md 10c note).",
+              "- The intact specimen and β = 90° have no softening: Drucker–Prager is perfectly plastic "
+              "(physics.md default), so their peak is the yield plateau at the safety strain, ≈ 30.5 MPa, between "
+              "the yield onset 26.6 MPa and the limit 34.5 MPa; the measured gypsum UCS is 34.5 MPa. "
+              "Flawed specimens do fail past a peak (≈ 25–27 MPa) as wings and shear zones link to the platens.",
+              "- The experimental numbers of physics.md §4 are recalled, not verified (physics.md §7.6).", ""]
     with open(os.path.join(HERE, "REPORT.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("make_report: wrote tests/validation/REPORT.md")
