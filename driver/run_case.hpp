@@ -9,7 +9,6 @@ namespace sphfrac {
 struct RunOptions {
   std::string output_dir;
   std::string backend;  // empty: the fastest in the build
-  bool force = false;   // allow writing into a non-empty output folder
   std::string plot_script;  // path of plot_results.py; empty: no pictures
 };
 

@@ -83,7 +83,6 @@ int main(int argc, char** argv) {
   sphfrac::RunOptions options;
   options.output_dir = output_dir;
   options.backend = backend;
-  options.force = force;
   if (!no_plots && config.output.write_png) options.plot_script = SPHFRAC_PLOT_SCRIPT;
   try {
     return sphfrac::run_case(config, options);
