@@ -52,11 +52,7 @@ void write_snapshot(const std::string& path, const Particles<Kokkos::HostSpace, 
     vel[3 * k + 1] = p.v(i, 1);
     vel[3 * k + 2] = 0.0;
     for (int c = 0; c < 4; ++c) stress[4 * k + c] = p.stress(i, c);
-    MaterialState s;
-    s.damage_root = p.damage_root(i);
-    s.n_active = p.flaw_active(i);
-    s.n_flaws = p.flaw_count(i);
-    damage[k] = damage_of(model, s);
+    damage[k] = damage_at<2>(model, p, i);
     kappa[k] = p.plastic_multiplier(i);
     kind[k] = p.kind(i);
     id[k] = p.id(i);

@@ -6,6 +6,7 @@
 
 #include "core/particles.hpp"
 #include "material/material_model.hpp"
+#include "stages/material_state_io.hpp"
 
 namespace sphfrac {
 

@@ -47,7 +47,7 @@ class Solver {
   Solver(const Particles<Kokkos::HostSpace, Dim>& initial, SolverConfig config)
       : config_(std::move(config)),
         particles_(create_device_copy<memory_space>(initial)),
-        builder_(initial.count, 2.0, config_.skin_m, cuts_to_device(config_.cuts)) {
+        builder_(initial.count, 2.0, config_.skin_m, segments_to_device<memory_space>(config_.cuts)) {
     const auto& e = config_.material.elastic;
     p_wave_modulus_ = e.bulk_Pa + 4.0 * e.shear_Pa / 3.0;
     config_.numerics.uniform_smoothing_length_m = uniform_smoothing_length(initial);
@@ -173,13 +173,6 @@ class Solver {
     for (int i = 1; i < p.count; ++i)
       if (p.h(i) != p.h(0)) return 0.0;
     return p.count > 0 ? p.h(0) : 0.0;
-  }
-  static Kokkos::View<Segment*, memory_space> cuts_to_device(const std::vector<Segment>& cuts) {
-    Kokkos::View<Segment*, memory_space> d("solver::cuts", cuts.size());
-    auto h = Kokkos::create_mirror_view(d);
-    for (size_t k = 0; k < cuts.size(); ++k) h(k) = cuts[k];
-    Kokkos::deep_copy(d, h);
-    return d;
   }
   void update_stresses(double dt) {
     update_particles<ExecSpace, Dim>(exec_, particles_, config_.material, config_.numerics, dt);

@@ -1,6 +1,8 @@
 #pragma once
 // Cuts: line segments across which no particle pair may interact (open flaws whose
 // aperture is smaller than the kernel support, physics.md 2.13).
+#include <vector>
+
 #include "core/tensor.hpp"
 
 namespace sphfrac {
@@ -24,6 +26,16 @@ KOKKOS_INLINE_FUNCTION bool segment_crosses(double ax, double ay, double bx, dou
   const double d3 = orientation(ax, ay, bx, by, c.x0, c.y0);
   const double d4 = orientation(ax, ay, bx, by, c.x1, c.y1);
   return d1 * d2 <= 0.0 && d3 * d4 <= 0.0 && !(d1 == 0.0 && d2 == 0.0);
+}
+
+// Host list of cuts -> View in a backend's memory.
+template <class MemorySpace>
+Kokkos::View<Segment*, MemorySpace> segments_to_device(const std::vector<Segment>& cuts) {
+  Kokkos::View<Segment*, MemorySpace> d("cuts", cuts.size());
+  auto h = Kokkos::create_mirror_view(d);
+  for (size_t k = 0; k < cuts.size(); ++k) h(k) = cuts[k];
+  Kokkos::deep_copy(d, h);
+  return d;
 }
 
 }  // namespace sphfrac

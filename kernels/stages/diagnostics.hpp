@@ -1,7 +1,7 @@
 #pragma once
 // Whole-specimen reductions for the history file (run on a cadence, not every step).
 #include "core/particles.hpp"
-#include "material/material_model.hpp"
+#include "stages/material_state_io.hpp"
 
 namespace sphfrac {
 
@@ -38,11 +38,7 @@ void record_crack_times(const ExecSpace& exec, const Particles<typename ExecSpac
       KOKKOS_LAMBDA(int i) {
         if (p.kind(i) != kind_solid) return;
         if (p.tensile_crack_time(i) == 0.0) {
-          MaterialState state;
-          state.damage_root = p.damage_root(i);
-          state.n_active = p.flaw_active(i);
-          state.n_flaws = p.flaw_count(i);
-          if (damage_of(model, state) >= marks.tensile_damage) p.tensile_crack_time(i) = time;
+          if (damage_at<Dim>(model, p, i) >= marks.tensile_damage) p.tensile_crack_time(i) = time;
         }
         if (p.shear_crack_time(i) == 0.0 && p.plastic_multiplier(i) >= marks.shear_plastic_multiplier)
           p.shear_crack_time(i) = time;

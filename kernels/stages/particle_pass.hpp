@@ -5,23 +5,11 @@
 #include "core/particles.hpp"
 #include "material/elastic.hpp"
 #include "material/material_model.hpp"
+#include "stages/material_state_io.hpp"
 #include "sph/artificial_terms.hpp"
 #include "sph/numerics.hpp"
 
 namespace sphfrac {
-
-template <int Dim, class P>
-KOKKOS_INLINE_FUNCTION MaterialState load_material_state(const P& p, int i) {
-  MaterialState s;
-  s.stress = load_sym<Dim>(p.stress, i);
-  s.plastic_multiplier = p.plastic_multiplier(i);
-  s.damage_root = p.damage_root(i);
-  s.eps_min = p.flaw_eps_min(i);
-  s.eps_max = p.flaw_eps_max(i);
-  s.n_flaws = p.flaw_count(i);
-  s.n_active = p.flaw_active(i);
-  return s;
-}
 
 template <int Dim, class P>
 KOKKOS_INLINE_FUNCTION void store_material_state(const P& p, int i, const MaterialState& s) {

@@ -74,11 +74,7 @@ std::vector<double> damage_after_loading(double separation_speed, int steps) {
   std::vector<double> damage_by_id(nx * ny, -1.0);
   for (int i = 0; i < p.count; ++i) {
     if (p.kind(i) != kind_solid) continue;
-    MaterialState s;
-    s.damage_root = p.damage_root(i);
-    s.n_active = p.flaw_active(i);
-    s.n_flaws = p.flaw_count(i);
-    damage_by_id[p.id(i)] = damage_of(config.material, s);
+    damage_by_id[p.id(i)] = damage_at<2>(config.material, p, i);
   }
   return damage_by_id;
 }

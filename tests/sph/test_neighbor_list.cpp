@@ -37,11 +37,7 @@ class NeighborListTest : public ::testing::Test {
   using Mem = typename ExecSpace::memory_space;
 
   static Kokkos::View<Segment*, Mem> to_device(const std::vector<Segment>& cuts) {
-    Kokkos::View<Segment*, Mem> d("cuts", cuts.size());
-    auto h = Kokkos::create_mirror_view(d);
-    for (size_t k = 0; k < cuts.size(); ++k) h(k) = cuts[k];
-    Kokkos::deep_copy(d, h);
-    return d;
+    return segments_to_device<Mem>(cuts);
   }
 
   // Pairs in the device list, checking along the way that no particle lists one
