@@ -29,7 +29,7 @@ std::vector<CouplingResult> run_coupling(const std::vector<CouplingCase>& cases)
   auto in = to_backend<Exec>(cases);
   Kokkos::View<CouplingResult*, typename Exec::memory_space> out("out", cases.size());
   Kokkos::parallel_for(
-      Kokkos::RangePolicy<Exec>(0, cases.size()), KOKKOS_LAMBDA(const int i) {
+      "test_coupling::kernel_1", Kokkos::RangePolicy<Exec>(0, cases.size()), KOKKOS_LAMBDA(const int i) {
         out(i).spectral = spectral_split_damage(in(i).stress, in(i).damage);
         out(i).benz_asphaug = benz_asphaug_damage(in(i).stress, in(i).damage);
       });

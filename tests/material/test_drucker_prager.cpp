@@ -41,7 +41,7 @@ std::vector<ReturnResult> run_return_mappings(const DruckerPragerParams& dp,
   Kokkos::View<ReturnResult*, typename Exec::memory_space> out("out", states.size());
   const double k_c = dp_yield_strength(dp, 0.0, 1.0);
   Kokkos::parallel_for(
-      Kokkos::RangePolicy<Exec>(0, states.size()), KOKKOS_LAMBDA(const int i) {
+      "test_drucker_prager::kernel_1", Kokkos::RangePolicy<Exec>(0, states.size()), KOKKOS_LAMBDA(const int i) {
         out(i).bui = bui_return_mapping(in(i), dp.alpha_phi, k_c);
         out(i).implicit = dp_implicit_return(dp, moduli, in(i), 0.0, 1.0);
       });
@@ -122,7 +122,7 @@ std::vector<Sym3> run_hydrostatic_extension(const std::vector<MaterialModel>& mo
   auto d_models = to_backend<Exec>(models);
   Kokkos::View<Sym3*, typename Exec::memory_space> out("out", models.size());
   Kokkos::parallel_for(
-      Kokkos::RangePolicy<Exec>(0, models.size()), KOKKOS_LAMBDA(const int i) {
+      "test_drucker_prager::kernel_2", Kokkos::RangePolicy<Exec>(0, models.size()), KOKKOS_LAMBDA(const int i) {
         MaterialState state;
         // Volumetric extension to a total 1% per axis: an elastic mean stress of ~100 MPa,
         // far past the apex mean stress c cot(phi) = 18.7 MPa.
@@ -159,7 +159,7 @@ std::vector<MaterialState> run_uniaxial_compression(const std::vector<MaterialMo
   Kokkos::View<MaterialState**, Kokkos::LayoutRight, typename Exec::memory_space> history(
       "history", models.size(), kUniaxialSteps);
   Kokkos::parallel_for(
-      Kokkos::RangePolicy<Exec>(0, models.size()), KOKKOS_LAMBDA(const int i) {
+      "test_drucker_prager::kernel_3", Kokkos::RangePolicy<Exec>(0, models.size()), KOKKOS_LAMBDA(const int i) {
         MaterialState state;
         for (int step = 0; step < kUniaxialSteps; ++step) {
           // 1.5e-5 axial strain per step: ~0.5% of the yield stress per step.
@@ -219,7 +219,7 @@ std::vector<PlasticStep> run_softening_returns(const DruckerPragerParams& dp,
   auto in = to_backend<Exec>(trials);
   Kokkos::View<PlasticStep*, typename Exec::memory_space> out("out", trials.size());
   Kokkos::parallel_for(
-      Kokkos::RangePolicy<Exec>(0, trials.size()), KOKKOS_LAMBDA(const int i) {
+      "test_drucker_prager::kernel_4", Kokkos::RangePolicy<Exec>(0, trials.size()), KOKKOS_LAMBDA(const int i) {
         out(i) = dp_implicit_return(dp, moduli, in(i), kappa, 1.0);
       });
   return to_host(out);

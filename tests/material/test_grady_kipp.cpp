@@ -41,7 +41,7 @@ std::vector<PathRecord> run_paths(const MaterialModel& model, const std::vector<
   auto d_paths = to_backend<Exec>(paths);
   Kokkos::View<PathRecord*, typename Exec::memory_space> out("out", paths.size());
   Kokkos::parallel_for(
-      Kokkos::RangePolicy<Exec>(0, paths.size()), KOKKOS_LAMBDA(const int i) {
+      "test_grady_kipp::kernel_1", Kokkos::RangePolicy<Exec>(0, paths.size()), KOKKOS_LAMBDA(const int i) {
         // Flaws so weak that any real tension would activate them at once.
         MaterialState state;
         state.eps_min = 1e-10;
@@ -112,7 +112,7 @@ std::vector<DamageSample> run_held(const std::vector<HeldCase>& cases) {
   Kokkos::View<DamageSample**, Kokkos::LayoutRight, typename Exec::memory_space> history(
       "history", cases.size(), kHeldSteps);
   Kokkos::parallel_for(
-      Kokkos::RangePolicy<Exec>(0, cases.size()), KOKKOS_LAMBDA(const int i) {
+      "test_grady_kipp::kernel_2", Kokkos::RangePolicy<Exec>(0, cases.size()), KOKKOS_LAMBDA(const int i) {
         const MaterialModel& model = d_cases(i).model;
         MaterialState state = d_cases(i).state;
         const Sym3 held = state.stress;

@@ -31,7 +31,7 @@ std::vector<Sym3> run_elastic(const MaterialModel& model, const std::vector<Elas
   auto in = to_backend<Exec>(cases);
   Kokkos::View<Sym3*, typename Exec::memory_space> out("out", cases.size());
   Kokkos::parallel_for(
-      Kokkos::RangePolicy<Exec>(0, cases.size()), KOKKOS_LAMBDA(const int i) {
+      "test_material_model::kernel_1", Kokkos::RangePolicy<Exec>(0, cases.size()), KOKKOS_LAMBDA(const int i) {
         MaterialState state;
         state.stress = in(i).stress;
         update_material(model, state, strain_rate_from_gradient(in(i).gradient),
@@ -80,7 +80,7 @@ template <class Exec>
 DispatchResult run_dispatch(const MaterialModel& damaging, const MaterialState& state) {
   Kokkos::View<DispatchResult*, typename Exec::memory_space> out("out", 1);
   Kokkos::parallel_for(
-      Kokkos::RangePolicy<Exec>(0, 1), KOKKOS_LAMBDA(const int) {
+      "test_material_model::kernel_2", Kokkos::RangePolicy<Exec>(0, 1), KOKKOS_LAMBDA(const int) {
         DispatchResult r;
         MaterialModel plain = damaging;
         plain.damage = Damage::none;

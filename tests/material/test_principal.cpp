@@ -86,7 +86,7 @@ std::vector<PrincipalResult> run_principal(const std::vector<Sym3>& tensors) {
   auto in = to_backend<Exec>(tensors);
   Kokkos::View<PrincipalResult*, typename Exec::memory_space> out("out", tensors.size());
   Kokkos::parallel_for(
-      Kokkos::RangePolicy<Exec>(0, tensors.size()), KOKKOS_LAMBDA(const int i) {
+      "test_principal::kernel_1", Kokkos::RangePolicy<Exec>(0, tensors.size()), KOKKOS_LAMBDA(const int i) {
         out(i).decomposition = principal_decomposition(in(i));
         out(i).values = principal_values(in(i));
         out(i).max_value = max_principal(in(i));

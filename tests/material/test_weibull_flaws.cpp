@@ -39,7 +39,7 @@ std::vector<double> compact_counts(const std::vector<FlawTriple>& triples, doubl
   for (const double strain : strains) {
     double total = 0.0;
     Kokkos::parallel_reduce(
-        Kokkos::RangePolicy<Exec>(0, triples.size()),
+        "test_weibull_flaws::kernel_1", Kokkos::RangePolicy<Exec>(0, triples.size()),
         KOKKOS_LAMBDA(const int a, double& sum) {
           const FlawTriple t = d_triples(a);
           sum += active_flaws(strain, t.eps_min, t.eps_max, t.n_flaws, m);
