@@ -238,7 +238,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   write_text_atomically(options.output_dir + "/summary.json", summary + "\n");
   std::cout << "sphfrac: " << stop_reason << " after " << steps << " steps, " << wall_s
             << " s; peak axial stress " << peak_stress / 1e6 << " MPa at strain " << strain_at_peak
-            << "\nsphfrac: outputs in " << options.output_dir << "\n";
+            << "\nsphfrac: outputs in " << options.output_dir << std::endl;  // before the plot script prints
   if (!options.plot_script.empty() && exit_code != 3) {
     const std::string cmd = "/usr/bin/python3 '" + options.plot_script + "' '" + options.output_dir + "'";
     if (std::system(cmd.c_str()) != 0)
