@@ -81,10 +81,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   Particles<typename ExecSpace::memory_space, 2> peak_state(solver.particles().count);
   double peak_stress = 0.0, strain_at_peak = 0.0, peak_time = 0.0;
   long peak_step = 0;
-  auto copy_state = [&](Particles<Kokkos::HostSpace, 2>& dst) {
-    auto device = solver.particles();  // shallow: Views share the solver's data
-    dst.for_each_field_with(device, [](auto& d, auto& src) { Kokkos::deep_copy(d, src); });
-  };
+  auto copy_state = [&](Particles<Kokkos::HostSpace, 2>& dst) { copy_fields(dst, solver.particles()); };
   auto snapshot = [&](const std::string& name) {
     copy_state(host);
     write_snapshot(options.output_dir + "/" + name, host, model, solver.time(), solver.steps());
@@ -121,10 +118,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
         peak_time = row.time_s;
         peak_step = row.step;
       }
-      if (new_peak) {
-        auto device = solver.particles();
-        peak_state.for_each_field_with(device, [](auto& to, auto& from) { Kokkos::deep_copy(to, from); });
-      }
+      if (new_peak) copy_fields(peak_state, solver.particles());
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
       if (terminal || wall - last_report > 10.0) {
         last_report = wall;

@@ -11,17 +11,14 @@ namespace sphfrac::bench {
 template <class MemorySpace, int Dim>
 Particles<MemorySpace, Dim> snapshot_of(const Particles<MemorySpace, Dim>& live) {
   Particles<MemorySpace, Dim> saved(live.count);
-  auto source = live;
-  saved.for_each_field_with(source, [](auto& dst, auto& src) { Kokkos::deep_copy(dst, src); });
+  copy_fields(saved, live);
   return saved;
 }
 
 // Views are shared handles: writing through a copy of `live` writes the caller's particles.
 template <class MemorySpace, int Dim>
 void restore(const Particles<MemorySpace, Dim>& live, const Particles<MemorySpace, Dim>& saved) {
-  auto target = live;
-  auto source = saved;
-  target.for_each_field_with(source, [](auto& dst, auto& src) { Kokkos::deep_copy(dst, src); });
+  copy_fields(live, saved);
 }
 
 template <class View>

@@ -99,19 +99,24 @@ struct Particles {
   }
 };
 
+// Deep-copies every field of src into dst (same count, any two memory spaces). Views are
+// shared handles, so dst may be a shallow copy of the particles to write.
+template <class DstSpace, class SrcSpace, int Dim>
+void copy_fields(Particles<DstSpace, Dim> dst, Particles<SrcSpace, Dim> src) {
+  dst.for_each_field_with(src, [](auto& to, auto& from) { Kokkos::deep_copy(to, from); });
+}
+
 template <class MemorySpace, int Dim>
 Particles<Kokkos::HostSpace, Dim> create_host_copy(const Particles<MemorySpace, Dim>& p) {
   Particles<Kokkos::HostSpace, Dim> host(p.count);
-  auto src = p;
-  host.for_each_field_with(src, [](auto& dst, auto& s) { Kokkos::deep_copy(dst, s); });
+  copy_fields(host, p);
   return host;
 }
 
 template <class MemorySpace, int Dim>
 Particles<MemorySpace, Dim> create_device_copy(const Particles<Kokkos::HostSpace, Dim>& host) {
   Particles<MemorySpace, Dim> p(host.count);
-  auto src = host;
-  p.for_each_field_with(src, [](auto& dst, auto& s) { Kokkos::deep_copy(dst, s); });
+  copy_fields(p, host);
   return p;
 }
 
