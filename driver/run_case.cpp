@@ -32,6 +32,12 @@ struct HistoryRow {
   long step;
 };
 
+std::string snapshot_name(long step) {
+  char name[64];
+  std::snprintf(name, sizeof name, "snapshot_%08ld.h5", step);
+  return name;
+}
+
 // Axial stress at time t, interpolated in the history.
 double stress_at_time(const std::vector<HistoryRow>& history, double t) {
   if (history.empty()) return NAN;
@@ -117,8 +123,8 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
         strain_at_peak = row.axial_strain;
         peak_time = row.time_s;
         peak_step = row.step;
+        copy_fields(peak_state, solver.particles());
       }
-      if (new_peak) copy_fields(peak_state, solver.particles());
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
       if (terminal || wall - last_report > 10.0) {
         last_report = wall;
@@ -139,11 +145,8 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
     if (run.end_time_s && solver.time() >= *run.end_time_s) stop_reason = "end time reached";
     if (run.max_steps && solver.steps() >= *run.max_steps) stop_reason = "step limit reached";
     if (!stop_reason.empty()) break;
-    if (snapshot_every > 0 && solver.steps() > 0 && solver.steps() % snapshot_every == 0) {
-      char name[64];
-      std::snprintf(name, sizeof name, "snapshot_%08ld.h5", solver.steps());
-      snapshot(name);
-    }
+    if (snapshot_every > 0 && solver.steps() > 0 && solver.steps() % snapshot_every == 0)
+      snapshot(snapshot_name(solver.steps()));
     if (interrupt_signal != 0) {
       stop_reason = std::string("interrupted by ") + (interrupt_signal == SIGINT ? "SIGINT" : "SIGTERM");
       exit_code = 4;
@@ -163,11 +166,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   }
   if (terminal) std::cout << "\n";
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  if (exit_code != 3) {  // after a fault, blowup.h5 holds the last state
-    char name[64];
-    std::snprintf(name, sizeof name, "snapshot_%08ld.h5", solver.steps());
-    snapshot(name);
-  }
+  if (exit_code != 3) snapshot(snapshot_name(solver.steps()));  // after a fault, blowup.h5 holds the last state
   write_snapshot(options.output_dir + "/peak.h5", create_host_copy(peak_state), model, peak_time, peak_step);
 
   std::ostringstream csv;
