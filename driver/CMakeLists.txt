@@ -8,7 +8,8 @@ if(CMAKE_CXX_COMPILER MATCHES "nvcc_wrapper$")
   target_compile_options(sphfrac_case PRIVATE --host-only)
 endif()
 
-add_executable(sphfrac sphfrac.cpp run_case.cpp specimen.cpp model_setup.cpp outputs.cpp crack_analysis.cpp)
+add_executable(sphfrac sphfrac.cpp run_case.cpp specimen.cpp model_setup.cpp outputs.cpp crack_analysis.cpp
+               atomic_file.cpp hdf5_io.cpp checkpoint.cpp)
 target_link_libraries(sphfrac PRIVATE sphfrac_case sphfrac_kernels_headers CLI11::CLI11
                       HDF5::HDF5 sphfrac_warnings)
 target_compile_definitions(sphfrac PRIVATE

@@ -336,9 +336,13 @@ SpecimenConfig read_specimen(const toml::table& table, const CaseContext& contex
                     " is outside the allowed range (0, " + format_number(spacing_limit) +
                     "] (at most 0.1 x the smallest specimen dimension)");
   }
-  const double area = is_rectangle ? specimen.width_m * specimen.height_m
-                                   : 0.25 * kPi * specimen.diameter_m * specimen.diameter_m;
-  const double particle_count = area / (specimen.particle_spacing_m * specimen.particle_spacing_m);
+  // Particles per side first: area / spacing^2 is inf / inf = NaN, which passes the check
+  // below, once both overflow (e.g. 1e200 m sides at 1e160 m spacing: 1e80 particles).
+  const double across = (is_rectangle ? specimen.width_m : specimen.diameter_m) /
+                        specimen.particle_spacing_m;
+  const double along = (is_rectangle ? specimen.height_m : specimen.diameter_m) /
+                       specimen.particle_spacing_m;
+  const double particle_count = (is_rectangle ? 1.0 : 0.25 * kPi) * across * along;
   if (particle_count > kMaxParticleCount) {
     reader.fail("particle_spacing_m",
                 "specimen.particle_spacing_m = " + format_number(specimen.particle_spacing_m) +
@@ -594,6 +598,9 @@ OutputConfig read_output(const toml::table& table, const CaseContext& context) {
       reader.integer("history_every_steps", o.history_every_steps, IntegerRange{1});
   o.snapshot_every_steps =
       reader.integer("snapshot_every_steps", o.snapshot_every_steps, IntegerRange{0});
+  o.checkpoint_every_steps =
+      reader.integer("checkpoint_every_steps", o.checkpoint_every_steps, IntegerRange{0});
+  o.checkpoints_kept = reader.integer("checkpoints_kept", o.checkpoints_kept, IntegerRange{1, 1000});
   o.write_png = reader.boolean("write_png", o.write_png);
   reader.finish();
   return o;
@@ -708,14 +715,18 @@ CaseConfig parse_case(std::string_view toml_text, const std::vector<std::string>
   return read_case(toml_text, overrides, std::move(name), source_label);
 }
 
-CaseConfig load_case(const std::string& path, const std::vector<std::string>& overrides) {
+std::string read_case_text(const std::string& path) {
   std::error_code error;
   std::ifstream file;
   if (std::filesystem::is_regular_file(path, error)) file.open(path, std::ios::binary);
   if (!file.is_open()) throw CaseError(path + ": cannot open the case file");
   std::ostringstream text;
   text << file.rdbuf();
-  return read_case(text.str(), overrides, std::filesystem::path(path).stem().string(), path);
+  return text.str();
+}
+
+CaseConfig load_case(const std::string& path, const std::vector<std::string>& overrides) {
+  return read_case(read_case_text(path), overrides, std::filesystem::path(path).stem().string(), path);
 }
 
 }  // namespace sphfrac

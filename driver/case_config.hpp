@@ -105,6 +105,8 @@ struct RunConfig {
 struct OutputConfig {
   std::int64_t history_every_steps = 100;
   std::int64_t snapshot_every_steps = 0;  // 0 = final snapshot only
+  std::int64_t checkpoint_every_steps = 10000;  // 0 = only the final checkpoint
+  std::int64_t checkpoints_kept = 2;            // older checkpoints are deleted
   bool write_png = true;
 };
 
@@ -118,6 +120,9 @@ struct CaseConfig {
   OutputConfig output;
   std::string name;  // the case file's stem, or what parse_case was given
 };
+
+// The text of the case file at path. Throws CaseError.
+std::string read_case_text(const std::string& path);
 
 // Reads the file at path; name becomes the file's stem. Throws CaseError.
 CaseConfig load_case(const std::string& path, const std::vector<std::string>& overrides);

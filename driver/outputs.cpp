@@ -1,6 +1,6 @@
 #include "outputs.hpp"
 
-#include <hdf5.h>
+#include "hdf5_io.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -10,36 +10,9 @@
 
 namespace sphfrac {
 
-void write_text_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
-}
-
-namespace {
-
-void write_dataset(hid_t file, const char* name, const std::vector<double>& data, hsize_t rows,
-                   hsize_t columns) {
-  const hsize_t dims[2] = {rows, columns};
-  const hid_t space = H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr);
-  const hid_t set = H5Dcreate2(file, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const herr_t status = H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
-  H5Dclose(set);
-  H5Sclose(space);
-  if (set < 0 || status < 0) throw std::runtime_error(std::string("HDF5: cannot write dataset ") + name);
-}
-
-}  // namespace
-
 void write_snapshot(const std::string& path, const Particles<Kokkos::HostSpace, 2>& p,
                     const MaterialModel& model, double time_s, long step) {
-  const std::string tmp = path + ".tmp";
-  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file < 0) throw std::runtime_error("HDF5: cannot create " + tmp);
+  Hdf5Image image;
   const hsize_t n = static_cast<hsize_t>(p.count);
   std::vector<double> xyz(3 * n), vel(3 * n), stress(4 * n), damage(n), kappa(n), kind(n), id(n), rho(n),
       tensile_time(n), shear_time(n);
@@ -60,20 +33,21 @@ void write_snapshot(const std::string& path, const Particles<Kokkos::HostSpace, 
     tensile_time[k] = p.tensile_crack_time(i);
     shear_time[k] = p.shear_crack_time(i);
   }
-  write_dataset(file, "position_m", xyz, n, 3);
-  write_dataset(file, "velocity_m_s", vel, n, 3);
-  write_dataset(file, "stress_xx_yy_xy_zz_Pa", stress, n, 4);
-  write_dataset(file, "damage", damage, n, 1);
-  write_dataset(file, "plastic_multiplier", kappa, n, 1);
-  write_dataset(file, "kind", kind, n, 1);
-  write_dataset(file, "id", id, n, 1);
-  write_dataset(file, "density_kg_m3", rho, n, 1);
-  write_dataset(file, "tensile_crack_time_s", tensile_time, n, 1);
-  write_dataset(file, "shear_crack_time_s", shear_time, n, 1);
-  write_dataset(file, "time_s", {time_s}, 1, 1);
-  write_dataset(file, "step", {static_cast<double>(step)}, 1, 1);
-  H5Fclose(file);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
+  const hid_t file = image.file();
+  write_array(file, "position_m", xyz.data(), {n, 3});
+  write_array(file, "velocity_m_s", vel.data(), {n, 3});
+  write_array(file, "stress_xx_yy_xy_zz_Pa", stress.data(), {n, 4});
+  write_array(file, "damage", damage.data(), {n});
+  write_array(file, "plastic_multiplier", kappa.data(), {n});
+  write_array(file, "kind", kind.data(), {n});
+  write_array(file, "id", id.data(), {n});
+  write_array(file, "density_kg_m3", rho.data(), {n});
+  write_array(file, "tensile_crack_time_s", tensile_time.data(), {n});
+  write_array(file, "shear_crack_time_s", shear_time.data(), {n});
+  const double step_value = static_cast<double>(step);
+  write_array(file, "time_s", &time_s, {1});
+  write_array(file, "step", &step_value, {1});
+  image.save_atomically(path);
 }
 
 std::string xdmf_for(const std::vector<SnapshotInfo>& snapshots) {

@@ -1,17 +1,15 @@
 #pragma once
-// Output files, each written to a temporary name and renamed when complete, so a file in
-// the output folder is never half-written.
+// Output files, each written whole through write_bytes_atomically (atomic_file.hpp), so a
+// file in the output folder is never half-written.
 #include <string>
 #include <vector>
 
+#include "atomic_file.hpp"
 #include "core/particles.hpp"
 #include "material/material_model.hpp"
 #include "stages/material_state_io.hpp"
 
 namespace sphfrac {
-
-// Writes text to path atomically (path.tmp, then rename).
-void write_text_atomically(const std::string& path, const std::string& text);
 
 struct SnapshotInfo {
   std::string file;  // name relative to the output folder

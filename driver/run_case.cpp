@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/backends.hpp"
+#include "checkpoint.hpp"
 #include "crack_analysis.hpp"
 #include "model_setup.hpp"
 #include "outputs.hpp"
@@ -26,12 +27,6 @@ namespace fs = std::filesystem;
 // Set by SIGINT/SIGTERM; the loop stops at the next step and writes complete outputs.
 volatile std::sig_atomic_t interrupt_signal = 0;
 extern "C" void on_interrupt(int signal) { interrupt_signal = signal; }
-struct HistoryRow {
-  double time_s, axial_strain, gauge_axial_strain, axial_stress_Pa, platen_force_N, kinetic_energy_J;
-  double damaged_fraction, plastic_fraction, dt_s;
-  long step;
-};
-
 std::string snapshot_name(long step) {
   char name[64];
   std::snprintf(name, sizeof name, "snapshot_%08ld.h5", step);
@@ -64,45 +59,70 @@ std::string crack_json(const Crack* c) {
 
 template <class ExecSpace>
 int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specimen,
-           const std::string& backend) {
-  const long flaws = assign_weibull_flaws(config, specimen);
+           const std::string& backend, const Checkpoint* restart) {
+  // The flaws of a restarted run are in its particle state.
+  const long flaws = restart ? restart->flaws : assign_weibull_flaws(config, specimen);
   const SolverConfig solver_config = make_solver_config(config, specimen);
   const auto t_start = std::chrono::steady_clock::now();
-  Solver<ExecSpace, 2> solver(specimen.particles, solver_config);
+  Solver<ExecSpace, 2> solver = restart ? Solver<ExecSpace, 2>(restart->solver, solver_config)
+                                        : Solver<ExecSpace, 2>(specimen.particles, solver_config);
+  const long first_step = solver.steps();
   const MaterialModel& model = solver_config.material;
   const double width = specimen.loaded_width_m, height = specimen.loaded_height_m;
   const double thickness = config.specimen.thickness_m, v_p = config.loading.platen_speed_m_s;
   const bool terminal = isatty(STDOUT_FILENO);
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
+  if (restart) std::cout << "sphfrac: restarting at step " << first_step << " (t = " << solver.time() << " s)\n";
   std::cout << "sphfrac: case " << config.name << " on " << backend << " (" << ExecSpace().concurrency()
             << " threads): " << specimen.solids << " solid + "
             << specimen.particles.count - specimen.solids << " platen particles, " << flaws
             << " flaws, dt = " << solver.dt() << " s" << std::endl;
 
-  std::vector<HistoryRow> history;
-  std::vector<SnapshotInfo> snapshots;
-  auto host = create_host_copy(solver.particles());  // reused host mirror: no allocation in the loop
+  RunRecord record = restart ? restart->record : RunRecord{};
+  auto& history = record.history;
+  auto& snapshots = record.snapshots;
+  double& peak_stress = record.peak_stress_Pa;
+  double& strain_at_peak = record.strain_at_peak;
+  // Host buffers allocated once: no allocation in the loop.
+  auto host = create_host_copy(solver.particles());
+  SolverState<2> checkpoint_state(host.count);
+  Particles<Kokkos::HostSpace, 2> peak_host(host.count);
   // The state at peak stress stays on the device until the end (device-to-device copies).
-  Particles<typename ExecSpace::memory_space, 2> peak_state(solver.particles().count);
-  double peak_stress = 0.0, strain_at_peak = 0.0, peak_time = 0.0;
-  long peak_step = 0;
+  Particles<typename ExecSpace::memory_space, 2> peak_state(host.count);
+  if (restart) copy_fields(peak_state, restart->peak_state);
+  const std::string& folder = options.output_dir;
   auto copy_state = [&](Particles<Kokkos::HostSpace, 2>& dst) { copy_fields(dst, solver.particles()); };
-  auto snapshot = [&](const std::string& name) {
+  auto snapshot = [&] {
+    if (!snapshots.empty() && snapshots.back().step == solver.steps()) return;  // already written
+    const std::string name = snapshot_name(solver.steps());
     copy_state(host);
-    write_snapshot(options.output_dir + "/" + name, host, model, solver.time(), solver.steps());
+    write_snapshot(folder + "/" + name, host, model, solver.time(), solver.steps());
     snapshots.push_back({name, solver.time(), solver.steps(), host.count});
-    write_text_atomically(options.output_dir + "/particles.xdmf", xdmf_for(snapshots));
+    write_text_atomically(folder + "/particles.xdmf", xdmf_for(snapshots));
+  };
+  long last_checkpoint_step = restart ? first_step : -1;
+  auto checkpoint = [&] {
+    if (solver.steps() == last_checkpoint_step) return;
+    solver.save_state(checkpoint_state);
+    copy_fields(peak_host, peak_state);
+    write_checkpoint(folder + "/" + checkpoint_name(solver.steps()), options.source, checkpoint_state, peak_host,
+                     record, flaws);
+    prune_checkpoints(folder, static_cast<int>(config.output.checkpoints_kept));
+    last_checkpoint_step = solver.steps();
   };
 
   const auto& run = config.run;
   const long history_every = config.output.history_every_steps;
   const long snapshot_every = config.output.snapshot_every_steps;
+  const long checkpoint_every = config.output.checkpoint_every_steps;
   std::string stop_reason;
   int exit_code = 0;
   double last_report = 0.0;
   for (;;) {
-    if (solver.steps() % history_every == 0) {
+    // A restarted run finds the row, snapshot and checkpoint of its first step recorded.
+    const bool history_step = solver.steps() % history_every == 0;
+    if (history_step && (history.empty() || history.back().step != solver.steps())) {
       const Diagnostics d = solver.diagnostics(height / 6.0);
       HistoryRow row;
       row.time_s = solver.time();
@@ -121,8 +141,8 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
       if (new_peak) {
         peak_stress = row.axial_stress_Pa;
         strain_at_peak = row.axial_strain;
-        peak_time = row.time_s;
-        peak_step = row.step;
+        record.peak_time_s = row.time_s;
+        record.peak_step = row.step;
         copy_fields(peak_state, solver.particles());
       }
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
@@ -131,11 +151,14 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
         std::ostringstream line;
         line << "step " << solver.steps() << "  t = " << row.time_s << " s  strain = " << row.axial_strain
              << "  stress = " << row.axial_stress_Pa / 1e6 << " MPa  "
-             << (wall > 0 ? solver.steps() * double(specimen.particles.count) / wall : 0.0)
+             << (wall > 0 ? (solver.steps() - first_step) * double(specimen.particles.count) / wall : 0.0)
              << " particle-steps/s";
         if (terminal) std::cout << "\r" << line.str() << "   " << std::flush;
         else std::cout << line.str() << std::endl;
       }
+    }
+    if (history_step && history.back().step == solver.steps()) {
+      const HistoryRow& row = history.back();
       if (run.stop_after_peak_fraction && peak_stress > 0.0 && row.axial_strain > strain_at_peak &&
           row.axial_stress_Pa < *run.stop_after_peak_fraction * peak_stress)
         stop_reason = "stress fell below the post-peak fraction";
@@ -145,8 +168,8 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
     if (run.end_time_s && solver.time() >= *run.end_time_s) stop_reason = "end time reached";
     if (run.max_steps && solver.steps() >= *run.max_steps) stop_reason = "step limit reached";
     if (!stop_reason.empty()) break;
-    if (snapshot_every > 0 && solver.steps() > 0 && solver.steps() % snapshot_every == 0)
-      snapshot(snapshot_name(solver.steps()));
+    if (snapshot_every > 0 && solver.steps() > 0 && solver.steps() % snapshot_every == 0) snapshot();
+    if (checkpoint_every > 0 && solver.steps() > 0 && solver.steps() % checkpoint_every == 0) checkpoint();
     if (interrupt_signal != 0) {
       stop_reason = std::string("interrupted by ") + (interrupt_signal == SIGINT ? "SIGINT" : "SIGTERM");
       exit_code = 4;
@@ -157,8 +180,8 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
     } catch (const NumericalFault& fault) {
       std::cerr << "sphfrac: " << fault.what() << "\n";
       copy_state(host);
-      write_snapshot(options.output_dir + "/blowup.h5", host, model, solver.time(), solver.steps());
-      std::cerr << "sphfrac: state at the fault in " << options.output_dir << "/blowup.h5\n";
+      write_snapshot(folder + "/blowup.h5", host, model, solver.time(), solver.steps());
+      std::cerr << "sphfrac: state at the fault in " << folder << "/blowup.h5; the last checkpoint is before it\n";
       stop_reason = "numerical fault";
       exit_code = 3;
       break;
@@ -166,8 +189,13 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   }
   if (terminal) std::cout << "\n";
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  if (exit_code != 3) snapshot(snapshot_name(solver.steps()));  // after a fault, blowup.h5 holds the last state
-  write_snapshot(options.output_dir + "/peak.h5", create_host_copy(peak_state), model, peak_time, peak_step);
+  copy_fields(peak_host, peak_state);
+  write_snapshot(folder + "/peak.h5", peak_host, model, record.peak_time_s, record.peak_step);
+  // After a fault, blowup.h5 holds the last state and the last checkpoint stays the one to restart from.
+  if (exit_code != 3) {
+    snapshot();
+    checkpoint();
+  }
 
   std::ostringstream csv;
   csv << "time_s,step,axial_strain,gauge_axial_strain,axial_stress_Pa,platen_force_N,kinetic_energy_J,"
@@ -179,7 +207,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
                   r.damaged_fraction, r.plastic_fraction, r.dt_s);
     csv << line;
   }
-  write_text_atomically(options.output_dir + "/history.csv", csv.str());
+  write_text_atomically(folder + "/history.csv", csv.str());
 
   // Apparent modulus: least-squares slope of stress against strain over the rising branch
   // between 10% and 50% of the peak (a fit, not a two-point secant, so residual stress-wave
@@ -203,10 +231,11 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   copy_state(host);
   const CrackSet cracks = find_cracks(host, specimen, config.specimen.particle_spacing_m,
                                       [&](double t) { return stress_at_time(history, t); });
-  write_text_atomically(options.output_dir + "/cracks.json", cracks_json(cracks));
+  write_text_atomically(folder + "/cracks.json", cracks_json(cracks));
   int tensile = 0, mixed = 0;
   for (const auto& c : cracks.tensile) (c.type == "mixed" ? mixed : tensile) += 1;
   const long steps = solver.steps();
+  const long steps_run = steps - first_step;
   const std::string summary = json_object({
       {"case", json_string(config.name)},
       {"backend", json_string(backend)},
@@ -216,7 +245,9 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
       {"flaws", std::to_string(flaws)},
       {"steps", std::to_string(steps)},
       {"wall_s", json_number(wall_s)},
-      {"particle_steps_per_s", json_number(steps * double(specimen.particles.count) / wall_s)},
+      {"steps_this_run", std::to_string(steps_run)},
+      {"restarted_at_step", restart ? std::to_string(first_step) : "null"},
+      {"particle_steps_per_s", json_number(steps_run * double(specimen.particles.count) / wall_s)},
       {"stop_reason", json_string(stop_reason)},
       {"peak_axial_stress_Pa", json_number(peak_stress)},
       {"strain_at_peak", json_number(strain_at_peak)},
@@ -228,12 +259,12 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
                               {"shear", std::to_string(cracks.shear.size())},
                               {"mixed", std::to_string(mixed)}})},
   });
-  write_text_atomically(options.output_dir + "/summary.json", summary + "\n");
+  write_text_atomically(folder + "/summary.json", summary + "\n");
   std::cout << "sphfrac: " << stop_reason << " after " << steps << " steps, " << wall_s
             << " s; peak axial stress " << peak_stress / 1e6 << " MPa at strain " << strain_at_peak
-            << "\nsphfrac: outputs in " << options.output_dir << std::endl;  // before the plot script prints
+            << "\nsphfrac: outputs in " << folder << std::endl;  // before the plot script prints
   if (!options.plot_script.empty() && exit_code != 3) {
-    const std::string cmd = "/usr/bin/python3 '" + options.plot_script + "' '" + options.output_dir + "'";
+    const std::string cmd = "/usr/bin/python3 '" + options.plot_script + "' '" + folder + "'";
     if (std::system(cmd.c_str()) != 0)
       std::cout << "sphfrac: pictures not made (needs python3-h5py and python3-matplotlib)\n";
   }
@@ -242,12 +273,19 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
 
 }  // namespace
 
-int run_case(const CaseConfig& config, const RunOptions& options) {
+int run_case(const CaseConfig& config, const RunOptions& options, const Checkpoint* restart) {
   const std::string backend = options.backend.empty() ? default_backend() : options.backend;
   Specimen specimen = build_specimen(config);
+  if (restart && restart->solver.particles.count != specimen.particles.count)
+    throw std::runtime_error("the checkpoint holds " + std::to_string(restart->solver.particles.count) +
+                             " particles but its case builds " + std::to_string(specimen.particles.count));
   fs::create_directories(options.output_dir);
+  if (const int removed = remove_stale_staging_files(options.output_dir))
+    std::cout << "sphfrac: removed " << removed << " unfinished file(s) left by an earlier run\n";
   int code = 0;
-  with_backend(backend, [&](auto exec) { code = run_on<decltype(exec)>(config, options, specimen, backend); });
+  with_backend(backend, [&](auto exec) {
+    code = run_on<decltype(exec)>(config, options, specimen, backend, restart);
+  });
   return code;
 }
 

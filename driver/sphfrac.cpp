@@ -1,10 +1,13 @@
 // sphfrac: command-line driver. `sphfrac info` describes the build; `sphfrac run CASE -o
-// OUTDIR` runs a case. Exit codes: 0 success, 1 I/O error, 2 bad input (nothing written),
-// 3 numerical fault, 4 interrupted (SIGINT/SIGTERM; outputs complete).
+// OUTDIR` runs a case; `sphfrac run --restart OUTDIR/checkpoint_NNNNNNNN.h5` continues one.
+// Exit codes: 0 success, 1 I/O error, 2 bad input (nothing written), 3 numerical fault,
+// 4 interrupted (SIGINT/SIGTERM; outputs and a final checkpoint complete).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <Kokkos_Core.hpp>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "case_config.hpp"
 #include "core/backends.hpp"
@@ -41,6 +44,13 @@ bool non_empty_directory(const std::string& path) {
   return fs::is_directory(path, ec) && !fs::is_empty(path, ec);
 }
 
+// A restart continues the same model: only when and how it stops and what it writes may change.
+void check_restart_overrides(const std::vector<std::string>& overrides) {
+  for (const auto& o : overrides)
+    if (o.rfind("run.", 0) != 0 && o.rfind("output.", 0) != 0)
+      throw sphfrac::CaseError("--set " + o + ": a restart may change only run.* and output.* keys");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -49,11 +59,12 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.add_subcommand("info", "print version, Kokkos version, backends and threads");
   auto* run = app.add_subcommand("run", "run a case file");
-  std::string case_path, output_dir, backend;
+  std::string case_path, output_dir, backend, restart_path;
   std::vector<std::string> overrides;
   bool force = false, no_plots = false;
-  run->add_option("case", case_path, "case file (TOML)")->required();
-  run->add_option("-o,--output", output_dir, "output folder")->required();
+  run->add_option("case", case_path, "case file (TOML)");
+  run->add_option("-o,--output", output_dir, "output folder (with --restart, default: the checkpoint's)");
+  run->add_option("--restart", restart_path, "continue the run saved in this checkpoint (it holds the case)");
   run->add_option("--set", overrides, "override a case key: section.key=value (repeatable)");
   run->add_option("--backend", backend, "serial | openmp | cuda (default: the fastest in the build)");
   run->add_flag("--force", force, "write into a non-empty output folder");
@@ -68,8 +79,34 @@ int main(int argc, char** argv) {
     return 0;
   }
   sphfrac::CaseConfig config;
+  sphfrac::RunOptions options;
+  std::optional<sphfrac::Checkpoint> restart;
   try {
-    config = sphfrac::load_case(case_path, overrides);
+    if (case_path.empty() == restart_path.empty())
+      throw sphfrac::CaseError("give either a case file or --restart CHECKPOINT");
+    if (restart_path.empty()) {
+      if (output_dir.empty()) throw sphfrac::CaseError("--output is required");
+      config = sphfrac::load_case(case_path, overrides);
+      options.source = {fs::path(case_path).stem().string(), sphfrac::read_case_text(case_path), overrides};
+    } else {
+      check_restart_overrides(overrides);
+      restart = sphfrac::read_checkpoint(restart_path);
+      options.source = restart->source;
+      options.source.overrides.insert(options.source.overrides.end(), overrides.begin(), overrides.end());
+      config = sphfrac::parse_case(options.source.text, options.source.overrides, options.source.name);
+      const std::string checkpoint_folder = fs::path(restart_path).parent_path().string();
+      if (output_dir.empty()) output_dir = checkpoint_folder.empty() ? "." : checkpoint_folder;
+      std::error_code ec;
+      if (fs::equivalent(output_dir, checkpoint_folder.empty() ? "." : checkpoint_folder, ec)) {
+        force = true;  // continuing in the checkpoint's own folder is what a restart is for
+      } else {
+        // Elsewhere the earlier snapshots are absent, and the XDMF lists only files present.
+        auto& shots = restart->record.snapshots;
+        shots.erase(std::remove_if(shots.begin(), shots.end(),
+                                   [&](const auto& s) { return !fs::exists(fs::path(output_dir) / s.file, ec); }),
+                    shots.end());
+      }
+    }
     if (!backend.empty()) sphfrac::with_backend(backend, [](auto) {});
   } catch (const std::exception& e) {
     std::cerr << "sphfrac: " << e.what() << "\n";
@@ -80,12 +117,11 @@ int main(int argc, char** argv) {
               << " is not empty; choose another or pass --force\n";
     return 2;
   }
-  sphfrac::RunOptions options;
   options.output_dir = output_dir;
   options.backend = backend;
   if (!no_plots && config.output.write_png) options.plot_script = SPHFRAC_PLOT_SCRIPT;
   try {
-    return sphfrac::run_case(config, options);
+    return sphfrac::run_case(config, options, restart ? &*restart : nullptr);
   } catch (const std::exception& e) {
     std::cerr << "sphfrac: " << e.what() << "\n";
     return 1;

@@ -38,19 +38,31 @@ struct NumericalFault : std::runtime_error {
   NumericalFault(const std::string& what, long step_, int id) : std::runtime_error(what), step(step_), particle_id(id) {}
 };
 
+// Everything a Solver needs to continue a run exactly (host copy, for checkpoints): the
+// particles in the solver's own order, the positions the neighbour list was last built
+// from, and the stepping scalars.
+template <int Dim>
+struct SolverState {
+  Particles<Kokkos::HostSpace, Dim> particles;
+  Kokkos::View<double* [Dim], Kokkos::HostSpace> positions_at_build;
+  double time_s = 0.0, dt_s = 0.0, initial_dt_s = 0.0;
+  long steps = 0;
+  int initial_max_neighbors = 0;
+  DomainBounds<Dim> bounds{};
+
+  SolverState() = default;
+  explicit SolverState(int n) : particles(n), positions_at_build("positions_at_build", n) {}
+};
+
 template <class ExecSpace, int Dim>
 class Solver {
  public:
   using memory_space = typename ExecSpace::memory_space;
   using ParticlesT = Particles<memory_space, Dim>;
 
+  // A new run from the initial particles (any order).
   Solver(const Particles<Kokkos::HostSpace, Dim>& initial, SolverConfig config)
-      : config_(std::move(config)),
-        particles_(create_device_copy<memory_space>(initial)),
-        builder_(initial.count, 2.0, config_.skin_m, segments_to_device<memory_space>(config_.cuts)) {
-    const auto& e = config_.material.elastic;
-    p_wave_modulus_ = e.bulk_Pa + 4.0 * e.shear_Pa / 3.0;
-    config_.numerics.uniform_smoothing_length_m = uniform_smoothing_length(initial);
+      : Solver(initial, std::move(config), Unstarted{}) {
     // Put particles in cell order once, so neighbour loops touch nearby memory.
     builder_.build(particles_);
     particles_ = reordered<ExecSpace, Dim>(particles_, builder_.cell_order());
@@ -63,6 +75,33 @@ class Solver {
     dt_ = next_dt(step_limits<ExecSpace, Dim>(exec_, particles_, builder_.positions_at_build(),
                                               config_.numerics.cfl, p_wave_modulus_, bounds_, 0.0));
     initial_dt_ = dt_;
+  }
+
+  // Continues the run saved by save_state, with the same config: the same particle order
+  // and the neighbour list rebuilt from the same positions give the same steps, bit for bit.
+  Solver(const SolverState<Dim>& state, SolverConfig config) : Solver(state.particles, std::move(config), Unstarted{}) {
+    ParticlesT at_build = particles_;
+    at_build.x = Kokkos::View<double* [Dim], memory_space>("positions_at_build", particles_.count);
+    copy_view(at_build.x, state.positions_at_build);
+    builder_.build(at_build);
+    time_ = state.time_s;
+    dt_ = state.dt_s;
+    initial_dt_ = state.initial_dt_s;
+    steps_ = state.steps;
+    initial_max_neighbors_ = state.initial_max_neighbors;
+    bounds_ = state.bounds;
+  }
+
+  // Copies the state into `state` (allocated once with the particle count).
+  void save_state(SolverState<Dim>& state) const {
+    copy_fields(state.particles, particles_);
+    copy_view(state.positions_at_build, builder_.positions_at_build());
+    state.time_s = time_;
+    state.dt_s = dt_;
+    state.initial_dt_s = initial_dt_;
+    state.steps = steps_;
+    state.initial_max_neighbors = initial_max_neighbors_;
+    state.bounds = bounds_;
   }
 
   // One kick-drift-kick step (R45).
@@ -115,6 +154,17 @@ class Solver {
   long steps() const { return steps_; }
 
  private:
+  // What both public constructors share: particles on the device, an empty neighbour list.
+  struct Unstarted {};
+  Solver(const Particles<Kokkos::HostSpace, Dim>& particles, SolverConfig config, Unstarted)
+      : config_(std::move(config)),
+        particles_(create_device_copy<memory_space>(particles)),
+        builder_(particles.count, 2.0, config_.skin_m, segments_to_device<memory_space>(config_.cuts)) {
+    const auto& e = config_.material.elastic;
+    p_wave_modulus_ = e.bulk_Pa + 4.0 * e.shear_Pa / 3.0;
+    config_.numerics.uniform_smoothing_length_m = uniform_smoothing_length(particles);
+  }
+
   // Initial bounding box grown by its largest extent on every side.
   static DomainBounds<Dim> domain_around(const Particles<Kokkos::HostSpace, Dim>& p) {
     DomainBounds<Dim> b;

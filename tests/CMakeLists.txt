@@ -80,3 +80,13 @@ add_test(NAME driver.command_line
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_cli.py $<TARGET_FILE:sphfrac>
                  ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(driver.command_line PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "OMP_PROC_BIND=false")
+
+# Checkpoint and restart: exact continuation, SIGTERM, SIGKILL at random moments.
+set(_restart_backends serial)
+if(Kokkos_ENABLE_OPENMP)
+  list(APPEND _restart_backends openmp)
+endif()
+add_test(NAME driver.restart
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_restart.py $<TARGET_FILE:sphfrac>
+                 ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/restart ${_restart_backends})
+set_tests_properties(driver.restart PROPERTIES LABELS unit TIMEOUT 900 ENVIRONMENT "OMP_PROC_BIND=false")

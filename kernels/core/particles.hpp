@@ -3,6 +3,7 @@
 #include "core/tensor.hpp"
 
 #include <string>
+#include <type_traits>
 
 namespace sphfrac {
 
@@ -99,11 +100,25 @@ struct Particles {
   }
 };
 
+// deep_copy for views of equal extents in any two memory spaces. Host views are
+// LayoutRight and CUDA views LayoutLeft, and Kokkos copies between spaces only bytewise,
+// so a multi-column field is first reordered into the destination's layout where it lies.
+template <class To, class From>
+void copy_view(const To& to, const From& from) {
+  if constexpr (std::is_same_v<typename To::array_layout, typename From::array_layout> || To::rank == 1) {
+    Kokkos::deep_copy(to, from);
+  } else {
+    auto staged = Kokkos::create_mirror(typename From::memory_space(), to);
+    Kokkos::deep_copy(staged, from);
+    Kokkos::deep_copy(to, staged);
+  }
+}
+
 // Deep-copies every field of src into dst (same count, any two memory spaces). Views are
 // shared handles, so dst may be a shallow copy of the particles to write.
 template <class DstSpace, class SrcSpace, int Dim>
 void copy_fields(Particles<DstSpace, Dim> dst, Particles<SrcSpace, Dim> src) {
-  dst.for_each_field_with(src, [](auto& to, auto& from) { Kokkos::deep_copy(to, from); });
+  dst.for_each_field_with(src, [](auto& to, auto& from) { copy_view(to, from); });
 }
 
 template <class MemorySpace, int Dim>

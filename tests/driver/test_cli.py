@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The sphfrac command line end to end: bad input exits 2 and writes nothing, a non-empty
-output folder is refused, SIGTERM stops a run with exit code 4 and complete outputs, and
-a short run writes every output file.  Usage: test_cli.py SPHFRAC CASES_DIR WORK_DIR"""
+output folder is refused, SIGTERM stops a run with exit code 4, complete outputs and a
+final checkpoint, and a short run writes every output file.  Usage: test_cli.py SPHFRAC CASES_DIR WORK_DIR"""
 import json
 import os
 import shutil
@@ -44,9 +44,9 @@ out = os.path.join(work, "short")
 r = run("run", os.path.join(cases, "elastic_block.toml"), "-o", out, "--set", "run.max_steps=200",
         "--set", "output.history_every_steps=50", "--no-plots")
 expect(r.returncode == 0, f"short run: exit {r.returncode}: {r.stdout[-500:]}")
-for name in ("history.csv", "summary.json", "cracks.json", "particles.xdmf", "peak.h5"):
+for name in ("history.csv", "summary.json", "cracks.json", "particles.xdmf", "peak.h5", "checkpoint_00000200.h5"):
     expect(os.path.exists(os.path.join(out, name)), f"short run: {name} missing")
-expect(not [f for f in os.listdir(out) if f.endswith(".tmp")], "short run: temporary files left")
+expect(not [f for f in os.listdir(out) if f.endswith((".partial", ".staged"))], "short run: staging files left")
 with open(os.path.join(out, "summary.json")) as f:
     summary = json.load(f)
 expect(summary["steps"] == 200, f"summary steps {summary['steps']}")
@@ -71,6 +71,21 @@ expect(len(snapshots) == 1, f"SIGTERM: snapshots {snapshots}")
 for s in snapshots:
     with h5py.File(os.path.join(out, s)) as f:
         expect(f["position_m"].shape[0] > 0, "SIGTERM: empty snapshot")
+checkpoints = [f for f in os.listdir(out) if f.startswith("checkpoint_")]
+expect(checkpoints == [s.replace("snapshot_", "checkpoint_") for s in snapshots],
+       f"SIGTERM: final checkpoint {checkpoints} does not match the final snapshot {snapshots}")
+
+# Restart needs a checkpoint, and changes only run.* and output.* keys.
+r = run("run", "--restart", os.path.join(work, "no_such_checkpoint.h5"))
+expect(r.returncode == 2 and "no_such_checkpoint.h5" in r.stdout, f"missing checkpoint: exit {r.returncode}: {r.stdout!r}")
+r = run("run", "--restart", os.path.join(out, "summary.json"))
+expect(r.returncode == 2 and "HDF5" in r.stdout, f"not a checkpoint: exit {r.returncode}: {r.stdout!r}")
+if checkpoints:
+    r = run("run", "--restart", os.path.join(out, checkpoints[0]), "--set", "material.young_modulus_Pa=1e9")
+    expect(r.returncode == 2 and "material.young_modulus_Pa" in r.stdout,
+           f"restart changing the material: exit {r.returncode}: {r.stdout!r}")
+r = run("run", os.path.join(cases, "elastic_block.toml"), "--restart", os.path.join(out, "x.h5"), "-o", out)
+expect(r.returncode == 2, f"case and --restart together: exit {r.returncode}")
 
 print("test_cli:", "FAILED" if failures else "all checks passed")
 sys.exit(1 if failures else 0)

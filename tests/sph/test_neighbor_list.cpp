@@ -109,7 +109,7 @@ TYPED_TEST(NeighborListTest, SkinCoversSmallMotionAndRebuildHandlesLargeMotion) 
   bool stale = false;
   for (const auto& pair : in_support) stale = stale || !old_pairs.count(pair);
   EXPECT_TRUE(stale);
-  Kokkos::deep_copy(p.x, host.x);
+  copy_view(p.x, host.x);
   builder.build(p);
   EXPECT_EQ(this->device_pairs(builder.list(), p.count), brute_force_pairs(host, skin, {}));
   EXPECT_EQ(builder.builds(), 2);

@@ -1,0 +1,198 @@
+#include "checkpoint.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <type_traits>
+
+#include "hdf5_io.hpp"
+
+namespace sphfrac {
+namespace {
+
+constexpr const char* format_tag = "sphfrac checkpoint 1 (2-D)";
+using HostParticles = Particles<Kokkos::HostSpace, 2>;
+
+// Every particle field as one dataset named by its label, shaped (count, components...).
+template <class F>
+void for_each_particle_field(HostParticles p, F&& f) {
+  p.for_each_field_with(p, [&](auto& field, auto&) {
+    std::vector<hsize_t> dims;
+    for (unsigned r = 0; r < std::decay_t<decltype(field)>::rank; ++r) dims.push_back(field.extent(r));
+    f(field, dims);
+  });
+}
+
+void write_particles(hid_t file, const std::string& group, const HostParticles& p) {
+  write_scalar<int>(file, group + "/count", p.count);
+  for_each_particle_field(p, [&](auto& field, const std::vector<hsize_t>& dims) {
+    write_array(file, group + "/" + field.label(), field.data(), dims);
+  });
+}
+
+HostParticles read_particles(const Hdf5Reader& in, const std::string& group) {
+  const int count = read_scalar<int>(in, group + "/count");
+  if (count < 0) throw Hdf5Error(in.path() + ": " + group + "/count is negative");
+  HostParticles p(count);
+  for_each_particle_field(p, [&](auto& field, const std::vector<hsize_t>& dims) {
+    read_array(in, group + "/" + field.label(), field.data(), dims);
+  });
+  return p;
+}
+
+void write_strings(hid_t file, const std::string& group, const std::vector<std::string>& strings) {
+  write_scalar<int>(file, group + "/count", static_cast<int>(strings.size()));
+  for (size_t k = 0; k < strings.size(); ++k) write_string(file, group + "/" + std::to_string(k), strings[k]);
+}
+
+std::vector<std::string> read_strings(const Hdf5Reader& in, const std::string& group) {
+  const int count = read_scalar<int>(in, group + "/count");
+  std::vector<std::string> strings;
+  for (int k = 0; k < count; ++k) strings.push_back(read_string(in, group + "/" + std::to_string(k)));
+  return strings;
+}
+
+void write_record(hid_t file, const RunRecord& r) {
+  const hsize_t rows = r.history.size();
+  write_scalar<std::int64_t>(file, "history/rows", static_cast<std::int64_t>(rows));
+  if (rows > 0) {
+    std::vector<double> column(rows);
+    for (const auto& [name, member] : history_columns()) {
+      for (hsize_t k = 0; k < rows; ++k) column[k] = r.history[k].*member;
+      write_array(file, std::string("history/") + name, column.data(), {rows});
+    }
+    std::vector<std::int64_t> steps(rows);
+    for (hsize_t k = 0; k < rows; ++k) steps[k] = r.history[k].step;
+    write_array(file, "history/step", steps.data(), {rows});
+  }
+  const hsize_t shots = r.snapshots.size();
+  write_scalar<std::int64_t>(file, "snapshots/count", static_cast<std::int64_t>(shots));
+  if (shots > 0) {
+    std::vector<double> times(shots);
+    std::vector<std::int64_t> steps(shots);
+    std::vector<int> particles(shots);
+    std::vector<std::string> files(shots);
+    for (hsize_t k = 0; k < shots; ++k) {
+      times[k] = r.snapshots[k].time_s;
+      steps[k] = r.snapshots[k].step;
+      particles[k] = r.snapshots[k].particles;
+      files[k] = r.snapshots[k].file;
+    }
+    write_array(file, "snapshots/time_s", times.data(), {shots});
+    write_array(file, "snapshots/step", steps.data(), {shots});
+    write_array(file, "snapshots/particles", particles.data(), {shots});
+    write_strings(file, "snapshots/files", files);
+  }
+  write_scalar(file, "peak/stress_Pa", r.peak_stress_Pa);
+  write_scalar(file, "peak/strain", r.strain_at_peak);
+  write_scalar(file, "peak/time_s", r.peak_time_s);
+  write_scalar<std::int64_t>(file, "peak/step", r.peak_step);
+}
+
+RunRecord read_record(const Hdf5Reader& in) {
+  RunRecord r;
+  const auto rows = static_cast<hsize_t>(read_scalar<std::int64_t>(in, "history/rows"));
+  r.history.resize(rows);
+  if (rows > 0) {
+    std::vector<double> column(rows);
+    for (const auto& [name, member] : history_columns()) {
+      read_array(in, std::string("history/") + name, column.data(), {rows});
+      for (hsize_t k = 0; k < rows; ++k) r.history[k].*member = column[k];
+    }
+    std::vector<std::int64_t> steps(rows);
+    read_array(in, "history/step", steps.data(), {rows});
+    for (hsize_t k = 0; k < rows; ++k) r.history[k].step = steps[k];
+  }
+  const auto shots = static_cast<hsize_t>(read_scalar<std::int64_t>(in, "snapshots/count"));
+  if (shots > 0) {
+    std::vector<double> times(shots);
+    std::vector<std::int64_t> steps(shots);
+    std::vector<int> particles(shots);
+    read_array(in, "snapshots/time_s", times.data(), {shots});
+    read_array(in, "snapshots/step", steps.data(), {shots});
+    read_array(in, "snapshots/particles", particles.data(), {shots});
+    const auto files = read_strings(in, "snapshots/files");
+    if (files.size() != shots) throw Hdf5Error(in.path() + ": snapshots/files does not match snapshots/count");
+    for (hsize_t k = 0; k < shots; ++k) r.snapshots.push_back({files[k], times[k], steps[k], particles[k]});
+  }
+  r.peak_stress_Pa = read_scalar<double>(in, "peak/stress_Pa");
+  r.strain_at_peak = read_scalar<double>(in, "peak/strain");
+  r.peak_time_s = read_scalar<double>(in, "peak/time_s");
+  r.peak_step = read_scalar<std::int64_t>(in, "peak/step");
+  return r;
+}
+
+}  // namespace
+
+std::string checkpoint_name(long step) {
+  char name[64];
+  std::snprintf(name, sizeof name, "checkpoint_%08ld.h5", step);
+  return name;
+}
+
+void write_checkpoint(const std::string& path, const CaseSource& source, const SolverState<2>& solver,
+                      const HostParticles& peak_state, const RunRecord& record, long flaws) {
+  Hdf5Image image;
+  const hid_t file = image.file();
+  write_string(file, "format", format_tag);
+  write_string(file, "case/name", source.name);
+  write_string(file, "case/text", source.text);
+  write_strings(file, "case/overrides", source.overrides);
+  write_scalar<std::int64_t>(file, "case/flaws", flaws);
+  write_particles(file, "solver/particles", solver.particles);
+  write_array(file, "solver/positions_at_build", solver.positions_at_build.data(),
+              {static_cast<hsize_t>(solver.positions_at_build.extent(0)), 2});
+  write_scalar(file, "solver/time_s", solver.time_s);
+  write_scalar(file, "solver/dt_s", solver.dt_s);
+  write_scalar(file, "solver/initial_dt_s", solver.initial_dt_s);
+  write_scalar<std::int64_t>(file, "solver/steps", solver.steps);
+  write_scalar(file, "solver/initial_max_neighbors", solver.initial_max_neighbors);
+  write_array(file, "solver/domain_lo_m", solver.bounds.lo, {2});
+  write_array(file, "solver/domain_hi_m", solver.bounds.hi, {2});
+  write_particles(file, "peak/particles", peak_state);
+  write_record(file, record);
+  image.save_atomically(path);
+}
+
+Checkpoint read_checkpoint(const std::string& path) {
+  const Hdf5Reader in(path);
+  if (!in.has("format") || read_string(in, "format") != format_tag)
+    throw Hdf5Error(path + " is not a sphfrac checkpoint (expected format \"" + format_tag + "\")");
+  Checkpoint c;
+  c.source.name = read_string(in, "case/name");
+  c.source.text = read_string(in, "case/text");
+  c.source.overrides = read_strings(in, "case/overrides");
+  c.flaws = read_scalar<std::int64_t>(in, "case/flaws");
+  c.solver.particles = read_particles(in, "solver/particles");
+  const int n = c.solver.particles.count;
+  c.solver.positions_at_build = decltype(c.solver.positions_at_build)("positions_at_build", n);
+  read_array(in, "solver/positions_at_build", c.solver.positions_at_build.data(), {static_cast<hsize_t>(n), 2});
+  c.solver.time_s = read_scalar<double>(in, "solver/time_s");
+  c.solver.dt_s = read_scalar<double>(in, "solver/dt_s");
+  c.solver.initial_dt_s = read_scalar<double>(in, "solver/initial_dt_s");
+  c.solver.steps = read_scalar<std::int64_t>(in, "solver/steps");
+  c.solver.initial_max_neighbors = read_scalar<int>(in, "solver/initial_max_neighbors");
+  read_array(in, "solver/domain_lo_m", c.solver.bounds.lo, {2});
+  read_array(in, "solver/domain_hi_m", c.solver.bounds.hi, {2});
+  c.peak_state = read_particles(in, "peak/particles");
+  if (c.peak_state.count != n) throw Hdf5Error(path + ": peak/particles/count differs from solver/particles/count");
+  c.record = read_record(in);
+  return c;
+}
+
+void prune_checkpoints(const std::string& folder, int keep) {
+  namespace fs = std::filesystem;
+  std::vector<std::pair<long, fs::path>> found;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    long step = 0;
+    char tail = 0;
+    const std::string name = entry.path().filename().string();
+    if (std::sscanf(name.c_str(), "checkpoint_%ld.h%c", &step, &tail) == 2 && name == checkpoint_name(step))
+      found.emplace_back(step, entry.path());
+  }
+  std::sort(found.begin(), found.end());
+  for (size_t k = 0; k + static_cast<size_t>(keep) < found.size(); ++k) fs::remove(found[k].second, ec);
+}
+
+}  // namespace sphfrac

@@ -1,0 +1,43 @@
+#pragma once
+// Checkpoints (HDF5): the case a run came from, the complete solver state (every particle
+// field, flaws, damage and kappa^p included, in the solver's order, plus the positions of
+// the last neighbour build), the state at peak stress and the driver's record. Random
+// flaws are drawn once at set-up from the seed and the particle identity, so the flaw
+// fields are the whole random state. `sphfrac run --restart FILE` continues from one.
+#include <string>
+#include <vector>
+
+#include "run_record.hpp"
+#include "solver.hpp"
+
+namespace sphfrac {
+
+// The case as given: file text, its name and the --set overrides.
+struct CaseSource {
+  std::string name;
+  std::string text;
+  std::vector<std::string> overrides;
+};
+
+struct Checkpoint {
+  CaseSource source;
+  SolverState<2> solver;
+  Particles<Kokkos::HostSpace, 2> peak_state;
+  RunRecord record;
+  long flaws = 0;
+};
+
+// checkpoint_00001234.h5 for step 1234.
+std::string checkpoint_name(long step);
+
+// Written whole (atomic_file.hpp).
+void write_checkpoint(const std::string& path, const CaseSource& source, const SolverState<2>& solver,
+                      const Particles<Kokkos::HostSpace, 2>& peak_state, const RunRecord& record, long flaws);
+
+// Throws Hdf5Error naming the file and what is missing or malformed.
+Checkpoint read_checkpoint(const std::string& path);
+
+// Deletes all but the newest `keep` checkpoint_*.h5 files in folder (by step).
+void prune_checkpoints(const std::string& folder, int keep);
+
+}  // namespace sphfrac

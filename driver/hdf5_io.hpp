@@ -1,0 +1,71 @@
+#pragma once
+// Thin HDF5 helpers for snapshots and checkpoints: files are built in memory and written
+// whole through write_bytes_atomically; reads check every dataset's shape and name the
+// dataset when something is missing or wrong.
+#include <hdf5.h>
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sphfrac {
+
+// A file that cannot be used as asked (missing dataset, wrong shape, not HDF5).
+struct Hdf5Error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// An HDF5 file held in memory until save_atomically.
+class Hdf5Image {
+ public:
+  Hdf5Image();
+  ~Hdf5Image();
+  Hdf5Image(const Hdf5Image&) = delete;
+  Hdf5Image& operator=(const Hdf5Image&) = delete;
+  hid_t file() const { return file_; }
+  void save_atomically(const std::string& path);
+
+ private:
+  hid_t file_ = -1;
+};
+
+// An HDF5 file opened read-only.
+class Hdf5Reader {
+ public:
+  explicit Hdf5Reader(const std::string& path);
+  ~Hdf5Reader();
+  Hdf5Reader(const Hdf5Reader&) = delete;
+  Hdf5Reader& operator=(const Hdf5Reader&) = delete;
+  hid_t file() const { return file_; }
+  const std::string& path() const { return path_; }
+  bool has(const std::string& name) const;
+
+ private:
+  hid_t file_ = -1;
+  std::string path_;
+};
+
+// Datasets of `dims` (row-major) under a slash-separated name; groups are made as needed.
+template <class T>
+void write_array(hid_t file, const std::string& name, const T* data, const std::vector<hsize_t>& dims);
+template <class T>
+void write_scalar(hid_t file, const std::string& name, T value) {
+  write_array(file, name, &value, {});
+}
+void write_string(hid_t file, const std::string& name, const std::string& text);
+
+// Reads a dataset that must have exactly `dims`.
+template <class T>
+void read_array(const Hdf5Reader& in, const std::string& name, T* data, const std::vector<hsize_t>& dims);
+template <class T>
+T read_scalar(const Hdf5Reader& in, const std::string& name) {
+  T value{};
+  read_array(in, name, &value, {});
+  return value;
+}
+std::string read_string(const Hdf5Reader& in, const std::string& name);
+// The dimensions of a dataset (for tables whose length is stored by their shape).
+std::vector<hsize_t> dataset_dims(const Hdf5Reader& in, const std::string& name);
+
+}  // namespace sphfrac

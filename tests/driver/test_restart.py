@@ -1,0 +1,169 @@
+#!/usr/bin/env python3
+"""Checkpoint and restart end to end, on the flawed gypsum specimen with the full model.
+
+1. A run continued from a periodic checkpoint writes the same history, final snapshot,
+   peak state and cracks as the uninterrupted run: bit for bit on Serial, to 1e-12
+   relative on OpenMP (the kernels are deterministic, so in practice also bitwise).
+   A Serial checkpoint continued on OpenMP gives the Serial result too.
+2. SIGTERM writes a final checkpoint from which the run finishes as if never stopped.
+3. SIGKILL at random moments leaves a folder whose every file opens, and the newest
+   checkpoint in it finishes the run as if never killed.
+Usage: test_restart.py SPHFRAC CASES_DIR WORK_DIR [BACKEND ...]"""
+import json
+import os
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import time
+import xml.etree.ElementTree as ET
+
+import h5py
+import numpy as np
+
+sphfrac, cases, work = sys.argv[1:4]
+backends = sys.argv[4:] or ["serial", "openmp"]
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+failures = []
+STEPS, EVERY = 1200, 300
+case = os.path.join(cases, "wong_flaw_45.toml")
+settings = ["--no-plots", "--set", "specimen.particle_spacing_m=0.002", "--set", "loading.platen_speed_m_s=0.5",
+            "--set", f"output.checkpoint_every_steps={EVERY}", "--set", "output.snapshot_every_steps=250",
+            "--set", "output.history_every_steps=20"]
+
+
+def expect(condition, message):
+    if not condition:
+        failures.append(message)
+        print("FAIL:", message)
+    return condition
+
+
+def run(*args):
+    r = subprocess.run([sphfrac, "run", *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    expect(r.returncode == 0, f"{' '.join(args)}: exit {r.returncode}: {r.stdout[-800:]}")
+    return r
+
+
+def checkpoints(folder):
+    return sorted(f for f in os.listdir(folder) if f.startswith("checkpoint_") and f.endswith(".h5"))
+
+
+def largest_relative_difference(a_path, b_path):
+    """Over every dataset of two HDF5 files: max |a - b| / max(|a|, |b|), 0 where both are 0."""
+    worst, where = 0.0, None
+    with h5py.File(a_path) as a, h5py.File(b_path) as b:
+        expect(set(a) == set(b), f"{b_path}: datasets {sorted(b)} differ from {sorted(a)}")
+        for name in a:
+            x, y = a[name][()], b[name][()]
+            if x.shape != y.shape:
+                return np.inf, name
+            scale = np.maximum(np.abs(x), np.abs(y))
+            d = np.where(scale > 0, np.abs(x - y) / np.where(scale > 0, scale, 1), 0.0)
+            if d.size and d.max() > worst:
+                worst, where = float(d.max()), name
+    return worst, where
+
+
+def same_run(reference, folder, label, tolerance):
+    """The continued run in folder must reproduce the uninterrupted one in reference."""
+    final = f"snapshot_{STEPS:08d}.h5"
+    for name in (final, "peak.h5"):
+        diff, field = largest_relative_difference(os.path.join(reference, name), os.path.join(folder, name))
+        expect(diff <= tolerance, f"{label}: {name} differs by {diff:.3g} (relative) in {field}")
+    for name in ("history.csv", "cracks.json"):
+        with open(os.path.join(reference, name)) as a, open(os.path.join(folder, name)) as b:
+            expect(a.read() == b.read(), f"{label}: {name} differs")
+    with open(os.path.join(folder, "summary.json")) as f:
+        summary = json.load(f)
+    expect(summary["steps"] == STEPS, f"{label}: {summary['steps']} steps, expected {STEPS}")
+
+
+def every_file_opens(folder, label):
+    """Each file parses as its kind; the XDMF names only files that exist."""
+    names = os.listdir(folder)
+    expect(not [n for n in names if n.endswith(".partial")], f"{label}: half-written .partial files {names}")
+    for name in names:
+        path = os.path.join(folder, name)
+        kind = name[: -len(".staged")] if name.endswith(".staged") else name  # complete, not yet renamed
+        try:
+            if kind.endswith(".h5"):
+                with h5py.File(path) as f:
+                    f.visititems(lambda _, obj: obj[()] if isinstance(obj, h5py.Dataset) else None)
+            elif kind.endswith(".json"):
+                with open(path) as f:
+                    json.load(f)
+            elif kind.endswith(".xdmf"):
+                for item in ET.parse(path).iter("DataItem"):
+                    listed = item.text.split(":")[0]
+                    expect(os.path.exists(os.path.join(folder, listed)), f"{label}: XDMF lists missing {listed}")
+            elif kind.endswith(".csv"):
+                np.loadtxt(path, delimiter=",", skiprows=1)
+        except Exception as error:  # any failure to read is the finding
+            expect(False, f"{label}: {name} does not open: {error}")
+
+
+def wait_for_checkpoint(process, folder):
+    while not (os.path.isdir(folder) and checkpoints(folder)):
+        if process.poll() is not None:
+            return False
+        time.sleep(0.02)
+    return True
+
+
+# 1. Uninterrupted runs, and runs continued from their first periodic checkpoint.
+reference = {}
+for backend in backends:
+    reference[backend] = os.path.join(work, f"uninterrupted_{backend}")
+    run(case, "-o", reference[backend], "--backend", backend, *settings, "--set", f"run.max_steps={STEPS}")
+    kept = checkpoints(reference[backend])
+    expect(kept == [f"checkpoint_{s:08d}.h5" for s in (STEPS - EVERY, STEPS)], f"{backend}: kept {kept}")
+    first_leg = os.path.join(work, f"first_leg_{backend}")
+    run(case, "-o", first_leg, "--backend", backend, *settings, "--set", f"run.max_steps={EVERY + 100}")
+    run("--restart", os.path.join(first_leg, f"checkpoint_{EVERY:08d}.h5"), "--backend", backend, "--no-plots",
+        "--set", f"run.max_steps={STEPS}")
+    same_run(reference[backend], first_leg, f"{backend} restart", 0.0 if backend == "serial" else 1e-12)
+
+if "serial" in backends and "openmp" in backends:
+    moved = os.path.join(work, "serial_checkpoint_on_openmp")
+    run("--restart", os.path.join(reference["serial"], f"checkpoint_{STEPS - EVERY:08d}.h5"), "-o", moved,
+        "--backend", "openmp", "--no-plots", "--set", f"run.max_steps={STEPS}")
+    same_run(reference["serial"], moved, "serial checkpoint continued on openmp", 1e-12)
+    with open(os.path.join(moved, "particles.xdmf")) as f:
+        expect(f"snapshot_{EVERY:08d}" not in f.read(), "XDMF in a new folder lists snapshots it lacks")
+
+backend = backends[-1]
+command = [sphfrac, "run", case, "--backend", backend, *settings, "--set", f"run.max_steps={STEPS}"]
+
+# 2. SIGTERM after the first checkpoint: exit 4 and a final checkpoint that finishes the run.
+folder = os.path.join(work, "sigterm")
+p = subprocess.Popen(command + ["-o", folder], stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+if expect(wait_for_checkpoint(p, folder), "SIGTERM: the run ended before its first checkpoint"):
+    p.send_signal(signal.SIGTERM)
+p.wait(timeout=300)
+expect(p.returncode == 4, f"SIGTERM: exit {p.returncode}, expected 4")
+last = checkpoints(folder)[-1]
+expect(int(last[11:19]) > EVERY, f"SIGTERM: newest checkpoint {last} is not the final one")
+every_file_opens(folder, "SIGTERM")
+run("--restart", os.path.join(folder, last), "--no-plots")
+same_run(reference[backend], folder, "SIGTERM restart", 1e-12)
+
+# 3. SIGKILL at random moments after the first checkpoint.
+rng = random.Random(20261213)
+for attempt in range(3):
+    folder = os.path.join(work, f"sigkill_{attempt}")
+    p = subprocess.Popen(command + ["-o", folder], stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    if not expect(wait_for_checkpoint(p, folder), f"SIGKILL {attempt}: the run ended before its first checkpoint"):
+        continue
+    time.sleep(rng.uniform(0.0, 0.8))
+    p.send_signal(signal.SIGKILL)
+    p.wait(timeout=60)
+    label = f"SIGKILL {attempt} (exit {p.returncode})"
+    every_file_opens(folder, label)
+    run("--restart", os.path.join(folder, checkpoints(folder)[-1]), "--no-plots")
+    same_run(reference[backend], folder, f"{label} restart", 1e-12)
+
+print("test_restart:", "FAILED" if failures else "all checks passed")
+sys.exit(1 if failures else 0)
