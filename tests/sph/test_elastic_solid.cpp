@@ -166,15 +166,18 @@ TYPED_TEST(ElasticSolid, LinearMomentumConservedToRoundOff) {
 }
 
 // Kinetic + elastic strain energy of a freely vibrating block, without artificial
-// viscosity and artificial stress (both dissipate or add work by design).
-TYPED_TEST(ElasticSolid, TotalEnergyDriftBelowOnePercentOverTenThousandSteps) {
+// viscosity and artificial stress (both dissipate or add work by design): the largest
+// relative drift from the initial energy, sampled every `every` steps. The solver's own
+// per-step health check throws on any NaN, so reaching the end means none appeared.
+template <class ExecSpace>
+double largest_energy_drift(long steps, long every) {
   const double dp = 1e-3, side = 20;
   auto host = testing::square_lattice(side, side, dp, 1.3, rho0);
   for (int k = 0; k < host.count; ++k) host.v(k, 0) = 0.5 * std::sin(M_PI * host.x(k, 1) / (side * dp));
   SolverConfig config = elastic_config(dp);
   config.numerics.viscosity_alpha = config.numerics.viscosity_beta = 0.0;
   config.numerics.art_stress_epsilon = 0.0;
-  Solver<TypeParam, 2> solver(host, config);
+  Solver<ExecSpace, 2> solver(host, config);
   const ElasticModuli m = config.material.elastic;
   auto energy = [&]() {
     auto p = create_host_copy(solver.particles());
@@ -191,13 +194,27 @@ TYPED_TEST(ElasticSolid, TotalEnergyDriftBelowOnePercentOverTenThousandSteps) {
   };
   const double e0 = energy();
   double worst = 0.0;
-  for (int block = 0; block < 20; ++block) {
-    for (int n = 0; n < 500; ++n) solver.step();
-    worst = std::max(worst, std::abs(energy() - e0) / e0);
+  while (solver.steps() < steps) {
+    for (long n = 0; n < every; ++n) solver.step();
+    const double drift = std::abs(energy() - e0) / e0;
+    EXPECT_TRUE(std::isfinite(drift)) << "energy not finite after " << solver.steps() << " steps";
+    worst = std::max(worst, drift);
   }
-  std::cout << "energy: largest relative drift over 10^4 steps " << worst << "\n";
-  EXPECT_LT(worst, 0.01);
-  EXPECT_EQ(solver.steps(), 10000);
+  EXPECT_EQ(solver.steps(), steps);
+  return worst;
+}
+
+TYPED_TEST(ElasticSolid, TotalEnergyDriftBelowOnePercentOverTenThousandSteps) {
+  const double drift = largest_energy_drift<TypeParam>(10000, 500);
+  std::cout << "energy: largest relative drift over 10^4 steps " << drift << "\n";
+  EXPECT_LT(drift, 0.01);
+}
+
+// The soak test: ten times longer, the same bound (excluded from the sanitizer run by name).
+TYPED_TEST(ElasticSolid, SoakHundredThousandStepsEnergyDriftBelowOnePercent) {
+  const double drift = largest_energy_drift<TypeParam>(100000, 5000);
+  std::cout << "energy: largest relative drift over 10^5 steps " << drift << "\n";
+  EXPECT_LT(drift, 0.01);
 }
 
 // With the default damping and artificial stress on, the same block may only lose energy.
