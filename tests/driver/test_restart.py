@@ -51,19 +51,32 @@ def checkpoints(folder):
     return sorted(f for f in os.listdir(folder) if f.startswith("checkpoint_") and f.endswith(".h5"))
 
 
+def datasets(f):
+    found = {}
+    f.visititems(lambda name, obj: found.__setitem__(name, obj[()]) if isinstance(obj, h5py.Dataset) else None)
+    return found
+
+
 def largest_relative_difference(a_path, b_path):
-    """Over every dataset of two HDF5 files: max |a - b| / max(|a|, |b|), 0 where both are 0."""
+    """Over every dataset of two HDF5 files (groups included): max |a - b| / max(|a|, |b|),
+    0 where both are 0; text must be equal."""
     worst, where = 0.0, None
-    with h5py.File(a_path) as a, h5py.File(b_path) as b:
-        expect(set(a) == set(b), f"{b_path}: datasets {sorted(b)} differ from {sorted(a)}")
-        for name in a:
-            x, y = a[name][()], b[name][()]
-            if x.shape != y.shape:
+    with h5py.File(a_path) as fa, h5py.File(b_path) as fb:
+        a, b = datasets(fa), datasets(fb)
+    expect(set(a) == set(b), f"{b_path}: datasets {sorted(b)} differ from {sorted(a)}")
+    for name in sorted(set(a) & set(b)):
+        x, y = np.asarray(a[name]), np.asarray(b[name])
+        if x.shape != y.shape:
+            return np.inf, name
+        if x.dtype.kind not in "fiu":
+            if not np.array_equal(x, y):
                 return np.inf, name
-            scale = np.maximum(np.abs(x), np.abs(y))
-            d = np.where(scale > 0, np.abs(x - y) / np.where(scale > 0, scale, 1), 0.0)
-            if d.size and d.max() > worst:
-                worst, where = float(d.max()), name
+            continue
+        x, y = x.astype(float), y.astype(float)
+        scale = np.maximum(np.abs(x), np.abs(y))
+        d = np.where(scale > 0, np.abs(x - y) / np.where(scale > 0, scale, 1), 0.0)
+        if d.size and d.max() > worst:
+            worst, where = float(d.max()), name
     return worst, where
 
 
@@ -127,6 +140,19 @@ for backend in backends:
     same_run(reference[backend], first_leg, f"{backend} restart", 0.0 if backend == "serial" else 1e-12)
 
 if "serial" in backends and "openmp" in backends:
+    # The same case on Serial, OpenMP with 1 thread and OpenMP with all threads: the same
+    # flaws and, after STEPS steps, the same state (every field of the final checkpoint).
+    one_thread = os.path.join(work, "openmp_one_thread")
+    run(case, "-o", one_thread, "--backend", "openmp", "--kokkos-threads=1", *settings, "--set", f"run.max_steps={STEPS}")
+    final_checkpoint = f"checkpoint_{STEPS:08d}.h5"
+    for other in (reference["openmp"], one_thread):
+        diff, field = largest_relative_difference(os.path.join(reference["serial"], final_checkpoint),
+                                                  os.path.join(other, final_checkpoint))
+        expect(diff <= 1e-12, f"{other}: final state differs from Serial by {diff:.3g} in {field}")
+    with h5py.File(os.path.join(reference["serial"], final_checkpoint)) as f:
+        expect(f["solver/particles/flaw_count"][()].sum() > 0, "the determinism case has no flaws")
+        expect((f["solver/particles/damage_root"][()] > 0).any(), "the determinism case has no damage")
+
     moved = os.path.join(work, "serial_checkpoint_on_openmp")
     run("--restart", os.path.join(reference["serial"], f"checkpoint_{STEPS - EVERY:08d}.h5"), "-o", moved,
         "--backend", "openmp", "--no-plots", "--set", f"run.max_steps={STEPS}")
