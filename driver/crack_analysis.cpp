@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <unordered_map>
 
@@ -60,8 +61,11 @@ std::vector<std::vector<int>> clusters(const Particles<Kokkos::HostSpace, 2>& p,
     const long cy = static_cast<long>(std::floor(p.x(i, 1) / link));
     return std::make_pair(cx, cy);
   };
-  std::unordered_map<long long, std::vector<int>> grid;
-  auto hash = [](long cx, long cy) { return (static_cast<long long>(cx) << 32) ^ (cy & 0xffffffffLL); };
+  // Unsigned: shifting a negative cell index is undefined behaviour (UBSan).
+  std::unordered_map<std::uint64_t, std::vector<int>> grid;
+  auto hash = [](long cx, long cy) {
+    return (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffu);
+  };
   for (int i : members) {
     const auto k = key(i);
     grid[hash(k.first, k.second)].push_back(i);
