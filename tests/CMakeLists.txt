@@ -46,6 +46,7 @@ set_tests_properties(determinism.compare PROPERTIES FIXTURES_REQUIRED determinis
 add_executable(test_driver ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_case_config.cpp
                            ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_case_fuzz_regressions.cpp)
 target_link_libraries(test_driver PRIVATE sphfrac_case GTest::gtest_main sphfrac_warnings)
+target_include_directories(test_driver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_driver PRIVATE SPHFRAC_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 gtest_discover_tests(test_driver DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "case_config.hpp"
+#include "driver/expect_case_error.hpp"
 
 #ifndef SPHFRAC_CASES_DIR
 #error "SPHFRAC_CASES_DIR must point at the repository's cases/ folder"
@@ -33,22 +34,7 @@ max_steps = 100
 // The smallest valid case, with extra text (dotted keys or other sections) in front.
 std::string minimal_case_with(const std::string& extra = "") { return extra + kSpecimen + kRun; }
 
-// Expects parse_case to throw CaseError whose message contains fragment (usually the key).
-// Any other exception escapes and fails the test: bad input must never crash the reader.
-void expect_case_error(const std::string& text, const std::vector<std::string>& overrides,
-                       const std::string& fragment) {
-  try {
-    parse_case(text, overrides, "test_case");
-    ADD_FAILURE() << "no CaseError; expected one mentioning '" << fragment << "'";
-  } catch (const CaseError& error) {
-    EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos)
-        << "message: " << error.what() << "\nexpected it to mention: " << fragment;
-  }
-}
-
-void expect_case_error(const std::string& text, const std::string& fragment) {
-  expect_case_error(text, {}, fragment);
-}
+using testing::expect_case_error;
 
 std::string read_text(const std::string& path) {
   std::ifstream file(path);

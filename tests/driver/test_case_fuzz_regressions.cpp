@@ -7,20 +7,12 @@
 #include <vector>
 
 #include "case_config.hpp"
+#include "driver/expect_case_error.hpp"
 
 namespace sphfrac {
 namespace {
 
-void expect_case_error(const std::string& text, const std::vector<std::string>& overrides,
-                       const std::string& fragment) {
-  try {
-    parse_case(text, overrides, "fuzz_regression");
-    ADD_FAILURE() << "no CaseError; expected one mentioning '" << fragment << "'";
-  } catch (const CaseError& error) {
-    EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos)
-        << "message: " << error.what() << "\nexpected it to mention: " << fragment;
-  }
-}
+using testing::expect_case_error;
 
 // 1e200 m sides at a 1e160 m spacing are 1e80 particles, but the count was computed as
 // area / spacing^2 = inf / inf = NaN, which passed the "more than 5e7" check.
