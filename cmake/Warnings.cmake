@@ -7,10 +7,12 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   endif()
 endif()
 if(SPHFRAC_SANITIZE)
-  # -fno-sanitize-recover=all: a UBSan finding aborts the program, so it fails the test
-  # instead of only printing a line that ctest would not notice.
-  set(_sphfrac_sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=all
-      -fno-omit-frame-pointer)
+  # float-cast-overflow (an out-of-range double to integer conversion) is undefined
+  # behaviour that GCC's "undefined" group leaves out. -fno-sanitize-recover=all: a UBSan
+  # finding aborts the program, so it fails the test instead of only printing a line that
+  # ctest would not notice.
+  set(_sphfrac_sanitize_flags -fsanitize=address,undefined,float-cast-overflow
+      -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_compile_options(sphfrac_warnings INTERFACE ${_sphfrac_sanitize_flags})
   target_link_options(sphfrac_warnings INTERFACE -fsanitize=address,undefined)
   # The compiled part of an in-tree Kokkos (initialisation, allocation records, the OpenMP

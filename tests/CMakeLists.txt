@@ -91,4 +91,5 @@ endif()
 add_test(NAME driver.restart
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_restart.py $<TARGET_FILE:sphfrac>
                  ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/restart ${_restart_backends})
-set_tests_properties(driver.restart PROPERTIES LABELS unit TIMEOUT 900 ENVIRONMENT "OMP_PROC_BIND=false")
+# Under the sanitizers it takes about 8 minutes on 2 cores.
+set_tests_properties(driver.restart PROPERTIES LABELS unit TIMEOUT 1800 ENVIRONMENT "OMP_PROC_BIND=false")
