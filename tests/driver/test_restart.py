@@ -163,15 +163,21 @@ if "serial" in backends and "openmp" in backends:
 backend = backends[-1]
 command = [sphfrac, "run", case, "--backend", backend, *settings, "--set", f"run.max_steps={STEPS}"]
 
-# 2. SIGTERM after the first checkpoint: exit 4 and a final checkpoint that finishes the run.
+# 2. SIGTERM after the first checkpoint: exit 4 and a final checkpoint, at the step the run
+# stopped, that finishes the run. The signal may land on a periodic checkpoint's step, so the
+# check is that the newest checkpoint is the stopping step, not that it is off the period.
 folder = os.path.join(work, "sigterm")
 p = subprocess.Popen(command + ["-o", folder], stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
 if expect(wait_for_checkpoint(p, folder), "SIGTERM: the run ended before its first checkpoint"):
     p.send_signal(signal.SIGTERM)
 p.wait(timeout=300)
 expect(p.returncode == 4, f"SIGTERM: exit {p.returncode}, expected 4")
+with open(os.path.join(folder, "summary.json")) as f:
+    interrupted = json.load(f)
+expect(interrupted["stop_reason"] == "interrupted by SIGTERM", f"SIGTERM: stop reason {interrupted['stop_reason']}")
 last = checkpoints(folder)[-1]
-expect(int(last[11:19]) > EVERY, f"SIGTERM: newest checkpoint {last} is not the final one")
+expect(int(last[11:19]) == interrupted["steps"] >= EVERY,
+       f"SIGTERM: newest checkpoint {last}, but the run stopped at step {interrupted['steps']}")
 every_file_opens(folder, "SIGTERM")
 run("--restart", os.path.join(folder, last), "--no-plots")
 same_run(reference[backend], folder, "SIGTERM restart", 1e-12)
