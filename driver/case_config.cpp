@@ -530,8 +530,8 @@ SphConfig read_sph(const toml::table& table, const CaseContext& context) {
       reader.number("viscosity_eta2_factor", s.viscosity_eta2_factor, Range::open_closed(0.0, 1.0));
   s.artificial_stress_epsilon = reader.number("artificial_stress_epsilon",
                                               s.artificial_stress_epsilon, Range::closed(0.0, 1.0));
-  s.artificial_stress_exponent = reader.number(
-      "artificial_stress_exponent", s.artificial_stress_exponent, Range::closed(1.0, 8.0));
+  s.artificial_stress_exponent = static_cast<int>(
+      reader.integer("artificial_stress_exponent", s.artificial_stress_exponent, IntegerRange{1, 8}));
   s.cfl = reader.number("cfl", s.cfl, Range::open_closed(0.0, 0.5));
   s.skin_over_h = reader.number("skin_over_h", s.skin_over_h, Range::closed(0.0, 1.0));
   s.gradient_correction = reader.boolean("gradient_correction", s.gradient_correction);

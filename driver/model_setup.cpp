@@ -51,7 +51,7 @@ SolverConfig make_solver_config(const CaseConfig& config, const Specimen& specim
   c.numerics.viscosity_beta = s.viscosity_beta;
   c.numerics.viscosity_eta2_factor = s.viscosity_eta2_factor;
   c.numerics.art_stress_epsilon = s.artificial_stress_epsilon;
-  c.numerics.art_stress_exponent = static_cast<int>(s.artificial_stress_exponent);
+  c.numerics.art_stress_exponent = s.artificial_stress_exponent;
   c.numerics.cfl = s.cfl;
   c.numerics.gradient_correction = s.gradient_correction;
   c.material = make_material(config);

@@ -148,7 +148,7 @@ TEST(Defaults, MinimalCaseFillsTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(s.viscosity_beta, 1.0);
   EXPECT_DOUBLE_EQ(s.viscosity_eta2_factor, 0.01);
   EXPECT_DOUBLE_EQ(s.artificial_stress_epsilon, 0.3);
-  EXPECT_DOUBLE_EQ(s.artificial_stress_exponent, 4.0);
+  EXPECT_EQ(s.artificial_stress_exponent, 4);
   EXPECT_DOUBLE_EQ(s.cfl, 0.2);
   EXPECT_DOUBLE_EQ(s.skin_over_h, 0.1);
   EXPECT_FALSE(s.gradient_correction);
@@ -291,6 +291,12 @@ TEST(CaseErrors, StringForANumber) {
 TEST(CaseErrors, FloatForAnInteger) {
   expect_case_error(minimal_case_with("loading.platen_rows = 3.0\n"),
                     "loading.platen_rows must be an integer");
+}
+
+TEST(CaseErrors, FractionalArtificialStressExponent) {
+  expect_case_error(minimal_case_with("sph.artificial_stress_exponent = 2.5\n"),
+                    "sph.artificial_stress_exponent must be an integer");
+  expect_case_error(minimal_case_with("sph.artificial_stress_exponent = 9\n"), "sph.artificial_stress_exponent");
 }
 
 TEST(CaseErrors, FractionalMaxSteps) {
