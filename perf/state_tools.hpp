@@ -34,10 +34,12 @@ double particle_bytes(const Particles<MemorySpace, Dim>& p) {
   return bytes;
 }
 
-// Offsets and indices (with the builder's headroom) plus the positions kept for the skin test.
+// Offsets, indices, reverse entries and per-entry pair values (with the builder's
+// headroom) plus the positions kept for the skin test and the cell order.
 template <class Builder>
 double neighbor_list_bytes(const Builder& builder) {
-  return view_bytes(builder.list().offsets) + view_bytes(builder.list().neighbors) +
+  const auto& nl = builder.list();
+  return view_bytes(nl.offsets) + view_bytes(nl.neighbors) + view_bytes(nl.reverse) + view_bytes(nl.pair_values) +
          view_bytes(builder.positions_at_build()) + view_bytes(builder.cell_order());
 }
 

@@ -13,12 +13,21 @@ template <class MemorySpace>
 struct NeighborList {
   Kokkos::View<int*, MemorySpace> offsets;    // size n + 1
   Kokkos::View<int*, MemorySpace> neighbors;  // capacity >= offsets(n)
+  // For entry k = (a, b): the entry (b, a) in b's list, or -1 if b does not list a (a cut
+  // that one of the two orientations sees as crossed). Same capacity as neighbors.
+  Kokkos::View<int*, MemorySpace> reverse;
+  // Scratch of one row per entry for pair passes that evaluate each pair once and gather
+  // the results in list order (pair pass 2); Dim columns.
+  Kokkos::View<double**, MemorySpace> pair_values;
   int total = 0;
   int max_count = 0;  // largest neighbour count of one particle
 
   KOKKOS_INLINE_FUNCTION int begin(int i) const { return offsets(i); }
   KOKKOS_INLINE_FUNCTION int end(int i) const { return offsets(i + 1); }
   KOKKOS_INLINE_FUNCTION int neighbor(int k) const { return neighbors(k); }
+  // Entry k of particle a is where the pair's value is evaluated (the other orientation,
+  // if listed, reads it negated): b > a, or b's list lacks a.
+  KOKKOS_INLINE_FUNCTION bool evaluates(int a, int k) const { return neighbors(k) > a || reverse(k) < 0; }
 };
 
 template <class ExecSpace, int Dim>
@@ -221,9 +230,13 @@ class NeighborBuilder {
     list_.max_count = max_count;
     if (static_cast<int>(list_.neighbors.extent(0)) < total) {
       // Headroom so a slowly growing neighbour count does not reallocate at every rebuild.
+      const size_t capacity = static_cast<size_t>(total * 1.2) + 16;
       list_.neighbors = Kokkos::View<int*, memory_space>(
-          Kokkos::view_alloc(Kokkos::WithoutInitializing, "neighbors::indices"),
-          static_cast<size_t>(total * 1.2) + 16);
+          Kokkos::view_alloc(Kokkos::WithoutInitializing, "neighbors::indices"), capacity);
+      list_.reverse = Kokkos::View<int*, memory_space>(
+          Kokkos::view_alloc(Kokkos::WithoutInitializing, "neighbors::reverse"), capacity);
+      list_.pair_values = Kokkos::View<double**, memory_space>(
+          Kokkos::view_alloc(Kokkos::WithoutInitializing, "neighbors::pair_values"), capacity, Dim);
     }
     const auto neighbors = list_.neighbors;
     Kokkos::parallel_for(
@@ -232,6 +245,17 @@ class NeighborBuilder {
           int slot = offsets(i);
           for_each_candidate(g, i, p, start, sorted, cuts, kappa, skin,
                              [&](int j) { neighbors(slot++) = j; });
+        });
+    const auto reverse = list_.reverse;
+    Kokkos::parallel_for(
+        "sphfrac::neighbors::reverse", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int a) {
+          for (int k = offsets(a); k < offsets(a + 1); ++k) {
+            const int b = neighbors(k);
+            int found = -1;
+            for (int m = offsets(b); m < offsets(b + 1) && found < 0; ++m)
+              if (neighbors(m) == a) found = m;
+            reverse(k) = found;
+          }
         });
   }
 

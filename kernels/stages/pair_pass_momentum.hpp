@@ -1,6 +1,6 @@
 #pragma once
 // Pair pass 2: momentum equation (R44) with artificial viscosity (R43) and artificial
-// stress (R42). Full list, one thread per particle, deterministic neighbour order.
+// stress (R42). Each pair evaluated once, then gathered in list order per particle.
 #include "core/particles.hpp"
 #include "neighbors/neighbor_list.hpp"
 #include "sph/artificial_terms.hpp"
@@ -28,6 +28,12 @@ void prepare_pair_terms(const ExecSpace& exec, const Particles<typename ExecSpac
       });
 }
 
+// Each pair's momentum term F_ab = [sigma_a/rho_a^2 + sigma_b/rho_b^2 - Pi_ab I + f^n (R_a + R_b)]
+// . grad_a W_ab (R44 without the mass) is antisymmetric, F_ba = -F_ab, bit for bit (every
+// factor is symmetric in a and b or changes sign exactly). So it is evaluated once per pair,
+// at the entry nl.evaluates() picks, into nl.pair_values, and a second pass adds
+// m_b F_ab over each particle's full list in list order: half the kernel maths of a
+// full-list loop, no atomics, and sums that do not depend on the thread count or backend.
 template <class ExecSpace, int Dim, class Kernel>
 void compute_accelerations(const ExecSpace& exec,
                            const Particles<typename ExecSpace::memory_space, Dim>& p,
@@ -40,16 +46,17 @@ void compute_accelerations(const ExecSpace& exec,
   const int n_exp = num.art_stress_exponent;
   const bool art = num.art_stress_epsilon != 0.0;
   const auto terms = p.pair_terms;
+  const auto values = nl.pair_values;
   const PairScaleSource<Kernel> scale_of(num.uniform_smoothing_length_m);
   // f_ab = W(r)/W(dp) (R42): 1/W(dp) once per launch when h is uniform.
   const double inv_w_dp_uniform = scale_of.is_uniform() ? 1.0 / Kernel::pair(dp, scale_of.uniform.inv_h).w : 0.0;
   Kokkos::parallel_for(
-      "sphfrac::pair_pass_momentum", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+      "sphfrac::pair_pass_momentum::pairs", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
       KOKKOS_LAMBDA(int a) {
         double own[pair_term_count<Dim>];
         for (int k = 0; k < pair_term_count<Dim>; ++k) own[k] = terms(a, k);
-        double acc[Dim] = {};
         for (int k = nl.begin(a); k < nl.end(a); ++k) {
+          if (!nl.evaluates(a, k)) continue;
           const int b = nl.neighbor(k);
           double xab[Dim];
           double r2 = 0.0, v_dot_x = 0.0;
@@ -59,7 +66,10 @@ void compute_accelerations(const ExecSpace& exec,
             v_dot_x += (p.v(a, d) - p.v(b, d)) * xab[d];
           }
           const PairScale scale = scale_of.is_uniform() ? scale_of.uniform : scale_of(p.h(a), p.h(b));
-          if (r2 >= scale.support2 || r2 == 0.0) continue;
+          if (r2 >= scale.support2 || r2 == 0.0) {
+            for (int d = 0; d < Dim; ++d) values(k, d) = 0.0;
+            continue;
+          }
           const KernelPair kp = Kernel::pair(sqrt_(r2), scale.inv_h);
           const double pi_ab =
               monaghan_viscosity(v_dot_x, r2, scale.h, 0.5 * (own[col_c] + terms(b, col_c)),
@@ -75,12 +85,22 @@ void compute_accelerations(const ExecSpace& exec,
           double t[n_sym];
           for (int c = 0; c < n_sym; ++c)
             t[c] = own[c] + terms(b, c) + fn * (own[n_sym + c] + terms(b, n_sym + c));
-          const double weight = p.mass(b) * kp.grad_factor;
           for (int al = 0; al < Dim; ++al) {
             double t_dot_x = -pi_ab * xab[al];
             for (int be = 0; be < Dim; ++be) t_dot_x += t[inplane_index<Dim>(al, be)] * xab[be];
-            acc[al] += weight * t_dot_x;
+            values(k, al) = kp.grad_factor * t_dot_x;
           }
+        }
+      });
+  Kokkos::parallel_for(
+      "sphfrac::pair_pass_momentum::gather", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+      KOKKOS_LAMBDA(int a) {
+        double acc[Dim] = {};
+        for (int k = nl.begin(a); k < nl.end(a); ++k) {
+          const double m_b = p.mass(nl.neighbor(k));
+          const bool here = nl.evaluates(a, k);
+          const int row = here ? k : nl.reverse(k);
+          for (int d = 0; d < Dim; ++d) acc[d] += m_b * (here ? values(row, d) : -values(row, d));  // (R44)
         }
         for (int d = 0; d < Dim; ++d) p.a(a, d) = acc[d];
       });
