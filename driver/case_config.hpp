@@ -80,7 +80,7 @@ struct SphConfig {
   double viscosity_beta = 1.0;
   double viscosity_eta2_factor = 0.01;  // eta^2 = factor * h^2
   double artificial_stress_epsilon = 0.3;
-  int artificial_stress_exponent = 4;  // at most the kernels' max_art_stress_exponent (8)
+  int artificial_stress_exponent = 4;  // integer in [1, 8]
   double cfl = 0.2;
   double skin_over_h = 0.1;
   bool gradient_correction = false;  // see kernels/sph/numerics.hpp

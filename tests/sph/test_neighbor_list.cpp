@@ -41,15 +41,24 @@ class NeighborListTest : public ::testing::Test {
   }
 
   // Pairs in the device list, checking along the way that no particle lists one
-  // neighbour twice.
+  // neighbour twice and that each entry's reverse index is the other orientation's entry.
   static PairSet device_pairs(const NeighborList<Mem>& nl, int n) {
     auto offsets = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nl.offsets);
     auto indices = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nl.neighbors);
+    auto reverse = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nl.reverse);
     PairSet pairs;
     EXPECT_EQ(offsets(n), nl.total);
     for (int i = 0; i < n; ++i)
-      for (int k = offsets(i); k < offsets(i + 1); ++k)
-        EXPECT_TRUE(pairs.insert({i, indices(k)}).second) << "duplicate pair " << i;
+      for (int k = offsets(i); k < offsets(i + 1); ++k) {
+        const int j = indices(k), m = reverse(k);
+        EXPECT_TRUE(pairs.insert({i, j}).second) << "duplicate pair " << i;
+        if (!(m >= offsets(j) && m < offsets(j + 1))) {
+          ADD_FAILURE() << "entry " << k << " (" << i << ", " << j << "): reverse " << m << " not in " << j << "'s list";
+          continue;
+        }
+        EXPECT_EQ(indices(m), i);
+        EXPECT_EQ(reverse(m), k);
+      }
     return pairs;
   }
 

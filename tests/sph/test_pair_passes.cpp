@@ -92,8 +92,10 @@ class PairPasses : public ::testing::Test {
       auto offsets = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), builder.list().offsets);
       auto indices = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), builder.list().neighbors);
       for (int a = 0; a < host.count; ++a)
-        for (int k = offsets(a); k < offsets(a + 1); ++k)
-          beyond_support += !pair_of<Kernel>(host, a, indices(k)).interacts;
+        for (int k = offsets(a); k < offsets(a + 1); ++k) {
+          const Pair q = pair_of<Kernel>(host, a, indices(k));
+          beyond_support += q.r > 0.0 && !q.interacts;
+        }
     }
     ASSERT_GT(beyond_support, 0);
 
