@@ -277,8 +277,8 @@ int run_case(const CaseConfig& config, const RunOptions& options, const Checkpoi
   const std::string backend = options.backend.empty() ? default_backend() : options.backend;
   Specimen specimen = build_specimen(config);
   if (restart && restart->solver.particles.count != specimen.particles.count)
-    throw std::runtime_error("the checkpoint holds " + std::to_string(restart->solver.particles.count) +
-                             " particles but its case builds " + std::to_string(specimen.particles.count));
+    throw CaseError("the checkpoint holds " + std::to_string(restart->solver.particles.count) +
+                    " particles but its case (specimen.*, flaws) builds " + std::to_string(specimen.particles.count));
   fs::create_directories(options.output_dir);
   if (const int removed = remove_stale_staging_files(options.output_dir))
     std::cout << "sphfrac: removed " << removed << " unfinished file(s) left by an earlier run\n";

@@ -122,6 +122,9 @@ int main(int argc, char** argv) {
   if (!no_plots && config.output.write_png) options.plot_script = SPHFRAC_PLOT_SCRIPT;
   try {
     return sphfrac::run_case(config, options, restart ? &*restart : nullptr);
+  } catch (const sphfrac::CaseError& e) {  // found only once the specimen is built; nothing written yet
+    std::cerr << "sphfrac: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "sphfrac: " << e.what() << "\n";
     return 1;

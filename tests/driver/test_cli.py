@@ -11,6 +11,7 @@ import sys
 import time
 
 import h5py
+import numpy as np
 
 sphfrac, cases, work = sys.argv[1:4]
 shutil.rmtree(work, ignore_errors=True)
@@ -84,6 +85,19 @@ if checkpoints:
     r = run("run", "--restart", os.path.join(out, checkpoints[0]), "--set", "material.young_modulus_Pa=1e9")
     expect(r.returncode == 2 and "material.young_modulus_Pa" in r.stdout,
            f"restart changing the material: exit {r.returncode}: {r.stdout!r}")
+    # A checkpoint whose stored case builds another particle count (hand-edited spacing).
+    mismatched = os.path.join(work, "mismatched_checkpoint.h5")
+    shutil.copy(os.path.join(out, checkpoints[0]), mismatched)
+    with h5py.File(mismatched, "r+") as f:
+        text = f["case/text"][()].decode()
+        expect("particle_spacing_m = 1.0e-3" in text, "gypsum_intact.toml no longer sets particle_spacing_m = 1.0e-3")
+        del f["case/text"]
+        f["case/text"] = np.bytes_(text.replace("particle_spacing_m = 1.0e-3", "particle_spacing_m = 2.0e-3"))
+    elsewhere = os.path.join(work, "mismatched_restart")
+    r = run("run", "--restart", mismatched, "-o", elsewhere)
+    expect(r.returncode == 2 and "particles but its case" in r.stdout,
+           f"checkpoint of another particle count: exit {r.returncode}: {r.stdout!r}")
+    expect(not os.path.exists(elsewhere), "checkpoint of another particle count: output folder was created")
 r = run("run", os.path.join(cases, "elastic_block.toml"), "--restart", os.path.join(out, "x.h5"), "-o", out)
 expect(r.returncode == 2, f"case and --restart together: exit {r.returncode}")
 
