@@ -4,14 +4,17 @@
 # perf/RESULTS.md with side-by-side tables plus PNG plots in perf/plots/.
 #   SIZES=10000,100000,1000000   particle counts (the default)
 #   BENCH_ARGS="--repeats 7"      extra sphfrac-bench arguments for every run
-# Raw JSON and logs go to perf/results/. See perf/README.md.
+#   ROUNDS=3                      rounds of all runs, interleaved; the report keeps each
+#                                 benchmark's fastest round (a shared machine drifts by tens of %)
+# Raw JSON and logs go to perf/results/backends/. See perf/README.md.
 set -euo pipefail
 
 perf_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(dirname "$perf_dir")"
 sizes="${SIZES:-10000,100000,1000000}"
 cores="$(nproc)"
-results="$perf_dir/results"
+results="$perf_dir/results/backends"
+rounds="${ROUNDS:-3}"
 python=/usr/bin/python3  # the system interpreter has matplotlib; a pyenv python3 may not
 # On a shared machine pinned threads cannot move away from other work; override to pin.
 export OMP_PROC_BIND="${OMP_PROC_BIND:-false}"
@@ -32,22 +35,27 @@ fi
 
 rm -rf "$results"
 mkdir -p "$results"
+written=()
 load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
-run_bench() {  # label binary backend [kokkos arguments]
-  local label="$1" binary="$2" backend="$3"
+run_bench() {  # label binary backend [kokkos arguments]; uses $round
+  local label="$1" binary="$2" backend="$3" name
   shift 3
-  echo "== $label"
-  "$binary" --backend "$backend" --sizes "$sizes" --json "$results/$label.json" \
-    "${extra_args[@]}" "$@" | tee "$results/$label.log"
+  name="$label-round$round"
+  echo "== $name"
+  "$binary" --backend "$backend" --sizes "$sizes" --json "$results/$name.json" \
+    "${extra_args[@]}" "$@" | tee "$results/$name.log"
+  written+=("$results/$name.json")
 }
-run_bench serial build/openmp/bin/sphfrac-bench serial
-run_bench openmp-1 build/openmp/bin/sphfrac-bench openmp --kokkos-threads=1
-if (( cores > 1 )); then
-  run_bench "openmp-$cores" build/openmp/bin/sphfrac-bench openmp --kokkos-threads="$cores"
-fi
-if $has_cuda; then
-  run_bench cuda build/cuda/bin/sphfrac-bench cuda
-fi
+for ((round = 1; round <= rounds; ++round)); do
+  run_bench serial build/openmp/bin/sphfrac-bench serial
+  run_bench openmp-1 build/openmp/bin/sphfrac-bench openmp --kokkos-threads=1
+  if (( cores > 1 )); then
+    run_bench "openmp-$cores" build/openmp/bin/sphfrac-bench openmp --kokkos-threads="$cores"
+  fi
+  if $has_cuda; then
+    run_bench cuda build/cuda/bin/sphfrac-bench cuda
+  fi
+done
 load_after="$(cut -d' ' -f1-3 /proc/loadavg)"
 
 cpu="$(lscpu | sed -n 's/^Model name: *//p' | head -1)"
@@ -60,8 +68,8 @@ fi
 "$python" "$perf_dir/plot_bench.py" --markdown "$perf_dir/RESULTS.md" --plots "$perf_dir/plots" \
   --note "Date: $(date -u '+%Y-%m-%d %H:%M UTC'); git $(git rev-parse --short HEAD 2>/dev/null || echo unknown) (plus uncommitted changes, if any)" \
   --note "CPU: $cpu, $cores cores; GPU: $gpu; OMP_PROC_BIND=$OMP_PROC_BIND" \
-  --note "Sizes: $sizes; load average (1, 5, 15 min) before: $load_before, after: $load_after" \
+  --note "Sizes: $sizes; $rounds rounds; load average (1, 5, 15 min) before: $load_before, after: $load_after" \
   --note "$busy_note" \
-  --note "Raw data: perf/results/*.json and *.log (also the rebuild counts and memory per particle)" \
-  "$results"/*.json
+  --note "Raw data: perf/results/backends/*-round*.json and .log (also the rebuild counts and memory per particle)" \
+  "${written[@]}"
 echo "wrote $perf_dir/RESULTS.md and $perf_dir/plots/"

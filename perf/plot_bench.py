@@ -5,8 +5,9 @@ Usage: /usr/bin/python3 perf/plot_bench.py --markdown perf/RESULTS.md --plots pe
            [--note TEXT ...] results/serial.json results/openmp-1.json ...
 
 Each JSON file is the array `sphfrac-bench --json` writes. A run is labelled by its backend
-and, for OpenMP, its thread count (openmp-1, openmp-2, ...). Sizes are matched by rank:
-the k-th particle count of a benchmark in one run sits next to the k-th in the others.
+and, for OpenMP, its thread count (openmp-1, openmp-2, ...). Several files of one run are
+rounds: each benchmark keeps its fastest round. Sizes are matched by rank: the k-th
+particle count of a benchmark in one run sits next to the k-th in the others.
 """
 import argparse
 import json
@@ -37,15 +38,33 @@ def label_order(label):
 
 
 def load(paths):
-    """{(benchmark, label): [records sorted by particles]}"""
-    runs = defaultdict(list)
+    """({(benchmark, label): [records sorted by particles]}, [slowest / fastest seconds]).
+    A benchmark measured in several rounds (the same run and N in more than one file) keeps
+    its fastest round: on a shared machine the slow rounds are other work, not the code."""
+    rounds = defaultdict(list)
     for path in paths:
         with open(path) as f:
             for record in json.load(f):
-                runs[(record["benchmark"], label_of(record))].append(record)
+                rounds[(record["benchmark"], label_of(record), record["particles"])].append(record)
+    runs = defaultdict(list)
+    spreads = []
+    for (benchmark, label, _), records in rounds.items():
+        seconds = [r["seconds"] for r in records]
+        runs[(benchmark, label)].append(min(records, key=lambda r: r["seconds"]))
+        if len(records) > 1:
+            spreads.append(max(seconds) / min(seconds))
     for records in runs.values():
         records.sort(key=lambda r: r["particles"])
-    return runs
+    return runs, spreads
+
+
+def rounds_note(spreads):
+    if not spreads:
+        return None
+    spreads = sorted(spreads)
+    return ("Each value is the fastest of the rounds of its run and N; the slowest round took "
+            "%.0f %% longer in the median case and at most %.0f %% (%d benchmarks)"
+            % (100 * (spreads[len(spreads) // 2] - 1), 100 * (spreads[-1] - 1), len(spreads)))
 
 
 def ratio_columns(labels):
@@ -70,7 +89,7 @@ def write_markdown(path, runs, labels, notes):
     pairs = ratio_columns(labels)
     widest = [l for l in labels if l.startswith("openmp-")][-1:] or labels[-1:]
     lines = ["# sphfrac-bench results", "",
-             "Written by `perf/compare-backends.sh` (perf/README.md explains every number). "
+             "Written by `perf/plot_bench.py`, for RESULTS.md from `perf/compare-backends.sh` (perf/README.md explains every number). "
              "Throughput is in million particle-steps per second (particles / median seconds of "
              "one call); ratios divide two columns of the same row, measured in the same session.",
              ""]
@@ -160,9 +179,10 @@ def main():
     parser.add_argument("--plots", required=True, help="folder for the PNG files")
     parser.add_argument("--note", action="append", default=[], help="a line for the header")
     args = parser.parse_args()
-    runs = load(args.json)
+    runs, spreads = load(args.json)
     labels = sorted({label for _, label in runs}, key=label_order)
-    write_markdown(args.markdown, runs, labels, args.note)
+    notes = args.note + [n for n in [rounds_note(spreads)] if n]
+    write_markdown(args.markdown, runs, labels, notes)
     plot(args.plots, runs, labels)
 
 
