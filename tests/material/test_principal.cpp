@@ -3,6 +3,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "backends.hpp"
@@ -72,6 +73,18 @@ std::vector<Sym3> test_tensors() {
   }
   out.push_back(-7e6 * Sym3::identity());
   out.push_back(Sym3{});
+  // Plane, axis-aligned both ways (the major direction at 0 and at pi/2, where the
+  // half-angle form switches branch), with a signed-zero shear, and nearly diagonal.
+  for (const double xy : {0.0, -0.0, 1e-3, -1e-3}) {
+    Sym3 t;
+    t.xx = 1e6;
+    t.yy = 5e6;
+    t.zz = -2e6;
+    t.xy = xy;
+    out.push_back(t);
+    std::swap(t.xx, t.yy);
+    out.push_back(t);
+  }
   return out;
 }
 
