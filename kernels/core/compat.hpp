@@ -16,7 +16,9 @@ namespace kmath = Kokkos::Experimental;
 KOKKOS_INLINE_FUNCTION double sqrt_(double x) { return kmath::sqrt(x); }
 KOKKOS_INLINE_FUNCTION double fabs_(double x) { return kmath::fabs(x); }
 KOKKOS_INLINE_FUNCTION double pow_(double x, double y) { return kmath::pow(x, y); }
-KOKKOS_INLINE_FUNCTION double cbrt_(double x) { return kmath::cbrt(x); }
+KOKKOS_INLINE_FUNCTION double atan2_(double y, double x) { return kmath::atan2(y, x); }
+KOKKOS_INLINE_FUNCTION double cos_(double x) { return kmath::cos(x); }
+KOKKOS_INLINE_FUNCTION double sin_(double x) { return kmath::sin(x); }
 KOKKOS_INLINE_FUNCTION bool isfinite_(double x) { return kmath::isfinite(x); }
 KOKKOS_INLINE_FUNCTION double min_(double a, double b) { return a < b ? a : b; }
 KOKKOS_INLINE_FUNCTION double max_(double a, double b) { return a > b ? a : b; }

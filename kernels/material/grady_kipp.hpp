@@ -44,21 +44,13 @@ KOKKOS_INLINE_FUNCTION double int_power(double x, int r) {
   return p;
 }
 
-// x^{1/r}: square and cube roots for the usual r = 2, 3 (cheaper than pow, no less accurate).
-KOKKOS_INLINE_FUNCTION double int_root(double x, int r) {
-  if (r == 1) return x;
-  if (r == 2) return sqrt_(x);
-  if (r == 3) return cbrt_(x);
-  return pow_(x, 1.0 / r);
-}
-
 // (R36) D <= min(1, n_act / n_tot), expressed on the root variable.
 KOKKOS_INLINE_FUNCTION double damage_cap(double n_active, int n_flaws) {
   return n_flaws > 0 ? min_(1.0, n_active / n_flaws) : 0.0;
 }
 KOKKOS_INLINE_FUNCTION double damage_root_cap(double n_active, int n_flaws, int root_exponent) {
   const double cap = damage_cap(n_active, n_flaws);
-  return cap >= 1.0 ? 1.0 : int_root(cap, root_exponent);
+  return cap >= 1.0 ? 1.0 : pow_(cap, 1.0 / root_exponent);
 }
 
 // (R35) d(D^{1/r})/dt = n_act^{1/r} c_g / R_s, forward Euler, then the R36 cap.
@@ -66,7 +58,7 @@ KOKKOS_INLINE_FUNCTION double grow_damage_root(double damage_root, double n_acti
                                                int root_exponent, double crack_speed,
                                                double growth_length, double dt) {
   if (!(n_active > 0.0)) return damage_root;
-  const double rate = int_root(n_active, root_exponent) * crack_speed / growth_length;
+  const double rate = pow_(n_active, 1.0 / root_exponent) * crack_speed / growth_length;
   return min_(damage_root + dt * rate, damage_root_cap(n_active, n_flaws, root_exponent));
 }
 

@@ -45,37 +45,13 @@ KOKKOS_INLINE_FUNCTION void plane_values(const Sym3& t, double& major, double& m
   minor = centre - radius;
 }
 
-}  // namespace detail
-
-// Major in-plane principal direction (cos theta, sin theta) of [[xx, xy], [xy, yy]], with
-// theta = 1/2 atan2(2 xy, xx - yy) in (-pi/2, pi/2] (R38). Evaluated from the half-angle
-// identities on cos 2theta = (xx - yy) / 2r and sin 2theta = xy / r (r: Mohr radius), one
-// square root and a division instead of atan2, cos and sin; the branch keeps the divisor
-// away from zero. An isotropic tensor (r = 0) gets theta = 0, as atan2(0, 0) gives.
-struct PlaneDirection {
-  double c, s;
-};
-KOKKOS_INLINE_FUNCTION PlaneDirection major_plane_direction(double xx, double yy, double xy) {
-  const double half_diff = 0.5 * (xx - yy);
-  const double radius = sqrt_(half_diff * half_diff + xy * xy);
-  if (!(radius > 0.0)) return {1.0, 0.0};
-  const double cos2 = half_diff / radius, sin2 = xy / radius;
-  if (cos2 >= 0.0) {
-    const double c = sqrt_(0.5 * (1.0 + cos2));
-    return {c, 0.5 * sin2 / c};
-  }
-  const double s = sin2 >= 0.0 ? sqrt_(0.5 * (1.0 - cos2)) : -sqrt_(0.5 * (1.0 - cos2));
-  return {0.5 * sin2 / s, s};
-}
-
-namespace detail {
-
 KOKKOS_INLINE_FUNCTION Principal3 plane_decomposition(const Sym3& t) {
   Principal3 p;
   plane_values(t, p.values[0], p.values[1]);
   p.values[2] = t.zz;
-  const PlaneDirection major = major_plane_direction(t.xx, t.yy, t.xy);
-  const double c = major.c, s = major.s;
+  // Major in-plane direction at angle theta = 1/2 atan2(2 xy, xx - yy) from x.
+  const double theta = 0.5 * atan2_(2.0 * t.xy, t.xx - t.yy);
+  const double c = cos_(theta), s = sin_(theta);
   const double v[3][3] = {{c, s, 0.0}, {-s, c, 0.0}, {0.0, 0.0, 1.0}};
   for (int i = 0; i < 3; ++i)
     for (int k = 0; k < 3; ++k) p.vectors[i][k] = v[i][k];
@@ -137,7 +113,7 @@ KOKKOS_INLINE_FUNCTION Principal3 principal_decomposition(const Sym3& t) {
   return detail::is_plane(t) ? detail::plane_decomposition(t) : detail::jacobi_decomposition(t);
 }
 
-// Principal values only, in decreasing order (plane strain: no direction needed).
+// Principal values only, in decreasing order (plane strain: no trigonometry needed).
 KOKKOS_INLINE_FUNCTION Vec<3> principal_values(const Sym3& t) {
   if (!detail::is_plane(t)) {
     const Principal3 p = detail::jacobi_decomposition(t);

@@ -1,7 +1,6 @@
 #pragma once
 // Artificial viscosity (Monaghan 1992) and artificial stress (Gray, Monaghan & Swift 2001).
 #include "core/tensor.hpp"
-#include "material/principal.hpp"
 
 namespace sphfrac {
 
@@ -21,8 +20,8 @@ KOKKOS_INLINE_FUNCTION double monaghan_viscosity(double v_dot_x, double r2, doub
 KOKKOS_INLINE_FUNCTION Sym3 gray_artificial_stress(const Sym3& s, double rho, double epsilon) {
   Sym3 R;
   if (epsilon == 0.0) return R;
-  const PlaneDirection major = major_plane_direction(s.xx, s.yy, s.xy);  // (R38)
-  const double c = major.c, sn = major.s;
+  const double theta = 0.5 * atan2_(2.0 * s.xy, s.xx - s.yy);  // (R38)
+  const double c = cos_(theta), sn = sin_(theta);
   const double c2 = c * c, s2 = sn * sn, sc = sn * c;
   const double p_xx = c2 * s.xx + 2.0 * sc * s.xy + s2 * s.yy;  // (R39)
   const double p_yy = s2 * s.xx - 2.0 * sc * s.xy + c2 * s.yy;

@@ -34,8 +34,8 @@ std::vector<Sym3> stresses() {
   for (int i = 0; i < 300; ++i)
     out.push_back(plane(uniform(rng, -2e7, 2e7), uniform(rng, -2e7, 2e7), uniform(rng, -2e7, 2e7),
                         uniform(rng, -2e7, 2e7)));
-  // Axis-aligned both ways (theta = 0 and pi/2, the branch of the half-angle form), a
-  // signed-zero shear, nearly diagonal, isotropic tension and compression, zero.
+  // Axis-aligned both ways (theta = 0 and +-pi/2, on the cut of atan2, where the sign of
+  // a zero shear picks the side), nearly diagonal, isotropic tension and compression, zero.
   out.push_back(plane(5e6, 1e6, 0.0, 0.0));
   out.push_back(plane(1e6, 5e6, 0.0, 0.0));
   out.push_back(plane(1e6, 5e6, -0.0, 0.0));

@@ -73,8 +73,9 @@ std::vector<Sym3> test_tensors() {
   }
   out.push_back(-7e6 * Sym3::identity());
   out.push_back(Sym3{});
-  // Plane, axis-aligned both ways (the major direction at 0 and at pi/2, where the
-  // half-angle form switches branch), with a signed-zero shear, and nearly diagonal.
+  // Plane, axis-aligned both ways (the major direction at 0 and at +-pi/2, where
+  // atan2(2 xy, xx - yy) sits on its cut and the sign of a zero shear picks the side),
+  // and nearly diagonal.
   for (const double xy : {0.0, -0.0, 1e-3, -1e-3}) {
     Sym3 t;
     t.xx = 1e6;
