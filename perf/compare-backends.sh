@@ -35,7 +35,6 @@ fi
 
 rm -rf "$results"
 mkdir -p "$results"
-written=()
 load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
 run_bench() {  # label binary backend [kokkos arguments]; uses $round
   local label="$1" binary="$2" backend="$3" name
@@ -44,7 +43,6 @@ run_bench() {  # label binary backend [kokkos arguments]; uses $round
   echo "== $name"
   "$binary" --backend "$backend" --sizes "$sizes" --json "$results/$name.json" \
     "${extra_args[@]}" "$@" | tee "$results/$name.log"
-  written+=("$results/$name.json")
 }
 for ((round = 1; round <= rounds; ++round)); do
   run_bench serial build/openmp/bin/sphfrac-bench serial
@@ -71,5 +69,5 @@ fi
   --note "Sizes: $sizes; $rounds rounds; load average (1, 5, 15 min) before: $load_before, after: $load_after" \
   --note "$busy_note" \
   --note "Raw data: perf/results/backends/*-round*.json and .log (also the rebuild counts and memory per particle)" \
-  "${written[@]}"
+  "$results"/*.json
 echo "wrote $perf_dir/RESULTS.md and $perf_dir/plots/"

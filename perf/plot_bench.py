@@ -2,7 +2,7 @@
 """Side-by-side report of sphfrac-bench JSON files: perf/RESULTS.md and PNG plots.
 
 Usage: /usr/bin/python3 perf/plot_bench.py --markdown perf/RESULTS.md --plots perf/plots \
-           [--note TEXT ...] results/serial.json results/openmp-1.json ...
+           [--note TEXT ...] results/backends/serial-round1.json results/backends/openmp-1-round1.json ...
 
 Each JSON file is the array `sphfrac-bench --json` writes. A run is labelled by its backend
 and, for OpenMP, its thread count (openmp-1, openmp-2, ...). Several files of one run are
