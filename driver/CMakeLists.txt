@@ -8,10 +8,15 @@ if(CMAKE_CXX_COMPILER MATCHES "nvcc_wrapper$")
   target_compile_options(sphfrac_case PRIVATE --host-only)
 endif()
 
-add_executable(sphfrac sphfrac.cpp run_case.cpp specimen.cpp model_setup.cpp outputs.cpp crack_analysis.cpp
-               atomic_file.cpp hdf5_io.cpp checkpoint.cpp)
-target_link_libraries(sphfrac PRIVATE sphfrac_case sphfrac_kernels_headers CLI11::CLI11
-                      HDF5::HDF5 sphfrac_warnings)
+# Specimen building, crack analysis and output files: the driver's parts that tests use too.
+add_library(sphfrac_driver_parts STATIC specimen.cpp model_setup.cpp outputs.cpp crack_analysis.cpp
+            atomic_file.cpp hdf5_io.cpp checkpoint.cpp)
+target_include_directories(sphfrac_driver_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sphfrac_driver_parts PUBLIC sphfrac_case sphfrac_kernels_headers HDF5::HDF5
+                      PRIVATE sphfrac_warnings)
+
+add_executable(sphfrac sphfrac.cpp run_case.cpp)
+target_link_libraries(sphfrac PRIVATE sphfrac_driver_parts CLI11::CLI11 sphfrac_warnings)
 target_compile_definitions(sphfrac PRIVATE
   SPHFRAC_VERSION="${PROJECT_VERSION}"
   SPHFRAC_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_results.py")

@@ -89,6 +89,16 @@ using Kernel = SphConfig::Kernel;
 using Contact = LoadingConfig::Contact;
 
 constexpr Choice<Shape> kShapes[] = {{"rectangle", Shape::rectangle}, {"disc", Shape::disc}};
+using Lattice = SpecimenConfig::Lattice;
+constexpr Choice<Lattice> kLattices[] = {
+    {"square", Lattice::square}, {"hexagonal", Lattice::hexagonal}, {"jittered", Lattice::jittered}};
+constexpr Choice<FlawConfig::Shape> kFlawShapes[] = {{"slot", FlawConfig::Shape::slot},
+                                                     {"ellipse", FlawConfig::Shape::ellipse}};
+constexpr Choice<FlawConfig::Tip> kFlawTips[] = {{"square", FlawConfig::Tip::square},
+                                                 {"rounded", FlawConfig::Tip::rounded}};
+constexpr Choice<SphConfig::FlawCut> kFlawCuts[] = {{"reference", SphConfig::FlawCut::reference},
+                                                    {"current", SphConfig::FlawCut::current},
+                                                    {"none", SphConfig::FlawCut::none}};
 constexpr Choice<Plasticity> kPlasticities[] = {{"none", Plasticity::none},
                                                 {"drucker_prager", Plasticity::drucker_prager}};
 constexpr Choice<DpIntegration> kDpIntegrations[] = {{"implicit", DpIntegration::implicit},
@@ -324,6 +334,13 @@ SpecimenConfig read_specimen(const toml::table& table, const CaseContext& contex
   specimen.particle_spacing_m =
       reader.number("particle_spacing_m", specimen.particle_spacing_m, Range::positive());
   specimen.thickness_m = reader.number("thickness_m", specimen.thickness_m, Range::positive());
+  specimen.lattice = reader.choice("lattice", specimen.lattice, kLattices);
+  if (specimen.lattice == Lattice::jittered) {
+    specimen.lattice_jitter_fraction = reader.number("lattice_jitter_fraction", specimen.lattice_jitter_fraction,
+                                                     Range::open_closed(0.0, 0.25));
+  } else {
+    reader.forbid("lattice_jitter_fraction", "applies only to lattice = \"jittered\"");
+  }
   reader.finish();
 
   const bool is_rectangle = specimen.shape == Shape::rectangle;
@@ -427,7 +444,18 @@ std::vector<FlawConfig> read_flaws(const toml::table& root, const SpecimenConfig
     flaw.length_m = reader.required_number("length_m", Range::positive());
     flaw.aperture_m = reader.required_number("aperture_m", Range::non_negative());
     flaw.angle_deg = reader.required_number("angle_deg", Range::closed_open(0.0, 180.0));
+    flaw.shape = reader.choice("shape", flaw.shape, kFlawShapes);
+    if (flaw.shape == FlawConfig::Shape::slot) {
+      flaw.tip = reader.choice("tip", flaw.tip, kFlawTips);
+    } else {
+      reader.forbid("tip", "applies only to shape = \"slot\"");
+    }
     reader.finish();
+    if (flaw.shape == FlawConfig::Shape::ellipse && flaw.aperture_m > flaw.length_m) {
+      reader.fail("aperture_m", name + ".aperture_m = " + format_number(flaw.aperture_m) +
+                                    " is outside the allowed range [0, length_m = " + format_number(flaw.length_m) +
+                                    "] (the ellipse's axis along the flaw is its length)");
+    }
 
     for (const Point& corner : flaw_corners(flaw)) {
       if (!inside_specimen(corner, specimen)) {
@@ -535,6 +563,7 @@ SphConfig read_sph(const toml::table& table, const CaseContext& context) {
   s.cfl = reader.number("cfl", s.cfl, Range::open_closed(0.0, 0.5));
   s.skin_over_h = reader.number("skin_over_h", s.skin_over_h, Range::closed(0.0, 1.0));
   s.gradient_correction = reader.boolean("gradient_correction", s.gradient_correction);
+  s.flaw_cut = reader.choice("flaw_cut", s.flaw_cut, kFlawCuts);
   reader.finish();
   return s;
 }

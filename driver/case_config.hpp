@@ -19,7 +19,12 @@ struct CaseError : std::runtime_error {
 
 struct SpecimenConfig {
   enum class Shape { rectangle, disc };
+  // Particle arrangement: square rows, hexagonal (rows sqrt(3)/2 dp apart, alternate rows
+  // shifted by dp/2), or the square lattice jittered by a seeded random offset.
+  enum class Lattice { square, hexagonal, jittered };
   Shape shape = Shape::rectangle;
+  Lattice lattice = Lattice::square;
+  double lattice_jitter_fraction = 0.1;  // jittered: largest offset per axis / dp
   double width_m = 0.0;     // rectangle only (x extent)
   double height_m = 0.0;    // rectangle only (y extent, the loading axis)
   double diameter_m = 0.0;  // disc only
@@ -27,8 +32,14 @@ struct SpecimenConfig {
   double thickness_m = 0.0254;  // out-of-plane: force units and the Weibull volume
 };
 
-// An open flaw: a rectangle of length x aperture, rotated by angle_deg from the horizontal.
+// An open flaw rotated by angle_deg from the horizontal: a slot (length x aperture, with
+// square ends as sawn, or ends rounded with radius aperture/2 within the length) or an
+// ellipse with axes length and aperture.
 struct FlawConfig {
+  enum class Shape { slot, ellipse };
+  enum class Tip { square, rounded };
+  Shape shape = Shape::slot;
+  Tip tip = Tip::square;
   double center_x_m = 0.0;  // relative to the specimen centre
   double center_y_m = 0.0;
   double length_m = 0.0;
@@ -84,6 +95,10 @@ struct SphConfig {
   double cfl = 0.2;
   double skin_over_h = 0.1;
   bool gradient_correction = false;  // see kernels/sph/numerics.hpp
+  // No pair interacts across a flaw's centre line, tested on reference or current
+  // positions, or no cut at all (a flaw several particles across separates its faces).
+  enum class FlawCut { reference, current, none };
+  FlawCut flaw_cut = FlawCut::reference;
 };
 
 struct LoadingConfig {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <sstream>
 #include <unordered_map>
 
@@ -12,32 +13,35 @@
 namespace sphfrac {
 namespace {
 
-struct Point {
-  double x, y;
-};
+constexpr double degree = M_PI / 180.0;
+// Particles closer than this (in dp) are linked: the square lattice's diagonal is 1.41 dp.
+constexpr double link_over_spacing = 1.5;
+// Branch-kind bounds on the signed kink (degrees).
+constexpr double coplanar_kink_deg = 20.0;
+constexpr double along_face_kink_deg = 150.0;
 
-// Principal axis (unit vector) and extent along it of a point set; NaN axis for fewer
-// than 3 points.
+using Vec2 = Eigen::Vector2d;
+
+Vec2 reference(const CrackRecord& r) { return {r.x_ref_m, r.y_ref_m}; }
+
 struct Axis {
-  Eigen::Vector2d direction{NAN, NAN};
+  Vec2 direction{NAN, NAN};
   double extent = 0.0;
 };
 
-Axis principal_axis(const std::vector<Point>& pts) {
+// Principal axis (unit vector) and extent along it; NaN direction for fewer than 2 points.
+Axis principal_axis(const std::vector<Vec2>& pts) {
   Axis out;
-  if (pts.size() < 3) return out;
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& q : pts) mean += Eigen::Vector2d(q.x, q.y);
+  if (pts.size() < 2) return out;
+  Vec2 mean = Vec2::Zero();
+  for (const auto& q : pts) mean += q;
   mean /= static_cast<double>(pts.size());
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  for (const auto& q : pts) {
-    const Eigen::Vector2d d = Eigen::Vector2d(q.x, q.y) - mean;
-    cov += d * d.transpose();
-  }
+  for (const auto& q : pts) cov += (q - mean) * (q - mean).transpose();
   out.direction = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvectors().col(1);
   double lo = INFINITY, hi = -INFINITY;
   for (const auto& q : pts) {
-    const double s = out.direction.dot(Eigen::Vector2d(q.x, q.y) - mean);
+    const double s = out.direction.dot(q - mean);
     lo = std::min(lo, s);
     hi = std::max(hi, s);
   }
@@ -45,154 +49,244 @@ Axis principal_axis(const std::vector<Point>& pts) {
   return out;
 }
 
-// Acute angle (degrees, 0..90) between a line along `direction` and one at angle_deg
-// from the horizontal.
-double acute_angle_deg(const Eigen::Vector2d& direction, double angle_deg) {
+// Acute angle (degrees, 0..90) between a line along `direction` and one along `other`.
+double acute_angle_deg(const Vec2& direction, const Vec2& other) {
   if (!direction.allFinite()) return NAN;
-  const Eigen::Vector2d other(std::cos(angle_deg * M_PI / 180.0), std::sin(angle_deg * M_PI / 180.0));
-  return std::acos(std::min(1.0, std::abs(direction.dot(other)))) * 180.0 / M_PI;
+  return std::acos(std::min(1.0, std::abs(direction.dot(other)))) / degree;
+}
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+Vec2 flaw_direction(const FlawGeometry& f) { return {std::cos(f.angle_deg * degree), std::sin(f.angle_deg * degree)}; }
+
+// Tip t of flaw f: t = 0 at -half_length along the flaw, 1 at +half_length; with the
+// outward direction (the flaw plane's extension beyond that tip).
+struct Tip {
+  Vec2 point, outward;
+};
+Tip tip_of(const FlawGeometry& f, int t) {
+  const Vec2 along = flaw_direction(f), centre(f.center_x_m, f.center_y_m);
+  const double sign = t == 0 ? -1.0 : 1.0;
+  return {centre + sign * f.half_length_m * along, sign * along};
 }
 
-// Connected components of the marked particles, linked within `link` (grid hashing).
-std::vector<std::vector<int>> clusters(const Particles<Kokkos::HostSpace, 2>& p,
-                                       const std::vector<int>& members, double link) {
-  auto key = [&](int i) {
-    const long cx = static_cast<long>(std::floor(p.x(i, 0) / link));
-    const long cy = static_cast<long>(std::floor(p.x(i, 1) / link));
-    return std::make_pair(cx, cy);
-  };
+// Signed angle from the tip's outward direction to the branch direction d, positive when
+// it turns toward the loading axis (y): toward +y at a tip that points up, -y at one that
+// points down; at a horizontal flaw toward whichever half d goes to (both are symmetric);
+// at a vertical flaw the outward direction is the loading axis, so any turn is away (< 0).
+double signed_kink_deg(const Vec2& outward, const Vec2& d) {
+  const double turn = std::atan2(cross(outward, d), outward.dot(d)) / degree;
+  const double up = outward.y();
+  if (std::abs(outward.x()) < 1e-12) return -std::abs(turn);
+  const Vec2 axis(0.0, std::abs(up) < 1e-12 ? (d.y() >= 0.0 ? 1.0 : -1.0) : (up > 0.0 ? 1.0 : -1.0));
+  return cross(outward, axis) > 0.0 ? turn : -turn;
+}
+
+// Which face of flaw f the reference point q leaves from.
+std::string face_of(const FlawGeometry& f, const Vec2& q) {
+  const Vec2 along = flaw_direction(f), normal(-along.y(), along.x());
+  const Vec2 rel = q - Vec2(f.center_x_m, f.center_y_m);
+  if (std::abs(rel.dot(along)) > f.half_length_m) return "tip";
+  const double across = rel.dot(normal);
+  if (std::abs(normal.y()) > 1e-12) return across * normal.y() > 0.0 ? "upper" : "lower";
+  return across * normal.x() > 0.0 ? "right" : "left";
+}
+
+// Spatial hash of reference positions for the link search.
+class Grid {
+ public:
+  explicit Grid(double cell) : cell_(cell) {}
+  void insert(const Vec2& q, int index) { cells_[key(cell_of(q.x()), cell_of(q.y()))].push_back(index); }
+  template <class F>
+  void for_each_near(const Vec2& q, F&& f) const {
+    const long cx = cell_of(q.x()), cy = cell_of(q.y());
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy) {
+        const auto it = cells_.find(key(cx + dx, cy + dy));
+        if (it != cells_.end())
+          for (int j : it->second) f(j);
+      }
+  }
+
+ private:
+  long cell_of(double v) const { return static_cast<long>(std::floor(v / cell_)); }
   // Unsigned: shifting a negative cell index is undefined behaviour (UBSan).
-  std::unordered_map<std::uint64_t, std::vector<int>> grid;
-  auto hash = [](long cx, long cy) {
+  static std::uint64_t key(long cx, long cy) {
     return (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffu);
-  };
-  for (int i : members) {
-    const auto k = key(i);
-    grid[hash(k.first, k.second)].push_back(i);
   }
-  std::unordered_map<int, int> label;
-  std::vector<std::vector<int>> out;
-  for (int seed : members) {
-    if (label.count(seed)) continue;
-    std::vector<int> stack{seed}, cluster;
-    label[seed] = static_cast<int>(out.size());
-    while (!stack.empty()) {
-      const int i = stack.back();
-      stack.pop_back();
-      cluster.push_back(i);
-      const auto k = key(i);
-      for (long dx = -1; dx <= 1; ++dx)
-        for (long dy = -1; dy <= 1; ++dy) {
-          const auto it = grid.find(hash(k.first + dx, k.second + dy));
-          if (it == grid.end()) continue;
-          for (int j : it->second) {
-            if (label.count(j)) continue;
-            if (std::hypot(p.x(i, 0) - p.x(j, 0), p.x(i, 1) - p.x(j, 1)) <= link) {
-              label[j] = label[seed];
-              stack.push_back(j);
-            }
-          }
-        }
-    }
-    out.push_back(cluster);
-  }
-  return out;
-}
+  double cell_;
+  std::unordered_map<std::uint64_t, std::vector<int>> cells_;
+};
 
-Crack describe(const Particles<Kokkos::HostSpace, 2>& p, const Specimen& specimen,
-               const std::vector<int>& cluster, const std::vector<double>& time, double dp,
-               const std::function<double(double)>& stress_at) {
-  Crack c;
-  c.particles = static_cast<int>(cluster.size());
-  int first = cluster.front();
-  for (int i : cluster)
-    if (time[i] < time[first] || (time[i] == time[first] && p.id(i) < p.id(first))) first = i;
-  c.initiation_time_s = time[first];
-  c.axial_stress_at_initiation_Pa = stress_at(time[first]);
-  c.x_m = p.x(first, 0);
-  c.y_m = p.x(first, 1);
-  c.tip_distance_m = INFINITY;
-  for (size_t t = 0; t < specimen.tips.size(); ++t) {
-    const double d = std::hypot(c.x_m - specimen.tips[t].x_m, c.y_m - specimen.tips[t].y_m);
-    if (d < c.tip_distance_m) {
-      c.tip_distance_m = d;
-      c.nearest_tip = static_cast<int>(t);
-    }
+void describe_near_tip(Crack& c, const std::vector<const CrackRecord*>& members, const std::vector<FlawGeometry>& flaws,
+                       double zone) {
+  c.kink_angle_deg = c.initial_angle_from_vertical_deg = c.initial_angle_from_flaw_deg = NAN;
+  if (c.nearest_tip < 0 || c.tip_distance_m > zone) return;
+  const FlawGeometry& f = flaws[c.nearest_tip / 2];
+  const Tip tip = tip_of(f, c.nearest_tip % 2);
+  // The particles cracked while the crack is still inside the tip zone, in crack order.
+  std::vector<Vec2> early;
+  for (const CrackRecord* r : members) {
+    if ((reference(*r) - tip.point).norm() > zone) break;
+    early.push_back(reference(*r));
   }
-  // Near initiation: particles 1-3 mm away (at least 1-3 particle spacings on coarse runs).
-  const double inner = std::max(1e-3, dp), outer = std::max(3e-3, 3.0 * dp);
-  std::vector<Point> all, near;
-  for (int i : cluster) {
-    const Point q{p.x(i, 0), p.x(i, 1)};
-    all.push_back(q);
-    const double r = std::hypot(q.x - c.x_m, q.y - c.y_m);
-    if (r >= inner && r <= outer) near.push_back(q);
-  }
-  const Axis near_axis = principal_axis(near), overall = principal_axis(all);
-  c.angle_near_initiation_from_vertical_deg = acute_angle_deg(near_axis.direction, 90.0);
-  c.angle_overall_from_vertical_deg = acute_angle_deg(overall.direction, 90.0);
-  c.angle_near_initiation_from_flaw_deg =
-      c.nearest_tip < 0 ? NAN : acute_angle_deg(near_axis.direction, specimen.tips[c.nearest_tip].flaw_angle_deg);
-  c.length_m = overall.extent;
-  return c;
+  c.kink_particles = static_cast<int>(early.size());
+  c.face = face_of(f, reference(c.first));
+  const Axis axis = principal_axis(early);
+  if (!axis.direction.allFinite()) return;
+  Vec2 centroid = Vec2::Zero();
+  for (const auto& q : early) centroid += q;
+  centroid /= static_cast<double>(early.size());
+  // Point it away from the tip, along the way the crack grew.
+  const Vec2 d = axis.direction.dot(centroid - tip.point) >= 0.0 ? axis.direction : Vec2(-axis.direction);
+  c.kink_angle_deg = signed_kink_deg(tip.outward, d);
+  c.branch = branch_name(c.kink_angle_deg);
+  c.initial_angle_from_vertical_deg = acute_angle_deg(d, Vec2(0.0, 1.0));
+  c.initial_angle_from_flaw_deg = acute_angle_deg(d, flaw_direction(f));
 }
 
 }  // namespace
 
-CrackSet find_cracks(const Particles<Kokkos::HostSpace, 2>& p, const Specimen& specimen, double dp,
+const char* branch_name(double kink_deg) {
+  if (std::abs(kink_deg) <= coplanar_kink_deg) return "coplanar";
+  if (std::abs(kink_deg) >= along_face_kink_deg) return "along_face";
+  return kink_deg > 0.0 ? "wing" : "anti_wing";
+}
+
+double tip_zone_radius(double spacing_m) { return std::max(3e-3, 3.0 * spacing_m); }
+
+CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawGeometry>& flaws, double spacing_m,
                      const std::function<double(double)>& axial_stress_at_time) {
-  std::vector<int> tensile, shear_only;
-  std::vector<double> tensile_time(p.count), shear_time(p.count);
-  for (int i = 0; i < p.count; ++i) {
-    tensile_time[i] = p.tensile_crack_time(i);
-    shear_time[i] = p.shear_crack_time(i);
-    if (p.kind(i) != kind_solid) continue;
-    if (tensile_time[i] > 0.0) tensile.push_back(i);
-    else if (shear_time[i] > 0.0) shear_only.push_back(i);
+  std::sort(records.begin(), records.end(), [](const CrackRecord& a, const CrackRecord& b) {
+    return a.time_s < b.time_s || (a.time_s == b.time_s && a.id < b.id);
+  });
+  const double link = link_over_spacing * spacing_m;
+  Grid grid(link);
+  std::vector<int> crack_of(records.size(), -1);
+  std::vector<std::vector<const CrackRecord*>> members;
+  std::map<std::pair<int, int>, CrackLink> links;
+  for (size_t k = 0; k < records.size(); ++k) {
+    const CrackRecord& r = records[k];
+    const Vec2 q = reference(r);
+    int own = -1;
+    std::vector<int> touched;
+    grid.for_each_near(q, [&](int j) {
+      if ((reference(records[j]) - q).norm() > link) return;
+      touched.push_back(crack_of[j]);
+      // Earlier records have lower indices: the first same-kind one is the earliest.
+      if (records[j].kind == r.kind && (own < 0 || j < own)) own = j;
+    });
+    int crack = own >= 0 ? crack_of[own] : static_cast<int>(members.size());
+    if (own < 0) members.emplace_back();
+    crack_of[k] = crack;
+    members[crack].push_back(&r);
+    for (int other : touched)
+      if (other != crack) {
+        const auto key = std::minmax(other, crack);
+        if (!links.count(key))
+          links[key] = {key.first, key.second, r.time_s, axial_stress_at_time(r.time_s), r.x_ref_m, r.y_ref_m};
+      }
+    grid.insert(q, static_cast<int>(k));
   }
-  const double link = 1.5 * dp;
+
+  const double zone = tip_zone_radius(spacing_m);
   CrackSet out;
-  for (const auto& cluster : clusters(p, tensile, link)) {
-    Crack c = describe(p, specimen, cluster, tensile_time, dp, axial_stress_at_time);
-    int also_shear = 0;
-    for (int i : cluster) also_shear += shear_time[i] > 0.0;
-    c.type = 2 * also_shear >= c.particles ? "mixed" : "tensile";
-    out.tensile.push_back(c);
+  for (const auto& m : members) {
+    Crack c;
+    c.particles = static_cast<int>(m.size());
+    c.first = *m.front();
+    c.axial_stress_at_initiation_Pa = axial_stress_at_time(c.first.time_s);
+    if (c.first.kind == CrackKind::tensile) {
+      c.type = "tensile";
+    } else {
+      int tensile_later = 0;
+      for (const CrackRecord* r : m) tensile_later += r->later_tensile_time_s > 0.0;
+      c.type = 2 * tensile_later >= c.particles ? "mixed" : "shear";
+    }
+    c.tip_distance_m = INFINITY;
+    for (size_t f = 0; f < flaws.size(); ++f)
+      for (int t = 0; t < 2; ++t) {
+        const double d = (reference(c.first) - tip_of(flaws[f], t).point).norm();
+        if (d < c.tip_distance_m) {
+          c.tip_distance_m = d;
+          c.nearest_tip = static_cast<int>(2 * f + t);
+        }
+      }
+    describe_near_tip(c, m, flaws, zone);
+    std::vector<Vec2> all;
+    for (const CrackRecord* r : m) all.push_back(reference(*r));
+    const Axis overall = principal_axis(all);
+    c.overall_angle_from_vertical_deg = acute_angle_deg(overall.direction, Vec2(0.0, 1.0));
+    c.length_m = overall.extent;
+    out.cracks.push_back(c);
   }
-  for (const auto& cluster : clusters(p, shear_only, link)) {
-    Crack c = describe(p, specimen, cluster, shear_time, dp, axial_stress_at_time);
-    c.type = "shear";
-    out.shear.push_back(c);
-  }
-  auto by_time = [](const Crack& a, const Crack& b) { return a.initiation_time_s < b.initiation_time_s; };
-  std::stable_sort(out.tensile.begin(), out.tensile.end(), by_time);
-  std::stable_sort(out.shear.begin(), out.shear.end(), by_time);
+  for (const auto& [key, l] : links) out.links.push_back(l);
+  std::sort(out.links.begin(), out.links.end(), [](const CrackLink& a, const CrackLink& b) { return a.time_s < b.time_s; });
   return out;
+}
+
+std::vector<CrackRecord> crack_records(const Particles<Kokkos::HostSpace, 2>& p) {
+  std::vector<CrackRecord> out;
+  for (int i = 0; i < p.count; ++i) {
+    if (p.kind(i) != kind_solid) continue;
+    const bool tensile = p.tensile_crack_step(i) >= 0, shear = p.shear_crack_step(i) >= 0;
+    if (!tensile && !shear) continue;
+    CrackRecord r;
+    r.id = p.id(i);
+    r.kind = shear ? CrackKind::shear : CrackKind::tensile;  // a tensile crack never gets a shear record
+    r.time_s = shear ? p.shear_crack_time(i) : p.tensile_crack_time(i);
+    r.step = shear ? p.shear_crack_step(i) : p.tensile_crack_step(i);
+    r.later_tensile_time_s = shear && tensile ? p.tensile_crack_time(i) : 0.0;
+    r.x_ref_m = p.x_initial(i, 0);
+    r.y_ref_m = p.x_initial(i, 1);
+    r.x_m = p.crack_position(i, 0);
+    r.y_m = p.crack_position(i, 1);
+    for (int c = 0; c < 3; ++c) r.principal_stress_Pa[c] = p.crack_principal_stress(i, c);
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::string crack_json(const Crack& c) {
+  const auto& r = c.first;
+  return json_object({{"type", json_string(c.type)},
+                      {"particles", std::to_string(c.particles)},
+                      {"time_s", json_number(r.time_s)},
+                      {"step", std::to_string(r.step)},
+                      {"axial_stress_Pa", json_number(c.axial_stress_at_initiation_Pa)},
+                      {"x_m", json_number(r.x_ref_m)},
+                      {"y_m", json_number(r.y_ref_m)},
+                      {"x_at_crack_m", json_number(r.x_m)},
+                      {"y_at_crack_m", json_number(r.y_m)},
+                      {"principal_stress_Pa", "[" + json_number(r.principal_stress_Pa[0]) + ", " +
+                                                  json_number(r.principal_stress_Pa[1]) + ", " +
+                                                  json_number(r.principal_stress_Pa[2]) + "]"},
+                      {"nearest_flaw_tip", c.nearest_tip < 0 ? "null" : std::to_string(c.nearest_tip)},
+                      {"nearest_flaw_tip_distance_m", json_number(c.tip_distance_m)},
+                      {"kink_angle_deg", json_number(c.kink_angle_deg)},
+                      {"face", c.face.empty() ? "null" : json_string(c.face)},
+                      {"branch", c.branch.empty() ? "null" : json_string(c.branch)},
+                      {"kink_particles", std::to_string(c.kink_particles)},
+                      {"angle_from_vertical_deg", json_number(c.initial_angle_from_vertical_deg)},
+                      {"angle_from_flaw_deg", json_number(c.initial_angle_from_flaw_deg)},
+                      {"angle_overall_from_vertical_deg", json_number(c.overall_angle_from_vertical_deg)},
+                      {"length_m", json_number(c.length_m)}});
 }
 
 std::string cracks_json(const CrackSet& cracks) {
   std::ostringstream out;
-  out << "[\n";
-  bool first = true;
-  for (const auto* list : {&cracks.tensile, &cracks.shear})
-    for (const auto& c : *list) {
-      out << (first ? "  " : ",\n  ")
-          << json_object({{"type", json_string(c.type)},
-                          {"particles", std::to_string(c.particles)},
-                          {"initiation_time_s", json_number(c.initiation_time_s)},
-                          {"axial_stress_at_initiation_Pa", json_number(c.axial_stress_at_initiation_Pa)},
-                          {"x_m", json_number(c.x_m)},
-                          {"y_m", json_number(c.y_m)},
-                          {"nearest_flaw_tip", c.nearest_tip < 0 ? "null" : std::to_string(c.nearest_tip)},
-                          {"nearest_flaw_tip_distance_m", json_number(c.tip_distance_m)},
-                          {"angle_near_initiation_from_vertical_deg",
-                           json_number(c.angle_near_initiation_from_vertical_deg)},
-                          {"angle_near_initiation_from_flaw_deg", json_number(c.angle_near_initiation_from_flaw_deg)},
-                          {"angle_overall_from_vertical_deg", json_number(c.angle_overall_from_vertical_deg)},
-                          {"length_m", json_number(c.length_m)}});
-      first = false;
-    }
-  out << "\n]\n";
+  out << "{\"cracks\": [";
+  for (size_t k = 0; k < cracks.cracks.size(); ++k) out << (k ? ",\n  " : "\n  ") << crack_json(cracks.cracks[k]);
+  out << "\n],\n\"links\": [";
+  for (size_t k = 0; k < cracks.links.size(); ++k) {
+    const auto& l = cracks.links[k];
+    out << (k ? ",\n  " : "\n  ")
+        << json_object({{"cracks", "[" + std::to_string(l.crack_a) + ", " + std::to_string(l.crack_b) + "]"},
+                        {"time_s", json_number(l.time_s)},
+                        {"axial_stress_Pa", json_number(l.axial_stress_Pa)},
+                        {"x_m", json_number(l.x_ref_m)},
+                        {"y_m", json_number(l.y_ref_m)}});
+  }
+  out << "\n]}\n";
   return out.str();
 }
 

@@ -1,39 +1,91 @@
 #pragma once
-// Groups crack particles into connected cracks (host, once at the end of a run) and
-// measures where and when each started, its orientation and length.
+// Cracks from the per-particle crack records (host, at the end of a run), measured in the
+// reference (initial) configuration so that the deformation does not enter the angles.
+//
+// - A crack is a connected set of crack particles of one kind (tensile first, or shear
+//   first), grown in crack-time order: a particle joins the crack of its earliest-cracked
+//   neighbour of the same kind within 1.5 dp, or starts a new crack. Two cracks that touch
+//   stay two cracks; their first contact is a link (coalescence).
+// - Initiation is the crack's earliest particle.
+// - A crack that starts within the tip zone of a flaw tip (max(3 mm, 3 dp)) gets a kink:
+//   a line fitted to its particles in crack-time order up to the first one outside the
+//   tip zone, pointing away from the tip, measured from the flaw plane's extension beyond
+//   the tip. Positive = turned toward the loading axis (sigma_1 of uniaxial compression).
+// - The overall direction and length come from all of the crack's particles.
+// No Kokkos in here: the records are plain host data, so the analysis can be tested on
+// synthetic cracks with known answers.
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "core/particles.hpp"
 #include "specimen.hpp"
 
 namespace sphfrac {
 
+enum class CrackKind { tensile, shear };
+
+// One particle's crack record, in SI units; positions in the specimen frame (centre 0).
+struct CrackRecord {
+  int id = 0;
+  CrackKind kind = CrackKind::tensile;  // which record came first
+  double time_s = 0.0;                  // of the first record
+  std::int64_t step = 0;
+  double x_ref_m = 0.0, y_ref_m = 0.0;  // reference (initial) position
+  double x_m = 0.0, y_m = 0.0;          // position when it cracked
+  double principal_stress_Pa[3] = {0.0, 0.0, 0.0};  // undamaged sigma_1 >= sigma_2 >= sigma_3 then
+  double later_tensile_time_s = 0.0;    // shear-first particle: when it cracked in tension, 0 = never
+};
+
+// Branch kinds of a tip crack, by its signed kink angle k: coplanar |k| <= 20 deg (beyond
+// the tip, along the flaw plane), along_face |k| >= 150 deg (back along the flaw face),
+// wing k > 20 deg (toward sigma_1), anti_wing k < -20 deg.
+const char* branch_name(double kink_deg);
+
 struct Crack {
-  std::string type;  // "tensile", "shear" or "mixed"
+  std::string type;  // "tensile"; "shear"; "mixed" = shear first, then at least half cracked in tension
   int particles = 0;
-  double initiation_time_s = 0.0;
+  // Initiation: the earliest particle.
+  CrackRecord first;
   double axial_stress_at_initiation_Pa = 0.0;
-  double x_m = 0.0, y_m = 0.0;       // where it started (its earliest particle)
-  int nearest_tip = -1;              // index into Specimen::tips, -1 without flaws
-  double tip_distance_m = 0.0;
-  double angle_near_initiation_from_vertical_deg = 0.0;  // NaN if too few particles
-  double angle_near_initiation_from_flaw_deg = 0.0;      // acute angle to its flaw's line
-  double angle_overall_from_vertical_deg = 0.0;
-  double length_m = 0.0;             // extent along its principal axis
+  int nearest_tip = -1;  // 2 * flaw + (0: the tip at -half_length, 1: at +half_length); -1 without flaws
+  double tip_distance_m = 0.0;  // reference distance from the initiation point to that tip
+  // Near the tip (NaN / empty when the crack does not start in a tip zone).
+  double kink_angle_deg = 0.0;  // signed, see above
+  std::string face;             // "upper"/"lower" ("left"/"right" for a vertical flaw), or "tip" (beyond its end)
+  std::string branch;           // branch_name(kink)
+  int kink_particles = 0;       // particles the kink was fitted to
+  double initial_angle_from_vertical_deg = 0.0;  // acute, of the fitted initial branch
+  double initial_angle_from_flaw_deg = 0.0;      // acute, of the fitted initial branch
+  // The whole crack.
+  double overall_angle_from_vertical_deg = 0.0;  // acute, principal axis of all its particles
+  double length_m = 0.0;                         // extent along that axis
+};
+
+// Two cracks that touch: the first particle of either one linked to the other.
+struct CrackLink {
+  int crack_a = 0, crack_b = 0;  // indices into CrackSet::cracks, a < b
+  double time_s = 0.0;
+  double axial_stress_Pa = 0.0;
+  double x_ref_m = 0.0, y_ref_m = 0.0;  // the linking particle
 };
 
 struct CrackSet {
-  std::vector<Crack> tensile;  // clusters of tensile-crack particles (type tensile or mixed)
-  std::vector<Crack> shear;    // clusters of shear-only crack particles
+  std::vector<Crack> cracks;  // by initiation time
+  std::vector<CrackLink> links;
 };
 
-// Particles are linked if closer than 1.5 dp. A tensile cluster is "mixed" when at least
-// half of its particles also carry the shear mark. Both lists are sorted by initiation.
-CrackSet find_cracks(const Particles<Kokkos::HostSpace, 2>& p, const Specimen& specimen, double dp,
+// Tip zone radius: a crack starting within it of a tip is a tip crack.
+double tip_zone_radius(double spacing_m);
+
+CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawGeometry>& flaws, double spacing_m,
                      const std::function<double(double)>& axial_stress_at_time);
 
+// The crack records of the solid particles that have one.
+std::vector<CrackRecord> crack_records(const Particles<Kokkos::HostSpace, 2>& p);
+
+// cracks.json: {"cracks": [...], "links": [...]}; crack_json is one crack's object.
+std::string crack_json(const Crack& c);
 std::string cracks_json(const CrackSet& cracks);
 
 }  // namespace sphfrac

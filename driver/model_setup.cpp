@@ -59,6 +59,7 @@ SolverConfig make_solver_config(const CaseConfig& config, const Specimen& specim
   c.contact = config.loading.contact == LoadingConfig::Contact::bonded ? Contact::bonded
                                                                        : Contact::frictionless;
   c.cuts = specimen.cuts;
+  c.cut_frame = s.flaw_cut == SphConfig::FlawCut::current ? CutFrame::current : CutFrame::reference;
   c.platen_ramp_time_s = config.loading.ramp_time_s;
   return c;
 }
@@ -66,12 +67,11 @@ SolverConfig make_solver_config(const CaseConfig& config, const Specimen& specim
 long assign_weibull_flaws(const CaseConfig& config, Specimen& specimen) {
   const auto& m = config.material;
   if (m.damage != MaterialConfig::Damage::grady_kipp) return 0;
-  const double dp = config.specimen.particle_spacing_m;
-  const double thickness = config.specimen.thickness_m;
+  const double volume = specimen.particle_area_m2 * config.specimen.thickness_m;
   auto& p = specimen.particles;
   // Volumes in m^3 (area x thickness), so k is per m^3 as in physics.md 3.3.
-  std::vector<double> volume_by_id(specimen.solids, dp * dp * thickness);
-  const double total_volume = specimen.solids * dp * dp * thickness;
+  std::vector<double> volume_by_id(specimen.solids, volume);
+  const double total_volume = specimen.solids * volume;
   const double k = m.weibull_k_per_m3
                        ? *m.weibull_k_per_m3
                        : weibull_k_from_strength(*m.tensile_strength_Pa, m.young_modulus_Pa,

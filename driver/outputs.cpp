@@ -10,43 +10,75 @@
 
 namespace sphfrac {
 
-void write_snapshot(const std::string& path, const Particles<Kokkos::HostSpace, 2>& p,
-                    const MaterialModel& model, double time_s, long step) {
+namespace {
+
+using HostParticles = Particles<Kokkos::HostSpace, 2>;
+
+// One snapshot dataset: its name, columns (1 = scalar; 2-D vectors are padded to 3 for
+// ParaView), how XDMF describes it, and the value of particle i, column c.
+struct SnapshotField {
+  const char* name;
+  int columns;
+  const char* attribute;  // XDMF AttributeType; nullptr = the geometry
+  double (*value)(const HostParticles&, const MaterialModel&, int i, int c);
+};
+
+// Per-particle crack type: 0 none, 1 tensile crack, 2 shear localisation, 3 shear first
+// and a tensile crack later.
+double crack_type(const HostParticles& p, int i) {
+  const bool tensile = p.tensile_crack_step(i) >= 0, shear = p.shear_crack_step(i) >= 0;
+  return shear ? (tensile ? 3.0 : 2.0) : (tensile ? 1.0 : 0.0);
+}
+double padded(double x, double y, int c) { return c == 0 ? x : c == 1 ? y : 0.0; }
+
+// The one list of what a snapshot holds: write_snapshot writes it, xdmf_for lists it.
+const SnapshotField snapshot_fields[] = {
+    {"position_m", 3, nullptr, [](const HostParticles& p, const MaterialModel&, int i, int c) {
+       return padded(p.x(i, 0), p.x(i, 1), c); }},
+    {"reference_position_m", 3, "Vector", [](const HostParticles& p, const MaterialModel&, int i, int c) {
+       return padded(p.x_initial(i, 0), p.x_initial(i, 1), c); }},
+    {"velocity_m_s", 3, "Vector", [](const HostParticles& p, const MaterialModel&, int i, int c) {
+       return padded(p.v(i, 0), p.v(i, 1), c); }},
+    {"stress_xx_yy_xy_zz_Pa", 4, "Matrix",
+     [](const HostParticles& p, const MaterialModel&, int i, int c) { return p.stress(i, c); }},
+    {"damage", 1, "Scalar", [](const HostParticles& p, const MaterialModel& m, int i, int) { return damage_at<2>(m, p, i); }},
+    {"plastic_multiplier", 1, "Scalar",
+     [](const HostParticles& p, const MaterialModel&, int i, int) { return p.plastic_multiplier(i); }},
+    {"density_kg_m3", 1, "Scalar", [](const HostParticles& p, const MaterialModel&, int i, int) { return p.rho(i); }},
+    {"kind", 1, "Scalar", [](const HostParticles& p, const MaterialModel&, int i, int) { return double(p.kind(i)); }},
+    {"id", 1, "Scalar", [](const HostParticles& p, const MaterialModel&, int i, int) { return double(p.id(i)); }},
+    {"crack_type", 1, "Scalar", [](const HostParticles& p, const MaterialModel&, int i, int) { return crack_type(p, i); }},
+    {"tensile_crack_time_s", 1, "Scalar",
+     [](const HostParticles& p, const MaterialModel&, int i, int) { return p.tensile_crack_time(i); }},
+    {"shear_crack_time_s", 1, "Scalar",
+     [](const HostParticles& p, const MaterialModel&, int i, int) { return p.shear_crack_time(i); }},
+    {"tensile_crack_step", 1, "Scalar",
+     [](const HostParticles& p, const MaterialModel&, int i, int) { return double(p.tensile_crack_step(i)); }},
+    {"shear_crack_step", 1, "Scalar",
+     [](const HostParticles& p, const MaterialModel&, int i, int) { return double(p.shear_crack_step(i)); }},
+    {"crack_position_m", 3, "Vector", [](const HostParticles& p, const MaterialModel&, int i, int c) {
+       return padded(p.crack_position(i, 0), p.crack_position(i, 1), c); }},
+    {"crack_principal_stress_Pa", 3, "Vector",
+     [](const HostParticles& p, const MaterialModel&, int i, int c) { return p.crack_principal_stress(i, c); }},
+};
+
+}  // namespace
+
+void write_snapshot(const std::string& path, const HostParticles& p, const MaterialModel& model, double time_s,
+                    long step) {
   Hdf5Image image;
   const hsize_t n = static_cast<hsize_t>(p.count);
-  std::vector<double> xyz(3 * n), vel(3 * n), stress(4 * n), damage(n), kappa(n), kind(n), id(n), rho(n),
-      tensile_time(n), shear_time(n);
-  for (hsize_t k = 0; k < n; ++k) {
-    const int i = static_cast<int>(k);
-    xyz[3 * k] = p.x(i, 0);
-    xyz[3 * k + 1] = p.x(i, 1);
-    xyz[3 * k + 2] = 0.0;
-    vel[3 * k] = p.v(i, 0);
-    vel[3 * k + 1] = p.v(i, 1);
-    vel[3 * k + 2] = 0.0;
-    for (int c = 0; c < 4; ++c) stress[4 * k + c] = p.stress(i, c);
-    damage[k] = damage_at<2>(model, p, i);
-    kappa[k] = p.plastic_multiplier(i);
-    kind[k] = p.kind(i);
-    id[k] = p.id(i);
-    rho[k] = p.rho(i);
-    tensile_time[k] = p.tensile_crack_time(i);
-    shear_time[k] = p.shear_crack_time(i);
+  std::vector<double> values;
+  for (const auto& f : snapshot_fields) {
+    values.resize(n * f.columns);
+    for (int i = 0; i < p.count; ++i)
+      for (int c = 0; c < f.columns; ++c) values[i * f.columns + c] = f.value(p, model, i, c);
+    if (f.columns == 1) write_array(image.file(), f.name, values.data(), {n});
+    else write_array(image.file(), f.name, values.data(), {n, static_cast<hsize_t>(f.columns)});
   }
-  const hid_t file = image.file();
-  write_array(file, "position_m", xyz.data(), {n, 3});
-  write_array(file, "velocity_m_s", vel.data(), {n, 3});
-  write_array(file, "stress_xx_yy_xy_zz_Pa", stress.data(), {n, 4});
-  write_array(file, "damage", damage.data(), {n});
-  write_array(file, "plastic_multiplier", kappa.data(), {n});
-  write_array(file, "kind", kind.data(), {n});
-  write_array(file, "id", id.data(), {n});
-  write_array(file, "density_kg_m3", rho.data(), {n});
-  write_array(file, "tensile_crack_time_s", tensile_time.data(), {n});
-  write_array(file, "shear_crack_time_s", shear_time.data(), {n});
   const double step_value = static_cast<double>(step);
-  write_array(file, "time_s", &time_s, {1});
-  write_array(file, "step", &step_value, {1});
+  write_array(image.file(), "time_s", &time_s, {1});
+  write_array(image.file(), "step", &step_value, {1});
   image.save_atomically(path);
 }
 
@@ -56,23 +88,24 @@ std::string xdmf_for(const std::vector<SnapshotInfo>& snapshots) {
     << "<Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (const auto& s : snapshots) {
     const int n = s.particles;
-    auto item = [&](const char* name, const char* set, int columns, const char* type) {
-      x << "  <Attribute Name=\"" << name << "\" AttributeType=\"" << type << "\" Center=\"Node\">\n"
-        << "   <DataItem Dimensions=\"" << n << (columns > 1 ? " " + std::to_string(columns) : "")
-        << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << s.file << ":/" << set
-        << "</DataItem>\n  </Attribute>\n";
+    auto data_item = [&](const SnapshotField& f) {
+      x << "   <DataItem Dimensions=\"" << n << (f.columns > 1 ? " " + std::to_string(f.columns) : "")
+        << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << s.file << ":/" << f.name << "</DataItem>\n";
     };
     x << " <Grid Name=\"step_" << s.step << "\" GridType=\"Uniform\">\n"
       << "  <Time Value=\"" << s.time_s << "\"/>\n"
-      << "  <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
-      << "  <Geometry GeometryType=\"XYZ\">\n   <DataItem Dimensions=\"" << n
-      << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << s.file
-      << ":/position_m</DataItem>\n  </Geometry>\n";
-    item("velocity_m_s", "velocity_m_s", 3, "Vector");
-    item("damage", "damage", 1, "Scalar");
-    item("plastic_multiplier", "plastic_multiplier", 1, "Scalar");
-    item("kind", "kind", 1, "Scalar");
-    item("stress_xx_yy_xy_zz_Pa", "stress_xx_yy_xy_zz_Pa", 4, "Matrix");
+      << "  <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n";
+    for (const auto& f : snapshot_fields) {
+      if (!f.attribute) {
+        x << "  <Geometry GeometryType=\"XYZ\">\n";
+        data_item(f);
+        x << "  </Geometry>\n";
+      } else {
+        x << "  <Attribute Name=\"" << f.name << "\" AttributeType=\"" << f.attribute << "\" Center=\"Node\">\n";
+        data_item(f);
+        x << "  </Attribute>\n";
+      }
+    }
     x << " </Grid>\n";
   }
   x << "</Grid>\n</Domain>\n</Xdmf>\n";

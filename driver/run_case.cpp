@@ -45,18 +45,6 @@ double stress_at_time(const std::vector<HistoryRow>& history, double t) {
   return history.back().axial_stress_Pa;
 }
 
-// The summary's view of a crack: where and when it started and how it is oriented.
-std::string crack_json(const Crack* c) {
-  if (!c) return "null";
-  return json_object({{"time_s", json_number(c->initiation_time_s)},
-                      {"axial_stress_Pa", json_number(c->axial_stress_at_initiation_Pa)},
-                      {"x_m", json_number(c->x_m)},
-                      {"y_m", json_number(c->y_m)},
-                      {"nearest_flaw_tip_distance_m", json_number(c->tip_distance_m)},
-                      {"angle_from_vertical_deg", json_number(c->angle_near_initiation_from_vertical_deg)},
-                      {"angle_from_flaw_deg", json_number(c->angle_near_initiation_from_flaw_deg)}});
-}
-
 template <class ExecSpace>
 int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specimen,
            const std::string& backend, const Checkpoint* restart) {
@@ -197,15 +185,25 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
     checkpoint();
   }
 
+  // A disc's indirect tensile (Brazilian) strength: sigma_BTS = 2 F / (pi D t), with the
+  // axial stress F / (D t) the history already holds.
+  const bool disc = config.specimen.shape == SpecimenConfig::Shape::disc;
+  const double brazilian_per_axial = 2.0 / M_PI;
   std::ostringstream csv;
   csv << "time_s,step,axial_strain,gauge_axial_strain,axial_stress_Pa,platen_force_N,kinetic_energy_J,"
-         "damaged_fraction,plastic_fraction,dt_s\n";
+         "damaged_fraction,plastic_fraction,dt_s"
+      << (disc ? ",brazilian_stress_Pa\n" : "\n");
   for (const auto& r : history) {
     char line[512];
-    std::snprintf(line, sizeof line, "%.9e,%ld,%.9e,%.9e,%.9e,%.9e,%.9e,%.6f,%.6f,%.6e\n", r.time_s, r.step,
+    std::snprintf(line, sizeof line, "%.9e,%ld,%.9e,%.9e,%.9e,%.9e,%.9e,%.6f,%.6f,%.6e", r.time_s, r.step,
                   r.axial_strain, r.gauge_axial_strain, r.axial_stress_Pa, r.platen_force_N, r.kinetic_energy_J,
                   r.damaged_fraction, r.plastic_fraction, r.dt_s);
     csv << line;
+    if (disc) {
+      std::snprintf(line, sizeof line, ",%.9e", brazilian_per_axial * r.axial_stress_Pa);
+      csv << line;
+    }
+    csv << "\n";
   }
   write_text_atomically(folder + "/history.csv", csv.str());
 
@@ -229,11 +227,17 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   const double modulus = modulus_from(&HistoryRow::gauge_axial_strain);
   const double platen_modulus = modulus_from(&HistoryRow::axial_strain);
   copy_state(host);
-  const CrackSet cracks = find_cracks(host, specimen, config.specimen.particle_spacing_m,
+  const CrackSet cracks = find_cracks(crack_records(host), specimen.flaws, specimen.spacing_m,
                                       [&](double t) { return stress_at_time(history, t); });
   write_text_atomically(folder + "/cracks.json", cracks_json(cracks));
-  int tensile = 0, mixed = 0;
-  for (const auto& c : cracks.tensile) (c.type == "mixed" ? mixed : tensile) += 1;
+  const Crack *first_tensile = nullptr, *first_shear = nullptr;
+  int tensile = 0, shear = 0, mixed = 0;
+  for (const auto& c : cracks.cracks) {
+    (c.type == "tensile" ? tensile : c.type == "mixed" ? mixed : shear) += 1;
+    const Crack*& first = c.type == "tensile" ? first_tensile : first_shear;
+    if (!first) first = &c;
+  }
+  auto first_json = [](const Crack* c) { return c ? crack_json(*c) : std::string("null"); };
   const long steps = solver.steps();
   const long steps_run = steps - first_step;
   const std::string summary = json_object({
@@ -253,11 +257,13 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
       {"strain_at_peak", json_number(strain_at_peak)},
       {"apparent_modulus_Pa", json_number(modulus)},
       {"apparent_modulus_platen_Pa", json_number(platen_modulus)},
-      {"first_tensile_crack", crack_json(cracks.tensile.empty() ? nullptr : &cracks.tensile.front())},
-      {"first_shear_crack", crack_json(cracks.shear.empty() ? nullptr : &cracks.shear.front())},
+      {"brazilian_tensile_strength_Pa", disc ? json_number(brazilian_per_axial * peak_stress) : "null"},
+      {"first_tensile_crack", first_json(first_tensile)},
+      {"first_shear_crack", first_json(first_shear)},
       {"cracks", json_object({{"tensile", std::to_string(tensile)},
-                              {"shear", std::to_string(cracks.shear.size())},
-                              {"mixed", std::to_string(mixed)}})},
+                              {"shear", std::to_string(shear)},
+                              {"mixed", std::to_string(mixed)},
+                              {"links", std::to_string(cracks.links.size())}})},
   });
   write_text_atomically(folder + "/summary.json", summary + "\n");
   std::cout << "sphfrac: " << stop_reason << " after " << steps << " steps, " << wall_s

@@ -1,6 +1,7 @@
 #include "specimen.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 namespace sphfrac {
 namespace {
@@ -9,7 +10,8 @@ struct Point {
   double x, y;
 };
 
-// Position of p in the flaw frame: along the flaw and across it.
+// Position of (x, y) in the flaw frame: along the flaw and across it. Exactly odd in
+// (x - centre), so a point-symmetric lattice loses a point-symmetric set of particles.
 Point flaw_frame(const FlawConfig& f, double x, double y) {
   const double angle = f.angle_deg * M_PI / 180.0;
   const double dx = x - f.center_x_m, dy = y - f.center_y_m;
@@ -18,10 +20,67 @@ Point flaw_frame(const FlawConfig& f, double x, double y) {
 
 bool inside_flaw(const FlawConfig& f, double x, double y, double spacing) {
   const Point q = flaw_frame(f, x, y);
+  const double half_length = 0.5 * f.length_m;
   // A flaw narrower than the lattice still removes the particles it passes between.
   const double half_aperture = std::max(0.5 * f.aperture_m, 0.25 * spacing);
-  return std::abs(q.x) <= 0.5 * f.length_m && std::abs(q.y) <= half_aperture;
+  if (f.shape == FlawConfig::Shape::ellipse) {
+    const double u = q.x / half_length, w = q.y / half_aperture;
+    return u * u + w * w <= 1.0;
+  }
+  if (std::abs(q.y) > half_aperture || std::abs(q.x) > half_length) return false;
+  if (f.tip == FlawConfig::Tip::square) return true;
+  // Rounded ends: semicircles of radius aperture/2 inside the length.
+  const double straight = half_length - half_aperture;
+  const double beyond = std::abs(q.x) - straight;
+  return beyond <= 0.0 || beyond * beyond + q.y * q.y <= half_aperture * half_aperture;
 }
+
+// Uniform in [-1, 1) from a seed and an index (splitmix64), so the jitter of a lattice
+// site does not depend on the order sites are visited in.
+double unit_noise(std::uint64_t seed, std::uint64_t index) {
+  std::uint64_t z = seed * 0x9e3779b97f4a7c15ull + index * 0xbf58476d1ce4e5b9ull + 0x94d049bb133111ebull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  z ^= z >> 31;
+  return 2.0 * static_cast<double>(z >> 11) * 0x1.0p-53 - 1.0;
+}
+
+// A lattice centred on the specimen centre: columns i in [0, nx), rows j; both counts
+// and offsets are point-symmetric, so site (i, j) and (nx-1-i, ny-1-j) are mirror images.
+struct Lattice {
+  SpecimenConfig::Lattice kind;
+  double dp, row_spacing;
+  int nx, ny;
+  double jitter;  // largest jitter offset per axis, m
+  std::uint64_t seed;
+
+  Lattice(const SpecimenConfig& s, double width, double height, std::uint64_t seed_)
+      : kind(s.lattice), dp(s.particle_spacing_m), seed(seed_) {
+    const bool hex = kind == SpecimenConfig::Lattice::hexagonal;
+    row_spacing = hex ? 0.5 * std::sqrt(3.0) * dp : dp;
+    nx = static_cast<int>(std::lround(width / dp));
+    ny = static_cast<int>(std::lround(height / row_spacing));
+    // Alternate rows shift by +-dp/4; an even row count keeps the rows point-symmetric.
+    if (hex && ny % 2 == 1) ny += (height / row_spacing > ny) ? 1 : -1;
+    jitter = kind == SpecimenConfig::Lattice::jittered ? s.lattice_jitter_fraction * dp : 0.0;
+  }
+  // Site (i, j); rows outside [0, ny) are the platens' (never jittered).
+  Point site(int i, int j) const {
+    double shift = 0.0;
+    if (kind == SpecimenConfig::Lattice::hexagonal) shift = (((j % 2) + 2) % 2 == 0 ? 0.25 : -0.25) * dp;
+    Point q{(i - 0.5 * (nx - 1)) * dp + shift, (j - 0.5 * (ny - 1)) * row_spacing};
+    if (jitter > 0.0 && j >= 0 && j < ny) {
+      // A site and its mirror image move by opposite offsets: the set stays point-symmetric.
+      const long k = static_cast<long>(j) * nx + i, mirror = static_cast<long>(nx) * ny - 1 - k;
+      const double sign = k <= mirror ? 1.0 : -1.0;
+      const std::uint64_t key = static_cast<std::uint64_t>(std::min(k, mirror));
+      q.x += sign * jitter * unit_noise(seed, 2 * key);
+      q.y += sign * jitter * unit_noise(seed, 2 * key + 1);
+    }
+    return q;
+  }
+  double area_per_particle() const { return dp * row_spacing; }
+};
 
 }  // namespace
 
@@ -31,39 +90,46 @@ Specimen build_specimen(const CaseConfig& config) {
   const bool disc = s.shape == SpecimenConfig::Shape::disc;
   const double width = disc ? s.diameter_m : s.width_m;
   const double height = disc ? s.diameter_m : s.height_m;
-  const int nx = static_cast<int>(std::lround(width / dp));
-  const int ny = static_cast<int>(std::lround(height / dp));
+  const Lattice lattice(s, width, height, config.material.seed);
+  const double radius = 0.5 * s.diameter_m;
 
   std::vector<Point> solid;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const double x = -0.5 * width + (i + 0.5) * dp, y = -0.5 * height + (j + 0.5) * dp;
-      if (disc && x * x + y * y > 0.25 * s.diameter_m * s.diameter_m) continue;
+  double top_row = -INFINITY;  // highest solid row's lattice height
+  for (int j = 0; j < lattice.ny; ++j)
+    for (int i = 0; i < lattice.nx; ++i) {
+      const Point q = lattice.site(i, j);
+      if (disc && q.x * q.x + q.y * q.y > radius * radius) continue;
       bool in_flaw = false;
-      for (const auto& f : config.flaws) in_flaw = in_flaw || inside_flaw(f, x, y, dp);
-      if (!in_flaw) solid.push_back({x, y});
+      for (const auto& f : config.flaws) in_flaw = in_flaw || inside_flaw(f, q.x, q.y, dp);
+      if (in_flaw) continue;
+      solid.push_back(q);
+      top_row = std::max(top_row, (j - 0.5 * (lattice.ny - 1)) * lattice.row_spacing);
     }
 
-  // Platens: rows of boundary particles beyond the top and bottom, a little wider than
-  // the specimen so lateral expansion stays under them.
+  // Platens: rows of boundary particles continuing the lattice one row spacing beyond the
+  // highest and lowest solid rows (the same gap at both), a little wider than the
+  // specimen so lateral expansion stays under them.
   const int rows = config.loading.platen_rows;
   const int margin = rows;
+  const int top_index = static_cast<int>(std::lround(top_row / lattice.row_spacing + 0.5 * (lattice.ny - 1)));
+  const int bottom_index = lattice.ny - 1 - top_index;
   std::vector<Point> platen;
   std::vector<double> platen_speed;
   for (int side = 0; side < 2; ++side)
     for (int r = 0; r < rows; ++r)
-      for (int i = -margin; i < nx + margin; ++i) {
-        const double x = -0.5 * width + (i + 0.5) * dp;
-        const double offset = 0.5 * height + (r + 0.5) * dp;
-        platen.push_back({x, side == 0 ? offset : -offset});
-        platen_speed.push_back(side == 0 ? -config.loading.platen_speed_m_s
-                                         : config.loading.platen_speed_m_s);
+      for (int i = -margin; i < lattice.nx + margin; ++i) {
+        const int j = side == 0 ? top_index + 1 + r : bottom_index - 1 - r;
+        platen.push_back(lattice.site(i, j));
+        platen_speed.push_back(side == 0 ? -config.loading.platen_speed_m_s : config.loading.platen_speed_m_s);
       }
 
   Specimen out;
   out.solids = static_cast<int>(solid.size());
-  out.loaded_width_m = width;
-  out.loaded_height_m = height;
+  // What the platens load: the lattice's own extent (each particle stands for one cell).
+  out.loaded_width_m = disc ? s.diameter_m : lattice.nx * dp;
+  out.loaded_height_m = (top_index - bottom_index + 1) * lattice.row_spacing;
+  out.spacing_m = dp;
+  out.particle_area_m2 = lattice.area_per_particle();
   const int n = out.solids + static_cast<int>(platen.size());
   out.particles = Particles<Kokkos::HostSpace, 2>(n);
   auto& p = out.particles;
@@ -73,10 +139,10 @@ Specimen build_specimen(const CaseConfig& config) {
     const Point q = is_solid ? solid[k] : platen[k - out.solids];
     p.id(k) = k;
     p.kind(k) = is_solid ? kind_solid : kind_boundary;
-    p.x(k, 0) = q.x;
-    p.x(k, 1) = q.y;
+    p.x(k, 0) = p.x_initial(k, 0) = q.x;
+    p.x(k, 1) = p.x_initial(k, 1) = q.y;
     p.rho(k) = rho;
-    p.mass(k) = rho * dp * dp;  // per unit thickness
+    p.mass(k) = rho * out.particle_area_m2;  // per unit thickness
     p.h(k) = config.sph.h_over_dp * dp;
     if (!is_solid) {
       p.v_prescribed(k) = platen_speed[k - out.solids];
@@ -86,9 +152,9 @@ Specimen build_specimen(const CaseConfig& config) {
   for (const auto& f : config.flaws) {
     const double angle = f.angle_deg * M_PI / 180.0;
     const double hx = 0.5 * f.length_m * std::cos(angle), hy = 0.5 * f.length_m * std::sin(angle);
-    out.cuts.push_back({f.center_x_m - hx, f.center_y_m - hy, f.center_x_m + hx, f.center_y_m + hy});
-    out.tips.push_back({f.center_x_m - hx, f.center_y_m - hy, f.angle_deg});
-    out.tips.push_back({f.center_x_m + hx, f.center_y_m + hy, f.angle_deg});
+    if (config.sph.flaw_cut != SphConfig::FlawCut::none)
+      out.cuts.push_back({f.center_x_m - hx, f.center_y_m - hy, f.center_x_m + hx, f.center_y_m + hy});
+    out.flaws.push_back({f.center_x_m, f.center_y_m, 0.5 * f.length_m, 0.5 * f.aperture_m, f.angle_deg});
   }
   return out;
 }

@@ -1,6 +1,7 @@
 #pragma once
-// Builds the particle set of a case: the specimen on a square lattice, open flaws
-// (particles removed, centre line as a cut) and the rigid loading platens.
+// Builds the particle set of a case: the specimen on a lattice centred on the specimen
+// centre (point-symmetric), open flaws (particles removed, centre line as a cut) and the
+// rigid loading platens.
 #include <vector>
 
 #include "case_config.hpp"
@@ -9,18 +10,22 @@
 
 namespace sphfrac {
 
-struct FlawTip {
-  double x_m, y_m;
-  double flaw_angle_deg;  // of the flaw it ends, from the horizontal
+// An open flaw's geometry as the crack analysis sees it.
+struct FlawGeometry {
+  double center_x_m, center_y_m;
+  double half_length_m, half_aperture_m;
+  double angle_deg;  // from the horizontal
 };
 
 struct Specimen {
   Particles<Kokkos::HostSpace, 2> particles;  // solids first, then platen particles
-  std::vector<Segment> cuts;                  // one per flaw, tip to tip
-  std::vector<FlawTip> tips;
+  std::vector<Segment> cuts;                  // one per flaw, tip to tip (none if sph.flaw_cut = none)
+  std::vector<FlawGeometry> flaws;
   int solids = 0;
-  double loaded_width_m = 0.0;   // specimen width (or diameter) under the platens
-  double loaded_height_m = 0.0;  // initial platen gap: height (or diameter)
+  double spacing_m = 0.0;          // lattice spacing dp
+  double particle_area_m2 = 0.0;   // area each particle stands for (dp^2, or dp^2 sqrt(3)/2 hexagonal)
+  double loaded_width_m = 0.0;     // lattice width (or disc diameter) under the platens
+  double loaded_height_m = 0.0;    // initial platen gap less one row spacing: the lattice height
 };
 
 // Solids are numbered first, in lattice order; that numbering is the particle identity

@@ -29,6 +29,7 @@ struct SolverConfig {
   double platen_ramp_time_s = 0.0;  // platen speed rises linearly from 0 over this time
   CrackMarks crack_marks;
   std::vector<Segment> cuts;    // segments no pair may cross (2-D)
+  CutFrame cut_frame = CutFrame::reference;  // positions the cuts are tested against
 };
 
 // A numerical blow-up: names the step, the particle and the field that went wrong.
@@ -63,11 +64,12 @@ class Solver {
   // A new run from the initial particles (any order).
   Solver(const Particles<Kokkos::HostSpace, Dim>& initial, SolverConfig config)
       : Solver(initial, std::move(config), Unstarted{}) {
+    // The reference configuration (crack records, strain gauge, cuts) is the initial one.
+    Kokkos::deep_copy(exec_, particles_.x_initial, particles_.x);
     // Put particles in cell order once, so neighbour loops touch nearby memory.
     builder_.build(particles_);
     particles_ = reordered<ExecSpace, Dim>(particles_, builder_.cell_order());
     builder_.build(particles_);
-    Kokkos::deep_copy(exec_, particles_.x_initial, particles_.x);
     update_stresses(0.0);
     compute_forces();
     bounds_ = domain_around(initial);
@@ -123,7 +125,7 @@ class Solver {
       compute_rates<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.numerics, kernel);
     });
     update_stresses(dt);
-    record_crack_times<ExecSpace, Dim>(exec_, particles_, config_.material, config_.crack_marks, time_ + dt);
+    record_cracks<ExecSpace, Dim>(exec_, particles_, config_.material, config_.crack_marks, time_ + dt, steps_ + 1);
     compute_forces();
     kick<ExecSpace, Dim>(exec_, particles_, 0.5 * dt);
     time_ += dt;
@@ -159,7 +161,8 @@ class Solver {
   Solver(const Particles<Kokkos::HostSpace, Dim>& particles, SolverConfig config, Unstarted)
       : config_(std::move(config)),
         particles_(create_device_copy<memory_space>(particles)),
-        builder_(particles.count, 2.0, config_.skin_m, segments_to_device<memory_space>(config_.cuts)) {
+        builder_(particles.count, 2.0, config_.skin_m, segments_to_device<memory_space>(config_.cuts),
+                 config_.cut_frame) {
     const auto& e = config_.material.elastic;
     p_wave_modulus_ = e.bulk_Pa + 4.0 * e.shear_Pa / 3.0;
     config_.numerics.uniform_smoothing_length_m = uniform_smoothing_length(particles);

@@ -3,11 +3,8 @@
 add_executable(sphfrac-bench
   bench.cpp
   report.cpp
-  setup.cpp
-  ${PROJECT_SOURCE_DIR}/driver/specimen.cpp
-  ${PROJECT_SOURCE_DIR}/driver/model_setup.cpp)
+  setup.cpp)
 target_include_directories(sphfrac-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sphfrac-bench PRIVATE sphfrac_case sphfrac_kernels_headers CLI11::CLI11
-                      sphfrac_warnings)
+target_link_libraries(sphfrac-bench PRIVATE sphfrac_driver_parts CLI11::CLI11 sphfrac_warnings)
 target_compile_definitions(sphfrac-bench PRIVATE
   SPHFRAC_BENCH_DEFAULT_CASE="${PROJECT_SOURCE_DIR}/cases/wong_flaw_45.toml")

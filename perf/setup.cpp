@@ -29,6 +29,8 @@ BlockSetup make_loaded_block(const std::string& case_path, long target_particles
   Specimen& block = setup.block;
   block.solids = n;
   block.loaded_width_m = block.loaded_height_m = side * dp;
+  block.spacing_m = dp;
+  block.particle_area_m2 = dp * dp;
   block.particles = Particles<Kokkos::HostSpace, 2>(n);
   auto& p = block.particles;
   for (int j = 0; j < side; ++j)

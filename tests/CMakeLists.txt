@@ -93,3 +93,9 @@ add_test(NAME driver.restart
                  ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/restart ${_restart_backends})
 # Under the sanitizers it takes about 8 minutes on 2 cores.
 set_tests_properties(driver.restart PROPERTIES LABELS unit TIMEOUT 1800 ENVIRONMENT "OMP_PROC_BIND=false")
+
+# The driver's specimen builder and crack analysis (host code on Kokkos host particles).
+file(GLOB _driver_parts_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/driver/parts/*.cpp)
+sphfrac_add_gtest(test_driver_parts ${_driver_parts_tests})
+target_link_libraries(test_driver_parts PRIVATE sphfrac_driver_parts)
+target_compile_definitions(test_driver_parts PRIVATE SPHFRAC_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")

@@ -2,6 +2,7 @@
 // Particle state as a structure of arrays of Kokkos Views in one memory space.
 #include "core/tensor.hpp"
 
+#include <cstdint>
 #include <string>
 #include <type_traits>
 
@@ -54,8 +55,16 @@ struct Particles {
   view<double*> flaw_eps_max;        // strongest flaw activation strain
   view<int*> flaw_count;             // n_tot
   view<double*> flaw_active;         // n_act (R34), non-decreasing; real-valued interpolation
-  view<double*> tensile_crack_time;  // s, first time D >= the tensile-crack mark; 0 = never
-  view<double*> shear_crack_time;    // s, first time kappa^p >= the shear-crack mark; 0 = never
+  // Crack records (stamped by record_cracks, diagnostics.hpp): when a particle first
+  // cracks in tension (D crosses the tensile mark) and when it first localises in shear
+  // (kappa^p crosses the shear mark while it is not yet a tensile crack), and its position
+  // and principal undamaged stresses at the first of the two. Time 0 / step -1 = never.
+  view<double*> tensile_crack_time;  // s
+  view<double*> shear_crack_time;    // s
+  view<std::int64_t*> tensile_crack_step;
+  view<std::int64_t*> shear_crack_step;
+  view<double* [Dim]> crack_position;            // m, current position when it cracked
+  view<double* [3]> crack_principal_stress;      // Pa, sigma~_1 >= sigma~_2 >= sigma~_3 then
 
   Particles() = default;
   explicit Particles(int n) : count(n) {
@@ -83,6 +92,12 @@ struct Particles {
     flaw_active = view<double*>("flaw_active", n);
     tensile_crack_time = view<double*>("tensile_crack_time", n);
     shear_crack_time = view<double*>("shear_crack_time", n);
+    tensile_crack_step = view<std::int64_t*>("tensile_crack_step", n);
+    shear_crack_step = view<std::int64_t*>("shear_crack_step", n);
+    Kokkos::deep_copy(tensile_crack_step, -1);
+    Kokkos::deep_copy(shear_crack_step, -1);
+    crack_position = view<double* [Dim]>("crack_position", n);
+    crack_principal_stress = view<double* [3]>("crack_principal_stress", n);
   }
 
   // Applies f(view_a, view_b) to every pair of corresponding fields of two particle
@@ -97,6 +112,8 @@ struct Particles {
     f(flaw_eps_min, o.flaw_eps_min); f(flaw_eps_max, o.flaw_eps_max);
     f(flaw_count, o.flaw_count); f(flaw_active, o.flaw_active);
     f(tensile_crack_time, o.tensile_crack_time); f(shear_crack_time, o.shear_crack_time);
+    f(tensile_crack_step, o.tensile_crack_step); f(shear_crack_step, o.shear_crack_step);
+    f(crack_position, o.crack_position); f(crack_principal_stress, o.crack_principal_stress);
   }
 };
 

@@ -11,6 +11,11 @@ struct Segment {
   double x0, y0, x1, y1;  // m
 };
 
+// Which positions a pair's line is tested against a cut with. Reference (initial)
+// positions keep a particle on its side of the flaw however far it moves; current
+// positions let a particle that crosses the flaw line interact with the far face.
+enum class CutFrame { reference, current };
+
 // Twice the signed area of the triangle (a, b, c): > 0 if counter-clockwise.
 KOKKOS_INLINE_FUNCTION double orientation(double ax, double ay, double bx, double by, double cx,
                                           double cy) {

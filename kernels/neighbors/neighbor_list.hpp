@@ -36,10 +36,10 @@ class NeighborBuilder {
   using memory_space = typename ExecSpace::memory_space;
   using ParticlesT = Particles<memory_space, Dim>;
 
-  // support_radius_factor: kappa (2 for both kernels); skin in m.
+  // support_radius_factor: kappa (2 for both kernels); skin in m; cuts tested in `frame`.
   NeighborBuilder(int n_particles, double support_radius_factor, double skin_m,
-                  Kokkos::View<Segment*, memory_space> cuts)
-      : kappa_(support_radius_factor), skin_(skin_m), cuts_(cuts) {
+                  Kokkos::View<Segment*, memory_space> cuts, CutFrame frame = CutFrame::reference)
+      : kappa_(support_radius_factor), skin_(skin_m), cuts_(cuts), cut_frame_(frame) {
     list_.offsets = Kokkos::View<int*, memory_space>("neighbors::offsets", n_particles + 1);
     x_at_build_ = Kokkos::View<double* [Dim], memory_space>("neighbors::x_at_build", n_particles);
     cell_of_ = Kokkos::View<int*, memory_space>("neighbors::cell_of", n_particles);
@@ -161,7 +161,8 @@ class NeighborBuilder {
                                                         const Kokkos::View<int*, memory_space>& start,
                                                         const Kokkos::View<int*, memory_space>& sorted,
                                                         const Kokkos::View<Segment*, memory_space>& cuts,
-                                                        double kappa, double skin, Visit&& visit) {
+                                                        CutFrame frame, double kappa, double skin,
+                                                        Visit&& visit) {
     int home[Dim];
     for (int d = 0; d < Dim; ++d) home[d] = cell_coordinate(g, p.x(i, d), d);
     constexpr int stencil = Dim == 1 ? 3 : (Dim == 2 ? 9 : 27);
@@ -190,8 +191,9 @@ class NeighborBuilder {
         if (r2 >= reach * reach) continue;
         bool blocked = false;
         if constexpr (Dim == 2) {
+          const auto& x = frame == CutFrame::reference ? p.x_initial : p.x;
           for (int q = 0; q < n_cuts && !blocked; ++q)
-            blocked = segment_crosses(p.x(i, 0), p.x(i, 1), p.x(j, 0), p.x(j, 1), cuts(q));
+            blocked = segment_crosses(x(i, 0), x(i, 1), x(j, 0), x(j, 1), cuts(q));
         }
         if (!blocked) visit(j);
       }
@@ -203,6 +205,7 @@ class NeighborBuilder {
     const auto start = cell_start_;
     const auto sorted = cell_sorted_;
     const auto cuts = cuts_;
+    const CutFrame frame = cut_frame_;
     const double kappa = kappa_, skin = skin_;
     const auto counts = counts_;
     const auto offsets = list_.offsets;
@@ -211,7 +214,7 @@ class NeighborBuilder {
         "sphfrac::neighbors::count", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
           const int i = sorted(k);
           int c = 0;
-          for_each_candidate(g, i, p, start, sorted, cuts, kappa, skin, [&](int) { ++c; });
+          for_each_candidate(g, i, p, start, sorted, cuts, frame, kappa, skin, [&](int) { ++c; });
           counts(i) = c;
         });
     int total = 0;
@@ -243,7 +246,7 @@ class NeighborBuilder {
         "sphfrac::neighbors::fill", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
           const int i = sorted(k);
           int slot = offsets(i);
-          for_each_candidate(g, i, p, start, sorted, cuts, kappa, skin,
+          for_each_candidate(g, i, p, start, sorted, cuts, frame, kappa, skin,
                              [&](int j) { neighbors(slot++) = j; });
         });
     const auto reverse = list_.reverse;
@@ -263,6 +266,7 @@ class NeighborBuilder {
   double kappa_;
   double skin_;
   Kokkos::View<Segment*, memory_space> cuts_;
+  CutFrame cut_frame_;
   NeighborList<memory_space> list_;
   Kokkos::View<double* [Dim], memory_space> x_at_build_;
   Kokkos::View<int*, memory_space> cell_of_, cell_sorted_, counts_, cell_start_, cell_cursor_;

@@ -1,5 +1,6 @@
 // The device neighbour list against a brute-force O(N^2) search on the host.
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <utility>
 #include <vector>
@@ -14,8 +15,10 @@ namespace {
 using PairSet = std::set<std::pair<int, int>>;
 constexpr double kappa = 2.0;
 
+// Cuts are tested on the reference positions (x_initial) or on the current ones.
 PairSet brute_force_pairs(const Particles<Kokkos::HostSpace, 2>& p, double skin,
-                          const std::vector<Segment>& cuts) {
+                          const std::vector<Segment>& cuts, CutFrame frame = CutFrame::current) {
+  const auto& at = frame == CutFrame::reference ? p.x_initial : p.x;
   PairSet pairs;
   for (int i = 0; i < p.count; ++i)
     for (int j = 0; j < p.count; ++j) {
@@ -25,7 +28,7 @@ PairSet brute_force_pairs(const Particles<Kokkos::HostSpace, 2>& p, double skin,
       if (dx * dx + dy * dy >= reach * reach) continue;
       bool blocked = false;
       for (const auto& c : cuts)
-        blocked = blocked || segment_crosses(p.x(i, 0), p.x(i, 1), p.x(j, 0), p.x(j, 1), c);
+        blocked = blocked || segment_crosses(at(i, 0), at(i, 1), at(j, 0), at(j, 1), c);
       if (!blocked) pairs.insert({i, j});
     }
   return pairs;
@@ -63,11 +66,11 @@ class NeighborListTest : public ::testing::Test {
   }
 
   static void expect_matches_brute_force(Particles<Kokkos::HostSpace, 2>& host, double skin,
-                                         const std::vector<Segment>& cuts) {
+                                         const std::vector<Segment>& cuts, CutFrame frame = CutFrame::current) {
     auto p = create_device_copy<Mem>(host);
-    NeighborBuilder<ExecSpace, 2> builder(p.count, kappa, skin, to_device(cuts));
+    NeighborBuilder<ExecSpace, 2> builder(p.count, kappa, skin, to_device(cuts), frame);
     builder.build(p);
-    const PairSet expected = brute_force_pairs(host, skin, cuts);
+    const PairSet expected = brute_force_pairs(host, skin, cuts, frame);
     const PairSet actual = device_pairs(builder.list(), p.count);
     EXPECT_GT(expected.size(), 0u);
     EXPECT_EQ(actual, expected);
@@ -97,6 +100,27 @@ TYPED_TEST(NeighborListTest, CutsRemoveExactlyThePairsThatCrossThem) {
   // The cut must actually remove pairs, or this test would not test it.
   EXPECT_LT(brute_force_pairs(host, 0.13e-3, cuts).size(),
             brute_force_pairs(host, 0.13e-3, {}).size());
+}
+
+// A cut on reference positions keeps a particle on its side of the flaw after it has
+// moved across the flaw line; on current positions it changes sides with the particle.
+TYPED_TEST(NeighborListTest, ReferenceCutsIgnoreCurrentPositions) {
+  auto host = testing::square_lattice(30, 30, 1e-3, 1.3, 1600.0);
+  Kokkos::deep_copy(host.x_initial, host.x);
+  const std::vector<Segment> cuts = {{8.3e-3, 14.6e-3, 21.7e-3, 14.6e-3}};
+  // The row just above the cut moves down across it, by 0.6 dp.
+  int moved = 0;
+  for (int k = 0; k < host.count; ++k)
+    if (std::abs(host.x(k, 1) - 15e-3) < 1e-9 && host.x(k, 0) > 9e-3 && host.x(k, 0) < 21e-3) {
+      host.x(k, 1) -= 0.6e-3;
+      ++moved;
+    }
+  ASSERT_GT(moved, 5);
+  this->expect_matches_brute_force(host, 0.13e-3, cuts, CutFrame::reference);
+  this->expect_matches_brute_force(host, 0.13e-3, cuts, CutFrame::current);
+  // The two frames must disagree here, or this test would not tell them apart.
+  EXPECT_NE(brute_force_pairs(host, 0.13e-3, cuts, CutFrame::reference),
+            brute_force_pairs(host, 0.13e-3, cuts, CutFrame::current));
 }
 
 // After moving less than half the skin the old list still holds every pair within the

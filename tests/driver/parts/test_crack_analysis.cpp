@@ -1,0 +1,179 @@
+// The crack analysis on synthetic crack records with known answers: straight wings at a
+// known kink, a coplanar crack, an anti-wing, two cracks that touch, and a deformed state
+// whose reference positions are given.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "crack_analysis.hpp"
+
+namespace sphfrac {
+namespace {
+
+constexpr double deg = M_PI / 180.0;
+constexpr double dp = 0.5e-3;
+const FlawGeometry flaw45{0.0, 0.0, 6.35e-3, 0.65e-3, 45.0};
+
+struct V {
+  double x, y;
+};
+V operator+(V a, V b) { return {a.x + b.x, a.y + b.y}; }
+V operator*(double s, V a) { return {s * a.x, s * a.y}; }
+V rotated(V a, double angle_deg) {
+  const double c = std::cos(angle_deg * deg), s = std::sin(angle_deg * deg);
+  return {c * a.x - s * a.y, s * a.x + c * a.y};
+}
+
+// Particles along start + s d, s = 0, 0.9 dp, ... up to `length`, cracking one after the
+// other from t0 on, with ids from id0.
+void add_line(std::vector<CrackRecord>& out, V start, V d, double length, double t0, int id0,
+              CrackKind kind = CrackKind::tensile) {
+  for (int k = 0; k * 0.9 * dp <= length; ++k) {
+    const V q = start + (k * 0.9 * dp) * d;
+    CrackRecord r;
+    r.id = id0 + k;
+    r.kind = kind;
+    r.time_s = t0 + k * 1e-6;
+    r.step = static_cast<std::int64_t>(r.time_s / 1e-8);
+    r.x_ref_m = r.x_m = q.x;
+    r.y_ref_m = r.y_m = q.y;
+    out.push_back(r);
+  }
+}
+
+double no_stress(double) { return 0.0; }
+
+// The wing at the upper tip of a 45-degree flaw, kinked by `kink` from the flaw plane,
+// starting on the upper face 0.4 mm in from the tip; and its point-mirror image.
+std::vector<CrackRecord> wings(double kink) {
+  const V along{std::cos(45 * deg), std::sin(45 * deg)}, normal{-along.y, along.x};
+  const V start = (flaw45.half_length_m - 0.4e-3) * along + 0.9e-3 * normal;
+  const V d = rotated(along, kink);
+  std::vector<CrackRecord> r;
+  add_line(r, start, d, 15e-3, 1e-3, 0);
+  add_line(r, -1.0 * start, -1.0 * d, 15e-3, 1.0005e-3, 1000);
+  return r;
+}
+
+TEST(CrackAnalysis, StraightWingsAtAKnownKink) {
+  for (double kink : {30.0, 45.0, 60.0, 80.0}) {
+    const CrackSet set = find_cracks(wings(kink), {flaw45}, dp, no_stress);
+    ASSERT_EQ(set.cracks.size(), 2u) << kink;
+    EXPECT_TRUE(set.links.empty());
+    for (const Crack& c : set.cracks) {
+      EXPECT_EQ(c.type, "tensile");
+      EXPECT_NEAR(c.kink_angle_deg, kink, 3.0);
+      EXPECT_EQ(c.branch, "wing");
+      EXPECT_GE(c.kink_particles, 3);
+      EXPECT_NEAR(c.initial_angle_from_flaw_deg, kink > 90 ? 180 - kink : kink, 3.0);
+      EXPECT_NEAR(c.initial_angle_from_vertical_deg, std::abs(45.0 + kink - 90.0), 3.0);
+      EXPECT_NEAR(c.overall_angle_from_vertical_deg, std::abs(45.0 + kink - 90.0), 3.0);
+      EXPECT_NEAR(c.length_m, 15e-3, dp);
+      EXPECT_LT(c.tip_distance_m, 1.2e-3);
+    }
+    // The first crack is the upper tip's (it starts first), on the upper face.
+    EXPECT_EQ(set.cracks[0].nearest_tip, 1);
+    EXPECT_EQ(set.cracks[0].face, "upper");
+    EXPECT_EQ(set.cracks[1].nearest_tip, 0);
+    EXPECT_EQ(set.cracks[1].face, "lower");
+    EXPECT_DOUBLE_EQ(set.cracks[0].first.time_s, 1e-3);
+  }
+}
+
+TEST(CrackAnalysis, AntiWingHasANegativeKink) {
+  const CrackSet set = find_cracks(wings(-60.0), {flaw45}, dp, no_stress);
+  ASSERT_EQ(set.cracks.size(), 2u);
+  for (const Crack& c : set.cracks) {
+    EXPECT_NEAR(c.kink_angle_deg, -60.0, 3.0);
+    EXPECT_EQ(c.branch, "anti_wing");
+  }
+}
+
+TEST(CrackAnalysis, CoplanarCrackBeyondTheTip) {
+  const V along{std::cos(45 * deg), std::sin(45 * deg)};
+  std::vector<CrackRecord> r;
+  add_line(r, (flaw45.half_length_m + 0.3e-3) * along, along, 10e-3, 2e-3, 0);
+  const CrackSet set = find_cracks(r, {flaw45}, dp, no_stress);
+  ASSERT_EQ(set.cracks.size(), 1u);
+  const Crack& c = set.cracks[0];
+  EXPECT_NEAR(c.kink_angle_deg, 0.0, 3.0);
+  EXPECT_EQ(c.branch, "coplanar");
+  EXPECT_EQ(c.face, "tip");
+  EXPECT_NEAR(c.overall_angle_from_vertical_deg, 45.0, 3.0);
+}
+
+// A vertical crack, then a horizontal one growing into it: two cracks and one link at
+// the moment they touch.
+TEST(CrackAnalysis, TwoCracksThatTouchStayTwoAndLink) {
+  std::vector<CrackRecord> r;
+  add_line(r, {0.0, 10e-3}, {0.0, 1.0}, 10e-3, 1e-3, 0);
+  add_line(r, {10e-3, 15.3e-3}, {-1.0, 0.0}, 9.6e-3, 2e-3, 100);
+  const CrackSet set = find_cracks(r, {}, dp, [](double t) { return 1e9 * t; });
+  ASSERT_EQ(set.cracks.size(), 2u);
+  EXPECT_NEAR(set.cracks[0].overall_angle_from_vertical_deg, 0.0, 3.0);
+  EXPECT_NEAR(set.cracks[1].overall_angle_from_vertical_deg, 90.0, 3.0);
+  ASSERT_EQ(set.links.size(), 1u);
+  const CrackLink& l = set.links[0];
+  EXPECT_EQ(l.crack_a, 0);
+  EXPECT_EQ(l.crack_b, 1);
+  EXPECT_LT(std::abs(l.x_ref_m), 1.5 * dp);
+  EXPECT_NEAR(l.axial_stress_Pa, 1e9 * l.time_s, 1e-6);
+  EXPECT_GT(l.time_s, 2e-3);
+  // Without flaws there is no tip: no kink.
+  EXPECT_EQ(set.cracks[0].nearest_tip, -1);
+  EXPECT_TRUE(std::isnan(set.cracks[0].kink_angle_deg));
+}
+
+// Shear-first and tensile-first particles make separate cracks; a shear crack whose
+// particles mostly crack in tension later is mixed.
+TEST(CrackAnalysis, CrackTypeFollowsWhichRecordCameFirst) {
+  std::vector<CrackRecord> r;
+  add_line(r, {-20e-3, 0.0}, {0.0, 1.0}, 5e-3, 1e-3, 0, CrackKind::tensile);
+  add_line(r, {-19.6e-3, 0.0}, {0.0, 1.0}, 5e-3, 1.5e-3, 100, CrackKind::shear);
+  add_line(r, {20e-3, 0.0}, {0.0, 1.0}, 5e-3, 3e-3, 200, CrackKind::shear);
+  for (auto& rec : r)
+    if (rec.id >= 200) rec.later_tensile_time_s = 4e-3;
+  const CrackSet set = find_cracks(r, {}, dp, no_stress);
+  ASSERT_EQ(set.cracks.size(), 3u);
+  EXPECT_EQ(set.cracks[0].type, "tensile");
+  EXPECT_EQ(set.cracks[1].type, "shear");
+  EXPECT_EQ(set.cracks[2].type, "mixed");
+  ASSERT_EQ(set.links.size(), 1u);  // the tensile and the shear crack side by side
+}
+
+// The analysis reads the reference positions: the same cracks on a strongly deformed
+// state (sheared, stretched and moved) give the same kink.
+TEST(CrackAnalysis, DeformedStateMeasuredOnReferencePositions) {
+  const auto base = wings(60.0);
+  Particles<Kokkos::HostSpace, 2> p(static_cast<int>(base.size()) + 1);
+  for (int i = 0; i < p.count - 1; ++i) {
+    const auto& b = base[i];
+    p.id(i) = b.id;
+    p.kind(i) = kind_solid;
+    p.x_initial(i, 0) = b.x_ref_m;
+    p.x_initial(i, 1) = b.y_ref_m;
+    p.x(i, 0) = p.crack_position(i, 0) = 1.3 * b.x_ref_m + 0.4 * b.y_ref_m + 2e-3;
+    p.x(i, 1) = p.crack_position(i, 1) = 0.8 * b.y_ref_m - 1e-3;
+    p.tensile_crack_time(i) = b.time_s;
+    p.tensile_crack_step(i) = b.step;
+  }
+  p.kind(p.count - 1) = kind_solid;  // an uncracked particle: no record
+  const auto records = crack_records(p);
+  ASSERT_EQ(records.size(), base.size());
+  EXPECT_DOUBLE_EQ(records[0].x_m, 1.3 * base[0].x_ref_m + 0.4 * base[0].y_ref_m + 2e-3);
+  const CrackSet set = find_cracks(records, {flaw45}, dp, no_stress);
+  ASSERT_EQ(set.cracks.size(), 2u);
+  for (const Crack& c : set.cracks) EXPECT_NEAR(c.kink_angle_deg, 60.0, 3.0);
+}
+
+TEST(CrackAnalysis, BranchNames) {
+  EXPECT_STREQ(branch_name(10.0), "coplanar");
+  EXPECT_STREQ(branch_name(-19.0), "coplanar");
+  EXPECT_STREQ(branch_name(45.0), "wing");
+  EXPECT_STREQ(branch_name(-45.0), "anti_wing");
+  EXPECT_STREQ(branch_name(170.0), "along_face");
+  EXPECT_STREQ(branch_name(-160.0), "along_face");
+}
+
+}  // namespace
+}  // namespace sphfrac

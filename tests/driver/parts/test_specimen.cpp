@@ -1,0 +1,133 @@
+// The specimen builder: lattices centred on the specimen (point-symmetric to 1e-12 m with
+// and without a flaw, on every lattice kind), platens at the same gap, flaw shapes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "specimen.hpp"
+
+namespace sphfrac {
+namespace {
+
+CaseConfig shipped_case(const std::string& name, std::vector<std::string> overrides) {
+  std::ifstream in(std::string(SPHFRAC_CASES_DIR) + "/" + name + ".toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_case(text.str(), overrides, name);
+}
+
+// Largest distance from any particle's point image (-x, -y) to the nearest particle of
+// the same kind; the search is over a hash of rounded coordinates.
+double point_symmetry_error(const Specimen& s) {
+  const auto& p = s.particles;
+  const double cell = 0.25 * s.spacing_m;
+  std::multimap<std::pair<long, long>, int> grid;
+  auto key = [&](double x, double y) { return std::make_pair(std::lround(x / cell), std::lround(y / cell)); };
+  for (int i = 0; i < p.count; ++i) grid.insert({key(p.x(i, 0), p.x(i, 1)), i});
+  double worst = 0.0;
+  for (int i = 0; i < p.count; ++i) {
+    const double mx = -p.x(i, 0), my = -p.x(i, 1);
+    double best = INFINITY;
+    const auto k = key(mx, my);
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy) {
+        const auto range = grid.equal_range({k.first + dx, k.second + dy});
+        for (auto it = range.first; it != range.second; ++it) {
+          const int j = it->second;
+          if (p.kind(j) == p.kind(i)) best = std::min(best, std::hypot(p.x(j, 0) - mx, p.x(j, 1) - my));
+        }
+      }
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+TEST(Specimen, PointSymmetricOnEveryLatticeWithAndWithoutAFlaw) {
+  for (const char* lattice : {"square", "hexagonal", "jittered"})
+    for (const char* name : {"gypsum_intact", "wong_flaw_30", "wong_flaw_45", "wong_flaw_60", "wong_flaw_90"})
+      for (const char* spacing : {"2e-3", "1e-3", "0.7e-3"}) {
+        const Specimen s = build_specimen(shipped_case(
+            name, {std::string("specimen.particle_spacing_m=") + spacing,
+                   std::string("specimen.lattice=\"") + lattice + "\""}));
+        EXPECT_LT(point_symmetry_error(s), 1e-12) << name << " " << lattice << " " << spacing;
+        EXPECT_EQ(s.particles.count % 2, 0) << name << " " << lattice << " " << spacing;
+      }
+}
+
+TEST(Specimen, LatticeFillsTheSpecimenWithEqualMarginsAndPlatensAtTheSameGap) {
+  const Specimen s = build_specimen(shipped_case("gypsum_intact", {"specimen.particle_spacing_m=1e-3"}));
+  const auto& p = s.particles;
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  double top_platen = INFINITY, bottom_platen = -INFINITY;
+  for (int i = 0; i < p.count; ++i) {
+    if (p.kind(i) == kind_solid) {
+      for (int d = 0; d < 2; ++d) {
+        lo[d] = std::min(lo[d], p.x(i, d));
+        hi[d] = std::max(hi[d], p.x(i, d));
+      }
+    } else if (p.x(i, 1) > 0) {
+      top_platen = std::min(top_platen, p.x(i, 1));
+    } else {
+      bottom_platen = std::max(bottom_platen, p.x(i, 1));
+    }
+  }
+  // 76.2 mm at 1 mm: 76 columns, 0.1 mm margin on each side; 152 rows likewise.
+  EXPECT_NEAR(lo[0], -37.5e-3, 1e-15);
+  EXPECT_NEAR(hi[0], 37.5e-3, 1e-15);
+  EXPECT_NEAR(lo[1], -75.5e-3, 1e-15);
+  EXPECT_NEAR(hi[1], 75.5e-3, 1e-15);
+  EXPECT_NEAR(top_platen - hi[1], 1e-3, 1e-15);
+  EXPECT_NEAR(lo[1] - bottom_platen, 1e-3, 1e-15);
+  EXPECT_NEAR(s.loaded_width_m, 76e-3, 1e-15);
+  EXPECT_NEAR(s.loaded_height_m, 152e-3, 1e-15);
+}
+
+// Mean distance from the flaw line of the first solid particles on each side, along the
+// flaw's straight part: equal (point symmetry maps one face onto the other).
+TEST(Specimen, FlawFacesSitAtTheSameMeanDistanceFromTheFlawLine) {
+  for (const char* name : {"wong_flaw_30", "wong_flaw_45", "wong_flaw_60"}) {
+    const Specimen s = build_specimen(shipped_case(name, {"specimen.particle_spacing_m=0.5e-3"}));
+    const FlawGeometry& f = s.flaws.at(0);
+    const double c = std::cos(f.angle_deg * M_PI / 180), sn = std::sin(f.angle_deg * M_PI / 180);
+    std::map<long, double> nearest[2];  // per lattice-sized bin along the flaw
+    for (int i = 0; i < s.solids; ++i) {
+      const double along = s.particles.x(i, 0) * c + s.particles.x(i, 1) * sn;
+      const double across = -s.particles.x(i, 0) * sn + s.particles.x(i, 1) * c;
+      if (std::abs(along) > f.half_length_m - 1e-3 || std::abs(across) > 3e-3) continue;
+      const long bin = std::lround(along / s.spacing_m);
+      auto& side = nearest[across > 0 ? 0 : 1];
+      const auto it = side.find(bin);
+      if (it == side.end() || std::abs(across) < it->second) side[bin] = std::abs(across);
+    }
+    double mean[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      for (const auto& [bin, d] : nearest[k]) mean[k] += d;
+      mean[k] /= nearest[k].size();
+      EXPECT_GE(mean[k], f.half_aperture_m) << name;
+    }
+    EXPECT_NEAR(mean[0], mean[1], 1e-12) << name;
+  }
+}
+
+// A large flaw (40 x 20 mm) so that the lattice's staircase error is small against the
+// differences between the shapes (a rounded slot lacks (1 - pi/4) w^2 = 11 % of the area).
+TEST(Specimen, RoundedTipsAndEllipsesRemoveWhatTheirShapeCovers) {
+  const double a = 40e-3, w = 20e-3, dp = 0.25e-3;
+  auto removed_area = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> o = {"specimen.particle_spacing_m=0.25e-3", "flaws[0].angle_deg=30",
+                                  "flaws[0].length_m=0.04", "flaws[0].aperture_m=0.02"};
+    o.insert(o.end(), extra.begin(), extra.end());
+    const int intact = build_specimen(shipped_case("gypsum_intact", {o[0]})).solids;
+    return (intact - build_specimen(shipped_case("wong_flaw_45", o)).solids) * dp * dp;
+  };
+  EXPECT_NEAR(removed_area({}), a * w, 0.01 * a * w);
+  EXPECT_NEAR(removed_area({"flaws[0].tip=\"rounded\""}), a * w - (1 - M_PI / 4) * w * w, 0.01 * a * w);
+  EXPECT_NEAR(removed_area({"flaws[0].shape=\"ellipse\""}), M_PI / 4 * a * w, 0.01 * a * w);
+}
+
+}  // namespace
+}  // namespace sphfrac
