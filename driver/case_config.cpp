@@ -12,6 +12,8 @@
 #include <sstream>
 #include <utility>
 
+#include "material/drucker_prager_match.hpp"
+
 namespace sphfrac {
 namespace {
 
@@ -490,11 +492,24 @@ MaterialConfig read_material(const toml::table& table, const CaseContext& contex
     reader.fail("cohesion_Pa",
                 "material.cohesion_Pa and material.ucs_Pa are both given; give exactly one");
   }
+  const bool ucs_given = m.ucs_Pa.has_value();
   if (!m.cohesion_Pa && !m.ucs_Pa) m.ucs_Pa = kDefaultUcs_Pa;
-  if (m.cohesion_Pa && m.residual_cohesion_Pa > *m.cohesion_Pa) {
-    reader.fail("residual_cohesion_Pa",
-                "material.residual_cohesion_Pa = " + format_number(m.residual_cohesion_Pa) +
-                    " exceeds material.cohesion_Pa = " + format_number(*m.cohesion_Pa));
+  // Softening follows max(c_res, c_0 - H kappa): c_res above the cohesion in effect, given or
+  // derived from the UCS as the solver derives it, would make the material stronger.
+  const double cohesion_Pa =
+      m.cohesion_Pa ? *m.cohesion_Pa : cohesion_from_ucs(*m.ucs_Pa, m.friction_angle_deg * kPi / 180.0);
+  if (m.residual_cohesion_Pa > cohesion_Pa) {
+    const std::string range = std::string("[0, ") + (m.cohesion_Pa ? "material.cohesion_Pa" : "c") +
+                              " = " + format_number(cohesion_Pa) + "]";
+    const std::string origin =
+        m.cohesion_Pa ? ""
+                      : std::string(" (c derived from ") + (ucs_given ? "" : "the default ") +
+                            "material.ucs_Pa = " + format_number(*m.ucs_Pa) +
+                            " and material.friction_angle_deg = " +
+                            format_number(m.friction_angle_deg) + ")";
+    reader.fail("residual_cohesion_Pa", "material.residual_cohesion_Pa = " +
+                                            format_number(m.residual_cohesion_Pa) +
+                                            " is outside the allowed range " + range + origin);
   }
   // The softened yield strength k_c(kappa) must fall slower than G, or the plastic
   // corrector's denominator changes sign: H k_c/c < G with k_c/c = 3/sqrt(9 + 12 tan^2 phi).

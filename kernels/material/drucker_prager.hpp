@@ -8,6 +8,7 @@
 // correction in kappa^p. Bui's explicit rate form (R26-R27 + R29) is kept selectable; the
 // two agree as dt -> 0.
 #include "core/tensor.hpp"
+#include "material/drucker_prager_match.hpp"
 #include "material/elastic.hpp"
 
 #include <cmath>
@@ -30,23 +31,15 @@ struct DruckerPragerParams {
   // (R24) plane-strain Mohr-Coulomb match; angles in radians.
   static DruckerPragerParams plane_strain(double friction_angle_rad, double cohesion,
                                           double dilatancy_angle_rad) {
-    const double tan_phi = std::tan(friction_angle_rad);
-    const double root = std::sqrt(9.0 + 12.0 * tan_phi * tan_phi);
+    const DruckerPragerMatch match = plane_strain_match(friction_angle_rad);
     DruckerPragerParams p;
-    p.alpha_phi = tan_phi / root;
-    p.kc_per_cohesion = 3.0 / root;
+    p.alpha_phi = match.alpha_phi;
+    p.kc_per_cohesion = match.kc_per_cohesion;
     p.cohesion_Pa = cohesion;
     p.sin_psi = std::sin(dilatancy_angle_rad);
     return p;
   }
 };
-
-// Cohesion whose plane-strain uniaxial limit k_c / (0.5 - 1.5 alpha_phi) equals the UCS
-// (physics.md 3.3, psi = 0). phi = 30 deg, UCS = 34.5 MPa gives 10.77 MPa.
-inline double cohesion_from_ucs(double ucs_Pa, double friction_angle_rad) {
-  const DruckerPragerParams unit = DruckerPragerParams::plane_strain(friction_angle_rad, 1.0, 0.0);
-  return ucs_Pa * (0.5 - 1.5 * unit.alpha_phi) / unit.kc_per_cohesion;
-}
 
 // (R23) F = sqrt(J2) + alpha_phi I1 - k_c; F < 0 is elastic.
 KOKKOS_INLINE_FUNCTION double dp_yield_function(double alpha_phi, double k_c, const Sym3& stress) {

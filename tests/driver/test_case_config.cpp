@@ -395,7 +395,28 @@ TEST(CaseErrors, BothWeibullKAndTensileStrength) {
 TEST(CaseErrors, ResidualCohesionAboveCohesion) {
   expect_case_error(
       minimal_case_with("material.cohesion_Pa = 1e6\nmaterial.residual_cohesion_Pa = 2e6\n"),
+      "material.residual_cohesion_Pa = 2e+06 is outside the allowed range "
+      "[0, material.cohesion_Pa = 1e+06]");
+}
+
+// With ucs_Pa (the default, and every shipped case) the bound is the cohesion the solver
+// derives from it and the friction angle: 10.77 MPa for 34.5 MPa at 30 deg, 9.10 MPa at 45 deg.
+TEST(CaseErrors, ResidualCohesionAboveCohesionFromUcs) {
+  expect_case_error(minimal_case_with("material.residual_cohesion_Pa = 11e6\n"),
+                    "material.residual_cohesion_Pa = 1.1e+07 is outside the allowed range "
+                    "[0, c = 1.07726e+07] (c derived from the default material.ucs_Pa = 3.45e+07 "
+                    "and material.friction_angle_deg = 30)");
+  expect_case_error(minimal_case_with("material.ucs_Pa = 10e6\nmaterial.residual_cohesion_Pa = 3.2e6\n"),
+                    "[0, c = 3.1225e+06] (c derived from material.ucs_Pa = 1e+07 and "
+                    "material.friction_angle_deg = 30)");
+  expect_case_error(
+      minimal_case_with("material.friction_angle_deg = 45\nmaterial.residual_cohesion_Pa = 10e6\n"),
       "material.residual_cohesion_Pa");
+  EXPECT_NO_THROW(
+      parse_case(minimal_case_with("material.residual_cohesion_Pa = 10e6\n"), {}, "c_res_below_c"));
+  EXPECT_NO_THROW(parse_case(
+      minimal_case_with("material.ucs_Pa = 10e6\nmaterial.residual_cohesion_Pa = 3.1e6\n"), {},
+      "c_res_below_c_from_ucs"));
 }
 
 TEST(CaseErrors, SofteningFasterThanShearModulus) {
