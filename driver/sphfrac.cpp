@@ -11,6 +11,7 @@
 
 #include "case_config.hpp"
 #include "core/backends.hpp"
+#include "kokkos_startup.hpp"
 #include "run_case.hpp"
 
 #ifndef SPHFRAC_VERSION
@@ -54,8 +55,13 @@ void check_restart_overrides(const std::vector<std::string>& overrides) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Kokkos::ScopeGuard kokkos(argc, argv);  // takes its own --kokkos-* arguments out of argv
+  sphfrac::SplitArguments args(argc, argv);  // --kokkos-* for Kokkos, the rest for CLI11
+  if (args.kokkos_help()) {
+    const Kokkos::ScopeGuard kokkos = args.start_kokkos();  // prints Kokkos' options
+    return 0;
+  }
   CLI::App app{"sphfrac: SPH fracture of brittle solids (Drucker-Prager + Grady-Kipp)"};
+  app.footer(sphfrac::kokkos_options_footer());
   app.require_subcommand(1);
   app.add_subcommand("info", "print version, Kokkos version, backends and threads");
   auto* run = app.add_subcommand("run", "run a case file");
@@ -70,10 +76,11 @@ int main(int argc, char** argv) {
   run->add_flag("--force", force, "write into a non-empty output folder");
   run->add_flag("--no-plots", no_plots, "do not make PNG pictures");
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+    app.parse(args.program_argc(), args.program_argv());
+  } catch (const CLI::ParseError& e) {  // --help too: answered before Kokkos starts
     return app.exit(e) == 0 ? 0 : 2;
   }
+  const Kokkos::ScopeGuard kokkos = args.start_kokkos();
   if (app.got_subcommand("info")) {
     print_info();
     return 0;

@@ -13,6 +13,7 @@
 
 #include "byte_model.hpp"
 #include "core/backends.hpp"
+#include "kokkos_startup.hpp"
 #include "probes.hpp"
 #include "report.hpp"
 #include "setup.hpp"
@@ -237,8 +238,13 @@ int run(const Options& options) {
 }  // namespace sphfrac::bench
 
 int main(int argc, char** argv) {
-  Kokkos::ScopeGuard kokkos(argc, argv);  // takes --kokkos-threads=N and the other --kokkos-* out
+  sphfrac::SplitArguments args(argc, argv);  // --kokkos-threads=N and the other --kokkos-* for Kokkos
+  if (args.kokkos_help()) {
+    const Kokkos::ScopeGuard kokkos = args.start_kokkos();  // prints Kokkos' options
+    return 0;
+  }
   CLI::App app{"sphfrac-bench: SPH stage and probe benchmarks (perf/README.md)"};
+  app.footer(sphfrac::kokkos_options_footer());
   sphfrac::bench::Options options;
   std::vector<double> sizes{1e4, 1e5, 1e6, 4e6};
   options.backends = sphfrac::enabled_backends();
@@ -256,7 +262,8 @@ int main(int argc, char** argv) {
   app.add_option("--stream-elements", options.stream_elements, "STREAM triad array length")
       ->check(CLI::PositiveNumber);
   app.add_flag("--quick", quick, "smoke test: small sizes, few repeats (< 30 s on 2 cores)");
-  CLI11_PARSE(app, argc, argv);
+  CLI11_PARSE(app, args.program_argc(), args.program_argv());  // --help before Kokkos starts
+  const Kokkos::ScopeGuard kokkos = args.start_kokkos();
 
   const bool sizes_given = app.count("--sizes") > 0;
   if (quick) {

@@ -80,7 +80,7 @@ set_tests_properties(validation.gypsum_single_flaw PROPERTIES LABELS validation 
 # The command line end to end: exit codes, nothing written on bad input, signals.
 add_test(NAME driver.command_line
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_cli.py $<TARGET_FILE:sphfrac>
-                 ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/cli)
+                 ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/cli $<TARGET_FILE:sphfrac-bench>)
 set_tests_properties(driver.command_line PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "OMP_PROC_BIND=false")
 
 # Checkpoint and restart: exact continuation, SIGTERM, SIGKILL at random moments.

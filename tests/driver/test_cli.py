@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """The sphfrac command line end to end: bad input exits 2 and writes nothing, a non-empty
 output folder is refused, SIGTERM stops a run with exit code 4, complete outputs and a
-final checkpoint, and a short run writes every output file.  Usage: test_cli.py SPHFRAC CASES_DIR WORK_DIR"""
+final checkpoint, and a short run writes every output file; --help is the program's own
+(sphfrac and sphfrac-bench).
+Usage: test_cli.py SPHFRAC CASES_DIR WORK_DIR SPHFRAC_BENCH"""
 import json
 import os
 import shutil
@@ -13,7 +15,7 @@ import time
 import h5py
 import numpy as np
 
-sphfrac, cases, work = sys.argv[1:4]
+sphfrac, cases, work, bench = sys.argv[1:5]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 failures = []
@@ -28,6 +30,31 @@ def expect(condition, message):
 def run(*args, **kw):
     return subprocess.run([sphfrac, *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, **kw)
 
+
+def run_program(program, *args):
+    return subprocess.run([program, *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+
+# --help: the program's own help first (Kokkos 3.4 would answer with its own); --kokkos-help
+# lists Kokkos' options; Kokkos still gets its --kokkos-* arguments.
+for program, description, mentions in ((sphfrac, "sphfrac: SPH fracture", ("run", "info", "--kokkos-help")),
+                                       (bench, "sphfrac-bench: SPH stage", ("--sizes", "--kokkos-help"))):
+    name = os.path.basename(program)
+    r = run_program(program, "--help")
+    expect(r.returncode == 0, f"{name} --help: exit {r.returncode}")
+    expect(r.stdout.startswith(description), f"{name} --help does not start with its description: {r.stdout[:200]!r}")
+    for word in mentions:
+        expect(word in r.stdout, f"{name} --help does not mention {word}: {r.stdout!r}")
+    expect("Kokkos command line arguments" not in r.stdout, f"{name} --help prints Kokkos' help: {r.stdout!r}")
+    r = run_program(program, "--kokkos-help")
+    expect(r.returncode == 0 and "--kokkos-threads" in r.stdout, f"{name} --kokkos-help: exit {r.returncode}: {r.stdout!r}")
+r = run("run", "--help")
+expect(r.returncode == 0 and r.stdout.startswith("run a case file") and "--output" in r.stdout,
+       f"run --help: exit {r.returncode}: {r.stdout[:200]!r}")
+r = run("info")
+if "openmp threads:" in r.stdout:
+    r = run("--kokkos-threads=1", "info")
+    expect(r.returncode == 0 and "openmp threads: 1\n" in r.stdout, f"--kokkos-threads=1 info: {r.stdout!r}")
 
 # Bad input: exit 2, one message naming the key, no output folder.
 for override, key in (("material.young_modulus_Pa=-1", "material.young_modulus_Pa"),
