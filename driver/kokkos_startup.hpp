@@ -5,6 +5,7 @@
 // --kokkos-help prints Kokkos' list of them.
 #include <Kokkos_Core.hpp>
 
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,15 @@ namespace sphfrac {
 // Footer of the programs' --help.
 inline const char* kokkos_options_footer() {
   return "Kokkos options (--kokkos-threads=N, ...) go to Kokkos; --kokkos-help lists them.";
+}
+
+// Kokkos 3.4's OpenMP backend warns at every start when OMP_PROC_BIND is unset
+// (core/src/OpenMP/Kokkos_OpenMP_Exec.cpp looks at OMP_PROC_BIND only). Unless the user chose
+// a binding (OMP_PROC_BIND or OMP_PLACES), say "false": what the tests and perf scripts set,
+// and what libgomp does anyway with neither set (it read the environment when it was loaded).
+inline void default_omp_proc_bind() {
+  if (std::getenv("OMP_PROC_BIND") == nullptr && std::getenv("OMP_PLACES") == nullptr)
+    ::setenv("OMP_PROC_BIND", "false", 0);
 }
 
 // argv split in two: the --kokkos-* arguments for Kokkos, the rest for the program's own
@@ -40,8 +50,9 @@ class SplitArguments {
   const char* const* program_argv() const { return program_argv_.data(); }
   bool kokkos_help() const { return kokkos_help_; }
 
-  // Starts Kokkos with the --kokkos-* arguments.
+  // Starts Kokkos with the --kokkos-* arguments (OMP_PROC_BIND defaulted first).
   Kokkos::ScopeGuard start_kokkos() {
+    default_omp_proc_bind();
     return Kokkos::ScopeGuard(kokkos_argc_, kokkos_argv_.data());
   }
 

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The sphfrac command line end to end: bad input exits 2 and writes nothing, a non-empty
 output folder is refused, SIGTERM stops a run with exit code 4, complete outputs and a
-final checkpoint, and a short run writes every output file; --help is the program's own
-(sphfrac and sphfrac-bench).
+final checkpoint, and a short run writes every output file; --help is the program's own, and an
+unset OMP_PROC_BIND draws no Kokkos warning (sphfrac and sphfrac-bench).
 Usage: test_cli.py SPHFRAC CASES_DIR WORK_DIR SPHFRAC_BENCH"""
 import json
 import os
@@ -31,8 +31,9 @@ def run(*args, **kw):
     return subprocess.run([sphfrac, *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, **kw)
 
 
-def run_program(program, *args):
-    return subprocess.run([program, *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+def run_program(program, *args, unset=()):
+    env = {k: v for k, v in os.environ.items() if k not in unset}
+    return subprocess.run([program, *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
 
 
 # --help: the program's own help first (Kokkos 3.4 would answer with its own); --kokkos-help
@@ -55,6 +56,15 @@ r = run("info")
 if "openmp threads:" in r.stdout:
     r = run("--kokkos-threads=1", "info")
     expect(r.returncode == 0 and "openmp threads: 1\n" in r.stdout, f"--kokkos-threads=1 info: {r.stdout!r}")
+
+# Neither OMP_PROC_BIND nor OMP_PLACES set: no Kokkos warning about it.
+for program, args in ((sphfrac, ("info",)),
+                      (bench, ("--quick", "--sizes", "2000", "--backend", "serial", "--stream-elements", "64"))):
+    name = os.path.basename(program)
+    r = run_program(program, *args, unset=("OMP_PROC_BIND", "OMP_PLACES"))
+    expect(r.returncode == 0, f"{name} without OMP_PROC_BIND: exit {r.returncode}: {r.stdout[-500:]!r}")
+    expect(not [line for line in r.stdout.splitlines() if "OMP_PROC_BIND" in line],
+           f"{name} without OMP_PROC_BIND warns: {r.stdout[:500]!r}")
 
 # Bad input: exit 2, one message naming the key, no output folder.
 for override, key in (("material.young_modulus_Pa=-1", "material.young_modulus_Pa"),
