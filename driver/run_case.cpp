@@ -279,7 +279,9 @@ int run_case(const CaseConfig& config, const RunOptions& options, const Checkpoi
   if (restart && restart->solver.particles.count != specimen.particles.count)
     throw CaseError("the checkpoint holds " + std::to_string(restart->solver.particles.count) +
                     " particles but its case (specimen.*, flaws) builds " + std::to_string(specimen.particles.count));
-  fs::create_directories(options.output_dir);
+  std::error_code ec;  // under a regular file, read-only, ...: bad input, before any step
+  fs::create_directories(options.output_dir, ec);
+  if (ec) throw CaseError("cannot create output folder " + options.output_dir + ": " + ec.message());
   if (const int removed = remove_stale_staging_files(options.output_dir))
     std::cout << "sphfrac: removed " << removed << " unfinished file(s) left by an earlier run\n";
   int code = 0;

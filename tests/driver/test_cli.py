@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """The sphfrac command line end to end: bad input exits 2 and writes nothing, a non-empty
-output folder is refused, SIGTERM stops a run with exit code 4, complete outputs and a
-final checkpoint, and a short run writes every output file; --help is the program's own, and an
-unset OMP_PROC_BIND draws no Kokkos warning (sphfrac and sphfrac-bench).
+output folder is refused, one that cannot be created exits 2, SIGTERM stops a run with exit
+code 4, complete outputs and a final checkpoint, and a short run writes every output file;
+--help is the program's own, and an unset OMP_PROC_BIND draws no Kokkos warning (sphfrac and
+sphfrac-bench).
 Usage: test_cli.py SPHFRAC CASES_DIR WORK_DIR SPHFRAC_BENCH"""
 import json
 import os
@@ -65,6 +66,25 @@ for program, args in ((sphfrac, ("info",)),
     expect(r.returncode == 0, f"{name} without OMP_PROC_BIND: exit {r.returncode}: {r.stdout[-500:]!r}")
     expect(not [line for line in r.stdout.splitlines() if "OMP_PROC_BIND" in line],
            f"{name} without OMP_PROC_BIND warns: {r.stdout[:500]!r}")
+
+# An output folder that cannot be created: exit 2, one line, before any step.
+blocker = os.path.join(work, "a_regular_file")
+with open(blocker, "w") as f:
+    f.write("not a folder\n")
+unwritable = [blocker, os.path.join(blocker, "out")]
+if os.geteuid() != 0:  # root writes into read-only folders
+    read_only = os.path.join(work, "read_only")
+    os.makedirs(read_only)
+    os.chmod(read_only, 0o555)
+    unwritable.append(os.path.join(read_only, "out"))
+for target in unwritable:
+    r = run("run", os.path.join(cases, "elastic_block.toml"), "-o", target, "--no-plots")
+    lines = r.stdout.strip().splitlines()
+    expect(r.returncode == 2, f"-o {target}: exit {r.returncode}, expected 2: {r.stdout!r}")
+    expect(len(lines) == 1 and lines[0].startswith(f"sphfrac: cannot create output folder {target}: "),
+           f"-o {target}: not one 'cannot create output folder' line: {r.stdout!r}")
+with open(blocker) as f:
+    expect(f.read() == "not a folder\n", "-o into a regular file changed it")
 
 # Bad input: exit 2, one message naming the key, no output folder.
 for override, key in (("material.young_modulus_Pa=-1", "material.young_modulus_Pa"),
