@@ -101,6 +101,41 @@ TEST(ShippedCases, ElasticBlockIsASmallElasticSquare) {
   EXPECT_EQ(config.material.damage, MaterialConfig::Damage::none);
 }
 
+std::string shortest(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// cases/README.md and README.md state the gypsum cases' loading and stops: every gypsum case
+// has the same ones, and the text gives the numbers the files hold.
+TEST(ShippedCases, ReadmesStateTheGypsumCasesLoadingAndStops) {
+  const CaseConfig reference = load_case(kCasesDir + "/gypsum_intact.toml", {});
+  for (const std::string& name : kShippedCases) {
+    if (name == "elastic_block") continue;
+    SCOPED_TRACE(name);
+    const CaseConfig config = load_case(kCasesDir + "/" + name + ".toml", {});
+    EXPECT_EQ(config.loading.platen_speed_m_s, reference.loading.platen_speed_m_s);
+    EXPECT_EQ(config.run.stop_after_peak_fraction, reference.run.stop_after_peak_fraction);
+    EXPECT_EQ(config.run.target_axial_strain, reference.run.target_axial_strain);
+  }
+  ASSERT_TRUE(reference.run.stop_after_peak_fraction && reference.run.target_axial_strain);
+  const std::string speed = shortest(reference.loading.platen_speed_m_s) + " m/s";
+  const std::string peak = shortest(100.0 * *reference.run.stop_after_peak_fraction) + " % of the peak";
+  const std::string strain = shortest(100.0 * *reference.run.target_axial_strain) + " % axial strain";
+  const std::string cases_readme = read_text(kCasesDir + "/README.md");
+  const std::string shipped =
+      cases_readme.substr(0, cases_readme.find("## Overrides"));  // the "Shipped cases" part
+  for (const std::string& fragment : {"each platen at " + speed, "below " + peak, "at " + strain}) {
+    EXPECT_NE(shipped.find(fragment), std::string::npos) << "cases/README.md lacks: " << fragment;
+  }
+  const std::string readme = read_text(kCasesDir + "/../README.md");
+  for (const std::string& fragment :
+       {speed + " per platen", "below " + peak, "at " + strain}) {
+    EXPECT_NE(readme.find(fragment), std::string::npos) << "README.md lacks: " << fragment;
+  }
+}
+
 // Truncating a valid file anywhere must give a valid case or a CaseError, nothing else.
 TEST(ShippedCases, EveryTruncationParsesOrThrowsCaseError) {
   const std::string text = read_text(kCasesDir + "/wong_flaw_30.toml");
