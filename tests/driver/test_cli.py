@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """The sphfrac command line end to end: bad input exits 2 and writes nothing, a non-empty
-output folder is refused, SIGTERM stops a run with exit code 4, complete outputs and a
-final checkpoint, and a short run writes every output file.  Usage: test_cli.py SPHFRAC CASES_DIR WORK_DIR"""
+output folder is refused, one that cannot be created exits 2, SIGTERM stops a run with exit
+code 4, complete outputs and a final checkpoint, and a short run writes every output file;
+--help is the program's own, and an unset OMP_PROC_BIND draws no Kokkos warning (sphfrac and
+sphfrac-bench).
+Usage: test_cli.py SPHFRAC CASES_DIR WORK_DIR SPHFRAC_BENCH"""
 import json
 import os
 import shutil
@@ -13,7 +16,7 @@ import time
 import h5py
 import numpy as np
 
-sphfrac, cases, work = sys.argv[1:4]
+sphfrac, cases, work, bench = sys.argv[1:5]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 failures = []
@@ -28,6 +31,60 @@ def expect(condition, message):
 def run(*args, **kw):
     return subprocess.run([sphfrac, *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, **kw)
 
+
+def run_program(program, *args, unset=()):
+    env = {k: v for k, v in os.environ.items() if k not in unset}
+    return subprocess.run([program, *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+
+
+# --help: the program's own help first (Kokkos 3.4 would answer with its own); --kokkos-help
+# lists Kokkos' options; Kokkos still gets its --kokkos-* arguments.
+for program, description, mentions in ((sphfrac, "sphfrac: SPH fracture", ("run", "info", "--kokkos-help")),
+                                       (bench, "sphfrac-bench: SPH stage", ("--sizes", "--kokkos-help"))):
+    name = os.path.basename(program)
+    r = run_program(program, "--help")
+    expect(r.returncode == 0, f"{name} --help: exit {r.returncode}")
+    expect(r.stdout.startswith(description), f"{name} --help does not start with its description: {r.stdout[:200]!r}")
+    for word in mentions:
+        expect(word in r.stdout, f"{name} --help does not mention {word}: {r.stdout!r}")
+    expect("Kokkos command line arguments" not in r.stdout, f"{name} --help prints Kokkos' help: {r.stdout!r}")
+    r = run_program(program, "--kokkos-help")
+    expect(r.returncode == 0 and "--kokkos-threads" in r.stdout, f"{name} --kokkos-help: exit {r.returncode}: {r.stdout!r}")
+r = run("run", "--help")
+expect(r.returncode == 0 and r.stdout.startswith("run a case file") and "--output" in r.stdout,
+       f"run --help: exit {r.returncode}: {r.stdout[:200]!r}")
+r = run("info")
+if "openmp threads:" in r.stdout:
+    r = run("--kokkos-threads=1", "info")
+    expect(r.returncode == 0 and "openmp threads: 1\n" in r.stdout, f"--kokkos-threads=1 info: {r.stdout!r}")
+
+# Neither OMP_PROC_BIND nor OMP_PLACES set: no Kokkos warning about it.
+for program, args in ((sphfrac, ("info",)),
+                      (bench, ("--quick", "--sizes", "2000", "--backend", "serial", "--stream-elements", "64"))):
+    name = os.path.basename(program)
+    r = run_program(program, *args, unset=("OMP_PROC_BIND", "OMP_PLACES"))
+    expect(r.returncode == 0, f"{name} without OMP_PROC_BIND: exit {r.returncode}: {r.stdout[-500:]!r}")
+    expect(not [line for line in r.stdout.splitlines() if "OMP_PROC_BIND" in line],
+           f"{name} without OMP_PROC_BIND warns: {r.stdout[:500]!r}")
+
+# An output folder that cannot be created: exit 2, one line, before any step.
+blocker = os.path.join(work, "a_regular_file")
+with open(blocker, "w") as f:
+    f.write("not a folder\n")
+unwritable = [blocker, os.path.join(blocker, "out")]
+if os.geteuid() != 0:  # root writes into read-only folders
+    read_only = os.path.join(work, "read_only")
+    os.makedirs(read_only)
+    os.chmod(read_only, 0o555)
+    unwritable.append(os.path.join(read_only, "out"))
+for target in unwritable:
+    r = run("run", os.path.join(cases, "elastic_block.toml"), "-o", target, "--no-plots")
+    lines = r.stdout.strip().splitlines()
+    expect(r.returncode == 2, f"-o {target}: exit {r.returncode}, expected 2: {r.stdout!r}")
+    expect(len(lines) == 1 and lines[0].startswith(f"sphfrac: cannot create output folder {target}: "),
+           f"-o {target}: not one 'cannot create output folder' line: {r.stdout!r}")
+with open(blocker) as f:
+    expect(f.read() == "not a folder\n", "-o into a regular file changed it")
 
 # Bad input: exit 2, one message naming the key, no output folder.
 for override, key in (("material.young_modulus_Pa=-1", "material.young_modulus_Pa"),
