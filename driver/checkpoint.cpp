@@ -10,7 +10,8 @@
 namespace sphfrac {
 namespace {
 
-constexpr const char* format_tag = "sphfrac checkpoint 1 (2-D)";
+// 2: crack records (steps, position and principal stresses at the crack) added.
+constexpr const char* format_tag = "sphfrac checkpoint 2 (2-D)";
 using HostParticles = Particles<Kokkos::HostSpace, 2>;
 
 // Every particle field as one dataset named by its label, shaped (count, components...).

@@ -16,6 +16,10 @@ namespace {
 constexpr double degree = M_PI / 180.0;
 // Particles closer than this (in dp) are linked: the square lattice's diagonal is 1.41 dp.
 constexpr double link_over_spacing = 1.5;
+// Fewest particles a kink is fitted to: two or three lattice sites resolve a direction only
+// to the lattice's 45-degree steps, so a crack that leaves the tip zone sooner adds its
+// next particles (in crack order) up to this count.
+constexpr int min_kink_particles = 4;
 // Branch-kind bounds on the signed kink (degrees).
 constexpr double coplanar_kink_deg = 20.0;
 constexpr double along_face_kink_deg = 150.0;
@@ -123,10 +127,11 @@ void describe_near_tip(Crack& c, const std::vector<const CrackRecord*>& members,
   if (c.nearest_tip < 0 || c.tip_distance_m > zone) return;
   const FlawGeometry& f = flaws[c.nearest_tip / 2];
   const Tip tip = tip_of(f, c.nearest_tip % 2);
-  // The particles cracked while the crack is still inside the tip zone, in crack order.
+  // The particles cracked while the crack is still inside the tip zone, in crack order
+  // (at least min_kink_particles of them).
   std::vector<Vec2> early;
   for (const CrackRecord* r : members) {
-    if ((reference(*r) - tip.point).norm() > zone) break;
+    if ((reference(*r) - tip.point).norm() > zone && early.size() >= min_kink_particles) break;
     early.push_back(reference(*r));
   }
   c.kink_particles = static_cast<int>(early.size());

@@ -9,7 +9,7 @@
 // - Initiation is the crack's earliest particle.
 // - A crack that starts within the tip zone of a flaw tip (max(3 mm, 3 dp)) gets a kink:
 //   a line fitted to its particles in crack-time order up to the first one outside the
-//   tip zone, pointing away from the tip, measured from the flaw plane's extension beyond
+//   tip zone (at least 4 particles), pointing away from the tip, measured from the flaw plane's extension beyond
 //   the tip. Positive = turned toward the loading axis (sigma_1 of uniaxial compression).
 // - The overall direction and length come from all of the crack's particles.
 // No Kokkos in here: the records are plain host data, so the analysis can be tested on

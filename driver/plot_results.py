@@ -1,8 +1,13 @@
 #!/usr/bin/env python3
-"""Pictures of a sphfrac run: stress-strain curve and damage / plastic-multiplier maps
-at peak stress and at the end. Usage: plot_results.py OUTDIR (needs h5py, matplotlib)."""
+"""Pictures of a sphfrac run: the stress-strain curve; damage and plastic-multiplier maps
+at peak stress and at the end (current positions); and crack maps on the reference
+(initial) positions, coloured by the time each particle cracked and by its crack type.
+Each particle is drawn as a filled cell of the lattice spacing; flaw outlines are drawn.
+Usage: plot_results.py OUTDIR (needs h5py, matplotlib)."""
 import csv
 import glob
+import json
+import math
 import os
 import sys
 
@@ -11,6 +16,10 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.colors import ListedColormap  # noqa: E402
+
+CRACK_TYPES = ["none", "tensile", "shear", "shear, then tensile"]
+CRACK_COLOURS = ["#f2f2f2", "#d62728", "#1f77b4", "#9467bd"]
 
 
 def stress_strain(outdir):
@@ -30,35 +39,89 @@ def stress_strain(outdir):
     plt.close(fig)
 
 
-def field_map(snapshot, field, label, png, vmax=None):
-    with h5py.File(snapshot, "r") as f:
-        x = f["position_m"][:, 0] * 1e3
-        y = f["position_m"][:, 1] * 1e3
-        solid = f["kind"][:] == 0
-        values = f[field][:]
-    fig, ax = plt.subplots(figsize=(3.6, 6.2))
-    marker = max(0.5, 2.0e4 / max(1, solid.sum()))
-    s = ax.scatter(x[solid], y[solid], c=values[solid], s=marker, cmap="inferno_r", vmin=0.0,
-                   vmax=vmax, marker="s", linewidths=0)
-    ax.scatter(x[~solid], y[~solid], c="0.6", s=marker, marker="s", linewidths=0)
+def flaw_outline(f):
+    """Closed outline (mm) of one open flaw from summary.json's open_flaws entry."""
+    a, w = 0.5 * f["length_m"] * 1e3, 0.5 * f["aperture_m"] * 1e3
+    local = []
+    if f["shape"] == "ellipse":
+        local = [(a * math.cos(t), w * math.sin(t)) for t in (2 * math.pi * k / 64 for k in range(65))]
+    elif f["tip"] == "rounded":
+        s = a - w
+        for sign in (1, -1):
+            local += [(sign * (s + w * math.cos(t)), sign * w * math.sin(t))
+                      for t in (-math.pi / 2 + math.pi * k / 16 for k in range(17))]
+        local.append(local[0])
+    else:
+        local = [(a, w), (-a, w), (-a, -w), (a, -w), (a, w)]
+    c, s = math.cos(math.radians(f["angle_deg"])), math.sin(math.radians(f["angle_deg"]))
+    x0, y0 = f["center_x_m"] * 1e3, f["center_y_m"] * 1e3
+    return [x0 + c * u - s * v for u, v in local], [y0 + s * u + c * v for u, v in local]
+
+
+def cell_map(summary, x, y, values, png, label, cmap, vmin=None, vmax=None, ticks=None, ticklabels=None):
+    """Particles as filled square cells of the lattice spacing, flaw outlines on top."""
+    dp = summary["particle_spacing_m"] * 1e3
+    fig, ax = plt.subplots(figsize=(3.8, 6.2))
+    pad = 2 * dp
+    ax.set_xlim(x.min() - pad, x.max() + pad)
+    ax.set_ylim(y.min() - pad, y.max() + pad)
     ax.set_aspect("equal")
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
-    fig.colorbar(s, ax=ax, label=label, shrink=0.7)
     fig.tight_layout()
-    fig.savefig(png, dpi=130)
+    fig.canvas.draw()
+    # Marker side in points = one spacing in data units (plus a hair, so cells touch).
+    bbox = ax.get_window_extent()
+    points_per_mm = bbox.width / (ax.get_xlim()[1] - ax.get_xlim()[0]) * 72.0 / fig.dpi
+    size = (1.05 * dp * points_per_mm) ** 2
+    sc = ax.scatter(x, y, c=values, s=size, marker="s", linewidths=0, cmap=cmap, vmin=vmin, vmax=vmax)
+    for f in summary.get("open_flaws", []):
+        ox, oy = flaw_outline(f)
+        ax.plot(ox, oy, "-", color="#00a000", lw=0.8)
+    bar = fig.colorbar(sc, ax=ax, label=label, shrink=0.7, ticks=ticks)
+    if ticklabels:
+        bar.ax.set_yticklabels(ticklabels)
+    fig.savefig(png, dpi=130, bbox_inches="tight")
     plt.close(fig)
 
 
+def snapshot_maps(summary, snapshot, outdir, name):
+    with h5py.File(snapshot, "r") as f:
+        solid = f["kind"][:] == 0
+        x, y = f["position_m"][solid, 0] * 1e3, f["position_m"][solid, 1] * 1e3
+        damage = f["damage"][solid]
+        kappa = f["plastic_multiplier"][solid]
+    cell_map(summary, x, y, damage, os.path.join(outdir, f"damage_{name}.png"), "damage D", "inferno_r", 0.0, 1.0)
+    cell_map(summary, x, y, kappa, os.path.join(outdir, f"plastic_{name}.png"), "plastic multiplier κᵖ",
+             "inferno_r", 0.0)
+
+
+def crack_maps(summary, snapshot, outdir):
+    """On reference positions: crack time (ms, first record) and crack type."""
+    with h5py.File(snapshot, "r") as f:
+        solid = f["kind"][:] == 0
+        x, y = f["reference_position_m"][solid, 0] * 1e3, f["reference_position_m"][solid, 1] * 1e3
+        kind = f["crack_type"][solid]
+        tensile, shear = f["tensile_crack_time_s"][solid], f["shear_crack_time_s"][solid]
+    first = [1e3 * (s if s > 0 else t) if k > 0 else float("nan") for k, t, s in zip(kind, tensile, shear)]
+    cmap = plt.get_cmap("viridis").copy()
+    cmap.set_bad("#f2f2f2")
+    cell_map(summary, x, y, first, os.path.join(outdir, "crack_time.png"), "crack time (ms)", cmap)
+    cell_map(summary, x, y, kind, os.path.join(outdir, "crack_type.png"), "crack type", ListedColormap(CRACK_COLOURS),
+             -0.5, 3.5, ticks=[0, 1, 2, 3], ticklabels=CRACK_TYPES)
+
+
 def main(outdir):
+    with open(os.path.join(outdir, "summary.json")) as f:
+        summary = json.load(f)
     stress_strain(outdir)
     snapshots = sorted(glob.glob(os.path.join(outdir, "snapshot_*.h5")))
     for name, path in (("peak", os.path.join(outdir, "peak.h5")),
                        ("final", snapshots[-1] if snapshots else None)):
         if path and os.path.exists(path):
-            field_map(path, "damage", "damage D", os.path.join(outdir, f"damage_{name}.png"), 1.0)
-            field_map(path, "plastic_multiplier", "plastic multiplier",
-                      os.path.join(outdir, f"plastic_{name}.png"))
+            snapshot_maps(summary, path, outdir, name)
+    if snapshots:
+        crack_maps(summary, snapshots[-1], outdir)
     print(f"plot_results: pictures in {outdir}")
 
 

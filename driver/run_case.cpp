@@ -45,6 +45,22 @@ double stress_at_time(const std::vector<HistoryRow>& history, double t) {
   return history.back().axial_stress_Pa;
 }
 
+// The open flaws' geometry (for pictures and analysis scripts).
+std::string open_flaws_json(const std::vector<FlawConfig>& flaws) {
+  std::string out = "[";
+  for (size_t k = 0; k < flaws.size(); ++k) {
+    const auto& f = flaws[k];
+    out += (k ? ", " : "") + json_object({{"center_x_m", json_number(f.center_x_m)},
+                                          {"center_y_m", json_number(f.center_y_m)},
+                                          {"length_m", json_number(f.length_m)},
+                                          {"aperture_m", json_number(f.aperture_m)},
+                                          {"angle_deg", json_number(f.angle_deg)},
+                                          {"shape", json_string(f.shape == FlawConfig::Shape::ellipse ? "ellipse" : "slot")},
+                                          {"tip", json_string(f.tip == FlawConfig::Tip::rounded ? "rounded" : "square")}});
+  }
+  return out + "]";
+}
+
 template <class ExecSpace>
 int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specimen,
            const std::string& backend, const Checkpoint* restart) {
@@ -247,6 +263,8 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
       {"particles", std::to_string(specimen.particles.count)},
       {"solid_particles", std::to_string(specimen.solids)},
       {"flaws", std::to_string(flaws)},
+      {"particle_spacing_m", json_number(specimen.spacing_m)},
+      {"open_flaws", open_flaws_json(config.flaws)},
       {"steps", std::to_string(steps)},
       {"wall_s", json_number(wall_s)},
       {"steps_this_run", std::to_string(steps_run)},

@@ -50,7 +50,7 @@ target_include_directories(test_driver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_driver PRIVATE SPHFRAC_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 gtest_discover_tests(test_driver DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-# Validation against the gypsum experiments (physics.md checks 2, 9, 10) at a coarse CI
+# Validation against the gypsum experiments (physics.md checks 2, 9, 10 revised) at a coarse CI
 # resolution. The criteria asserted here pass; tests/validation/REPORT.md lists all of
 # them, failures included.
 add_test(NAME validation.gypsum_single_flaw
@@ -65,6 +65,8 @@ add_test(NAME validation.gypsum_single_flaw
                  --assert check10b_beta30_both_tips_point_symmetric
                  --assert check10b_beta45_both_tips_point_symmetric
                  --assert check10b_beta60_both_tips_point_symmetric
+                 --assert check10c_beta30_kink_angle
+                 --assert check10c_beta45_kink_angle
                  --assert check10d_beta30_wings_turn_vertical
                  --assert check10d_beta45_wings_turn_vertical
                  --assert check10d_beta60_wings_turn_vertical
@@ -72,7 +74,8 @@ add_test(NAME validation.gypsum_single_flaw
                  --assert check10e_beta45_wings_before_shear_and_peak
                  --assert check10e_beta60_wings_before_shear_and_peak
                  --assert check10_control_beta0_first_damage_mid_flaw
-                 --assert check10_control_beta90_no_tip_damage_before_90pct_peak
+                 --assert check10_control_beta90_peak_near_intact
+                 --assert check10_control_beta90_tip_cracks_along_the_flaw
                  --assert check10_control_peak90_above_peak45)
 set_tests_properties(validation.gypsum_single_flaw PROPERTIES LABELS validation TIMEOUT 2700
                      ENVIRONMENT "OMP_PROC_BIND=false")

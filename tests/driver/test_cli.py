@@ -5,7 +5,9 @@ code 4, complete outputs and a final checkpoint, and a short run writes every ou
 --help is the program's own, and an unset OMP_PROC_BIND draws no Kokkos warning (sphfrac and
 sphfrac-bench).
 Usage: test_cli.py SPHFRAC CASES_DIR WORK_DIR SPHFRAC_BENCH"""
+import csv
 import json
+import math
 import os
 import shutil
 import signal
@@ -108,6 +110,31 @@ expect(not [f for f in os.listdir(out) if f.endswith((".partial", ".staged"))], 
 with open(os.path.join(out, "summary.json")) as f:
     summary = json.load(f)
 expect(summary["steps"] == 200, f"summary steps {summary['steps']}")
+
+expect(summary["brazilian_tensile_strength_Pa"] is None, "a rectangle reports a Brazilian strength")
+with open(os.path.join(out, "particles.xdmf")) as f:
+    xdmf = f.read()
+for field in ("damage", "density_kg_m3", "id", "crack_type", "tensile_crack_time_s", "reference_position_m"):
+    expect(f":/{field}<" in xdmf, f"short run: the XDMF does not list {field}")
+
+# A disc: the Brazilian tensile strength 2 F / (pi D t), in the history and at the peak.
+out = os.path.join(work, "disc")
+r = run("run", os.path.join(cases, "brazilian_disc_40.toml"), "-o", out, "--set", "run.max_steps=400",
+        "--set", "output.history_every_steps=50", "--no-plots")
+expect(r.returncode == 0, f"disc run: exit {r.returncode}: {r.stdout[-500:]}")
+with open(os.path.join(out, "summary.json")) as f:
+    disc = json.load(f)
+with open(os.path.join(out, "history.csv")) as f:
+    rows = list(csv.DictReader(f))
+# F is the mean of the two platens' forces, F = axial_stress D t, so 2 F/(pi D t) = 2 axial_stress / pi.
+for row in rows:
+    expected = 2 * float(row["axial_stress_Pa"]) / math.pi
+    expect(abs(float(row["brazilian_stress_Pa"]) - expected) <= 1e-8 * max(1.0, abs(expected)),
+           f"disc: brazilian_stress_Pa {row['brazilian_stress_Pa']} != 2F/(pi D t) = {expected}")
+expect(disc["peak_axial_stress_Pa"] > 0, "disc: no load reached the platens")
+expect(abs(disc["brazilian_tensile_strength_Pa"] - 2 * disc["peak_axial_stress_Pa"] / math.pi)
+       <= 1e-8 * disc["brazilian_tensile_strength_Pa"],
+       f"disc: brazilian_tensile_strength_Pa {disc['brazilian_tensile_strength_Pa']} is not 2 F_peak / (pi D t)")
 
 # The same folder again: refused without --force, exit 2.
 r = run("run", os.path.join(cases, "elastic_block.toml"), "-o", out, "--set", "run.max_steps=10")

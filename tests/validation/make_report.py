@@ -47,7 +47,7 @@ def main():
     figures = os.path.join(HERE, "figures")
     os.makedirs(figures, exist_ok=True)
 
-    lines = ["# Validation report: single-flaw gypsum specimens (physics.md §5, checks 2, 9, 10)", "",
+    lines = ["# Validation report: single-flaw gypsum specimens (physics.md §5, checks 2, 9, 10, 11)", "",
              "Regenerate with `tests/validation/make_report.py --sphfrac build/openmp/bin/sphfrac OUT` "
              "(the `validation` ctest label runs the coarse half and asserts the criteria that pass).", "",
              f"Resolution: particle spacing {val['spacing_m'] * 1e3:.1f} mm, platen speed "
@@ -57,10 +57,51 @@ def main():
     for c in val["checks"]:
         lines.append(f"| `{c['name']}` | {c['expectation']} | `{json.dumps(c['values'])}` | "
                      f"{'pass' if c['pass'] else '**FAIL**'} |")
-    lines += ["", "## Per flaw angle (seed 1)", "",
-              "| β | first crack | at (x, y) mm | tip distance mm | angle from flaw ° | from vertical ° | "
+    lines += ["", "## Tip cracks per flaw angle, seed and tip", "",
+              "Measured on the particles' reference (initial) positions from the per-particle crack records: "
+              "initiation = the crack's earliest particle; kink = the line through its particles cracked while "
+              "the crack is inside the tip zone max(3 mm, 3 Δp), signed positive toward σ₁, from the flaw "
+              "plane's extension beyond the tip. Revised check 10c range: [(90° − β) − 25°, 90°].", ""]
+    for label, folder, seeds in (("coarse", args.validation_dir, val["seeds"]),
+                                 ("fine", args.fine, [1])):
+        if not os.path.exists(os.path.join(folder, "validation.json")):
+            continue
+        with open(os.path.join(folder, "validation.json")) as f:
+            spacing = json.load(f)["spacing_m"]
+        lines += [f"Spacing {spacing * 1e3:g} mm:", "",
+                  "| β | seed | tip | stress at initiation MPa | at (x, y) mm | tip distance mm | kink ° | face | "
+                  "branch | particles fitted | overall from vertical ° | length mm | 10c range ° | 10c |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+        for beta in (30, 45, 60):
+            for seed in seeds:
+                with open(os.path.join(folder, f"beta{beta}_seed{seed}", "cracks.json")) as f:
+                    cracks = json.load(f)["cracks"]
+                reach = max(2 * 1.3 * spacing, 1.3e-3)
+                tips = {}
+                for c in cracks:
+                    if c["type"] == "tensile" and c["nearest_flaw_tip"] is not None and \
+                            c["nearest_flaw_tip_distance_m"] <= reach and c["nearest_flaw_tip"] not in tips:
+                        tips[c["nearest_flaw_tip"]] = c
+                for tip in (1, 0):
+                    c = tips.get(tip)
+                    name = "upper" if tip == 1 else "lower"
+                    if c is None:
+                        lines.append(f"| {beta}° | {seed} | {name} | – | – | – | – | – | – | – | – | – | – | no crack |")
+                        continue
+                    k = c["kink_angle_deg"]
+                    low = 90 - beta - 25
+                    ok = k is not None and low <= k <= 90 and c["face"] in (name, "tip")
+                    lines.append(
+                        f"| {beta}° | {seed} | {name} | {c['axial_stress_Pa'] / 1e6:.1f} | "
+                        f"({1e3 * c['x_m']:.2f}, {1e3 * c['y_m']:.2f}) | {fmt_mm(c['nearest_flaw_tip_distance_m'])} | "
+                        f"{fmt_deg(k)} | {c['face']} | {c['branch']} | {c['kink_particles']} | "
+                        f"{fmt_deg(c['angle_overall_from_vertical_deg'])} | {fmt_mm(c['length_m'])} | "
+                        f"[{low}, 90] | {'pass' if ok else '**fail**'} |")
+        lines.append("")
+    lines += ["## Per flaw angle (seed 1)", "",
+              "| β | first crack | at (x, y) mm | tip distance mm | kink ° | branch | from vertical ° | "
               "axial stress at initiation MPa | peak MPa | experiment (physics.md §4.4) |",
-              "|---|---|---|---|---|---|---|---|---|"]
+              "|---|---|---|---|---|---|---|---|---|---|"]
     for beta in (0, 30, 45, 60, 90):
         d = os.path.join(args.validation_dir, f"beta{beta}_seed1")
         with open(os.path.join(d, "summary.json")) as f:
@@ -68,29 +109,39 @@ def main():
         c = s["first_tensile_crack"]
         kind = "tensile" if c else "none"
         if c is None and s["first_shear_crack"]:
-            c, kind = s["first_shear_crack"], "shear"
+            c, kind = s["first_shear_crack"], s["first_shear_crack"]["type"]
         where = f"({1e3 * c['x_m']:.1f}, {1e3 * c['y_m']:.1f})" if c else "–"
         stress = f"{c['axial_stress_Pa'] / 1e6:.1f}" if c else "–"
         lines.append(f"| {beta}° | {kind} | {where} | {fmt_mm(c and c['nearest_flaw_tip_distance_m'])} | "
-                     f"{fmt_deg(c and c['angle_from_flaw_deg'])} | {fmt_deg(c and c['angle_from_vertical_deg'])} | "
-                     f"{stress} | "
+                     f"{fmt_deg(c and c['kink_angle_deg'])} | {(c and c['branch']) or '–'} | "
+                     f"{fmt_deg(c and c['angle_from_vertical_deg'])} | {stress} | "
                      f"{s['peak_axial_stress_Pa'] / 1e6:.1f} | {OBSERVED[beta]} |")
         subprocess.run(["/usr/bin/python3", PLOT, d], check=True, stdout=subprocess.DEVNULL)
-        for pic in ("damage_final.png", "plastic_final.png", "stress_strain.png"):
+        for pic in ("damage_final.png", "crack_type.png", "crack_time.png", "stress_strain.png"):
             shutil.copy(os.path.join(d, pic), os.path.join(figures, f"beta{beta}_{pic}"))
-    lines += ["", "Pictures (seed 1, end of run): " + ", ".join(
-        f"[β = {b}° damage](figures/beta{b}_damage_final.png)" for b in (0, 30, 45, 60, 90)) + "; "
-        "κᵖ maps and stress–strain curves beside them in `figures/`.", ""]
+    lines += ["", "Pictures (seed 1, 2 mm): crack type on reference positions "
+              "(red tensile, blue shear, purple shear then tensile): " + ", ".join(
+                  f"[β = {b}°](figures/beta{b}_crack_type.png)" for b in (0, 30, 45, 60, 90)) +
+              "; damage at the end of the run (current positions): " + ", ".join(
+                  f"[β = {b}°](figures/beta{b}_damage_final.png)" for b in (0, 30, 45, 60, 90)) +
+              "; crack-time maps and stress–strain curves beside them in `figures/`.", ""]
+    hole = os.path.join(ROOT, "tests", "verification", "results", "hole_stress.md")
+    if os.path.exists(hole):
+        with open(hole) as f:
+            lines += ["## Check 11: elastic stress around an open flaw", "",
+                      "From `tests/verification/hole_stress.py` (results in `tests/verification/results/`).", "",
+                      f.read().strip(), ""]
     if os.path.exists(os.path.join(args.fine, "validation.json")):
         with open(os.path.join(args.fine, "validation.json")) as f:
             fine = json.load(f)
         lines += ["## Convergence", "",
                   f"The same criteria at spacing {fine['spacing_m'] * 1e3:.1f} mm and platen speed "
-                  f"{fine['platen_speed_m_s']} m/s:", "", "| check | coarse | fine |", "|---|---|---|"]
+                  f"{fine['platen_speed_m_s']} m/s:", "", "| check | coarse | fine | fine values |",
+                  "|---|---|---|---|"]
         coarse = {c["name"]: c for c in val["checks"]}
         for c in fine["checks"]:
             lines.append(f"| `{c['name']}` | {'pass' if coarse[c['name']]['pass'] else 'FAIL'} | "
-                         f"{'pass' if c['pass'] else 'FAIL'} |")
+                         f"{'pass' if c['pass'] else 'FAIL'} | `{json.dumps(c['values'])}` |")
         lines.append("")
     failing = [c["name"] for c in val["checks"] if not c["pass"]]
     lines += ["## Where model and experiment disagree", "",
@@ -98,20 +149,11 @@ def main():
     if os.path.exists(os.path.join(args.fine, "validation.json")):
         fine_failing = [c["name"] for c in fine["checks"] if not c["pass"]]
         lines += ["Failing at the fine resolution (one seed, so no 2-of-3 allowance): " +
-                  (", ".join(f"`{n}`" for n in fine_failing) or "none") + ". At 1 mm the β = 0° first crack "
-                  "sits just outside the central third, β = 90° grows small tensile cracks at the tips before 90 % "
-                  "of the peak, and the β = 60° wings stop short of 12.7 mm by the 0.8 % safety strain.", ""]
-    lines += [
-              "- The initial kink angle at β = 45° and 60° comes out near the flaw plane (10–30°) instead of "
-              "the 70 ± 25° of a sliding flaw: the line fit 1–3 spacings from the first cracked particle picks up "
-              "damage that runs along the flaw face before the wing turns; the wings themselves turn vertical "
-              "(check 10d) as the experiments show. The open 1.3 mm aperture also lowers the kink of real open "
-              "flaws (physics.md 10c note).",
-              "- The intact specimen and β = 90° have no softening: Drucker–Prager is perfectly plastic "
-              "(physics.md default), so their peak is the yield plateau at the safety strain, ≈ 30.5 MPa, between "
-              "the yield onset 26.6 MPa and the limit 34.5 MPa; the measured gypsum UCS is 34.5 MPa. "
-              "Flawed specimens do fail past a peak (≈ 25–27 MPa) as wings and shear zones link to the platens.",
-              "- The experimental numbers of physics.md §4 are recalled, not verified (physics.md §7.6).", ""]
+                  (", ".join(f"`{n}`" for n in fine_failing) or "none") + ".", ""]
+    notes = os.path.join(HERE, "DISAGREEMENTS.md")
+    if os.path.exists(notes):
+        with open(notes) as f:
+            lines += [f.read().strip(), ""]
     with open(os.path.join(HERE, "REPORT.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("make_report: wrote tests/validation/REPORT.md")

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""Validation against physics.md section 5 (checks 2, 9, 10): runs the shipped gypsum
-cases at a coarse CI resolution and evaluates every criterion over three Weibull seeds
-(a criterion on flaw angles passes if it holds for at least 2 of them).
+"""Validation against physics.md section 5 (checks 2, 9, 10 as revised 2026-12-15): runs
+the shipped gypsum cases at a coarse CI resolution and evaluates every criterion over
+three Weibull seeds (a criterion on flaw angles passes if it holds for at least 2 of them).
+Crack positions and angles come from the solver's per-particle crack records, measured
+on reference (initial) positions (driver/crack_analysis.hpp).
 
-  validate.py --sphfrac BIN --out DIR [--spacing M] [--platen-speed V] [--seeds N] [--assert NAME ...]
+  validate.py --sphfrac BIN --out DIR [--spacing M] [--platen-speed V] [--seeds N] [--reuse] [--assert NAME ...]
 
 Writes DIR/validation.json (every criterion: value, expectation, pass/fail per seed).
 Exits non-zero if a criterion named with --assert fails (CI asserts those; the rest are
@@ -22,7 +24,12 @@ SIGMA_LIM = 34.49e6  # DP limit
 E_PLANE_STRAIN = 5.96e9 / (1.0 - 0.2 ** 2)
 
 
+REUSE = False  # --reuse: load finished runs instead of running them again
+
+
 def run(binary, case, outdir, overrides):
+    if REUSE and os.path.exists(os.path.join(outdir, "summary.json")):
+        return load(outdir)
     cmd = [binary, "run", os.path.join(CASES, case + ".toml"), "-o", outdir, "--force", "--no-plots"]
     for o in overrides:
         cmd += ["--set", o]
@@ -36,14 +43,20 @@ def load(outdir):
     with open(os.path.join(outdir, "summary.json")) as f:
         summary = json.load(f)
     with open(os.path.join(outdir, "cracks.json")) as f:
-        cracks = json.load(f)
+        cracks = json.load(f)["cracks"]
     with open(os.path.join(outdir, "history.csv")) as f:
         history = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
     return {"summary": summary, "cracks": cracks, "history": history, "dir": outdir}
 
 
 def tensile_cracks(r):
-    return [c for c in r["cracks"] if c["type"] in ("tensile", "mixed")]
+    """Cracks whose particles cracked in tension first, by initiation time."""
+    return [c for c in r["cracks"] if c["type"] == "tensile"]
+
+
+def shear_cracks(r):
+    """Cracks that started as shear localisation (shear, or mixed: shear then tension)."""
+    return [c for c in r["cracks"] if c["type"] in ("shear", "mixed")]
 
 
 def first_tip_cracks(r, reach):
@@ -56,6 +69,12 @@ def first_tip_cracks(r, reach):
     return first
 
 
+def toward_sigma1_face(tip, beta):
+    """The face a wing toward sigma_1 leaves from: tip 1 (at +half length along the flaw)
+    is the upper tip for 0 < beta < 180, so its wing leaves the upper face."""
+    return "upper" if tip == 1 else "lower"
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--sphfrac", required=True)
@@ -64,7 +83,10 @@ def main():
     ap.add_argument("--platen-speed", type=float, default=0.5)
     ap.add_argument("--seeds", type=int, default=3, help="Weibull seeds 1..N per flaw angle")
     ap.add_argument("--assert", dest="asserted", action="append", default=[])
+    ap.add_argument("--reuse", action="store_true", help="load runs already finished in --out")
     args = ap.parse_args()
+    global REUSE
+    REUSE = args.reuse
     seeds = tuple(range(1, args.seeds + 1))
     dp = args.spacing
     h = 1.3 * dp
@@ -119,17 +141,19 @@ def main():
                 mismatch = math.inf
             vals_b.append(mismatch)
             pass_b.append(mismatch <= max(2e-3, dp))
-            kink = [c["angle_near_initiation_from_flaw_deg"] for c in tips.values()]
-            kink = [k for k in kink if k is not None]
-            vals_c.append(kink)
-            pass_c.append(bool(kink) and all(45 <= k <= 95 for k in kink))
+            kinks = [(c["kink_angle_deg"], c["face"], c["branch"]) for _, c in sorted(tips.items())]
+            vals_c.append(kinks)
+            low = (90 - beta) - 25
+            pass_c.append(len(tips) == 2 and all(
+                c["kink_angle_deg"] is not None and low <= c["kink_angle_deg"] <= 90
+                and c["face"] in (toward_sigma1_face(t, beta), "tip") for t, c in tips.items()))
             long_wings = [c for c in tips.values() if c["length_m"] >= 12.7e-3]
             wing_dir = [c["angle_overall_from_vertical_deg"] for c in long_wings]
             vals_d.append(wing_dir)
             pass_d.append(bool(wing_dir) and all(w is not None and w <= 15 for w in wing_dir))
-            shear = [c for c in r["cracks"] if c["type"] == "shear"]
-            wing_stress = min((c["axial_stress_at_initiation_Pa"] for c in tips.values()), default=math.inf)
-            shear_stress = shear[0]["axial_stress_at_initiation_Pa"] if shear else math.inf
+            shear = shear_cracks(r)
+            wing_stress = min((c["axial_stress_Pa"] for c in tips.values()), default=math.inf)
+            shear_stress = shear[0]["axial_stress_Pa"] if shear else math.inf
             vals_e.append([wing_stress, shear_stress, r["summary"]["peak_axial_stress_Pa"]])
             pass_e.append(wing_stress < shear_stress and wing_stress < r["summary"]["peak_axial_stress_Pa"])
         check(f"check10a_beta{beta}_first_tensile_crack_at_a_tip", vals_a, pass_a,
@@ -137,7 +161,9 @@ def main():
         check(f"check10b_beta{beta}_both_tips_point_symmetric", vals_b, pass_b,
               "both tips crack; mirrored initiation points within max(2 mm, dp)", 2)
         check(f"check10c_beta{beta}_kink_angle", vals_c, pass_c,
-              "initial kink 70 +- 25 deg from the flaw plane (line fit near initiation)", 2)
+              f"both tips: signed kink toward sigma_1 in [(90 - beta) - 25, 90] = [{(90 - beta) - 25}, 90] deg, "
+              "leaving the face that turns it toward sigma_1 (reference positions, particles cracked within "
+              "the tip zone)", 2)
         check(f"check10d_beta{beta}_wings_turn_vertical", vals_d, pass_d,
               "wings longer than 12.7 mm within 15 deg of vertical", 2)
         check(f"check10e_beta{beta}_wings_before_shear_and_peak", vals_e, pass_e,
@@ -155,14 +181,21 @@ def main():
     check("check10_control_beta0_first_damage_mid_flaw", vals, passed,
           "first tensile crack within the central third of the flaw faces", 2)
     vals, passed = [], []
+    intact_peak = intact["summary"]["peak_axial_stress_Pa"]
     for r in runs[90]:
         peak90 = r["summary"]["peak_axial_stress_Pa"]
-        tip_cracks = [c for c in tensile_cracks(r)
-                      if c["nearest_flaw_tip_distance_m"] <= reach and c["axial_stress_at_initiation_Pa"] < 0.9 * peak90]
-        vals.append(len(tip_cracks))
-        passed.append(not tip_cracks)
-    check("check10_control_beta90_no_tip_damage_before_90pct_peak", vals, passed,
-          "no tensile crack within max(2h, w) of a tip before 90% of peak", 2)
+        vals.append(peak90 / intact_peak)
+        passed.append(abs(peak90 / intact_peak - 1) <= 0.10)
+    check("check10_control_beta90_peak_near_intact", vals, passed,
+          "peak(90 deg) within 10% of the intact peak", 2)
+    vals, passed = [], []
+    for r in runs[90]:
+        tip = [c for c in tensile_cracks(r) if c["nearest_flaw_tip_distance_m"] <= reach]
+        vals.append([(c["kink_angle_deg"], c["branch"], c["particles"]) for c in tip])
+        passed.append(all(c["branch"] == "coplanar" for c in tip if c["particles"] >= 3))
+    check("check10_control_beta90_tip_cracks_along_the_flaw", vals, passed,
+          "tensile tip cracks of >= 3 particles, if any, run along the flaw (coplanar: |kink| <= 20 deg); "
+          "values (kink, branch, particles)", 2)
     p90 = [r["summary"]["peak_axial_stress_Pa"] for r in runs[90]]
     p45 = [r["summary"]["peak_axial_stress_Pa"] for r in runs[45]]
     check("check10_control_peak90_above_peak45", [p90, p45], [a > b for a, b in zip(p90, p45)],
