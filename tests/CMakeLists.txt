@@ -77,6 +77,15 @@ add_test(NAME validation.gypsum_single_flaw
 set_tests_properties(validation.gypsum_single_flaw PROPERTIES LABELS validation TIMEOUT 2700
                      ENVIRONMENT "OMP_PROC_BIND=false")
 
+# Elastic hoop stress around an open flaw against Kirsch / Inglis (physics.md check 11):
+# the quick resolutions only (circle at 1 and 0.5 mm, the beta = 90 ellipse at 1.3 mm).
+# tests/verification/results/ holds the full run at three spacings, failures included.
+add_test(NAME verification.hole_stress
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/hole_stress.py --quick
+                 --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/verification/hole_stress)
+set_tests_properties(verification.hole_stress PROPERTIES LABELS validation TIMEOUT 900
+                     ENVIRONMENT "OMP_PROC_BIND=false")
+
 # The command line end to end: exit codes, nothing written on bad input, signals.
 add_test(NAME driver.command_line
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_cli.py $<TARGET_FILE:sphfrac>
