@@ -372,6 +372,36 @@ def first_layer(snap, geom, dp, boundary):
             "hoop": project(sxx, syy, sxy, tx, ty), "tx": tx, "ty": ty}
 
 
+def lattice_noise(snap, geom, dp, sigma0):
+    """Particle-scale noise near the hole: the rms over the solid particles within a box of
+    +-2a (and at least 10 dp) around the centre of (error - mean error of the 4 lattice
+    neighbours), error = SPH stress - exact full field, all three in-plane components,
+    over sigma0. A smooth error field gives ~0; an oscillation from particle to particle
+    does not."""
+    half = max(2 * geom["a"], 10 * dp)
+    x, y = snap["ref"][:, 0], snap["ref"][:, 1]
+    sel = np.where((np.abs(x) < half) & (np.abs(y) < half))[0]
+    beta = math.radians(geom["beta_deg"])
+    c, s_ = math.cos(beta), math.sin(beta)
+    xl, yl = c * x[sel] + s_ * y[sel], -s_ * x[sel] + c * y[sel]
+    fx, fy, fxy = stress_field(xl, yl, geom["a"], geom["b"], math.radians(90.0 - geom["beta_deg"]), -sigma0)
+    gx = c * c * fx - 2 * c * s_ * fxy + s_ * s_ * fy  # back to the global frame
+    gy = s_ * s_ * fx + 2 * c * s_ * fxy + c * c * fy
+    gxy = c * s_ * fx + (c * c - s_ * s_) * fxy - c * s_ * fy
+    err = snap["stress"][sel][:, :3] - np.stack([gx, gy, gxy], axis=1)
+    i = np.round(x[sel] / dp * 2).astype(int)  # lattice sites sit at half or whole dp
+    j = np.round(y[sel] / dp * 2).astype(int)
+    index = {(a, b): k for k, (a, b) in enumerate(zip(i, j))}
+    rows = []
+    for k, (a, b) in enumerate(zip(i, j)):
+        nb = [index.get((a + 2, b)), index.get((a - 2, b)), index.get((a, b + 2)), index.get((a, b - 2))]
+        if None not in nb:
+            rows.append(err[k] - 0.25 * sum(err[n] for n in nb))
+    if not rows:
+        return None
+    return float(np.sqrt(np.mean(np.square(rows))) / sigma0)
+
+
 def analyse_snapshot(snap, geom, dp, height, boundary):
     a, b = geom["a"], geom["b"]
     psi = math.radians(90.0 - geom["beta_deg"])
@@ -431,6 +461,7 @@ def analyse_snapshot(snap, geom, dp, height, boundary):
                       "rel_err": float(sim[i_sim] / ana_f[i_f] - 1.0),
                       "position_err_dp": pos_f / dp, "position_err_argmax_dp": pos_f_argmax / dp},
         }
+    out["lattice_noise"] = lattice_noise(snap, geom, dp, sigma0)
     scale = float(np.max(np.abs(dense)))
     out["rms_err_boundary_over_peak"] = float(np.sqrt(np.mean((sim - ana_b) ** 2)) / scale)
     out["rms_err_field_over_peak"] = float(np.sqrt(np.mean((sim - ana_f) ** 2)) / np.max(np.abs(ana_f)))
@@ -465,6 +496,26 @@ def analyse_run(outdir, case, dp, gc, height):
             "early_step": early["step"], "early_sigma0_Pa": early["sigma0_band_Pa"],
             "tensile_change": early["tensile"]["sim"] / res["tensile"]["sim"] - 1.0,
             "compressive_change": early["compressive"]["sim"] / res["compressive"]["sim"] - 1.0}
+    # every snapshot past 20 % of the final far-field stress: how the numbers evolve
+    series = []
+    for fn in snaps[:-1]:
+        if int(fn[9:-3]) > 0.98 * final["step"]:
+            continue
+        snap = read_snapshot(os.path.join(outdir, fn))
+        if far_field(snap, height)[0] < 0.2 * res["sigma0_band_Pa"]:
+            continue
+        r, _ = analyse_snapshot(snap, geom, dp, height, boundary)
+        series.append(r)
+    series.append({k: v for k, v in res.items() if k not in ("quasi_static",)})
+    res["series"] = [{"step": r["step"], "time_s": r["time_s"], "sigma0_band_Pa": r["sigma0_band_Pa"],
+                      "tensile_sim": r["tensile"]["sim"], "tensile_err_boundary": r["tensile"]["boundary"]["rel_err"],
+                      "tensile_err_field": r["tensile"]["field"]["rel_err"],
+                      "compressive_sim": r["compressive"]["sim"],
+                      "compressive_err_boundary": r["compressive"]["boundary"]["rel_err"],
+                      "compressive_err_field": r["compressive"]["field"]["rel_err"],
+                      "rms_err_field_over_peak": r["rms_err_field_over_peak"],
+                      "lattice_noise": r["lattice_noise"]}
+                     for r in series]
     with open(os.path.join(outdir, "summary.json")) as f:
         summary = json.load(f)
     res.update({"case": case, "dp_m": dp, "gradient_correction": gc, "plate_m": height,
@@ -491,6 +542,9 @@ DIAGNOSTICS = [
     ("circle_no_art_stress", "circle", 0.5e-3, True, {"sph": {"artificial_stress_epsilon": 0.0}}),
     ("ellipse_b45_no_art_stress", "ellipse_b45", 0.65e-3, True, {"sph": {"artificial_stress_epsilon": 0.0}}),
     ("ellipse_b45_no_cut", "ellipse_b45", 0.65e-3, True, {"sph": {"flaw_cut": '"none"'}}),
+    ("ellipse_b0_no_art_stress", "ellipse_b0", 0.65e-3, True, {"sph": {"artificial_stress_epsilon": 0.0}}),
+    ("ellipse_b0_wendland", "ellipse_b0", 0.65e-3, True, {"sph": {"kernel": '"wendland_c2"'}}),
+    ("ellipse_b0_fine_no_art_stress", "ellipse_b0", 0.325e-3, True, {"sph": {"artificial_stress_epsilon": 0.0}}),
 ]
 
 
@@ -590,14 +644,25 @@ def write_markdown(path, runs, conv, plan, diags):
                  ("tensile_boundary_order", "tensile_field_order", "compressive_boundary_order",
                   "compressive_field_order", "rms_field_order")]
         L.append(f"| {case} | {gc} | " + " | ".join(cells) + " |")
+    L += ["", "Time evolution at the finest spacing: per snapshot, far-field stress, peaks (sigma_tt/sigma0) and "
+          "the particle-scale noise near the hole (rms of the SPH-minus-exact stress error minus its 4-neighbour "
+          "mean, over sigma0; a smooth error gives ~0):", "",
+          "| case | gc | snapshots: t (us), sigma0 (MPa), tensile, compressive, noise |", "|---|---|---|"]
+    for case, (dps, gcs) in plan.items():
+        for gc in gcs:
+            r = next(x for x in runs if x["case"] == case and x["dp_m"] == dps[-1] and x["gradient_correction"] == gc)
+            cells = "; ".join(f"{1e6 * q['time_s']:.0f}, {1e-6 * q['sigma0_band_Pa']:.2f}, {q['tensile_sim']:.3f}, "
+                              f"{q['compressive_sim']:.3f}, {q['lattice_noise']:.3f}" for q in r["series"])
+            L.append(f"| {case} dp {dps[-1] * 1e3:g} mm | {'on' if gc else 'off'} | {cells} |")
     if diags:
-        L += ["", "Diagnostics (gc on):", "", "| run | dp (mm) | tens. sim | err bdy | err field | comp. sim "
-              "| err bdy | err field | wall (s) |", "|---|---|---|---|---|---|---|---|---|"]
-        for name, r in diags.items():
+        L += ["", "Diagnostics (gc on; compare with the main run of the same case and spacing):", "",
+              "| run | dp (mm) | tens. sim | err bdy | err field | comp. sim "
+              "| err bdy | err field | noise (final) | wall (s) |", "|---|---|---|---|---|---|---|---|---|---|"]
+        for name, r in sorted(diags.items()):
             t, c = r["tensile"], r["compressive"]
             L.append(f"| {name} | {r['dp_m'] * 1e3:g} | {t['sim']:.3f} | {pct(t['boundary']['rel_err'])} "
                      f"| {pct(t['field']['rel_err'])} | {c['sim']:.3f} | {pct(c['boundary']['rel_err'])} "
-                     f"| {pct(c['field']['rel_err'])} | {r['wall_s']:.0f} |")
+                     f"| {pct(c['field']['rel_err'])} | {r['lattice_noise']:.3f} | {r['wall_s']:.0f} |")
     with open(path, "w") as f:
         f.write("\n".join(L) + "\n")
 
