@@ -128,9 +128,14 @@ def main():
     hole = os.path.join(ROOT, "tests", "verification", "results", "hole_stress.md")
     if os.path.exists(hole):
         with open(hole) as f:
-            lines += ["## Check 11: elastic stress around an open flaw", "",
-                      "From `tests/verification/hole_stress.py` (results in `tests/verification/results/`).", "",
-                      f.read().strip(), ""]
+            text = [line for line in f.read().strip().splitlines()]
+        if text and text[0].startswith("# "):
+            text = text[1:]
+        lines += ["## Check 11: elastic stress around an open flaw", "",
+                  "From `tests/verification/hole_stress.py` (results in `tests/verification/results/`, the spacings "
+                  "in the table are the ones run; `--quick` is the CI subset). Pictures: "
+                  "[circle](../verification/results/hoop_circle.png), "
+                  "[β = 90° ellipse](../verification/results/hoop_ellipse_b90.png).", ""] + text + [""]
     if os.path.exists(os.path.join(args.fine, "validation.json")):
         with open(os.path.join(args.fine, "validation.json")) as f:
             fine = json.load(f)
