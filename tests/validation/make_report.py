@@ -12,6 +12,8 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import validate  # noqa: E402  (the criteria, so the report judges them the same way)
 ROOT = os.path.join(HERE, "..", "..")
 PLOT = os.path.join(ROOT, "driver", "plot_results.py")
 OBSERVED = {
@@ -39,9 +41,9 @@ def main():
     args.validation_dir = os.path.join(args.work_dir, "coarse")
     args.fine = os.path.join(args.work_dir, "fine")
     if args.sphfrac:
-        validate = [sys.executable, os.path.join(HERE, "validate.py"), "--sphfrac", args.sphfrac]
-        subprocess.run(validate + ["--out", args.validation_dir], check=True)
-        subprocess.run(validate + ["--out", args.fine, "--spacing", "1e-3", "--seeds", "1"], check=True)
+        validate_cmd = [sys.executable, os.path.join(HERE, "validate.py"), "--sphfrac", args.sphfrac]
+        subprocess.run(validate_cmd + ["--out", args.validation_dir], check=True)
+        subprocess.run(validate_cmd + ["--out", args.fine, "--spacing", "1e-3", "--seeds", "1"], check=True)
     with open(os.path.join(args.validation_dir, "validation.json")) as f:
         val = json.load(f)
     figures = os.path.join(HERE, "figures")
@@ -76,12 +78,7 @@ def main():
             for seed in seeds:
                 with open(os.path.join(folder, f"beta{beta}_seed{seed}", "cracks.json")) as f:
                     cracks = json.load(f)["cracks"]
-                reach = max(2 * 1.3 * spacing, 1.3e-3)
-                tips = {}
-                for c in cracks:
-                    if c["type"] == "tensile" and c["nearest_flaw_tip"] is not None and \
-                            c["nearest_flaw_tip_distance_m"] <= reach and c["nearest_flaw_tip"] not in tips:
-                        tips[c["nearest_flaw_tip"]] = c
+                tips = validate.first_tip_cracks({"cracks": cracks}, validate.tip_reach(spacing))
                 for tip in (1, 0):
                     c = tips.get(tip)
                     name = "upper" if tip == 1 else "lower"
@@ -89,14 +86,14 @@ def main():
                         lines.append(f"| {beta}° | {seed} | {name} | – | – | – | – | – | – | – | – | – | – | no crack |")
                         continue
                     k = c["kink_angle_deg"]
-                    low = 90 - beta - 25
-                    ok = k is not None and low <= k <= 90 and c["face"] in (name, "tip")
+                    low, high = validate.kink_range(beta)
+                    ok = validate.kink_passes(tip, c, beta)
                     lines.append(
                         f"| {beta}° | {seed} | {name} | {c['axial_stress_Pa'] / 1e6:.1f} | "
                         f"({1e3 * c['x_m']:.2f}, {1e3 * c['y_m']:.2f}) | {fmt_mm(c['nearest_flaw_tip_distance_m'])} | "
                         f"{fmt_deg(k)} | {c['face']} | {c['branch']} | {c['kink_particles']} | "
                         f"{fmt_deg(c['angle_overall_from_vertical_deg'])} | {fmt_mm(c['length_m'])} | "
-                        f"[{low}, 90] | {'pass' if ok else '**fail**'} |")
+                        f"[{low}, {high}] | {'pass' if ok else '**fail**'} |")
         lines.append("")
     lines += ["## Per flaw angle (seed 1)", "",
               "| β | first crack | at (x, y) mm | tip distance mm | kink ° | branch | from vertical ° | "

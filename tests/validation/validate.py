@@ -69,10 +69,28 @@ def first_tip_cracks(r, reach):
     return first
 
 
+def tip_reach(spacing):
+    """Check 10a's distance max(2h, w) from a tip (h = 1.3 dp, w = 1.3 mm)."""
+    return max(2 * 1.3 * spacing, 1.3e-3)
+
+
 def toward_sigma1_face(tip, beta):
     """The face a wing toward sigma_1 leaves from: tip 1 (at +half length along the flaw)
     is the upper tip for 0 < beta < 180, so its wing leaves the upper face."""
     return "upper" if tip == 1 else "lower"
+
+
+def kink_range(beta):
+    """Revised check 10c: the signed kink toward sigma_1 lies in [(90 - beta) - 25, 90] deg."""
+    return (90 - beta) - 25, 90
+
+
+def kink_passes(tip, crack, beta):
+    """Revised check 10c for one tip's first tensile crack: kink in range, leaving the face
+    that turns it toward sigma_1 (or the tip's end)."""
+    low, high = kink_range(beta)
+    k = crack["kink_angle_deg"]
+    return k is not None and low <= k <= high and crack["face"] in (toward_sigma1_face(tip, beta), "tip")
 
 
 def main():
@@ -89,7 +107,6 @@ def main():
     REUSE = args.reuse
     seeds = tuple(range(1, args.seeds + 1))
     dp = args.spacing
-    h = 1.3 * dp
     base = [f"specimen.particle_spacing_m={dp}", "run.target_axial_strain=0.008",
             "output.history_every_steps=20"]
     checks = []
@@ -123,8 +140,7 @@ def main():
         runs[beta] = [run(args.sphfrac, f"wong_flaw_{beta}", os.path.join(args.out, f"beta{beta}_seed{s}"),
                           base + [f"loading.platen_speed_m_s={speed}", f"material.seed={s}"])
                       for s in seeds]
-    aperture = 1.3e-3
-    reach = max(2 * h, aperture)
+    reach = tip_reach(dp)
     for beta in (30, 45, 60):
         vals_a, pass_a, vals_b, pass_b, vals_c, pass_c, vals_d, pass_d, vals_e, pass_e = ([] for _ in range(10))
         for r in runs[beta]:
@@ -143,10 +159,7 @@ def main():
             pass_b.append(mismatch <= max(2e-3, dp))
             kinks = [(c["kink_angle_deg"], c["face"], c["branch"]) for _, c in sorted(tips.items())]
             vals_c.append(kinks)
-            low = (90 - beta) - 25
-            pass_c.append(len(tips) == 2 and all(
-                c["kink_angle_deg"] is not None and low <= c["kink_angle_deg"] <= 90
-                and c["face"] in (toward_sigma1_face(t, beta), "tip") for t, c in tips.items()))
+            pass_c.append(len(tips) == 2 and all(kink_passes(t, c, beta) for t, c in tips.items()))
             long_wings = [c for c in tips.values() if c["length_m"] >= 12.7e-3]
             wing_dir = [c["angle_overall_from_vertical_deg"] for c in long_wings]
             vals_d.append(wing_dir)
@@ -161,7 +174,7 @@ def main():
         check(f"check10b_beta{beta}_both_tips_point_symmetric", vals_b, pass_b,
               "both tips crack; mirrored initiation points within max(2 mm, dp)", 2)
         check(f"check10c_beta{beta}_kink_angle", vals_c, pass_c,
-              f"both tips: signed kink toward sigma_1 in [(90 - beta) - 25, 90] = [{(90 - beta) - 25}, 90] deg, "
+              f"both tips: signed kink toward sigma_1 in [(90 - beta) - 25, 90] = {list(kink_range(beta))} deg, "
               "leaving the face that turns it toward sigma_1 (reference positions, particles cracked within "
               "the tip zone)", 2)
         check(f"check10d_beta{beta}_wings_turn_vertical", vals_d, pass_d,
