@@ -94,7 +94,7 @@ Specimen build_specimen(const CaseConfig& config) {
   const double radius = 0.5 * s.diameter_m;
 
   std::vector<Point> solid;
-  double top_row = -INFINITY;  // highest solid row's lattice height
+  int top_index = -1;  // highest lattice row holding a solid particle
   for (int j = 0; j < lattice.ny; ++j)
     for (int i = 0; i < lattice.nx; ++i) {
       const Point q = lattice.site(i, j);
@@ -103,7 +103,7 @@ Specimen build_specimen(const CaseConfig& config) {
       for (const auto& f : config.flaws) in_flaw = in_flaw || inside_flaw(f, q.x, q.y, dp);
       if (in_flaw) continue;
       solid.push_back(q);
-      top_row = std::max(top_row, (j - 0.5 * (lattice.ny - 1)) * lattice.row_spacing);
+      top_index = std::max(top_index, j);
     }
 
   // Platens: rows of boundary particles continuing the lattice one row spacing beyond the
@@ -111,7 +111,6 @@ Specimen build_specimen(const CaseConfig& config) {
   // specimen so lateral expansion stays under them.
   const int rows = config.loading.platen_rows;
   const int margin = rows;
-  const int top_index = static_cast<int>(std::lround(top_row / lattice.row_spacing + 0.5 * (lattice.ny - 1)));
   const int bottom_index = lattice.ny - 1 - top_index;
   std::vector<Point> platen;
   std::vector<double> platen_speed;
