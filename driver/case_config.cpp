@@ -117,6 +117,14 @@ constexpr Choice<Kernel> kKernels[] = {{"cubic_spline", Kernel::cubic_spline},
 constexpr Choice<Contact> kContacts[] = {{"frictionless", Contact::frictionless},
                                          {"bonded", Contact::bonded}};
 
+// The case-file spelling of an enum value, from the same table that reads it.
+template <class Enum, std::size_t N>
+std::string_view name_of(Enum value, const Choice<Enum> (&choices)[N]) {
+  for (const Choice<Enum>& choice : choices)
+    if (choice.value == value) return choice.name;
+  return {};
+}
+
 std::string_view type_name(const toml::node& node) {
   switch (node.type()) {
     case toml::node_type::string:
@@ -752,6 +760,9 @@ CaseConfig read_case(std::string_view toml_text, const std::vector<std::string>&
 }
 
 }  // namespace
+
+std::string_view flaw_shape_name(FlawConfig::Shape shape) { return name_of(shape, kFlawShapes); }
+std::string_view flaw_tip_name(FlawConfig::Tip tip) { return name_of(tip, kFlawTips); }
 
 CaseConfig parse_case(std::string_view toml_text, const std::vector<std::string>& overrides,
                       std::string name) {

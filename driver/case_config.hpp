@@ -136,6 +136,10 @@ struct CaseConfig {
   std::string name;  // the case file's stem, or what parse_case was given
 };
 
+// How a case file spells a flaw's shape and tip ("slot", "ellipse"; "square", "rounded").
+std::string_view flaw_shape_name(FlawConfig::Shape shape);
+std::string_view flaw_tip_name(FlawConfig::Tip tip);
+
 // The text of the case file at path. Throws CaseError.
 std::string read_case_text(const std::string& path);
 

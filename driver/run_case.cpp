@@ -55,8 +55,8 @@ std::string open_flaws_json(const std::vector<FlawConfig>& flaws) {
                                           {"length_m", json_number(f.length_m)},
                                           {"aperture_m", json_number(f.aperture_m)},
                                           {"angle_deg", json_number(f.angle_deg)},
-                                          {"shape", json_string(f.shape == FlawConfig::Shape::ellipse ? "ellipse" : "slot")},
-                                          {"tip", json_string(f.tip == FlawConfig::Tip::rounded ? "rounded" : "square")}});
+                                          {"shape", json_string(std::string(flaw_shape_name(f.shape)))},
+                                          {"tip", json_string(std::string(flaw_tip_name(f.tip)))}});
   }
   return out + "]";
 }
