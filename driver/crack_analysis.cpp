@@ -60,17 +60,17 @@ double acute_angle_deg(const Vec2& direction, const Vec2& other) {
 }
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-Vec2 flaw_direction(const FlawGeometry& f) { return {std::cos(f.angle_deg * degree), std::sin(f.angle_deg * degree)}; }
+Vec2 flaw_direction(const FlawConfig& f) { return {std::cos(f.angle_deg * degree), std::sin(f.angle_deg * degree)}; }
 
 // Tip t of flaw f: t = 0 at -half_length along the flaw, 1 at +half_length; with the
 // outward direction (the flaw plane's extension beyond that tip).
 struct Tip {
   Vec2 point, outward;
 };
-Tip tip_of(const FlawGeometry& f, int t) {
+Tip tip_of(const FlawConfig& f, int t) {
   const Vec2 along = flaw_direction(f), centre(f.center_x_m, f.center_y_m);
   const double sign = t == 0 ? -1.0 : 1.0;
-  return {centre + sign * f.half_length_m * along, sign * along};
+  return {centre + sign * 0.5 * f.length_m * along, sign * along};
 }
 
 // Signed angle from the tip's outward direction to the branch direction d, positive when
@@ -86,10 +86,10 @@ double signed_kink_deg(const Vec2& outward, const Vec2& d) {
 }
 
 // Which face of flaw f the reference point q leaves from.
-std::string face_of(const FlawGeometry& f, const Vec2& q) {
+std::string face_of(const FlawConfig& f, const Vec2& q) {
   const Vec2 along = flaw_direction(f), normal(-along.y(), along.x());
   const Vec2 rel = q - Vec2(f.center_x_m, f.center_y_m);
-  if (std::abs(rel.dot(along)) > f.half_length_m) return "tip";
+  if (std::abs(rel.dot(along)) > 0.5 * f.length_m) return "tip";
   const double across = rel.dot(normal);
   if (std::abs(normal.y()) > 1e-12) return across * normal.y() > 0.0 ? "upper" : "lower";
   return across * normal.x() > 0.0 ? "right" : "left";
@@ -121,11 +121,11 @@ class Grid {
   std::unordered_map<std::uint64_t, std::vector<int>> cells_;
 };
 
-void describe_near_tip(Crack& c, const std::vector<const CrackRecord*>& members, const std::vector<FlawGeometry>& flaws,
+void describe_near_tip(Crack& c, const std::vector<const CrackRecord*>& members, const std::vector<FlawConfig>& flaws,
                        double zone) {
   c.kink_angle_deg = c.initial_angle_from_vertical_deg = c.initial_angle_from_flaw_deg = NAN;
   if (c.nearest_tip < 0 || c.tip_distance_m > zone) return;
-  const FlawGeometry& f = flaws[c.nearest_tip / 2];
+  const FlawConfig& f = flaws[c.nearest_tip / 2];
   const Tip tip = tip_of(f, c.nearest_tip % 2);
   // The particles cracked while the crack is still inside the tip zone, in crack order
   // (at least min_kink_particles of them).
@@ -159,7 +159,7 @@ const char* branch_name(double kink_deg) {
 
 double tip_zone_radius(double spacing_m) { return std::max(3e-3, 3.0 * spacing_m); }
 
-CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawGeometry>& flaws, double spacing_m,
+CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawConfig>& flaws, double spacing_m,
                      const std::function<double(double)>& axial_stress_at_time) {
   std::sort(records.begin(), records.end(), [](const CrackRecord& a, const CrackRecord& b) {
     return a.time_s < b.time_s || (a.time_s == b.time_s && a.id < b.id);

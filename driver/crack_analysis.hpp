@@ -78,7 +78,7 @@ struct CrackSet {
 // Tip zone radius: a crack starting within it of a tip is a tip crack.
 double tip_zone_radius(double spacing_m);
 
-CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawGeometry>& flaws, double spacing_m,
+CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawConfig>& flaws, double spacing_m,
                      const std::function<double(double)>& axial_stress_at_time);
 
 // The crack records of the solid particles that have one.

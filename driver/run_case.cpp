@@ -243,7 +243,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   const double modulus = modulus_from(&HistoryRow::gauge_axial_strain);
   const double platen_modulus = modulus_from(&HistoryRow::axial_strain);
   copy_state(host);
-  const CrackSet cracks = find_cracks(crack_records(host), specimen.flaws, specimen.spacing_m,
+  const CrackSet cracks = find_cracks(crack_records(host), config.flaws, specimen.spacing_m,
                                       [&](double t) { return stress_at_time(history, t); });
   write_text_atomically(folder + "/cracks.json", cracks_json(cracks));
   const Crack *first_tensile = nullptr, *first_shear = nullptr;

@@ -153,7 +153,6 @@ Specimen build_specimen(const CaseConfig& config) {
     const double hx = 0.5 * f.length_m * std::cos(angle), hy = 0.5 * f.length_m * std::sin(angle);
     if (config.sph.flaw_cut != SphConfig::FlawCut::none)
       out.cuts.push_back({f.center_x_m - hx, f.center_y_m - hy, f.center_x_m + hx, f.center_y_m + hy});
-    out.flaws.push_back({f.center_x_m, f.center_y_m, 0.5 * f.length_m, 0.5 * f.aperture_m, f.angle_deg});
   }
   return out;
 }

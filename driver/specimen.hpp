@@ -10,17 +10,9 @@
 
 namespace sphfrac {
 
-// An open flaw's geometry as the crack analysis sees it.
-struct FlawGeometry {
-  double center_x_m, center_y_m;
-  double half_length_m, half_aperture_m;
-  double angle_deg;  // from the horizontal
-};
-
 struct Specimen {
   Particles<Kokkos::HostSpace, 2> particles;  // solids first, then platen particles
   std::vector<Segment> cuts;                  // one per flaw, tip to tip (none if sph.flaw_cut = none)
-  std::vector<FlawGeometry> flaws;
   int solids = 0;
   double spacing_m = 0.0;          // lattice spacing dp
   double particle_area_m2 = 0.0;   // area each particle stands for (dp^2, or dp^2 sqrt(3)/2 hexagonal)

@@ -12,7 +12,14 @@ namespace {
 
 constexpr double deg = M_PI / 180.0;
 constexpr double dp = 0.5e-3;
-const FlawGeometry flaw45{0.0, 0.0, 6.35e-3, 0.65e-3, 45.0};
+FlawConfig flaw_at_45_deg() {
+  FlawConfig f;
+  f.length_m = 12.7e-3;
+  f.aperture_m = 1.3e-3;
+  f.angle_deg = 45.0;
+  return f;
+}
+const FlawConfig flaw45 = flaw_at_45_deg();
 
 struct V {
   double x, y;
@@ -47,7 +54,7 @@ double no_stress(double) { return 0.0; }
 // starting on the upper face 0.4 mm in from the tip; and its point-mirror image.
 std::vector<CrackRecord> wings(double kink) {
   const V along{std::cos(45 * deg), std::sin(45 * deg)}, normal{-along.y, along.x};
-  const V start = (flaw45.half_length_m - 0.4e-3) * along + 0.9e-3 * normal;
+  const V start = (0.5 * flaw45.length_m - 0.4e-3) * along + 0.9e-3 * normal;
   const V d = rotated(along, kink);
   std::vector<CrackRecord> r;
   add_line(r, start, d, 15e-3, 1e-3, 0);
@@ -92,7 +99,7 @@ TEST(CrackAnalysis, AntiWingHasANegativeKink) {
 TEST(CrackAnalysis, CoplanarCrackBeyondTheTip) {
   const V along{std::cos(45 * deg), std::sin(45 * deg)};
   std::vector<CrackRecord> r;
-  add_line(r, (flaw45.half_length_m + 0.3e-3) * along, along, 10e-3, 2e-3, 0);
+  add_line(r, (0.5 * flaw45.length_m + 0.3e-3) * along, along, 10e-3, 2e-3, 0);
   const CrackSet set = find_cracks(r, {flaw45}, dp, no_stress);
   ASSERT_EQ(set.cracks.size(), 1u);
   const Crack& c = set.cracks[0];

@@ -90,14 +90,15 @@ TEST(Specimen, LatticeFillsTheSpecimenWithEqualMarginsAndPlatensAtTheSameGap) {
 // flaw's straight part: equal (point symmetry maps one face onto the other).
 TEST(Specimen, FlawFacesSitAtTheSameMeanDistanceFromTheFlawLine) {
   for (const char* name : {"wong_flaw_30", "wong_flaw_45", "wong_flaw_60"}) {
-    const Specimen s = build_specimen(shipped_case(name, {"specimen.particle_spacing_m=0.5e-3"}));
-    const FlawGeometry& f = s.flaws.at(0);
+    const CaseConfig config = shipped_case(name, {"specimen.particle_spacing_m=0.5e-3"});
+    const Specimen s = build_specimen(config);
+    const FlawConfig& f = config.flaws.at(0);
     const double c = std::cos(f.angle_deg * M_PI / 180), sn = std::sin(f.angle_deg * M_PI / 180);
     std::map<long, double> nearest[2];  // per lattice-sized bin along the flaw
     for (int i = 0; i < s.solids; ++i) {
       const double along = s.particles.x(i, 0) * c + s.particles.x(i, 1) * sn;
       const double across = -s.particles.x(i, 0) * sn + s.particles.x(i, 1) * c;
-      if (std::abs(along) > f.half_length_m - 1e-3 || std::abs(across) > 3e-3) continue;
+      if (std::abs(along) > 0.5 * f.length_m - 1e-3 || std::abs(across) > 3e-3) continue;
       const long bin = std::lround(along / s.spacing_m);
       auto& side = nearest[across > 0 ? 0 : 1];
       const auto it = side.find(bin);
@@ -107,7 +108,7 @@ TEST(Specimen, FlawFacesSitAtTheSameMeanDistanceFromTheFlawLine) {
     for (int k = 0; k < 2; ++k) {
       for (const auto& [bin, d] : nearest[k]) mean[k] += d;
       mean[k] /= nearest[k].size();
-      EXPECT_GE(mean[k], f.half_aperture_m) << name;
+      EXPECT_GE(mean[k], 0.5 * f.aperture_m) << name;
     }
     EXPECT_NEAR(mean[0], mean[1], 1e-12) << name;
   }
