@@ -501,6 +501,9 @@ MaterialConfig read_material(const toml::table& table, const CaseContext& contex
   m.dp_integration = reader.choice("dp_integration", m.dp_integration, kDpIntegrations);
   m.softening_modulus_Pa =
       reader.number("softening_modulus_Pa", m.softening_modulus_Pa, Range::non_negative());
+  m.softening_onset_plastic_multiplier =
+      reader.number("softening_onset_plastic_multiplier", m.softening_onset_plastic_multiplier,
+                    Range::closed(0.0, 1.0));
   m.residual_cohesion_Pa =
       reader.number("residual_cohesion_Pa", m.residual_cohesion_Pa, Range::non_negative());
 
@@ -530,7 +533,7 @@ MaterialConfig read_material(const toml::table& table, const CaseContext& contex
   }
   const bool ucs_given = m.ucs_Pa.has_value();
   if (!m.cohesion_Pa && !m.ucs_Pa) m.ucs_Pa = kDefaultUcs_Pa;
-  // Softening follows max(c_res, c_0 - H kappa): c_res above the cohesion in effect, given or
+  // Softening follows max(c_res, c_0 - H (kappa - kappa_0)): c_res above the cohesion in effect, given or
   // derived from the UCS as the solver derives it, would make the material stronger.
   const double cohesion_Pa =
       m.cohesion_Pa ? *m.cohesion_Pa : cohesion_from_ucs(*m.ucs_Pa, m.friction_angle_deg * kPi / 180.0);

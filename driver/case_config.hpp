@@ -68,6 +68,7 @@ struct MaterialConfig {
   std::optional<double> ucs_Pa;
   DpIntegration dp_integration = DpIntegration::implicit;
   double softening_modulus_Pa = 0.0;  // 0 = perfect plasticity
+  double softening_onset_plastic_multiplier = 0.0;  // kappa^p where softening starts
   double residual_cohesion_Pa = 0.0;
 
   // Grady-Kipp keys, likewise always validated.

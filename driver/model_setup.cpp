@@ -20,6 +20,7 @@ MaterialModel make_material(const CaseConfig& config) {
     const double cohesion = m.cohesion_Pa ? *m.cohesion_Pa : cohesion_from_ucs(*m.ucs_Pa, phi);
     model.dp = DruckerPragerParams::plane_strain(phi, cohesion, m.dilatancy_angle_deg * degree);
     model.dp.softening_Pa = m.softening_modulus_Pa;
+    model.dp.softening_onset = m.softening_onset_plastic_multiplier;
     model.dp.residual_cohesion_Pa = m.residual_cohesion_Pa;
     model.dp.integration = m.dp_integration == MaterialConfig::DpIntegration::bui_explicit
                                ? DpIntegration::bui_explicit

@@ -17,15 +17,26 @@ namespace sphfrac {
 
 enum class DpIntegration { implicit_return, bui_explicit };
 
+// kappa^p of a break that never comes (no softening).
+constexpr double kDpNoBreak = 1e300;
+
 struct DruckerPragerParams {
   double alpha_phi = 0.0;        // R24 friction coefficient; must be > 0 (apex at k_c/alpha_phi)
   double kc_per_cohesion = 0.0;  // R24 k_c / c = 3 / sqrt(9 + 12 tan^2 phi)
   double cohesion_Pa = 0.0;      // intact cohesion c_0
   double sin_psi = 0.0;          // R25 dilatancy
-  // Optional linear softening c(kappa^p) = max(c_res, c_0 - H kappa^p); H = 0 is perfect
-  // plasticity (the default). H kc_per_cohesion must stay below G.
+  // Optional linear softening after an onset: c(kappa^p) = c_0 up to kappa_0, then
+  // max(c_res, c_0 - H (kappa^p - kappa_0)); H = 0 is perfect plasticity (the default).
+  // H kc_per_cohesion must stay below G.
   double softening_Pa = 0.0;
+  double softening_onset = 0.0;  // kappa_0 (dimensionless)
   double residual_cohesion_Pa = 0.0;
+
+  // kappa^p at which the cohesion reaches c_res (infinite without softening).
+  KOKKOS_INLINE_FUNCTION double residual_kappa() const {
+    return softening_Pa > 0.0 ? softening_onset + (cohesion_Pa - residual_cohesion_Pa) / softening_Pa
+                              : kDpNoBreak;
+  }
   DpIntegration integration = DpIntegration::implicit_return;
 
   // (R24) plane-strain Mohr-Coulomb match; angles in radians.
@@ -50,17 +61,40 @@ KOKKOS_INLINE_FUNCTION double dp_yield_function(double alpha_phi, double k_c, co
 // coupling degrades cohesion, else 1).
 KOKKOS_INLINE_FUNCTION double dp_yield_strength(const DruckerPragerParams& dp, double kappa,
                                                 double cohesion_scale) {
+  const double softened_by = kappa > dp.softening_onset ? kappa - dp.softening_onset : 0.0;
   const double c = dp.softening_Pa > 0.0
-                       ? max_(dp.residual_cohesion_Pa, dp.cohesion_Pa - dp.softening_Pa * kappa)
+                       ? max_(dp.residual_cohesion_Pa, dp.cohesion_Pa - dp.softening_Pa * softened_by)
                        : dp.cohesion_Pa;
   return cohesion_scale * dp.kc_per_cohesion * c;
 }
 
-// -dk_c/dkappa at kappa (0 once the residual cohesion is reached).
+// -dk_c/dkappa just above kappa (0 before the onset and once c_res is reached).
 KOKKOS_INLINE_FUNCTION double dp_softening_slope(const DruckerPragerParams& dp, double kappa,
                                                  double cohesion_scale) {
-  const bool softening = dp.cohesion_Pa - dp.softening_Pa * kappa > dp.residual_cohesion_Pa;
+  const bool softening = kappa >= dp.softening_onset && kappa < dp.residual_kappa();
   return softening ? cohesion_scale * dp.kc_per_cohesion * dp.softening_Pa : 0.0;
+}
+
+// Delta lambda with F(trial) - stiffness Delta lambda - (k_c(kappa + Delta lambda) - k_c(kappa))
+// = 0: k_c(kappa) is piecewise linear (flat, softening, flat at c_res), so walk its pieces
+// from kappa until the root falls inside one.
+KOKKOS_INLINE_FUNCTION double dp_plastic_increment(const DruckerPragerParams& dp, double stiffness,
+                                                   double f_trial, double kappa,
+                                                   double cohesion_scale) {
+  const double breaks[2] = {dp.softening_onset, dp.residual_kappa()};
+  double dlambda = 0.0;
+  double f = f_trial;  // F after dlambda
+  for (int piece = 0; piece < 3; ++piece) {
+    const double slope = dp_softening_slope(dp, kappa + dlambda, cohesion_scale);
+    const double step = f / (stiffness - slope);
+    const double piece_end = piece < 2 ? breaks[piece] : kDpNoBreak;
+    if (kappa + dlambda >= piece_end) continue;  // kappa already past this break
+    if (kappa + dlambda + step <= piece_end) return dlambda + step;
+    const double to_end = piece_end - (kappa + dlambda);
+    f -= (stiffness - slope) * to_end;
+    dlambda += to_end;
+  }
+  return dlambda;
 }
 
 // The cone's apex: s = 0, I1 = k_c / alpha_phi.
@@ -94,7 +128,7 @@ KOKKOS_INLINE_FUNCTION Sym3 bui_return_mapping(const Sym3& stress, double alpha_
 }
 
 // (R28) plastic corrector for a trial stress: closed-form Delta lambda on the smooth cone
-// (with linear softening of k_c through kappa^p + Delta lambda), apex return when the
+// (with piecewise-linear softening of k_c through kappa^p + Delta lambda), apex return when the
 // deviator would reverse. The apex increment is sqrt(J2_trial)/G, the deviatoric plastic
 // strain actually removed. A trial with F <= 0 is returned untouched.
 KOKKOS_INLINE_FUNCTION PlasticStep dp_implicit_return(const DruckerPragerParams& dp,
@@ -106,10 +140,7 @@ KOKKOS_INLINE_FUNCTION PlasticStep dp_implicit_return(const DruckerPragerParams&
   if (f_trial <= 0.0) return PlasticStep{trial, 0.0};
 
   const double stiffness = m.shear_Pa + 9.0 * m.bulk_Pa * alpha * alpha_psi;
-  double dlambda = f_trial / (stiffness - dp_softening_slope(dp, kappa, cohesion_scale));
-  const double k_residual = cohesion_scale * dp.kc_per_cohesion * dp.residual_cohesion_Pa;
-  if (dp.softening_Pa > 0.0 && dp_yield_strength(dp, kappa + dlambda, cohesion_scale) <= k_residual)
-    dlambda = dp_yield_function(alpha, k_residual, trial) / stiffness;  // softening ends in-step
+  const double dlambda = dp_plastic_increment(dp, stiffness, f_trial, kappa, cohesion_scale);
 
   const Sym3 s_trial = trial.deviator();
   const double sqrt_j2 = sqrt_(0.5 * s_trial.ddot(s_trial));

@@ -90,7 +90,10 @@ TEST(ShippedCases, GypsumIntactIsTheCoupledModelWithoutFlaw) {
   EXPECT_DOUBLE_EQ(config.loading.platen_speed_m_s, 0.25);
   EXPECT_EQ(config.loading.contact, LoadingConfig::Contact::frictionless);
   EXPECT_EQ(config.run.stop_after_peak_fraction, 0.7);
-  EXPECT_EQ(config.run.target_axial_strain, 0.008);
+  EXPECT_EQ(config.run.target_axial_strain, 0.015);
+  EXPECT_DOUBLE_EQ(m.softening_onset_plastic_multiplier, 0.01);
+  EXPECT_DOUBLE_EQ(m.softening_modulus_Pa, 1e9);
+  EXPECT_DOUBLE_EQ(m.residual_cohesion_Pa, 2.15e6);
 }
 
 TEST(ShippedCases, ElasticBlockIsASmallElasticSquare) {

@@ -254,5 +254,40 @@ TYPED_TEST(DruckerPrager, LinearSofteningEndsOnTheSoftenedSurface) {
   EXPECT_NEAR(reference_yield(dp.alpha_phi, k_residual, out[1].stress), 0.0, 1e-8 * k_now);
 }
 
+TYPED_TEST(DruckerPrager, SofteningWaitsForItsOnsetThenEndsOnTheSoftenedSurface) {
+  const auto moduli = ElasticModuli::from_young_poisson(kYoung, kPoisson);
+  auto dp = DruckerPragerParams::plane_strain(30.0 * kDegree, kCohesion, 0.0);
+  dp.softening_Pa = 2e8;
+  dp.softening_onset = 2e-3;
+  dp.residual_cohesion_Pa = 2e6;
+  const double kappa = 1e-3;  // below the onset: k_c is still the intact one
+  const double k_intact = dp.kc_per_cohesion * dp.cohesion_Pa;
+  EXPECT_DOUBLE_EQ(dp_yield_strength(dp, kappa, 1.0), k_intact);
+  Xoshiro256 rng(11);
+  const Sym3 direction = random_unit_deviator(rng, true);
+  const double pressure_term = 3.0 * dp.alpha_phi * 20e6;
+  // Overshoots F by 1 kPa (stays below the onset), 5 MPa (Delta lambda ~ F / G = 2e-3
+  // crosses it) and 300 MPa (crosses the residual cohesion too, at kappa ~ 0.046).
+  std::vector<Sym3> trials;
+  for (const double overshoot : {1e3, 5e6, 3e8})
+    trials.push_back((k_intact + pressure_term + overshoot) * direction + -20e6 * Sym3::identity());
+  const auto out = run_softening_returns<TypeParam>(dp, moduli, trials, kappa);
+
+  // Before the onset the return is the perfectly plastic one: Delta lambda = F / G.
+  EXPECT_NEAR(out[0].plastic_increment, reference_yield(dp.alpha_phi, k_intact, trials[0]) / moduli.shear_Pa,
+              1e-12);
+  EXPECT_LT(kappa + out[0].plastic_increment, dp.softening_onset);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double k_after = dp_yield_strength(dp, kappa + out[i].plastic_increment, 1.0);
+    EXPECT_NEAR(reference_yield(dp.alpha_phi, k_after, out[i].stress), 0.0, 1e-8 * k_intact) << i;
+  }
+  const double k_mid = dp_yield_strength(dp, kappa + out[1].plastic_increment, 1.0);
+  EXPECT_GT(kappa + out[1].plastic_increment, dp.softening_onset);
+  EXPECT_LT(k_mid, k_intact);
+  EXPECT_GT(k_mid, dp.kc_per_cohesion * dp.residual_cohesion_Pa);
+  EXPECT_DOUBLE_EQ(dp_yield_strength(dp, kappa + out[2].plastic_increment, 1.0),
+                   dp.kc_per_cohesion * dp.residual_cohesion_Pa);
+}
+
 }  // namespace
 }  // namespace sphfrac::testing

@@ -5,7 +5,8 @@ three Weibull seeds (a criterion on flaw angles passes if it holds for at least 
 Crack positions and angles come from the solver's per-particle crack records, measured
 on reference (initial) positions (driver/crack_analysis.hpp).
 
-  validate.py --sphfrac BIN --out DIR [--spacing M] [--platen-speed V] [--seeds N] [--reuse] [--assert NAME ...]
+  validate.py --sphfrac BIN --out DIR [--spacing M] [--platen-speed V] [--seeds N] [--betas B ...]
+              [--reuse] [--assert NAME ...]
 
 Writes DIR/validation.json (every criterion: value, expectation, pass/fail per seed).
 Exits non-zero if a criterion named with --assert fails (CI asserts those; the rest are
@@ -21,6 +22,7 @@ import sys
 CASES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases")
 SIGMA_Y = 26.59e6    # DP yield onset, plane-strain uniaxial (physics.md 3.3, phi = 30 deg)
 SIGMA_LIM = 34.49e6  # DP limit
+UCS_EXPERIMENT = 34.5e6  # molded gypsum (physics.md 4.2)
 E_PLANE_STRAIN = 5.96e9 / (1.0 - 0.2 ** 2)
 
 
@@ -47,6 +49,14 @@ def load(outdir):
     with open(os.path.join(outdir, "history.csv")) as f:
         history = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
     return {"summary": summary, "cracks": cracks, "history": history, "dir": outdir}
+
+
+def post_peak_drop(r):
+    """1 - (lowest axial stress after the peak) / peak."""
+    history = r["history"]
+    i_peak = max(range(len(history)), key=lambda i: history[i]["axial_stress_Pa"])
+    peak = history[i_peak]["axial_stress_Pa"]
+    return 1.0 - min(row["axial_stress_Pa"] for row in history[i_peak:]) / peak
 
 
 def tensile_cracks(r):
@@ -100,6 +110,8 @@ def main():
     ap.add_argument("--spacing", type=float, default=2e-3)
     ap.add_argument("--platen-speed", type=float, default=0.5)
     ap.add_argument("--seeds", type=int, default=3, help="Weibull seeds 1..N per flaw angle")
+    ap.add_argument("--betas", type=int, nargs="+", default=[0, 30, 45, 60, 90],
+                    help="flaw angles to run (the controls need 0, 45 and 90)")
     ap.add_argument("--assert", dest="asserted", action="append", default=[])
     ap.add_argument("--reuse", action="store_true", help="load runs already finished in --out")
     args = ap.parse_args()
@@ -107,8 +119,7 @@ def main():
     REUSE = args.reuse
     seeds = tuple(range(1, args.seeds + 1))
     dp = args.spacing
-    base = [f"specimen.particle_spacing_m={dp}", "run.target_axial_strain=0.008",
-            "output.history_every_steps=20"]
+    base = [f"specimen.particle_spacing_m={dp}", "output.history_every_steps=20"]
     checks = []
 
     def check(name, values, passed, expectation, seeds_needed=None):
@@ -130,18 +141,23 @@ def main():
     peak = intact["summary"]["peak_axial_stress_Pa"]
     check("check9_intact_peak_between_yield_and_limit", [peak], [SIGMA_Y <= peak <= SIGMA_LIM],
           "26.6 MPa <= peak <= 34.5 MPa")
+    check("check9_intact_peak_vs_experiment", [peak / UCS_EXPERIMENT],
+          [abs(peak / UCS_EXPERIMENT - 1) <= 0.15], "peak / 34.5 MPa within 1 +- 15%")
+    drop = post_peak_drop(intact)
+    check("check9_intact_fails_with_a_drop", [drop], [drop >= 0.20],
+          "axial stress falls >= 20% below the peak after it (softening, issue 12)")
     slow_peak = intact_slow["summary"]["peak_axial_stress_Pa"]
     check("check9_half_platen_speed_moves_peak_below_5pct", [slow_peak / peak],
           [abs(slow_peak / peak - 1) < 0.05], "|peak(v/2)/peak(v) - 1| < 5%")
 
     # Check 10: wing cracks at 30, 45, 60 deg; controls at 0 and 90 deg.
     runs = {}
-    for beta in (0, 30, 45, 60, 90):
+    for beta in args.betas:
         runs[beta] = [run(args.sphfrac, f"wong_flaw_{beta}", os.path.join(args.out, f"beta{beta}_seed{s}"),
                           base + [f"loading.platen_speed_m_s={speed}", f"material.seed={s}"])
                       for s in seeds]
     reach = tip_reach(dp)
-    for beta in (30, 45, 60):
+    for beta in [b for b in (30, 45, 60) if b in runs]:
         vals_a, pass_a, vals_b, pass_b, vals_c, pass_c, vals_d, pass_d, vals_e, pass_e = ([] for _ in range(10))
         for r in runs[beta]:
             cracks = tensile_cracks(r)
@@ -183,38 +199,48 @@ def main():
               "wing initiation stress < first shear crack stress and < peak", 2)
 
     # Controls.
-    vals, passed = [], []
-    for r in runs[0]:
-        cracks = tensile_cracks(r)
-        first = cracks[0] if cracks else None
-        # Central third of a horizontal 12.7 mm flaw: |x| <= 2.12 mm.
-        x = abs(first["x_m"]) if first else math.inf
-        vals.append(x)
-        passed.append(x <= 12.7e-3 / 6 + dp / 2)
-    check("check10_control_beta0_first_damage_mid_flaw", vals, passed,
-          "first tensile crack within the central third of the flaw faces", 2)
-    vals, passed = [], []
     intact_peak = intact["summary"]["peak_axial_stress_Pa"]
-    for r in runs[90]:
-        peak90 = r["summary"]["peak_axial_stress_Pa"]
-        vals.append(peak90 / intact_peak)
-        passed.append(abs(peak90 / intact_peak - 1) <= 0.10)
-    check("check10_control_beta90_peak_near_intact", vals, passed,
-          "peak(90 deg) within 10% of the intact peak", 2)
-    vals, passed = [], []
-    for r in runs[90]:
-        tip = [c for c in tensile_cracks(r) if c["nearest_flaw_tip_distance_m"] <= reach]
-        vals.append([(c["kink_angle_deg"], c["branch"], c["particles"]) for c in tip])
-        passed.append(all(c["branch"] == "coplanar" for c in tip if c["particles"] >= 3))
-    check("check10_control_beta90_tip_cracks_along_the_flaw", vals, passed,
-          "tensile tip cracks of >= 3 particles, if any, run along the flaw (coplanar: |kink| <= 20 deg); "
-          "values (kink, branch, particles)", 2)
-    p90 = [r["summary"]["peak_axial_stress_Pa"] for r in runs[90]]
-    p45 = [r["summary"]["peak_axial_stress_Pa"] for r in runs[45]]
-    check("check10_control_peak90_above_peak45", [p90, p45], [a > b for a, b in zip(p90, p45)],
-          "sigma_peak(90 deg) > sigma_peak(45 deg)", 2)
+    if 0 in runs:
+        vals, passed = [], []
+        for r in runs[0]:
+            cracks = tensile_cracks(r)
+            first = cracks[0] if cracks else None
+            # Central third of a horizontal 12.7 mm flaw: |x| <= 2.12 mm.
+            x = abs(first["x_m"]) if first else math.inf
+            vals.append(x)
+            passed.append(x <= 12.7e-3 / 6 + dp / 2)
+        check("check10_control_beta0_first_damage_mid_flaw", vals, passed,
+              "first tensile crack within the central third of the flaw faces", 2)
+    if 90 in runs:
+        vals, passed = [], []
+        for r in runs[90]:
+            peak90 = r["summary"]["peak_axial_stress_Pa"]
+            vals.append(peak90 / intact_peak)
+            passed.append(abs(peak90 / intact_peak - 1) <= 0.10)
+        check("check10_control_beta90_peak_near_intact", vals, passed,
+              "peak(90 deg) within 10% of the intact peak", 2)
+        vals, passed = [], []
+        for r in runs[90]:
+            tip = [c for c in tensile_cracks(r) if c["nearest_flaw_tip_distance_m"] <= reach]
+            vals.append([(c["kink_angle_deg"], c["branch"], c["particles"]) for c in tip])
+            passed.append(all(c["branch"] == "coplanar" for c in tip if c["particles"] >= 3))
+        check("check10_control_beta90_tip_cracks_along_the_flaw", vals, passed,
+              "tensile tip cracks of >= 3 particles, if any, run along the flaw (coplanar: |kink| <= 20 deg); "
+              "values (kink, branch, particles)", 2)
+    if 90 in runs and 45 in runs:
+        p90 = [r["summary"]["peak_axial_stress_Pa"] for r in runs[90]]
+        p45 = [r["summary"]["peak_axial_stress_Pa"] for r in runs[45]]
+        check("check10_control_peak90_above_peak45", [p90, p45], [a > b for a, b in zip(p90, p45)],
+              "sigma_peak(90 deg) > sigma_peak(45 deg)", 2)
 
-    result = {"spacing_m": dp, "platen_speed_m_s": speed, "seeds": seeds, "checks": checks}
+    # Flawed strength as the experiments report it: peak / intact peak.
+    strength_ratios = {str(b): [r["summary"]["peak_axial_stress_Pa"] / intact_peak for r in rs]
+                       for b, rs in sorted(runs.items())}
+    run_costs = {os.path.basename(r["dir"]): {k: r["summary"][k] for k in
+                                              ("solid_particles", "steps", "wall_s", "particle_steps_per_s")}
+                 for r in [intact, intact_slow] + [r for rs in runs.values() for r in rs]}
+    result = {"spacing_m": dp, "platen_speed_m_s": speed, "seeds": seeds, "betas": sorted(runs),
+              "checks": checks, "strength_ratios": strength_ratios, "runs": run_costs}
     with open(os.path.join(args.out, "validation.json"), "w") as f:
         json.dump(result, f, indent=1)
     failed = []
