@@ -95,6 +95,93 @@ std::string face_of(const FlawConfig& f, const Vec2& q) {
   return across * normal.x() > 0.0 ? "right" : "left";
 }
 
+// Distance from q to flaw f's slot rectangle (length x aperture, 0 inside): an ellipse or
+// rounded tips lie inside it, closer than the 1.5 dp that "borders" allows for.
+double distance_to_slot(const FlawConfig& f, const Vec2& q) {
+  const Vec2 along = flaw_direction(f), normal(-along.y(), along.x());
+  const Vec2 rel = q - Vec2(f.center_x_m, f.center_y_m);
+  const double out_along = std::max(0.0, std::abs(rel.dot(along)) - 0.5 * f.length_m);
+  const double out_across = std::max(0.0, std::abs(rel.dot(normal)) - 0.5 * f.aperture_m);
+  return std::hypot(out_along, out_across);
+}
+
+// Cracks joined by links, with the flaws each crack borders: union-find to see when a
+// joined set first borders two flaws, and the link graph for the chain of cracks between
+// them.
+class Bridges {
+ public:
+  struct Touch {
+    int flaw;
+    const CrackRecord* record;  // the set's first particle bordering that flaw
+  };
+  void add_crack() {
+    parent_.push_back(static_cast<int>(parent_.size()));
+    touches_.emplace_back();
+    neighbours_.emplace_back();
+    borders_.emplace_back();
+  }
+  int root(int c) {
+    while (parent_[c] != c) c = parent_[c] = parent_[parent_[c]];
+    return c;
+  }
+  void join(int a, int b) {
+    neighbours_[a].push_back(b);
+    neighbours_[b].push_back(a);
+    a = root(a), b = root(b);
+    if (a == b) return;
+    parent_[b] = a;
+    for (const Touch& t : touches_[b]) add_touch(a, t);
+  }
+  void touch(int crack, Touch t) {
+    if (std::find(borders_[crack].begin(), borders_[crack].end(), t.flaw) == borders_[crack].end())
+      borders_[crack].push_back(t.flaw);
+    add_touch(root(crack), t);
+  }
+  const std::vector<Touch>& touches(int crack) { return touches_[root(crack)]; }
+  // Fewest linked cracks from one bordering flaw `from` to one bordering flaw `to`
+  // (breadth-first over the links so far), ascending.
+  std::vector<int> chain(int from, int to) const {
+    std::vector<int> previous(parent_.size(), -2), queue;
+    for (size_t c = 0; c < borders_.size(); ++c)
+      if (borders(static_cast<int>(c), from)) {
+        previous[c] = -1;
+        queue.push_back(static_cast<int>(c));
+      }
+    for (size_t head = 0; head < queue.size(); ++head) {
+      const int c = queue[head];
+      if (borders(c, to)) {
+        std::vector<int> out;
+        for (int k = c; k >= 0; k = previous[k]) out.push_back(k);
+        std::sort(out.begin(), out.end());
+        return out;
+      }
+      for (int n : neighbours_[c])
+        if (previous[n] == -2) {
+          previous[n] = c;
+          queue.push_back(n);
+        }
+    }
+    return {};
+  }
+
+ private:
+  bool borders(int crack, int flaw) const {
+    return std::find(borders_[crack].begin(), borders_[crack].end(), flaw) != borders_[crack].end();
+  }
+  void add_touch(int root, Touch t) {
+    for (Touch& old : touches_[root])
+      if (old.flaw == t.flaw) {
+        if (t.record->time_s < old.record->time_s) old = t;
+        return;
+      }
+    touches_[root].push_back(t);
+  }
+  std::vector<int> parent_;
+  std::vector<std::vector<Touch>> touches_;
+  std::vector<std::vector<int>> neighbours_;
+  std::vector<std::vector<int>> borders_;
+};
+
 // Spatial hash of reference positions for the link search.
 class Grid {
  public:
@@ -169,6 +256,16 @@ CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawCon
   std::vector<int> crack_of(records.size(), -1);
   std::vector<std::vector<const CrackRecord*>> members;
   std::map<std::pair<int, int>, CrackLink> links;
+  const double zone = tip_zone_radius(spacing_m);
+  Bridges bridges;
+  std::map<std::pair<int, int>, Coalescence> coalescences;
+  // Where a bridge meets a flaw: the tip whose zone holds the bordering particle, or a face.
+  const auto meets = [&](const Bridges::Touch& t, int& tip, std::string& face) {
+    tip = -1;
+    for (int end = 0; end < 2; ++end)
+      if ((reference(*t.record) - tip_of(flaws[t.flaw], end).point).norm() <= zone) tip = 2 * t.flaw + end;
+    face = face_of(flaws[t.flaw], reference(*t.record));
+  };
   for (size_t k = 0; k < records.size(); ++k) {
     const CrackRecord& r = records[k];
     const Vec2 q = reference(r);
@@ -181,7 +278,10 @@ CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawCon
       if (records[j].kind == r.kind && (own < 0 || j < own)) own = j;
     });
     int crack = own >= 0 ? crack_of[own] : static_cast<int>(members.size());
-    if (own < 0) members.emplace_back();
+    if (own < 0) {
+      members.emplace_back();
+      bridges.add_crack();
+    }
     crack_of[k] = crack;
     members[crack].push_back(&r);
     for (int other : touched)
@@ -189,11 +289,29 @@ CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawCon
         const auto key = std::minmax(other, crack);
         if (!links.count(key))
           links[key] = {key.first, key.second, r.time_s, axial_stress_at_time(r.time_s), r.x_ref_m, r.y_ref_m};
+        bridges.join(other, crack);
+      }
+    for (size_t f = 0; f < flaws.size(); ++f)
+      if (distance_to_slot(flaws[f], q) <= link) bridges.touch(crack, {static_cast<int>(f), &r});
+    const auto& touches = bridges.touches(crack);
+    for (size_t i = 0; i < touches.size(); ++i)
+      for (size_t j = i + 1; j < touches.size(); ++j) {
+        const auto [a, b] = std::minmax(touches[i], touches[j], [](const auto& x, const auto& y) { return x.flaw < y.flaw; });
+        const auto key = std::make_pair(a.flaw, b.flaw);
+        if (coalescences.count(key)) continue;
+        Coalescence c;
+        c.flaw_a = a.flaw, c.flaw_b = b.flaw;
+        c.time_s = r.time_s;
+        c.axial_stress_Pa = axial_stress_at_time(r.time_s);
+        c.x_ref_m = r.x_ref_m, c.y_ref_m = r.y_ref_m;
+        meets(a, c.tip_a, c.face_a);
+        meets(b, c.tip_b, c.face_b);
+        c.cracks = bridges.chain(a.flaw, b.flaw);
+        coalescences[key] = c;
       }
     grid.insert(q, static_cast<int>(k));
   }
 
-  const double zone = tip_zone_radius(spacing_m);
   CrackSet out;
   for (const auto& m : members) {
     Crack c;
@@ -226,6 +344,15 @@ CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawCon
   }
   for (const auto& [key, l] : links) out.links.push_back(l);
   std::sort(out.links.begin(), out.links.end(), [](const CrackLink& a, const CrackLink& b) { return a.time_s < b.time_s; });
+  for (auto& [key, c] : coalescences) {
+    const std::string& first_type = out.cracks[c.cracks.front()].type;
+    const bool one_type = std::all_of(c.cracks.begin(), c.cracks.end(),
+                                      [&](int k) { return out.cracks[k].type == first_type; });
+    c.mechanism = one_type && first_type != "mixed" ? first_type : "mixed";
+    out.coalescences.push_back(c);
+  }
+  std::sort(out.coalescences.begin(), out.coalescences.end(),
+            [](const Coalescence& a, const Coalescence& b) { return a.time_s < b.time_s; });
   return out;
 }
 
@@ -277,6 +404,21 @@ std::string crack_json(const Crack& c) {
                       {"length_m", json_number(c.length_m)}});
 }
 
+std::string coalescence_json(const Coalescence& c) {
+  const auto tip = [](int t) { return t < 0 ? std::string("null") : std::to_string(t); };
+  std::string ids;
+  for (int k : c.cracks) ids += (ids.empty() ? "" : ", ") + std::to_string(k);
+  return json_object({{"flaws", "[" + std::to_string(c.flaw_a) + ", " + std::to_string(c.flaw_b) + "]"},
+                      {"time_s", json_number(c.time_s)},
+                      {"axial_stress_Pa", json_number(c.axial_stress_Pa)},
+                      {"x_m", json_number(c.x_ref_m)},
+                      {"y_m", json_number(c.y_ref_m)},
+                      {"tips", "[" + tip(c.tip_a) + ", " + tip(c.tip_b) + "]"},
+                      {"faces", "[" + json_string(c.face_a) + ", " + json_string(c.face_b) + "]"},
+                      {"mechanism", json_string(c.mechanism)},
+                      {"cracks", "[" + ids + "]"}});
+}
+
 std::string cracks_json(const CrackSet& cracks) {
   std::ostringstream out;
   out << "{\"cracks\": [";
@@ -291,6 +433,9 @@ std::string cracks_json(const CrackSet& cracks) {
                         {"x_m", json_number(l.x_ref_m)},
                         {"y_m", json_number(l.y_ref_m)}});
   }
+  out << "\n],\n\"coalescences\": [";
+  for (size_t k = 0; k < cracks.coalescences.size(); ++k)
+    out << (k ? ",\n  " : "\n  ") << coalescence_json(cracks.coalescences[k]);
   out << "\n]}\n";
   return out.str();
 }

@@ -70,9 +70,26 @@ struct CrackLink {
   double x_ref_m = 0.0, y_ref_m = 0.0;  // the linking particle
 };
 
+// Two flaws bridged by cracked particles (physics.md check 13): the first moment a set of
+// cracks joined by links borders both flaws (a crack particle within 1.5 dp of a flaw's
+// slot rectangle, on reference positions, borders it).
+struct Coalescence {
+  int flaw_a = 0, flaw_b = 0;  // a < b
+  double time_s = 0.0;
+  double axial_stress_Pa = 0.0;
+  double x_ref_m = 0.0, y_ref_m = 0.0;  // the particle that completed the bridge
+  // Where the bridge meets each flaw: the tip (2 * flaw + t) whose tip zone holds the first
+  // bordering particle, or -1 on a face; and that face ("upper", "lower", ..., "tip").
+  int tip_a = -1, tip_b = -1;
+  std::string face_a, face_b;
+  std::vector<int> cracks;  // the fewest linked cracks from one flaw to the other, ascending
+  std::string mechanism;    // of those cracks: "tensile", "shear" (all of one type) or "mixed"
+};
+
 struct CrackSet {
   std::vector<Crack> cracks;  // by initiation time
   std::vector<CrackLink> links;
+  std::vector<Coalescence> coalescences;  // by time, one per bridged flaw pair
 };
 
 // Tip zone radius: a crack starting within it of a tip is a tip crack.
@@ -84,8 +101,10 @@ CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawCon
 // The crack records of the solid particles that have one.
 std::vector<CrackRecord> crack_records(const Particles<Kokkos::HostSpace, 2>& p);
 
-// cracks.json: {"cracks": [...], "links": [...]}; crack_json is one crack's object.
+// cracks.json: {"cracks": [...], "links": [...], "coalescences": [...]}; crack_json and
+// coalescence_json are one entry's object.
 std::string crack_json(const Crack& c);
+std::string coalescence_json(const Coalescence& c);
 std::string cracks_json(const CrackSet& cracks);
 
 }  // namespace sphfrac

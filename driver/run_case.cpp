@@ -282,6 +282,8 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
                               {"shear", std::to_string(shear)},
                               {"mixed", std::to_string(mixed)},
                               {"links", std::to_string(cracks.links.size())}})},
+      {"first_coalescence",
+       cracks.coalescences.empty() ? "null" : coalescence_json(cracks.coalescences.front())},
   });
   write_text_atomically(folder + "/summary.json", summary + "\n");
   std::cout << "sphfrac: " << stop_reason << " after " << steps << " steps, " << wall_s

@@ -47,7 +47,9 @@ std::string read_text(const std::string& path) {
 
 const std::vector<std::string> kShippedCases = {"gypsum_intact", "wong_flaw_0",  "wong_flaw_30",
                                                 "wong_flaw_45",  "wong_flaw_60", "wong_flaw_75",
-                                                "wong_flaw_90",  "elastic_block"};
+                                                "wong_flaw_90",  "wong_two_flaw_2a_30_30",
+                                                "wong_two_flaw_2a_30_0", "wong_two_flaw_2a_30_90",
+                                                "elastic_block"};
 
 TEST(ShippedCases, EveryCaseParsesAndIsNamedAfterItsFile) {
   for (const std::string& name : kShippedCases) {

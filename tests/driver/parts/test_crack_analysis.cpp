@@ -67,6 +67,7 @@ TEST(CrackAnalysis, StraightWingsAtAKnownKink) {
     const CrackSet set = find_cracks(wings(kink), {flaw45}, dp, no_stress);
     ASSERT_EQ(set.cracks.size(), 2u) << kink;
     EXPECT_TRUE(set.links.empty());
+    EXPECT_TRUE(set.coalescences.empty());
     for (const Crack& c : set.cracks) {
       EXPECT_EQ(c.type, "tensile");
       EXPECT_NEAR(c.kink_angle_deg, kink, 3.0);
@@ -129,6 +130,64 @@ TEST(CrackAnalysis, TwoCracksThatTouchStayTwoAndLink) {
   // Without flaws there is no tip: no kink.
   EXPECT_EQ(set.cracks[0].nearest_tip, -1);
   EXPECT_TRUE(std::isnan(set.cracks[0].kink_angle_deg));
+}
+
+// Two 30-degree flaws whose inner tips lie one above the other (a wing-to-wing geometry,
+// ligament 6.35 mm, bridging angle 90 degrees): flaw 0's tip 1 at (0, -L/2), flaw 1's
+// tip 0 at (0, +L/2).
+std::vector<FlawConfig> stacked_flaws() {
+  const double ligament = 6.35e-3;
+  const V along{std::cos(30 * deg), std::sin(30 * deg)};
+  std::vector<FlawConfig> flaws(2, flaw45);
+  for (int f = 0; f < 2; ++f) {
+    const double sign = f == 0 ? -1.0 : 1.0;
+    const V centre = V{0.0, sign * 0.5 * ligament} + (sign * 0.5 * flaw45.length_m) * along;
+    flaws[f].angle_deg = 30.0;
+    flaws[f].center_x_m = centre.x;
+    flaws[f].center_y_m = centre.y;
+  }
+  return flaws;
+}
+
+// One tensile crack runs straight up from flaw 0's inner tip to flaw 1's: one coalescence,
+// tensile, tip to tip, when the crack first borders flaw 1.
+TEST(CrackAnalysis, OneCrackBridgingTwoFlawsIsATensileCoalescence) {
+  std::vector<CrackRecord> r;
+  add_line(r, {0.0, -3.175e-3 + 0.9e-3}, {0.0, 1.0}, 6.35e-3 - 1.8e-3, 1e-3, 0);
+  const CrackSet set = find_cracks(r, stacked_flaws(), dp, [](double t) { return 1e9 * t; });
+  ASSERT_EQ(set.cracks.size(), 1u);
+  ASSERT_EQ(set.coalescences.size(), 1u);
+  const Coalescence& c = set.coalescences[0];
+  EXPECT_EQ(c.flaw_a, 0);
+  EXPECT_EQ(c.flaw_b, 1);
+  EXPECT_EQ(c.tip_a, 1);  // flaw 0, its tip at +half length
+  EXPECT_EQ(c.tip_b, 2);  // flaw 1, its tip at -half length
+  EXPECT_EQ(c.mechanism, "tensile");
+  EXPECT_EQ(c.cracks, std::vector<int>{0});
+  // The bridge closes at the first particle within 1.5 dp of flaw 1's slot, below its tip.
+  EXPECT_GT(c.y_ref_m, 3.175e-3 - 1.5 * dp - 0.9 * dp);
+  EXPECT_LT(c.y_ref_m, 3.175e-3);
+  EXPECT_NEAR(c.axial_stress_Pa, 1e9 * c.time_s, 1e-6);
+}
+
+// A tensile crack from flaw 0 and a shear crack from flaw 1 meet half way: the flaws
+// coalesce when the two cracks link, by a mixed mechanism; a third crack elsewhere is not
+// part of it.
+TEST(CrackAnalysis, TwoCracksThatLinkBridgeTheFlawsAtTheLinkTime) {
+  std::vector<CrackRecord> r;
+  add_line(r, {0.0, -3.175e-3 + 0.9e-3}, {0.0, 1.0}, 2.3e-3, 1e-3, 0);
+  add_line(r, {0.0, 3.175e-3 - 0.9e-3}, {0.0, -1.0}, 2.0e-3, 1.5e-3, 100, CrackKind::shear);
+  add_line(r, {20e-3, 20e-3}, {1.0, 0.0}, 3e-3, 0.5e-3, 200);
+  const CrackSet set = find_cracks(r, stacked_flaws(), dp, no_stress);
+  ASSERT_EQ(set.cracks.size(), 3u);
+  ASSERT_EQ(set.links.size(), 1u);
+  ASSERT_EQ(set.coalescences.size(), 1u);
+  const Coalescence& c = set.coalescences[0];
+  EXPECT_DOUBLE_EQ(c.time_s, set.links[0].time_s);
+  EXPECT_EQ(c.mechanism, "mixed");
+  EXPECT_EQ(c.tip_a, 1);
+  EXPECT_EQ(c.tip_b, 2);
+  EXPECT_EQ(c.cracks, (std::vector<int>{1, 2}));  // by initiation: the far crack is crack 0
 }
 
 // Shear-first and tensile-first particles make separate cracks; a shear crack whose
