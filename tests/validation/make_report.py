@@ -1,10 +1,16 @@
 #!/usr/bin/env python3
-"""Regenerates tests/validation/REPORT.md and the pictures it refers to.
+"""Regenerates tests/validation/REPORT.md and the pictures it refers to, over the particle
+spacings of the convergence study (physics check 14).
 
-  make_report.py --sphfrac BIN WORK_DIR    runs validate.py twice (the CI resolution, 2 mm,
-                                           three seeds; and 1 mm, one seed) into WORK_DIR
-  make_report.py WORK_DIR                  reuses WORK_DIR/coarse and WORK_DIR/fine"""
+  make_report.py WORK_DIR                                 reuses WORK_DIR/dp_<level>
+  make_report.py --sphfrac BIN WORK_DIR [--levels L ...]  first runs validate.py --reuse for
+                                                          each level (default: 2mm 1mm)
+
+Levels: 2mm (three seeds, every flaw angle), 1mm (seed 1), 0.5mm (seed 1, beta 30 45 60),
+0.25mm (seed 1, beta 45); the two finest are production runs of hours. A level without its
+validation.json is reported as not run."""
 import argparse
+import glob
 import json
 import os
 import shutil
@@ -13,9 +19,21 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+import convergence  # noqa: E402
 import validate  # noqa: E402  (the criteria, so the report judges them the same way)
+
 ROOT = os.path.join(HERE, "..", "..")
 PLOT = os.path.join(ROOT, "driver", "plot_results.py")
+FIGURES = os.path.join(HERE, "figures")
+BIN = "build/openmp/bin/sphfrac"
+LEVELS = {  # name: (spacing as validate.py gets it, its other arguments)
+    "2mm": ("2e-3", ["--seeds", "3"]),
+    "1mm": ("1e-3", ["--seeds", "1"]),
+    "0.5mm": ("5e-4", ["--seeds", "1", "--betas", "30", "45", "60"]),
+    "0.25mm": ("2.5e-4", ["--seeds", "1", "--betas", "45"]),
+}
+CI_LEVELS = ["2mm", "1mm"]
+KNOWN_KEYS = {"spacing_m", "platen_speed_m_s", "seeds", "betas", "checks", "strength_ratios", "runs"}
 OBSERVED = {
     0: "tensile cracks from the middle of the flaw faces, growing vertically; shear/tensile cracks near the tips later",
     30: "tensile wing cracks at/near both tips; coplanar/oblique shear cracks from the tips later",
@@ -23,6 +41,49 @@ OBSERVED = {
     60: "wing cracks at the tips; shear cracks more prominent",
     90: "little or no tip cracking; failure like the intact specimen",
 }
+
+
+def beta_of(folder):
+    """45 from a run folder named beta45_seed1."""
+    return int(folder[len("beta"):].split("_")[0])
+
+
+class Level:
+    """One spacing: its validation.json (None if validate.py has not finished there) and every
+    run folder in it that has finished (summary.json written), loaded by validate.load."""
+
+    def __init__(self, work_dir, name):
+        self.spacing = float(LEVELS[name][0])
+        self.label = f"{self.spacing * 1e3:g} mm"
+        folder = os.path.join(work_dir, f"dp_{name}")
+        self.val = None
+        if os.path.exists(os.path.join(folder, "validation.json")):
+            with open(os.path.join(folder, "validation.json")) as f:
+                self.val = json.load(f)
+        self.runs = {os.path.basename(os.path.dirname(p)): validate.load(os.path.dirname(p))
+                     for p in sorted(glob.glob(os.path.join(folder, "*", "summary.json")))}
+        self.checks = {c["name"]: c for c in self.val["checks"]} if self.val else {}
+
+    @property
+    def betas(self):
+        if self.val and "betas" in self.val:
+            return self.val["betas"]
+        return sorted({beta_of(n) for n in self.runs if n.startswith("beta")})
+
+    def failing(self):
+        return [n for n, c in self.checks.items() if not c["pass"]]
+
+    def status(self):
+        if not self.val:
+            return "**not run** (no validation.json)"
+        if abs(self.val["spacing_m"] / self.spacing - 1) > 1e-9:
+            return f"**validation.json is for {self.val['spacing_m'] * 1e3:g} mm**"
+        return "validated"
+
+
+def validate_args(name, out, binary):
+    spacing, extra = LEVELS[name]
+    return ["--sphfrac", binary, "--out", os.path.join(out, f"dp_{name}"), "--spacing", spacing] + extra + ["--reuse"]
 
 
 def fmt_mm(v):
@@ -33,129 +94,292 @@ def fmt_deg(v):
     return "–" if v is None else f"{v:.0f}"
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("work_dir")
-    ap.add_argument("--sphfrac")
-    args = ap.parse_args()
-    args.validation_dir = os.path.join(args.work_dir, "coarse")
-    args.fine = os.path.join(args.work_dir, "fine")
-    if args.sphfrac:
-        validate_cmd = [sys.executable, os.path.join(HERE, "validate.py"), "--sphfrac", args.sphfrac]
-        subprocess.run(validate_cmd + ["--out", args.validation_dir], check=True)
-        subprocess.run(validate_cmd + ["--out", args.fine, "--spacing", "1e-3", "--seeds", "1"], check=True)
-    with open(os.path.join(args.validation_dir, "validation.json")) as f:
-        val = json.load(f)
-    figures = os.path.join(HERE, "figures")
-    os.makedirs(figures, exist_ok=True)
+def fmt_mpa(v):
+    return "–" if v is None else f"{v / 1e6:.1f}"
 
-    lines = ["# Validation report: single-flaw gypsum specimens (physics.md §5, checks 2, 9, 10, 11)", "",
-             "Regenerate with `tests/validation/make_report.py --sphfrac build/openmp/bin/sphfrac OUT` "
-             "(the `validation` ctest label runs the coarse half and asserts the criteria that pass).", "",
-             f"Resolution: particle spacing {val['spacing_m'] * 1e3:.1f} mm, platen speed "
-             f"{val['platen_speed_m_s']} m/s per platen, Weibull seeds {val['seeds']}; DP φ = 30°, UCS-calibrated "
-             "cohesion 10.77 MPa, ψ = 0, Grady–Kipp m = 9, σ_t = 3.2 MPa, spectral-split coupling.", "",
-             "## Criteria", "", "| check | expectation | values per seed | result |", "|---|---|---|---|"]
-    for c in val["checks"]:
-        lines.append(f"| `{c['name']}` | {c['expectation']} | `{json.dumps(c['values'])}` | "
-                     f"{'pass' if c['pass'] else '**FAIL**'} |")
-    lines += ["", "## Tip cracks per flaw angle, seed and tip", "",
-              "Measured on the particles' reference (initial) positions from the per-particle crack records: "
-              "initiation = the crack's earliest particle; kink = the line through its particles cracked while "
-              "the crack is inside the tip zone max(3 mm, 3 Δp), signed positive toward σ₁, from the flaw "
-              "plane's extension beyond the tip. Revised check 10c range: [(90° − β) − 25°, 90°].", ""]
-    for label, folder, seeds in (("coarse", args.validation_dir, val["seeds"]),
-                                 ("fine", args.fine, [1])):
-        if not os.path.exists(os.path.join(folder, "validation.json")):
+
+def case_label(case):
+    return case if case == "intact" else f"β = {case[4:]}°"
+
+
+def table(header, rows):
+    return ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)] + \
+        ["| " + " | ".join(str(v) for v in row) + " |" for row in rows]
+
+
+def header_section(levels):
+    tests = "tests/validation/make_report.py"
+    production = [" ".join(["tests/validation/validate.py"] + validate_args(n, "OUT", BIN))
+                  for n in LEVELS if n not in CI_LEVELS]
+    return ["# Validation report: single-flaw gypsum specimens (physics.md §5, checks 2, 9, 10, 11, 14)", "",
+            "Regenerate with:", "", "```",
+            "# the CI levels, 2 mm and 1 mm (minutes), then the report:",
+            f"{tests} --sphfrac {BIN} OUT",
+            "# the production levels (hours each; --reuse keeps every finished run):"] + production + [
+            "# the report from whatever OUT/dp_* holds (or run every level first with --levels):",
+            f"{tests} OUT",
+            f"{tests} --sphfrac {BIN} OUT --levels {' '.join(LEVELS)}",
+            "```", "",
+            "The `validation` ctest label runs the 2 mm level and asserts the criteria that pass.", "",
+            "Model: DP φ = 30°, UCS-calibrated cohesion c₀ = 10.77 MPa, ψ = 0, cohesion softening "
+            "(c = c₀ up to κᵖ = 0.01, then −1 GPa per unit κᵖ down to 0.2 c₀), Grady–Kipp m = 9, "
+            "σ_t = 3.2 MPa, spectral-split coupling.", "", "## Levels", ""] + table(
+        ["spacing", "status", "platen speed m/s", "seeds", "β run", "finished run folders"],
+        [[lv.label, lv.status(),
+          lv.val["platen_speed_m_s"] if lv.val else "–", lv.val["seeds"] if lv.val else "–",
+          ", ".join(f"{b}°" for b in lv.betas) or "–", ", ".join(lv.runs) or "none"] for lv in levels]) + [""]
+
+
+def criteria_section(level):
+    lines = ["## Criteria (2 mm)", ""]
+    if not level.val:
+        return lines + ["The 2 mm level was not run.", ""]
+    return lines + table(["check", "expectation", "values per seed", "result"],
+                         [[f"`{c['name']}`", c["expectation"], f"`{json.dumps(c['values'])}`",
+                           "pass" if c["pass"] else "**FAIL**"] for c in level.val["checks"]]) + [""]
+
+
+def tip_row(beta, seed, tip, name, crack):
+    if crack is None:
+        return [f"{beta}°", seed, name] + ["–"] * 10 + ["no crack"]
+    low, high = validate.kink_range(beta)
+    return [f"{beta}°", seed, name, fmt_mpa(crack["axial_stress_Pa"]),
+            f"({1e3 * crack['x_m']:.2f}, {1e3 * crack['y_m']:.2f})", fmt_mm(crack["nearest_flaw_tip_distance_m"]),
+            fmt_deg(crack["kink_angle_deg"]), crack["face"] or "–", crack["branch"] or "–", crack["kink_particles"],
+            fmt_deg(crack["angle_overall_from_vertical_deg"]), fmt_mm(crack["length_m"]), f"[{low}, {high}]",
+            "pass" if validate.kink_passes(tip, crack, beta) else "**fail**"]
+
+
+def tip_crack_section(levels):
+    lines = ["## Tip cracks per flaw angle, seed and tip", "",
+             "Measured on the particles' reference (initial) positions from the per-particle crack records: "
+             "initiation = the crack's earliest particle; kink = the line through its particles cracked while "
+             "the crack is inside the tip zone max(3 mm, 3 Δp), signed positive toward σ₁, from the flaw "
+             "plane's extension beyond the tip. Revised check 10c range: [(90° − β) − 25°, 90°].", ""]
+    header = ["β", "seed", "tip", "stress at initiation MPa", "at (x, y) mm", "tip distance mm", "kink °", "face",
+              "branch", "particles fitted", "overall from vertical °", "length mm", "10c range °", "10c"]
+    for level in levels:
+        if not level.val:
+            lines += [f"Spacing {level.label}: not run.", ""]
             continue
-        with open(os.path.join(folder, "validation.json")) as f:
-            spacing = json.load(f)["spacing_m"]
-        lines += [f"Spacing {spacing * 1e3:g} mm:", "",
-                  "| β | seed | tip | stress at initiation MPa | at (x, y) mm | tip distance mm | kink ° | face | "
-                  "branch | particles fitted | overall from vertical ° | length mm | 10c range ° | 10c |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-        for beta in (30, 45, 60):
-            for seed in seeds:
-                with open(os.path.join(folder, f"beta{beta}_seed{seed}", "cracks.json")) as f:
-                    cracks = json.load(f)["cracks"]
-                tips = validate.first_tip_cracks({"cracks": cracks}, validate.tip_reach(spacing))
-                for tip in (1, 0):
-                    c = tips.get(tip)
-                    name = "upper" if tip == 1 else "lower"
-                    if c is None:
-                        lines.append(f"| {beta}° | {seed} | {name} | – | – | – | – | – | – | – | – | – | – | no crack |")
-                        continue
-                    k = c["kink_angle_deg"]
-                    low, high = validate.kink_range(beta)
-                    ok = validate.kink_passes(tip, c, beta)
-                    lines.append(
-                        f"| {beta}° | {seed} | {name} | {c['axial_stress_Pa'] / 1e6:.1f} | "
-                        f"({1e3 * c['x_m']:.2f}, {1e3 * c['y_m']:.2f}) | {fmt_mm(c['nearest_flaw_tip_distance_m'])} | "
-                        f"{fmt_deg(k)} | {c['face']} | {c['branch']} | {c['kink_particles']} | "
-                        f"{fmt_deg(c['angle_overall_from_vertical_deg'])} | {fmt_mm(c['length_m'])} | "
-                        f"[{low}, {high}] | {'pass' if ok else '**fail**'} |")
-        lines.append("")
-    lines += ["## Per flaw angle (seed 1)", "",
-              "| β | first crack | at (x, y) mm | tip distance mm | kink ° | branch | from vertical ° | "
-              "axial stress at initiation MPa | peak MPa | experiment (physics.md §4.4) |",
-              "|---|---|---|---|---|---|---|---|---|---|"]
-    for beta in (0, 30, 45, 60, 90):
-        d = os.path.join(args.validation_dir, f"beta{beta}_seed1")
-        with open(os.path.join(d, "summary.json")) as f:
-            s = json.load(f)
-        c = s["first_tensile_crack"]
-        kind = "tensile" if c else "none"
-        if c is None and s["first_shear_crack"]:
-            c, kind = s["first_shear_crack"], s["first_shear_crack"]["type"]
-        where = f"({1e3 * c['x_m']:.1f}, {1e3 * c['y_m']:.1f})" if c else "–"
-        stress = f"{c['axial_stress_Pa'] / 1e6:.1f}" if c else "–"
-        lines.append(f"| {beta}° | {kind} | {where} | {fmt_mm(c and c['nearest_flaw_tip_distance_m'])} | "
-                     f"{fmt_deg(c and c['kink_angle_deg'])} | {(c and c['branch']) or '–'} | "
-                     f"{fmt_deg(c and c['angle_from_vertical_deg'])} | {stress} | "
-                     f"{s['peak_axial_stress_Pa'] / 1e6:.1f} | {OBSERVED[beta]} |")
-        subprocess.run(["/usr/bin/python3", PLOT, d], check=True, stdout=subprocess.DEVNULL)
-        for pic in ("damage_final.png", "crack_type.png", "crack_time.png", "stress_strain.png"):
-            shutil.copy(os.path.join(d, pic), os.path.join(figures, f"beta{beta}_{pic}"))
-    lines += ["", "Pictures (seed 1, 2 mm): crack type on reference positions "
-              "(red tensile, blue shear, purple shear then tensile): " + ", ".join(
-                  f"[β = {b}°](figures/beta{b}_crack_type.png)" for b in (0, 30, 45, 60, 90)) +
-              "; damage at the end of the run (current positions): " + ", ".join(
-                  f"[β = {b}°](figures/beta{b}_damage_final.png)" for b in (0, 30, 45, 60, 90)) +
-              "; crack-time maps and stress–strain curves beside them in `figures/`.", ""]
+        rows, reach = [], validate.tip_reach(level.val["spacing_m"])
+        for beta in [b for b in (30, 45, 60) if b in level.betas]:
+            for seed in level.val["seeds"]:
+                run = level.runs.get(f"beta{beta}_seed{seed}")
+                tips = validate.first_tip_cracks(run, reach) if run else {}
+                rows += [tip_row(beta, seed, tip, name, tips.get(tip)) for tip, name in convergence.TIPS]
+        lines += [f"Spacing {level.label}:", ""] + table(header, rows) + [""]
+    return lines
+
+
+def first_crack_row(beta, summary):
+    c, kind = summary["first_tensile_crack"], "tensile"
+    if c is None:
+        c = summary["first_shear_crack"]
+        kind = c["type"] if c else "none"
+    return [f"{beta}°", kind, f"({1e3 * c['x_m']:.1f}, {1e3 * c['y_m']:.1f})" if c else "–",
+            fmt_mm(c and c["nearest_flaw_tip_distance_m"]), fmt_deg(c and c["kink_angle_deg"]),
+            (c and c["branch"]) or "–", fmt_deg(c and c["angle_from_vertical_deg"]),
+            fmt_mpa(c and c["axial_stress_Pa"]), fmt_mpa(summary["peak_axial_stress_Pa"]), OBSERVED.get(beta, "–")]
+
+
+def plot_run(run, prefix):
+    """driver/plot_results.py's pictures of one run, copied into figures/ as prefix_<picture>."""
+    subprocess.run(["/usr/bin/python3", PLOT, run["dir"]], check=True, stdout=subprocess.DEVNULL)
+    for pic in ("damage_final.png", "crack_type.png", "crack_time.png", "stress_strain.png"):
+        shutil.copy(os.path.join(run["dir"], pic), os.path.join(FIGURES, f"{prefix}_{pic}"))
+
+
+def per_angle_section(level):
+    lines = ["## Per flaw angle (seed 1, 2 mm)", ""]
+    betas = [b for b in level.betas if f"beta{b}_seed1" in level.runs]
+    if not level.val or not betas:
+        return lines + ["No flawed run at 2 mm." if level.val else "The 2 mm level was not run.", ""]
+    for beta in betas:
+        plot_run(level.runs[f"beta{beta}_seed1"], f"beta{beta}")
+    links = {pic: ", ".join(f"[β = {b}°](figures/beta{b}_{pic}.png)" for b in betas)
+             for pic in ("crack_type", "damage_final")}
+    return lines + table(["β", "first crack", "at (x, y) mm", "tip distance mm", "kink °", "branch",
+                          "from vertical °", "axial stress at initiation MPa", "peak MPa",
+                          "experiment (physics.md §4.4)"],
+                         [first_crack_row(b, level.runs[f"beta{b}_seed1"]["summary"]) for b in betas]) + [
+        "", "Pictures (seed 1, 2 mm): crack type on reference positions (red tensile, blue shear, purple shear "
+        f"then tensile): {links['crack_type']}; damage at the end of the run (current positions): "
+        f"{links['damage_final']}; crack-time maps and stress–strain curves beside them in `figures/`.", ""]
+
+
+def strength_section(levels):
+    validated = [lv for lv in levels if lv.val]
+    betas = sorted({int(b) for lv in validated for b in lv.val.get("strength_ratios", {})})
+
+    def ratio(level, beta):
+        values = level.val.get("strength_ratios", {}).get(str(beta)) if level.val else None
+        return f"{sum(values) / len(values):.3f}" if values else "–"
+
+    def intact_peak(level):
+        intact = level.runs.get("intact") if level.val else None
+        return fmt_mpa(intact and intact["summary"]["peak_axial_stress_Pa"])
+
+    rows = [["intact peak MPa"] + [intact_peak(lv) for lv in levels]]
+    rows += [[f"β = {b}°: peak / intact peak"] + [ratio(lv, b) for lv in levels] for b in betas]
+    return ["## Strength ratios", "",
+            "Peak axial stress of the flawed specimen over the intact peak at the same spacing, mean over the "
+            "level's seeds (validation.json's `strength_ratios`); – where not run.", ""] + table(
+        [""] + [lv.label + ("" if lv.val else " (not run)") for lv in levels], rows) + [""]
+
+
+def hole_stress_section():
     hole = os.path.join(ROOT, "tests", "verification", "results", "hole_stress.md")
-    if os.path.exists(hole):
-        with open(hole) as f:
-            text = [line for line in f.read().strip().splitlines()]
-        if text and text[0].startswith("# "):
-            text = text[1:]
-        lines += ["## Check 11: elastic stress around an open flaw", "",
-                  "From `tests/verification/hole_stress.py` (results in `tests/verification/results/`, the spacings "
-                  "in the table are the ones run; `--quick` is the CI subset). Pictures: "
-                  "[circle](../verification/results/hoop_circle.png), "
-                  "[β = 90° ellipse](../verification/results/hoop_ellipse_b90.png).", ""] + text + [""]
-    if os.path.exists(os.path.join(args.fine, "validation.json")):
-        with open(os.path.join(args.fine, "validation.json")) as f:
-            fine = json.load(f)
-        lines += ["## Convergence", "",
-                  f"The same criteria at spacing {fine['spacing_m'] * 1e3:.1f} mm and platen speed "
-                  f"{fine['platen_speed_m_s']} m/s:", "", "| check | coarse | fine | fine values |",
-                  "|---|---|---|---|"]
-        coarse = {c["name"]: c for c in val["checks"]}
-        for c in fine["checks"]:
-            lines.append(f"| `{c['name']}` | {'pass' if coarse[c['name']]['pass'] else 'FAIL'} | "
-                         f"{'pass' if c['pass'] else 'FAIL'} | `{json.dumps(c['values'])}` |")
-        lines.append("")
-    failing = [c["name"] for c in val["checks"] if not c["pass"]]
-    lines += ["## Where model and experiment disagree", "",
-              "Failing at the CI resolution: " + (", ".join(f"`{n}`" for n in failing) or "none") + ".", ""]
-    if os.path.exists(os.path.join(args.fine, "validation.json")):
-        fine_failing = [c["name"] for c in fine["checks"] if not c["pass"]]
-        lines += ["Failing at the fine resolution (one seed, so no 2-of-3 allowance): " +
-                  (", ".join(f"`{n}`" for n in fine_failing) or "none") + ".", ""]
+    if not os.path.exists(hole):
+        return []
+    with open(hole) as f:
+        text = f.read().strip().splitlines()
+    if text and text[0].startswith("# "):
+        text = text[1:]
+    return ["## Check 11: elastic stress around an open flaw", "",
+            "From `tests/verification/hole_stress.py` (results in `tests/verification/results/`, the spacings "
+            "in the table are the ones run; `--quick` is the CI subset). Pictures: "
+            "[circle](../verification/results/hoop_circle.png), "
+            "[β = 90° ellipse](../verification/results/hoop_ellipse_b90.png).", ""] + text + [""]
+
+
+def check_mark(level, name):
+    if not level.val:
+        return "not run"
+    if name not in level.checks:
+        return "–"
+    return "pass" if level.checks[name]["pass"] else "FAIL"
+
+
+def cases(levels):
+    """intact and every beta with a finished seed-1 run at some level, in order."""
+    names = {n for lv in levels for n in lv.runs if n == "intact" or n.endswith("_seed1")}
+    betas = sorted(beta_of(n) for n in names if n.startswith("beta"))
+    return (["intact"] if "intact" in names else []) + [f"beta{b}" for b in betas]
+
+
+def case_runs(levels, case):
+    """(level, run) of the case at every level that finished it, coarsest first."""
+    folder = case if case == "intact" else f"{case}_seed1"
+    return [(lv, lv.runs[folder]) for lv in levels if folder in lv.runs]
+
+
+def change_row(coarse, fine, numbers):
+    marks = {}
+    for quantity, change, ok in convergence.check14(numbers[coarse], numbers[fine]):
+        if change is None:
+            marks[quantity] = "–"
+        else:
+            text = f"{change:+.0f}°" if quantity.startswith("kink") else f"{100 * change:+.1f} %"
+            marks[quantity] = f"{text} {'pass' if ok else '**fail**'}"
+    return [f"{coarse.label} → {fine.label}", marks["peak"], marks["initiation"], marks["kink upper"],
+            marks["kink lower"], "", ""]
+
+
+def case_table(levels, case):
+    runs = case_runs(levels, case)
+    numbers = {lv: convergence.case_numbers(run) for lv, run in runs}
+    rows = [[lv.label, fmt_mpa(n["peak"]), fmt_mpa(n["initiation"])] +
+            [fmt_deg(n["kink"].get(t)) for t, _ in convergence.TIPS] +
+            [fmt_mm(n["wing"].get(t)) for t, _ in convergence.TIPS] for lv, n in numbers.items()]
+    if len(runs) >= 2:
+        rows.append(change_row(runs[-2][0], runs[-1][0], numbers))
+    missing = ", ".join(lv.label for lv in levels if lv not in numbers) or "none"
+    return [f"### {case_label(case)}", ""] + table(
+        ["spacing", "peak MPa", "first tip crack MPa", "kink upper °", "kink lower °", "wing at peak upper mm",
+         "wing at peak lower mm"], rows) + ["", f"Not run at: {missing}.", ""]
+
+
+def convergence_figures(levels, case):
+    runs = [(f"Δp = {lv.label}", run) for lv, run in case_runs(levels, case)]
+    convergence.stress_strain_overlay(case_label(case), runs,
+                                      os.path.join(FIGURES, f"convergence_{case}_stress_strain.png"))
+    convergence.damage_panels(f"{case_label(case)}: damage at the end of the run (reference positions)", runs,
+                              os.path.join(FIGURES, f"convergence_{case}_damage.png"))
+    return (f"{case_label(case)}: [stress–strain](figures/convergence_{case}_stress_strain.png), "
+            f"[damage](figures/convergence_{case}_damage.png)")
+
+
+def convergence_section(levels):
+    names = list(dict.fromkeys(n for lv in levels for n in lv.checks))
+    lines = ["## Convergence (check 14)", "",
+             "Every criterion at every spacing (the finer levels have one seed, so no 2-of-3 allowance; – = not "
+             "evaluated at that level):", ""] + table(
+        ["check"] + [lv.label for lv in levels], [[f"`{n}`"] + [check_mark(lv, n) for lv in levels] for n in names])
+    lines += ["", "Seed 1 of each case at each spacing that finished it (also at a level whose validate.py pass "
+              "has not finished). First tip crack = the lower initiation stress of the two tips' first tensile "
+              "cracks (`validate.first_tip_cracks` within `validate.tip_reach`); kink as in the tip-crack tables. "
+              "Wing at peak: in `peak.h5`, the solid particles cracked in tension by the peak time, linked when "
+              f"their reference positions lie within {convergence.WING_LINK} spacings of each other; the cluster "
+              "connected to the one nearest each flaw tip (if it lies within the tip reach), measured "
+              "as its extent along its principal axis (both tips give the same length when their wings have "
+              "joined). The last row compares the two finest spacings that ran the case against check 14: peak "
+              f"moves < {100 * convergence.PEAK_TOLERANCE:.0f} %, initiation < "
+              f"{100 * convergence.INITIATION_TOLERANCE:.0f} %, each kink < {convergence.KINK_TOLERANCE_DEG:.0f}°.",
+              ""]
+    links = []
+    for case in cases(levels):
+        lines += case_table(levels, case)
+        links.append(convergence_figures(levels, case))
+    return lines + ["Pictures, every spacing side by side: " + "; ".join(links) + ".", ""]
+
+
+def cost_row(level, name, summary):
+    wall = f"{summary['wall_s']:.0f}"
+    if summary.get("restarted_at_step") is not None:
+        wall += f" (steps {summary['restarted_at_step']}– only)"
+    return [level.label, name, summary["solid_particles"], summary["steps"], wall,
+            f"{summary['particle_steps_per_s']:.3g}"]
+
+
+def cost_section(levels):
+    rows = [cost_row(lv, n, r["summary"]) for lv in levels for n, r in lv.runs.items()]
+    return ["## Run costs", "", "Every finished run, from its summary.json (so the runs of a level whose "
+            "validate.py pass is still going appear too); particle-steps/s counts every particle, platens "
+            "included.", ""] + table(
+        ["spacing", "run", "solid particles", "steps", "wall s", "particle-steps/s"], rows) + [""]
+
+
+def extra_results_section(levels):
+    lines = []
+    for lv in levels:
+        for key in sorted(set(lv.val or {}) - KNOWN_KEYS):
+            lines += [f"### {lv.label}: `{key}`", "", "```json", json.dumps(lv.val[key], indent=1), "```", ""]
+    return ["## Further results", ""] + lines if lines else []
+
+
+def disagreement_section(levels):
+    lines = ["## Where model and experiment disagree", ""]
+    for lv in levels:
+        failing = ", ".join(f"`{n}`" for n in lv.failing()) or "none"
+        lines.append(f"- Failing at {lv.label} ({len(lv.val['seeds'])} seed(s)): {failing}." if lv.val
+                     else f"- {lv.label}: not run.")
+    lines.append("")
     notes = os.path.join(HERE, "DISAGREEMENTS.md")
     if os.path.exists(notes):
         with open(notes) as f:
             lines += [f.read().strip(), ""]
+    return lines
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("work_dir")
+    ap.add_argument("--sphfrac")
+    ap.add_argument("--levels", nargs="+", choices=list(LEVELS), default=CI_LEVELS,
+                    help="levels validate.py runs first (with --sphfrac)")
+    args = ap.parse_args()
+    if args.sphfrac:
+        for name in args.levels:
+            subprocess.run([sys.executable, os.path.join(HERE, "validate.py")] +
+                           validate_args(name, args.work_dir, args.sphfrac), check=True)
+    levels = [Level(args.work_dir, name) for name in LEVELS]
+    coarse = levels[0]  # 2mm: the criteria and per-angle tables, as CI runs them
+    os.makedirs(FIGURES, exist_ok=True)
+    lines = (header_section(levels) + criteria_section(coarse) + tip_crack_section(levels) +
+             per_angle_section(coarse) + strength_section(levels) + hole_stress_section() +
+             convergence_section(levels) + cost_section(levels) + extra_results_section(levels) +
+             disagreement_section(levels))
     with open(os.path.join(HERE, "REPORT.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("make_report: wrote tests/validation/REPORT.md")
