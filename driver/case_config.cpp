@@ -603,6 +603,7 @@ LoadingConfig read_loading(const toml::table& table, const MaterialConfig& mater
   l.platen_rows =
       static_cast<int>(reader.integer("platen_rows", l.platen_rows, IntegerRange{3, 100}));
   l.ramp_time_s = reader.number("ramp_time_s", l.ramp_time_s, Range::closed(0.0, 1.0));
+  l.platen_width_m = reader.optional_number("platen_width_m", Range::positive());
   reader.finish();
 
   const double poisson = material.poisson_ratio;

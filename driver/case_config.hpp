@@ -108,6 +108,9 @@ struct LoadingConfig {
   Contact contact = Contact::frictionless;
   int platen_rows = 3;
   double ramp_time_s = 1.5e-4;  // platen speed rises linearly from 0 over this time
+  // Width of the loading strips (jaws) centred on the loading axis; unset: platens wider
+  // than the specimen.
+  std::optional<double> platen_width_m;
 };
 
 // At least one stop criterion holds a value; the run stops at the first one met.

@@ -108,7 +108,7 @@ Specimen build_specimen(const CaseConfig& config) {
 
   // Platens: rows of boundary particles continuing the lattice one row spacing beyond the
   // highest and lowest solid rows (the same gap at both), a little wider than the
-  // specimen so lateral expansion stays under them.
+  // specimen so lateral expansion stays under them, or loading strips of a given width.
   const int rows = config.loading.platen_rows;
   const int margin = rows;
   const int bottom_index = lattice.ny - 1 - top_index;
@@ -118,7 +118,9 @@ Specimen build_specimen(const CaseConfig& config) {
     for (int r = 0; r < rows; ++r)
       for (int i = -margin; i < lattice.nx + margin; ++i) {
         const int j = side == 0 ? top_index + 1 + r : bottom_index - 1 - r;
-        platen.push_back(lattice.site(i, j));
+        const Point q = lattice.site(i, j);
+        if (config.loading.platen_width_m && std::abs(q.x) > 0.5 * *config.loading.platen_width_m) continue;
+        platen.push_back(q);
         platen_speed.push_back(side == 0 ? -config.loading.platen_speed_m_s : config.loading.platen_speed_m_s);
       }
 

@@ -49,6 +49,7 @@ const std::vector<std::string> kShippedCases = {"gypsum_intact", "wong_flaw_0", 
                                                 "wong_flaw_45",  "wong_flaw_60", "wong_flaw_75",
                                                 "wong_flaw_90",  "wong_two_flaw_2a_30_30",
                                                 "wong_two_flaw_2a_30_0", "wong_two_flaw_2a_30_90",
+                                                "brazilian_disc_40", "brazilian_disc_54",
                                                 "elastic_block"};
 
 TEST(ShippedCases, EveryCaseParsesAndIsNamedAfterItsFile) {
@@ -120,6 +121,7 @@ TEST(ShippedCases, ReadmesStateTheGypsumCasesLoadingAndStops) {
     if (name == "elastic_block") continue;
     SCOPED_TRACE(name);
     const CaseConfig config = load_case(kCasesDir + "/" + name + ".toml", {});
+    if (config.specimen.shape == SpecimenConfig::Shape::disc) continue;  // loaded slower, stops at half
     EXPECT_EQ(config.loading.platen_speed_m_s, reference.loading.platen_speed_m_s);
     EXPECT_EQ(config.run.stop_after_peak_fraction, reference.run.stop_after_peak_fraction);
     EXPECT_EQ(config.run.target_axial_strain, reference.run.target_axial_strain);

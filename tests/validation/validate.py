@@ -6,7 +6,10 @@ Crack positions and angles come from the solver's per-particle crack records, me
 on reference (initial) positions (driver/crack_analysis.hpp).
 
   validate.py --sphfrac BIN --out DIR [--spacing M] [--platen-speed V] [--seeds N] [--betas B ...]
-              [--reuse] [--assert NAME ...]
+              [--groups uniaxial brazilian two_flaw] [--reuse] [--assert NAME ...]
+
+Groups: uniaxial (checks 2, 9, 10; the default), brazilian (check 12: the shipped discs at
+their own spacing), two_flaw (check 13: the shipped two-flaw cases at --spacing).
 
 Writes DIR/validation.json (every criterion: value, expectation, pass/fail per seed).
 Exits non-zero if a criterion named with --assert fails (CI asserts those; the rest are
@@ -23,6 +26,13 @@ CASES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "ca
 SIGMA_Y = 26.59e6    # DP yield onset, plane-strain uniaxial (physics.md 3.3, phi = 30 deg)
 SIGMA_LIM = 34.49e6  # DP limit
 UCS_EXPERIMENT = 34.5e6  # molded gypsum (physics.md 4.2)
+WEIBULL_M = 9.0
+PRISM_VOLUME = 0.0762 * 0.1524 * 0.0254  # the volume the discs' Weibull k is calibrated on
+SIGMA_T_PRISM = 3.2e6
+DISCS = {"brazilian_disc_40": 0.040, "brazilian_disc_54": 0.054}  # diameter, m
+DISC_THICKNESS = 0.0254
+TWO_FLAW_CASES = {"wong_two_flaw_2a_30_30": "coplanar", "wong_two_flaw_2a_30_0": "stepped",
+                  "wong_two_flaw_2a_30_90": "stacked (wing-to-wing)"}
 E_PLANE_STRAIN = 5.96e9 / (1.0 - 0.2 ** 2)
 
 
@@ -103,6 +113,112 @@ def kink_passes(tip, crack, beta):
     return k is not None and low <= k <= high and crack["face"] in (toward_sigma1_face(tip, beta), "tip")
 
 
+def sigma_t_of_volume(volume):
+    """Weibull size effect: the mean strength of a volume with the prism's k."""
+    return SIGMA_T_PRISM * (PRISM_VOLUME / volume) ** (1.0 / WEIBULL_M)
+
+
+def disc_main_crack(r, radius):
+    """The main crack of a disc, from its final snapshot: the particles cracked in tension
+    (tensile first, or shear then tensile) within the central half of the loaded diameter
+    (|y| <= R/2), fitted by a line: (angle from the loading axis in degrees, distance of the
+    line from the centre / R), or None for fewer than 3 such particles."""
+    import glob
+    import h5py
+    import numpy as np
+    last = sorted(glob.glob(os.path.join(r["dir"], "snapshot_*.h5")))[-1]
+    with h5py.File(last, "r") as f:
+        ref = np.asarray(f["reference_position_m"])[:, :2]
+        cracked = np.isin(np.asarray(f["crack_type"]), (1, 3)) & (np.asarray(f["kind"]) == 0)
+    pts = ref[cracked & (np.abs(ref[:, 1]) <= 0.5 * radius)]
+    if len(pts) < 3:
+        return None
+    centroid = pts.mean(axis=0)
+    _, vectors = np.linalg.eigh(np.cov((pts - centroid).T))
+    d = vectors[:, 1]
+    angle = math.degrees(math.acos(min(1.0, abs(d[1]))))
+    distance = abs(centroid[0] * d[1] - centroid[1] * d[0])
+    return angle, float(distance / radius)
+
+
+def brazilian_checks(args, check):
+    """Check 12 on the shipped discs at their own spacing and platen speed."""
+    out = {}
+    for case, diameter in DISCS.items():
+        r = run(args.sphfrac, case, os.path.join(args.out, case), [])
+        radius = 0.5 * diameter
+        first = r["summary"]["first_tensile_crack"]
+        central = [c for c in tensile_cracks(r) if math.hypot(c["x_m"], c["y_m"]) <= 0.3 * radius]
+        crushing = [c for c in shear_cracks(r) if abs(c["y_m"]) >= 0.5 * radius]
+        volume = math.pi * radius ** 2 * DISC_THICKNESS
+        bts = r["summary"]["brazilian_tensile_strength_Pa"]
+        main_crack = disc_main_crack(r, radius)
+        out[case] = {
+            "diameter_m": diameter, "bts_Pa": bts, "sigma_t_of_volume_Pa": sigma_t_of_volume(volume),
+            "first_tensile_r_over_R": math.hypot(first["x_m"], first["y_m"]) / radius if first else None,
+            "first_central_tensile_s": central[0]["time_s"] if central else None,
+            "first_crushing_s": crushing[0]["time_s"] if crushing else None,
+            "first_crushing_at_mm": [1e3 * crushing[0]["x_m"], 1e3 * crushing[0]["y_m"]] if crushing else None,
+            "main_crack_angle_deg": main_crack[0] if main_crack else None,
+            "main_crack_offset_over_R": main_crack[1] if main_crack else None,
+            "wall_s": r["summary"]["wall_s"], "particle_steps_per_s": r["summary"]["particle_steps_per_s"]}
+        d = out[case]
+        name = f"check12_{case}"
+        check(f"{name}_first_tensile_damage_near_centre", [d["first_tensile_r_over_R"]],
+              [d["first_tensile_r_over_R"] is not None and d["first_tensile_r_over_R"] <= 0.3],
+              "first tensile crack within 0.3 R of the centre (values: r / R)")
+        check(f"{name}_main_crack_along_loaded_diameter", [main_crack],
+              [main_crack is not None and main_crack[0] <= 15 and main_crack[1] <= 0.1],
+              "tensile cracks of the central half within 15 deg of the loaded diameter, their line within "
+              "0.1 R of the centre (values: angle deg, offset / R)")
+        crush, centre = d["first_crushing_s"], d["first_central_tensile_s"]
+        check(f"{name}_crushing_after_central_crack", [[centre, crush]],
+              [centre is not None and (crush is None or centre < crush)],
+              "first tensile crack within 0.3 R of the centre before the first shear crack near a platen "
+              "(|y| >= R/2) (values: times s)")
+        check(f"{name}_bts_of_the_order_of_sigma_t", [bts / d["sigma_t_of_volume_Pa"]],
+              [0.5 <= bts / d["sigma_t_of_volume_Pa"] <= 2.0],
+              "sigma_BTS = 2 F_peak / (pi D t) within [0.5, 2] of sigma_t of the disc's volume, "
+              "3.2 MPa (V_prism / V_disc)^(1/m) (values: the ratio)")
+    small, large = (out[c] for c in DISCS)
+    predicted = large["sigma_t_of_volume_Pa"] / small["sigma_t_of_volume_Pa"]
+    measured = large["bts_Pa"] / small["bts_Pa"]
+    check("check12_size_effect_larger_disc_weaker", [[measured, predicted]], [measured < 1.0],
+          "BTS(54 mm) / BTS(40 mm) < 1, Weibull predicts (V_40 / V_54)^(1/m) (values: measured, predicted)")
+    return out
+
+
+def time_at_peak(r):
+    history = r["history"]
+    return max(history, key=lambda row: row["axial_stress_Pa"])["time_s"]
+
+
+def two_flaw_checks(args, base, seeds, check):
+    """Check 13 on the shipped two-flaw cases: the inner tips (flaw 0's tip 1, flaw 1's tip 0,
+    i.e. tips 1 and 2) link by the peak."""
+    out = {}
+    for case, kind in TWO_FLAW_CASES.items():
+        rows, passed = [], []
+        for s in seeds:
+            r = run(args.sphfrac, case, os.path.join(args.out, f"{case}_seed{s}"),
+                    base + [f"loading.platen_speed_m_s={args.platen_speed}", f"material.seed={s}"])
+            with open(os.path.join(r["dir"], "cracks.json")) as f:
+                coalescences = json.load(f)["coalescences"]
+            peak = r["summary"]["peak_axial_stress_Pa"]
+            c = next((c for c in coalescences if c["flaws"] == [0, 1]), None)
+            row = {"seed": s, "peak_Pa": peak, "coalescence": c,
+                   "stress_over_peak": c["axial_stress_Pa"] / peak if c else None,
+                   "wall_s": r["summary"]["wall_s"], "particle_steps_per_s": r["summary"]["particle_steps_per_s"]}
+            rows.append(row)
+            passed.append(c is not None and c["tips"] == [1, 2] and c["time_s"] <= time_at_peak(r))
+        out[case] = {"geometry": kind, "runs": rows}
+        check(f"check13_{case}_inner_tips_coalesce_by_peak",
+              [[(row["coalescence"] or {}).get("mechanism"), row["stress_over_peak"]] for row in rows], passed,
+              f"{kind}: a crack chain links the two inner tips (tips 1 and 2) at or before the peak time "
+              "(values per seed: mechanism, axial stress at coalescence / peak)", 2)
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--sphfrac", required=True)
@@ -113,6 +229,7 @@ def main():
     ap.add_argument("--betas", type=int, nargs="+", default=[0, 30, 45, 60, 90],
                     help="flaw angles to run (the controls need 0, 45 and 90)")
     ap.add_argument("--assert", dest="asserted", action="append", default=[])
+    ap.add_argument("--groups", nargs="+", default=["uniaxial"], choices=["uniaxial", "brazilian", "two_flaw"])
     ap.add_argument("--reuse", action="store_true", help="load runs already finished in --out")
     args = ap.parse_args()
     global REUSE
@@ -129,118 +246,126 @@ def main():
         checks.append({"name": name, "expectation": expectation, "values": values,
                        "passed_per_run": passed, "pass": ok})
 
-    # Check 2 and 9: intact specimen.
-    speed = args.platen_speed
-    intact = run(args.sphfrac, "gypsum_intact", os.path.join(args.out, "intact"),
-                 base + [f"loading.platen_speed_m_s={speed}"])
-    intact_slow = run(args.sphfrac, "gypsum_intact", os.path.join(args.out, "intact_half_speed"),
-                      base + [f"loading.platen_speed_m_s={speed / 2}"])
-    modulus = intact["summary"]["apparent_modulus_Pa"]
-    check("check2_apparent_modulus", [modulus], [abs(modulus / E_PLANE_STRAIN - 1) <= 0.05],
-          "E_app = E/(1-nu^2) = 6.21 GPa +-5% (frictionless platens)")
-    peak = intact["summary"]["peak_axial_stress_Pa"]
-    check("check9_intact_peak_between_yield_and_limit", [peak], [SIGMA_Y <= peak <= SIGMA_LIM],
-          "26.6 MPa <= peak <= 34.5 MPa")
-    check("check9_intact_peak_vs_experiment", [peak / UCS_EXPERIMENT],
-          [abs(peak / UCS_EXPERIMENT - 1) <= 0.15], "peak / 34.5 MPa within 1 +- 15%")
-    drop = post_peak_drop(intact)
-    check("check9_intact_fails_with_a_drop", [drop], [drop >= 0.20],
-          "axial stress falls >= 20% below the peak after it (softening, issue 12)")
-    slow_peak = intact_slow["summary"]["peak_axial_stress_Pa"]
-    check("check9_half_platen_speed_moves_peak_below_5pct", [slow_peak / peak],
-          [abs(slow_peak / peak - 1) < 0.05], "|peak(v/2)/peak(v) - 1| < 5%")
+    def uniaxial():
+        # Check 2 and 9: intact specimen.
+        speed = args.platen_speed
+        intact = run(args.sphfrac, "gypsum_intact", os.path.join(args.out, "intact"),
+                     base + [f"loading.platen_speed_m_s={speed}"])
+        intact_slow = run(args.sphfrac, "gypsum_intact", os.path.join(args.out, "intact_half_speed"),
+                          base + [f"loading.platen_speed_m_s={speed / 2}"])
+        modulus = intact["summary"]["apparent_modulus_Pa"]
+        check("check2_apparent_modulus", [modulus], [abs(modulus / E_PLANE_STRAIN - 1) <= 0.05],
+              "E_app = E/(1-nu^2) = 6.21 GPa +-5% (frictionless platens)")
+        peak = intact["summary"]["peak_axial_stress_Pa"]
+        check("check9_intact_peak_between_yield_and_limit", [peak], [SIGMA_Y <= peak <= SIGMA_LIM],
+              "26.6 MPa <= peak <= 34.5 MPa")
+        check("check9_intact_peak_vs_experiment", [peak / UCS_EXPERIMENT],
+              [abs(peak / UCS_EXPERIMENT - 1) <= 0.15], "peak / 34.5 MPa within 1 +- 15%")
+        drop = post_peak_drop(intact)
+        check("check9_intact_fails_with_a_drop", [drop], [drop >= 0.20],
+              "axial stress falls >= 20% below the peak after it (softening, issue 12)")
+        slow_peak = intact_slow["summary"]["peak_axial_stress_Pa"]
+        check("check9_half_platen_speed_moves_peak_below_5pct", [slow_peak / peak],
+              [abs(slow_peak / peak - 1) < 0.05], "|peak(v/2)/peak(v) - 1| < 5%")
 
-    # Check 10: wing cracks at 30, 45, 60 deg; controls at 0 and 90 deg.
-    runs = {}
-    for beta in args.betas:
-        runs[beta] = [run(args.sphfrac, f"wong_flaw_{beta}", os.path.join(args.out, f"beta{beta}_seed{s}"),
-                          base + [f"loading.platen_speed_m_s={speed}", f"material.seed={s}"])
-                      for s in seeds]
-    reach = tip_reach(dp)
-    for beta in [b for b in (30, 45, 60) if b in runs]:
-        vals_a, pass_a, vals_b, pass_b, vals_c, pass_c, vals_d, pass_d, vals_e, pass_e = ([] for _ in range(10))
-        for r in runs[beta]:
-            cracks = tensile_cracks(r)
-            first = cracks[0] if cracks else None
-            d = first["nearest_flaw_tip_distance_m"] if first else math.inf
-            vals_a.append(d)
-            pass_a.append(d <= reach)
-            tips = first_tip_cracks(r, reach)
-            if len(tips) == 2:
-                a, b = tips[0], tips[1]
-                mismatch = math.hypot(a["x_m"] + b["x_m"], a["y_m"] + b["y_m"])  # flaw centred at 0
-            else:
-                mismatch = math.inf
-            vals_b.append(mismatch)
-            pass_b.append(mismatch <= max(2e-3, dp))
-            kinks = [(c["kink_angle_deg"], c["face"], c["branch"]) for _, c in sorted(tips.items())]
-            vals_c.append(kinks)
-            pass_c.append(len(tips) == 2 and all(kink_passes(t, c, beta) for t, c in tips.items()))
-            long_wings = [c for c in tips.values() if c["length_m"] >= 12.7e-3]
-            wing_dir = [c["angle_overall_from_vertical_deg"] for c in long_wings]
-            vals_d.append(wing_dir)
-            pass_d.append(bool(wing_dir) and all(w is not None and w <= 15 for w in wing_dir))
-            shear = shear_cracks(r)
-            wing_stress = min((c["axial_stress_Pa"] for c in tips.values()), default=math.inf)
-            shear_stress = shear[0]["axial_stress_Pa"] if shear else math.inf
-            vals_e.append([wing_stress, shear_stress, r["summary"]["peak_axial_stress_Pa"]])
-            pass_e.append(wing_stress < shear_stress and wing_stress < r["summary"]["peak_axial_stress_Pa"])
-        check(f"check10a_beta{beta}_first_tensile_crack_at_a_tip", vals_a, pass_a,
-              f"distance to nearest tip <= max(2h, w) = {reach * 1e3:.2f} mm", 2)
-        check(f"check10b_beta{beta}_both_tips_point_symmetric", vals_b, pass_b,
-              "both tips crack; mirrored initiation points within max(2 mm, dp)", 2)
-        check(f"check10c_beta{beta}_kink_angle", vals_c, pass_c,
-              f"both tips: signed kink toward sigma_1 in [(90 - beta) - 25, 90] = {list(kink_range(beta))} deg, "
-              "leaving the face that turns it toward sigma_1 (reference positions, particles cracked within "
-              "the tip zone)", 2)
-        check(f"check10d_beta{beta}_wings_turn_vertical", vals_d, pass_d,
-              "wings longer than 12.7 mm within 15 deg of vertical", 2)
-        check(f"check10e_beta{beta}_wings_before_shear_and_peak", vals_e, pass_e,
-              "wing initiation stress < first shear crack stress and < peak", 2)
+        # Check 10: wing cracks at 30, 45, 60 deg; controls at 0 and 90 deg.
+        runs = {}
+        for beta in args.betas:
+            runs[beta] = [run(args.sphfrac, f"wong_flaw_{beta}", os.path.join(args.out, f"beta{beta}_seed{s}"),
+                              base + [f"loading.platen_speed_m_s={speed}", f"material.seed={s}"])
+                          for s in seeds]
+        reach = tip_reach(dp)
+        for beta in [b for b in (30, 45, 60) if b in runs]:
+            vals_a, pass_a, vals_b, pass_b, vals_c, pass_c, vals_d, pass_d, vals_e, pass_e = ([] for _ in range(10))
+            for r in runs[beta]:
+                cracks = tensile_cracks(r)
+                first = cracks[0] if cracks else None
+                d = first["nearest_flaw_tip_distance_m"] if first else math.inf
+                vals_a.append(d)
+                pass_a.append(d <= reach)
+                tips = first_tip_cracks(r, reach)
+                if len(tips) == 2:
+                    a, b = tips[0], tips[1]
+                    mismatch = math.hypot(a["x_m"] + b["x_m"], a["y_m"] + b["y_m"])  # flaw centred at 0
+                else:
+                    mismatch = math.inf
+                vals_b.append(mismatch)
+                pass_b.append(mismatch <= max(2e-3, dp))
+                kinks = [(c["kink_angle_deg"], c["face"], c["branch"]) for _, c in sorted(tips.items())]
+                vals_c.append(kinks)
+                pass_c.append(len(tips) == 2 and all(kink_passes(t, c, beta) for t, c in tips.items()))
+                long_wings = [c for c in tips.values() if c["length_m"] >= 12.7e-3]
+                wing_dir = [c["angle_overall_from_vertical_deg"] for c in long_wings]
+                vals_d.append(wing_dir)
+                pass_d.append(bool(wing_dir) and all(w is not None and w <= 15 for w in wing_dir))
+                shear = shear_cracks(r)
+                wing_stress = min((c["axial_stress_Pa"] for c in tips.values()), default=math.inf)
+                shear_stress = shear[0]["axial_stress_Pa"] if shear else math.inf
+                vals_e.append([wing_stress, shear_stress, r["summary"]["peak_axial_stress_Pa"]])
+                pass_e.append(wing_stress < shear_stress and wing_stress < r["summary"]["peak_axial_stress_Pa"])
+            check(f"check10a_beta{beta}_first_tensile_crack_at_a_tip", vals_a, pass_a,
+                  f"distance to nearest tip <= max(2h, w) = {reach * 1e3:.2f} mm", 2)
+            check(f"check10b_beta{beta}_both_tips_point_symmetric", vals_b, pass_b,
+                  "both tips crack; mirrored initiation points within max(2 mm, dp)", 2)
+            check(f"check10c_beta{beta}_kink_angle", vals_c, pass_c,
+                  f"both tips: signed kink toward sigma_1 in [(90 - beta) - 25, 90] = {list(kink_range(beta))} deg, "
+                  "leaving the face that turns it toward sigma_1 (reference positions, particles cracked within "
+                  "the tip zone)", 2)
+            check(f"check10d_beta{beta}_wings_turn_vertical", vals_d, pass_d,
+                  "wings longer than 12.7 mm within 15 deg of vertical", 2)
+            check(f"check10e_beta{beta}_wings_before_shear_and_peak", vals_e, pass_e,
+                  "wing initiation stress < first shear crack stress and < peak", 2)
 
-    # Controls.
-    intact_peak = intact["summary"]["peak_axial_stress_Pa"]
-    if 0 in runs:
-        vals, passed = [], []
-        for r in runs[0]:
-            cracks = tensile_cracks(r)
-            first = cracks[0] if cracks else None
-            # Central third of a horizontal 12.7 mm flaw: |x| <= 2.12 mm.
-            x = abs(first["x_m"]) if first else math.inf
-            vals.append(x)
-            passed.append(x <= 12.7e-3 / 6 + dp / 2)
-        check("check10_control_beta0_first_damage_mid_flaw", vals, passed,
-              "first tensile crack within the central third of the flaw faces", 2)
-    if 90 in runs:
-        vals, passed = [], []
-        for r in runs[90]:
-            peak90 = r["summary"]["peak_axial_stress_Pa"]
-            vals.append(peak90 / intact_peak)
-            passed.append(abs(peak90 / intact_peak - 1) <= 0.10)
-        check("check10_control_beta90_peak_near_intact", vals, passed,
-              "peak(90 deg) within 10% of the intact peak", 2)
-        vals, passed = [], []
-        for r in runs[90]:
-            tip = [c for c in tensile_cracks(r) if c["nearest_flaw_tip_distance_m"] <= reach]
-            vals.append([(c["kink_angle_deg"], c["branch"], c["particles"]) for c in tip])
-            passed.append(all(c["branch"] == "coplanar" for c in tip if c["particles"] >= 3))
-        check("check10_control_beta90_tip_cracks_along_the_flaw", vals, passed,
-              "tensile tip cracks of >= 3 particles, if any, run along the flaw (coplanar: |kink| <= 20 deg); "
-              "values (kink, branch, particles)", 2)
-    if 90 in runs and 45 in runs:
-        p90 = [r["summary"]["peak_axial_stress_Pa"] for r in runs[90]]
-        p45 = [r["summary"]["peak_axial_stress_Pa"] for r in runs[45]]
-        check("check10_control_peak90_above_peak45", [p90, p45], [a > b for a, b in zip(p90, p45)],
-              "sigma_peak(90 deg) > sigma_peak(45 deg)", 2)
+        # Controls.
+        intact_peak = intact["summary"]["peak_axial_stress_Pa"]
+        if 0 in runs:
+            vals, passed = [], []
+            for r in runs[0]:
+                cracks = tensile_cracks(r)
+                first = cracks[0] if cracks else None
+                # Central third of a horizontal 12.7 mm flaw: |x| <= 2.12 mm.
+                x = abs(first["x_m"]) if first else math.inf
+                vals.append(x)
+                passed.append(x <= 12.7e-3 / 6 + dp / 2)
+            check("check10_control_beta0_first_damage_mid_flaw", vals, passed,
+                  "first tensile crack within the central third of the flaw faces", 2)
+        if 90 in runs:
+            vals, passed = [], []
+            for r in runs[90]:
+                peak90 = r["summary"]["peak_axial_stress_Pa"]
+                vals.append(peak90 / intact_peak)
+                passed.append(abs(peak90 / intact_peak - 1) <= 0.10)
+            check("check10_control_beta90_peak_near_intact", vals, passed,
+                  "peak(90 deg) within 10% of the intact peak", 2)
+            vals, passed = [], []
+            for r in runs[90]:
+                tip = [c for c in tensile_cracks(r) if c["nearest_flaw_tip_distance_m"] <= reach]
+                vals.append([(c["kink_angle_deg"], c["branch"], c["particles"]) for c in tip])
+                passed.append(all(c["branch"] == "coplanar" for c in tip if c["particles"] >= 3))
+            check("check10_control_beta90_tip_cracks_along_the_flaw", vals, passed,
+                  "tensile tip cracks of >= 3 particles, if any, run along the flaw (coplanar: |kink| <= 20 deg); "
+                  "values (kink, branch, particles)", 2)
+        if 90 in runs and 45 in runs:
+            p90 = [r["summary"]["peak_axial_stress_Pa"] for r in runs[90]]
+            p45 = [r["summary"]["peak_axial_stress_Pa"] for r in runs[45]]
+            check("check10_control_peak90_above_peak45", [p90, p45], [a > b for a, b in zip(p90, p45)],
+                  "sigma_peak(90 deg) > sigma_peak(45 deg)", 2)
 
-    # Flawed strength as the experiments report it: peak / intact peak.
-    strength_ratios = {str(b): [r["summary"]["peak_axial_stress_Pa"] / intact_peak for r in rs]
-                       for b, rs in sorted(runs.items())}
-    run_costs = {os.path.basename(r["dir"]): {k: r["summary"][k] for k in
-                                              ("solid_particles", "steps", "wall_s", "particle_steps_per_s")}
-                 for r in [intact, intact_slow] + [r for rs in runs.values() for r in rs]}
-    result = {"spacing_m": dp, "platen_speed_m_s": speed, "seeds": seeds, "betas": sorted(runs),
-              "checks": checks, "strength_ratios": strength_ratios, "runs": run_costs}
+        # Flawed strength as the experiments report it: peak / intact peak.
+        strength_ratios = {str(b): [r["summary"]["peak_axial_stress_Pa"] / intact_peak for r in rs]
+                           for b, rs in sorted(runs.items())}
+        run_costs = {os.path.basename(r["dir"]): {k: r["summary"][k] for k in
+                                                  ("solid_particles", "steps", "wall_s", "particle_steps_per_s")}
+                     for r in [intact, intact_slow] + [r for rs in runs.values() for r in rs]}
+        return {"betas": sorted(runs), "strength_ratios": strength_ratios, "runs": run_costs}
+
+    result = {"spacing_m": dp, "platen_speed_m_s": args.platen_speed, "seeds": seeds, "checks": checks}
+    if "uniaxial" in args.groups:
+        result.update(uniaxial())
+    if "brazilian" in args.groups:
+        result["brazilian"] = brazilian_checks(args, check)
+    if "two_flaw" in args.groups:
+        result["coalescence"] = two_flaw_checks(args, base, seeds, check)
     with open(os.path.join(args.out, "validation.json"), "w") as f:
         json.dump(result, f, indent=1)
     failed = []
