@@ -130,5 +130,20 @@ TEST(Specimen, RoundedTipsAndEllipsesRemoveWhatTheirShapeCovers) {
   EXPECT_NEAR(removed_area({"flaws[0].shape=\"ellipse\""}), M_PI / 4 * a * w, 0.01 * a * w);
 }
 
+// Loading strips: platen particles only within half the strip width of the loading axis,
+// the same strips at top and bottom, on a disc as on a prism.
+TEST(Specimen, LoadingStripsKeepThePlatensWithinTheirWidth) {
+  const CaseConfig config = shipped_case("brazilian_disc_40", {"loading.platen_width_m=0.004"});
+  const Specimen specimen = build_specimen(config);
+  const auto& p = specimen.particles;
+  int top = 0, bottom = 0;
+  for (int i = specimen.solids; i < p.count; ++i) {
+    EXPECT_LE(std::abs(p.x(i, 0)), 0.002 + 1e-15);
+    (p.x(i, 1) > 0.0 ? top : bottom) += 1;
+  }
+  EXPECT_EQ(top, bottom);
+  EXPECT_EQ(top, 3 * 8);  // three rows of the 8 columns at |x| <= 2 mm (0.5 mm lattice, no column at 0)
+}
+
 }  // namespace
 }  // namespace sphfrac
