@@ -545,6 +545,11 @@ DIAGNOSTICS = [
     ("ellipse_b0_no_art_stress", "ellipse_b0", 0.65e-3, True, {"sph": {"artificial_stress_epsilon": 0.0}}),
     ("ellipse_b0_wendland", "ellipse_b0", 0.65e-3, True, {"sph": {"kernel": '"wendland_c2"'}}),
     ("ellipse_b0_fine_no_art_stress", "ellipse_b0", 0.325e-3, True, {"sph": {"artificial_stress_epsilon": 0.0}}),
+    ("ellipse_b45_fine_no_art_stress", "ellipse_b45", 0.325e-3, True, {"sph": {"artificial_stress_epsilon": 0.0}}),
+    ("circle_fine_no_art_stress", "circle", 0.25e-3, True, {"sph": {"artificial_stress_epsilon": 0.0}}),
+    ("circle_coarse_no_art_stress", "circle", 1.0e-3, True, {"sph": {"artificial_stress_epsilon": 0.0}}),
+    ("ellipse_b0_coarse_no_art_stress", "ellipse_b0", 1.3e-3, True, {"sph": {"artificial_stress_epsilon": 0.0}}),
+    ("ellipse_b45_coarse_no_art_stress", "ellipse_b45", 1.3e-3, True, {"sph": {"artificial_stress_epsilon": 0.0}}),
 ]
 
 
@@ -578,14 +583,14 @@ def convergence(runs, plan):
     return conv
 
 
-def tolerance_checks(runs, conv):
+def tolerance_checks(runs, conv, prefix=""):
     """Check 11: peak tensile hoop stress within 10 % and its position within one spacing at
     >= 4 particles across the aperture; the error falls as dp is halved."""
     checks = []
     for r in runs:
         if r["particles_across_aperture"] < 4 - 1e-9:
             continue
-        tag = f"{r['case']}_dp{r['dp_m'] * 1e3:g}mm_gc{'on' if r['gradient_correction'] else 'off'}"
+        tag = f"{prefix}{r['case']}_dp{r['dp_m'] * 1e3:g}mm_gc{'on' if r['gradient_correction'] else 'off'}"
         for cmp_ in ("boundary", "field"):
             t = r["tensile"][cmp_]
             checks.append({"name": f"{tag}_{cmp_}_tensile_peak_within_10pct",
@@ -595,7 +600,7 @@ def tolerance_checks(runs, conv):
     for key, entry in conv.items():
         for cmp_ in ("boundary", "field"):
             errs = entry[f"tensile_{cmp_}_abs_err"]
-            checks.append({"name": f"{key}_{cmp_}_tensile_error_falls_as_dp_halves", "value": errs,
+            checks.append({"name": f"{prefix}{key}_{cmp_}_tensile_error_falls_as_dp_halves", "value": errs,
                            "passed": all(errs[i + 1] < errs[i] for i in range(len(errs) - 1))})
     return checks
 
@@ -608,16 +613,8 @@ def fmt_order(x):
     return "–" if x is None else f"{x:.2f}"
 
 
-def write_markdown(path, runs, conv, plan, diags):
-    L = ["# Check 11: hoop stress around an open flaw (elastic), SPH vs closed form", "",
-         "Hoop stress on the first particle layer around the hole, normalised by the far-field stress of "
-         "the same snapshot (mean sigma_yy over full-width bands at 0.2-0.35 H). Peak values are sigma_tt/sigma0 "
-         "(tension positive, load: uniaxial compression along y). *boundary*: against the closed form on the "
-         "boundary at the particle's nearest boundary point; *field*: against the full-field solution at the "
-         "particle's position. Position: arc distance of the simulated peak (centre of the particles within 5 % of "
-         "it; in brackets the arg-max particle) from the analytic one, in spacings. "
-         "gc: sph.gradient_correction.", "",
-         "| case | dp (mm) | across 2b | gc | tens. sim | tens. exact (bdy) | err bdy | pos bdy (dp) "
+def main_table(runs, plan):
+    L = ["| case | dp (mm) | across 2b | gc | tens. sim | tens. exact (bdy) | err bdy | pos bdy (dp) "
          "| tens. exact (field) | err field | pos field (dp) | comp. sim | comp. exact (bdy) | err bdy "
          "| comp. exact (field) | err field | sigma_platen/sigma_band | wall (s) |",
          "|" + "---|" * 18]
@@ -635,27 +632,53 @@ def write_markdown(path, runs, conv, plan, diags):
                          f"| {c['sim']:.3f} | {c['boundary']['analytic']:.3f} | {pct(c['boundary']['rel_err'])} "
                          f"| {c['field']['analytic']:.3f} | {pct(c['field']['rel_err'])} "
                          f"| {r['platen_over_band']:.3f} | {r['wall_s']:.0f} |")
-    L += ["", "Convergence order of |peak error| as dp halves (coarse->mid, mid->fine):", "",
-          "| case | gc | tensile bdy | tensile field | compressive bdy | compressive field | rms field |",
-          "|---|---|---|---|---|---|---|"]
+    return L
+
+
+def conv_table(conv):
+    L = ["Convergence order of |peak error| as dp halves (coarse->mid, mid->fine):", "",
+         "| case | gc | tensile bdy | tensile field | compressive bdy | compressive field | rms field |",
+         "|---|---|---|---|---|---|---|"]
     for key, e in conv.items():
         case, gc = key.rsplit("_gc", 1)
         cells = [", ".join(fmt_order(o) for o in e[k]) for k in
                  ("tensile_boundary_order", "tensile_field_order", "compressive_boundary_order",
                   "compressive_field_order", "rms_field_order")]
         L.append(f"| {case} | {gc} | " + " | ".join(cells) + " |")
-    L += ["", "Time evolution at the finest spacing: per snapshot, far-field stress, peaks (sigma_tt/sigma0) and "
-          "the particle-scale noise near the hole (rms of the SPH-minus-exact stress error minus its 4-neighbour "
-          "mean, over sigma0; a smooth error gives ~0):", "",
-          "| case | gc | snapshots: t (us), sigma0 (MPa), tensile, compressive, noise |", "|---|---|---|"]
+    return L
+
+
+def series_table(runs, plan):
+    L = ["Time evolution at the finest spacing: per snapshot, far-field stress, peaks (sigma_tt/sigma0) and "
+         "the particle-scale noise near the hole (rms of the SPH-minus-exact stress error minus its 4-neighbour "
+         "mean, over sigma0; a smooth error gives ~0):", "",
+         "| case | gc | snapshots: t (us), sigma0 (MPa), tensile, compressive, noise |", "|---|---|---|"]
     for case, (dps, gcs) in plan.items():
         for gc in gcs:
             r = next(x for x in runs if x["case"] == case and x["dp_m"] == dps[-1] and x["gradient_correction"] == gc)
             cells = "; ".join(f"{1e6 * q['time_s']:.0f}, {1e-6 * q['sigma0_band_Pa']:.2f}, {q['tensile_sim']:.3f}, "
                               f"{q['compressive_sim']:.3f}, {q['lattice_noise']:.3f}" for q in r["series"])
             L.append(f"| {case} dp {dps[-1] * 1e3:g} mm | {'on' if gc else 'off'} | {cells} |")
+    return L
+
+
+def write_markdown(path, runs, conv, plan, diags, noas=None):
+    L = ["# Check 11: hoop stress around an open flaw (elastic), SPH vs closed form", "",
+         "Hoop stress on the first particle layer around the hole, normalised by the far-field stress of "
+         "the same snapshot (mean sigma_yy over full-width bands at 0.2-0.35 H). Peak values are sigma_tt/sigma0 "
+         "(tension positive, load: uniaxial compression along y). *boundary*: against the closed form on the "
+         "boundary at the particle's nearest boundary point; *field*: against the full-field solution at the "
+         "particle's position. Position: arc distance of the simulated peak (centre of the particles within 5 % of "
+         "it; in brackets the arg-max particle) from the analytic one, in spacings. "
+         "gc: sph.gradient_correction. Final snapshot of each run.", "",
+         "## Solver defaults (artificial stress epsilon = 0.3)", ""]
+    L += main_table(runs, plan) + [""] + conv_table(conv) + [""] + series_table(runs, plan)
+    if noas:
+        noas_runs, noas_conv, noas_plan = noas
+        L += ["", "## Artificial stress off (sph.artificial_stress_epsilon = 0), gradient correction on", ""]
+        L += main_table(noas_runs, noas_plan) + [""] + conv_table(noas_conv) + [""] + series_table(noas_runs, noas_plan)
     if diags:
-        L += ["", "Diagnostics (gc on; compare with the main run of the same case and spacing):", "",
+        L += ["", "## Diagnostics (gc on; compare with the main run of the same case and spacing)", "",
               "| run | dp (mm) | tens. sim | err bdy | err field | comp. sim "
               "| err bdy | err field | noise (final) | wall (s) |", "|---|---|---|---|---|---|---|---|---|---|"]
         for name, r in sorted(diags.items()):
@@ -667,7 +690,7 @@ def write_markdown(path, runs, conv, plan, diags):
         f.write("\n".join(L) + "\n")
 
 
-def plot(path, case, curves, plan):
+def plot(path, case, curves, plan, note=""):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -687,7 +710,7 @@ def plot(path, case, curves, plan):
             ax.plot(c["eta_deg"], c["sim"], "o", ms=2.5, color=colour,
                     label=f"SPH dp = {dp * 1e3:g} mm (dotted: exact at the particles)")
         ax.set_xlabel("boundary parameter eta (deg; x = a cos eta, y = b sin eta in the hole frame)")
-        ax.set_title(f"{case}, gradient correction {'on' if gc else 'off'}")
+        ax.set_title(f"{case}, gradient correction {'on' if gc else 'off'}{note}")
         ax.grid(alpha=0.3)
         ax.set_xlim(0, 360)
     axes[0].set_ylabel("hoop stress / far-field stress (tension +)")
@@ -736,7 +759,7 @@ def main():
         print(f"hole_stress: {name}: {'reused' if wall is None else f'{wall:.0f} s'}", flush=True)
         return job, outdir
 
-    runs, curves, diags = [], {}, {}
+    runs, curves, diags, noas_curves = [], {}, {}, {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         for job, outdir in pool.map(work, jobs):
             name, case, dp, gc, text, w, diag = job
@@ -744,12 +767,23 @@ def main():
             res["name"] = name
             if diag:
                 diags[name] = res
+                if name.endswith("no_art_stress"):
+                    noas_curves[(case, dp, gc)] = curve
             else:
                 runs.append(res)
                 curves[(case, dp, gc)] = curve
 
     conv = convergence(runs, plan)
     checks = tolerance_checks(runs, conv)
+    # the artificial-stress-off diagnostics that form a spacing series (gc on)
+    noas_runs = [r for n, r in diags.items() if n.endswith("no_art_stress")]
+    noas_plan = {}
+    for case in plan:
+        dps = sorted({r["dp_m"] for r in noas_runs if r["case"] == case}, reverse=True)
+        if len(dps) >= 2:
+            noas_plan[case] = (dps, (True,))
+    noas_conv = convergence(noas_runs, noas_plan)
+    checks += tolerance_checks([r for r in noas_runs if r["case"] in noas_plan], noas_conv, "no_art_stress_")
 
     quick_asserts = []
     if args.quick:
@@ -780,12 +814,17 @@ def main():
                      "ellipse_tip_radius_m": ELLIPSE_B ** 2 / ELLIPSE_A,
                      "far_field": "minus mean sigma_yy of the solid particles with 0.2 H < |y_ref| < 0.35 H"},
            "runs": runs, "convergence": conv, "tolerance_checks": checks, "diagnostics": diags,
+           "convergence_no_art_stress": noas_conv,
            "quick_asserts": [{"name": n, "passed": bool(p)} for n, p in quick_asserts]}
     with open(os.path.join(results, "hole_stress.json"), "w") as f:
         json.dump(doc, f, indent=1)
-    write_markdown(os.path.join(results, "hole_stress.md"), runs, conv, plan, diags)
+    write_markdown(os.path.join(results, "hole_stress.md"), runs, conv, plan, diags,
+                   (noas_runs, noas_conv, noas_plan) if noas_plan else None)
     for case in plan:
         plot(os.path.join(results, f"hoop_{case}.png"), case, curves, plan)
+    for case in noas_plan:
+        plot(os.path.join(results, f"hoop_{case}_no_art_stress.png"), case, noas_curves, noas_plan,
+             ", artificial stress off")
 
     with open(os.path.join(results, "hole_stress.md")) as f:
         print(f.read())
