@@ -275,8 +275,10 @@ def run_one(binary, outroot, name, text, reuse):
     case_file = os.path.join(outroot, name + ".toml")
     outdir = os.path.join(outroot, name)
     if reuse and os.path.exists(os.path.join(outdir, "summary.json")) and os.path.exists(case_file):
+        with open(os.path.join(outdir, "summary.json")) as f:
+            finished = json.load(f)["stop_reason"] == "target axial strain reached"
         with open(case_file) as f:
-            if f.read() == text:
+            if f.read() == text and finished:
                 return outdir, None
     with open(case_file, "w") as f:
         f.write(text)
