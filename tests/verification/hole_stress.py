@@ -282,6 +282,10 @@ def run_one(binary, outroot, name, text, reuse):
                 return outdir, None
     with open(case_file, "w") as f:
         f.write(text)
+    if os.path.isdir(outdir):  # --force keeps files of an earlier (interrupted) run
+        for fn in os.listdir(outdir):
+            if fn.endswith(".h5"):
+                os.remove(os.path.join(outdir, fn))
     cmd = [binary, "run", case_file, "-o", outdir, "--force", "--no-plots", "--kokkos-threads=1"]
     env = dict(os.environ, OMP_PROC_BIND="false")
     t0 = time.time()
