@@ -6,8 +6,9 @@ spacings of the convergence study (physics check 14).
   make_report.py --sphfrac BIN WORK_DIR [--levels L ...]  first runs validate.py --reuse for
                                                           each level (default: 2mm 1mm)
 
-Levels: 2mm (three seeds, every flaw angle), 1mm (seed 1), 0.5mm (seed 1, beta 30 45 60),
-0.25mm (seed 1, beta 45); the two finest are production runs of hours. A level without its
+Levels: 2mm (three seeds, every flaw angle, the discs, the two-flaw cases), 1mm (seed 1, with
+the two-flaw cases), 0.5mm (seed 1, beta 30 45 60), 0.25mm (seed 1, beta 45, no intact run);
+the two finest are production runs of hours. A level without its
 validation.json is reported as not run."""
 import argparse
 import glob
@@ -27,10 +28,10 @@ PLOT = os.path.join(ROOT, "driver", "plot_results.py")
 FIGURES = os.path.join(HERE, "figures")
 BIN = "build/openmp/bin/sphfrac"
 LEVELS = {  # name: (spacing as validate.py gets it, its other arguments)
-    "2mm": ("2e-3", ["--seeds", "3"]),
-    "1mm": ("1e-3", ["--seeds", "1"]),
+    "2mm": ("2e-3", ["--seeds", "3", "--groups", "uniaxial", "brazilian", "two_flaw"]),
+    "1mm": ("1e-3", ["--seeds", "1", "--groups", "uniaxial", "two_flaw"]),
     "0.5mm": ("5e-4", ["--seeds", "1", "--betas", "30", "45", "60"]),
-    "0.25mm": ("2.5e-4", ["--seeds", "1", "--betas", "45"]),
+    "0.25mm": ("2.5e-4", ["--seeds", "1", "--betas", "45", "--no-intact"]),
 }
 CI_LEVELS = ["2mm", "1mm"]
 KNOWN_KEYS = {"spacing_m", "platen_speed_m_s", "seeds", "betas", "checks", "strength_ratios", "runs"}

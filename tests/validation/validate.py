@@ -231,6 +231,9 @@ def main():
     ap.add_argument("--assert", dest="asserted", action="append", default=[])
     ap.add_argument("--groups", nargs="+", default=["uniaxial"], choices=["uniaxial", "brazilian", "two_flaw"])
     ap.add_argument("--reuse", action="store_true", help="load runs already finished in --out")
+    ap.add_argument("--no-intact", action="store_true",
+                    help="skip the intact specimens (checks 2 and 9, the strength ratios and the beta = 90 "
+                         "peak control): for the finest spacing, where they cost hours")
     args = ap.parse_args()
     global REUSE
     REUSE = args.reuse
@@ -249,24 +252,26 @@ def main():
     def uniaxial():
         # Check 2 and 9: intact specimen.
         speed = args.platen_speed
-        intact = run(args.sphfrac, "gypsum_intact", os.path.join(args.out, "intact"),
-                     base + [f"loading.platen_speed_m_s={speed}"])
-        intact_slow = run(args.sphfrac, "gypsum_intact", os.path.join(args.out, "intact_half_speed"),
-                          base + [f"loading.platen_speed_m_s={speed / 2}"])
-        modulus = intact["summary"]["apparent_modulus_Pa"]
-        check("check2_apparent_modulus", [modulus], [abs(modulus / E_PLANE_STRAIN - 1) <= 0.05],
-              "E_app = E/(1-nu^2) = 6.21 GPa +-5% (frictionless platens)")
-        peak = intact["summary"]["peak_axial_stress_Pa"]
-        check("check9_intact_peak_between_yield_and_limit", [peak], [SIGMA_Y <= peak <= SIGMA_LIM],
-              "26.6 MPa <= peak <= 34.5 MPa")
-        check("check9_intact_peak_vs_experiment", [peak / UCS_EXPERIMENT],
-              [abs(peak / UCS_EXPERIMENT - 1) <= 0.15], "peak / 34.5 MPa within 1 +- 15%")
-        drop = post_peak_drop(intact)
-        check("check9_intact_fails_with_a_drop", [drop], [drop >= 0.20],
-              "axial stress falls >= 20% below the peak after it (softening, issue 12)")
-        slow_peak = intact_slow["summary"]["peak_axial_stress_Pa"]
-        check("check9_half_platen_speed_moves_peak_below_5pct", [slow_peak / peak],
-              [abs(slow_peak / peak - 1) < 0.05], "|peak(v/2)/peak(v) - 1| < 5%")
+        intact = intact_slow = None
+        if not args.no_intact:
+            intact = run(args.sphfrac, "gypsum_intact", os.path.join(args.out, "intact"),
+                         base + [f"loading.platen_speed_m_s={speed}"])
+            intact_slow = run(args.sphfrac, "gypsum_intact", os.path.join(args.out, "intact_half_speed"),
+                              base + [f"loading.platen_speed_m_s={speed / 2}"])
+            modulus = intact["summary"]["apparent_modulus_Pa"]
+            check("check2_apparent_modulus", [modulus], [abs(modulus / E_PLANE_STRAIN - 1) <= 0.05],
+                  "E_app = E/(1-nu^2) = 6.21 GPa +-5% (frictionless platens)")
+            peak = intact["summary"]["peak_axial_stress_Pa"]
+            check("check9_intact_peak_between_yield_and_limit", [peak], [SIGMA_Y <= peak <= SIGMA_LIM],
+                  "26.6 MPa <= peak <= 34.5 MPa")
+            check("check9_intact_peak_vs_experiment", [peak / UCS_EXPERIMENT],
+                  [abs(peak / UCS_EXPERIMENT - 1) <= 0.15], "peak / 34.5 MPa within 1 +- 15%")
+            drop = post_peak_drop(intact)
+            check("check9_intact_fails_with_a_drop", [drop], [drop >= 0.20],
+                  "axial stress falls >= 20% below the peak after it (softening, issue 12)")
+            slow_peak = intact_slow["summary"]["peak_axial_stress_Pa"]
+            check("check9_half_platen_speed_moves_peak_below_5pct", [slow_peak / peak],
+                  [abs(slow_peak / peak - 1) < 0.05], "|peak(v/2)/peak(v) - 1| < 5%")
 
         # Check 10: wing cracks at 30, 45, 60 deg; controls at 0 and 90 deg.
         runs = {}
@@ -317,7 +322,7 @@ def main():
                   "wing initiation stress < first shear crack stress and < peak", 2)
 
         # Controls.
-        intact_peak = intact["summary"]["peak_axial_stress_Pa"]
+        intact_peak = intact["summary"]["peak_axial_stress_Pa"] if intact else None
         if 0 in runs:
             vals, passed = [], []
             for r in runs[0]:
@@ -329,7 +334,7 @@ def main():
                 passed.append(x <= 12.7e-3 / 6 + dp / 2)
             check("check10_control_beta0_first_damage_mid_flaw", vals, passed,
                   "first tensile crack within the central third of the flaw faces", 2)
-        if 90 in runs:
+        if 90 in runs and intact:
             vals, passed = [], []
             for r in runs[90]:
                 peak90 = r["summary"]["peak_axial_stress_Pa"]
@@ -337,6 +342,7 @@ def main():
                 passed.append(abs(peak90 / intact_peak - 1) <= 0.10)
             check("check10_control_beta90_peak_near_intact", vals, passed,
                   "peak(90 deg) within 10% of the intact peak", 2)
+        if 90 in runs:
             vals, passed = [], []
             for r in runs[90]:
                 tip = [c for c in tensile_cracks(r) if c["nearest_flaw_tip_distance_m"] <= reach]
@@ -353,10 +359,10 @@ def main():
 
         # Flawed strength as the experiments report it: peak / intact peak.
         strength_ratios = {str(b): [r["summary"]["peak_axial_stress_Pa"] / intact_peak for r in rs]
-                           for b, rs in sorted(runs.items())}
+                           for b, rs in sorted(runs.items())} if intact else {}
         run_costs = {os.path.basename(r["dir"]): {k: r["summary"][k] for k in
                                                   ("solid_particles", "steps", "wall_s", "particle_steps_per_s")}
-                     for r in [intact, intact_slow] + [r for rs in runs.values() for r in rs]}
+                     for r in [x for x in (intact, intact_slow) if x] + [r for rs in runs.values() for r in rs]}
         return {"betas": sorted(runs), "strength_ratios": strength_ratios, "runs": run_costs}
 
     result = {"spacing_m": dp, "platen_speed_m_s": args.platen_speed, "seeds": seeds, "checks": checks}
