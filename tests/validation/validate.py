@@ -79,14 +79,26 @@ def shear_cracks(r):
     return [c for c in r["cracks"] if c["type"] in ("shear", "mixed")]
 
 
-def first_tip_cracks(r, reach):
-    """Earliest tensile crack starting within `reach` of each flaw tip."""
+def first_tip_cracks(r, reach, min_particles=1):
+    """Earliest tensile crack of at least `min_particles` starting within `reach` of each flaw tip."""
     first = {}
     for c in tensile_cracks(r):
         tip = c["nearest_flaw_tip"]
-        if tip is not None and c["nearest_flaw_tip_distance_m"] <= reach and tip not in first:
+        if (tip is not None and c["nearest_flaw_tip_distance_m"] <= reach and tip not in first
+                and c["particles"] >= min_particles):
             first[tip] = c
     return first
+
+
+# A kink is a line through at least this many particles (driver/crack_analysis.cpp's
+# min_kink_particles): a crack of 2-3 particles has only a lattice direction, so check 10c
+# judges each tip's earliest tensile crack that reaches it.
+MIN_KINK_PARTICLES = 4
+
+
+def kinked_tip_cracks(r, reach):
+    """Check 10c's cracks: each tip's earliest tensile crack with a fitted kink."""
+    return first_tip_cracks(r, reach, MIN_KINK_PARTICLES)
 
 
 def tip_reach(spacing):
@@ -296,9 +308,10 @@ def main():
                     mismatch = math.inf
                 vals_b.append(mismatch)
                 pass_b.append(mismatch <= max(2e-3, dp))
-                kinks = [(c["kink_angle_deg"], c["face"], c["branch"]) for _, c in sorted(tips.items())]
+                kinked = kinked_tip_cracks(r, reach)
+                kinks = [(c["kink_angle_deg"], c["face"], c["branch"]) for _, c in sorted(kinked.items())]
                 vals_c.append(kinks)
-                pass_c.append(len(tips) == 2 and all(kink_passes(t, c, beta) for t, c in tips.items()))
+                pass_c.append(len(kinked) == 2 and all(kink_passes(t, c, beta) for t, c in kinked.items()))
                 long_wings = [c for c in tips.values() if c["length_m"] >= 12.7e-3]
                 wing_dir = [c["angle_overall_from_vertical_deg"] for c in long_wings]
                 vals_d.append(wing_dir)
@@ -315,7 +328,7 @@ def main():
             check(f"check10c_beta{beta}_kink_angle", vals_c, pass_c,
                   f"both tips: signed kink toward sigma_1 in [(90 - beta) - 25, 90] = {list(kink_range(beta))} deg, "
                   "leaving the face that turns it toward sigma_1 (reference positions, particles cracked within "
-                  "the tip zone)", 2)
+                  f"the tip zone; each tip's earliest tensile crack of >= {MIN_KINK_PARTICLES} particles)", 2)
             check(f"check10d_beta{beta}_wings_turn_vertical", vals_d, pass_d,
                   "wings longer than 12.7 mm within 15 deg of vertical", 2)
             check(f"check10e_beta{beta}_wings_before_shear_and_peak", vals_e, pass_e,
