@@ -1,7 +1,8 @@
 """Per-run numbers and pictures of the spacing study (physics check 14) that make_report.py
 tabulates: peak stress, the first tensile tip cracks (validate.py's own selection), the wing
 length at peak from peak.h5, the relative changes between two spacings against check 14's
-tolerances, and the stress-strain and damage overlays of one case over the spacings."""
+tolerances, and the stress-strain and damage overlays of one case over the spacings; also the
+crack-type map of one run (the discs and two-flaw cases of checks 12 and 13)."""
 import glob
 import math
 import os
@@ -18,7 +19,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "..", "driver"))
 import validate  # noqa: E402
-from plot_results import flaw_outline  # noqa: E402
+from matplotlib.colors import ListedColormap  # noqa: E402
+from plot_results import CRACK_COLOURS, CRACK_TYPES, flaw_outline  # noqa: E402
 
 TIPS = ((1, "upper"), (0, "lower"))  # tip 1 lies at +half length along the flaw (validate.toward_sigma1_face)
 PEAK_TOLERANCE = 0.05        # check 14: the peak moves < 5 %
@@ -138,6 +140,13 @@ def last_state(run):
     return snapshots[-1] if snapshots else os.path.join(run["dir"], "peak.h5")
 
 
+def cell_area(ax, spacing_m):
+    """Marker area (points^2) of a square one spacing wide (and a hair, so cells touch) on ax, whose
+    size must be final (canvas drawn)."""
+    points_per_mm = ax.get_window_extent().width / np.ptp(ax.get_xlim()) * 72.0 / ax.figure.dpi
+    return (1.05e3 * spacing_m * points_per_mm) ** 2
+
+
 def damage_panels(title, runs, png):
     """One panel per (label, run): damage of the last state on reference positions, each particle
     a square cell of its spacing, flaw outlines on top; one colour bar."""
@@ -159,12 +168,45 @@ def damage_panels(title, runs, png):
     fig.tight_layout()
     fig.canvas.draw()  # the panels' final size, so a marker can span one spacing
     for ax, (_, run), (xy, damage) in zip(axes, runs, states):
-        points_per_mm = ax.get_window_extent().width / np.ptp(ax.get_xlim()) * 72.0 / fig.dpi
-        cells = ax.scatter(xy[:, 0], xy[:, 1], c=damage, s=(1.05e3 * spacing(run) * points_per_mm) ** 2,
+        cells = ax.scatter(xy[:, 0], xy[:, 1], c=damage, s=cell_area(ax, spacing(run)),
                            marker="s", linewidths=0, cmap="inferno_r", vmin=0.0, vmax=1.0)
         for flaw in run["summary"]["open_flaws"]:
             ax.plot(*flaw_outline(flaw), "-", color="#00a000", lw=0.8)
     box = axes[-1].get_position()
     fig.colorbar(cells, cax=fig.add_axes([box.x1 + 0.02, box.y0, 0.015, box.height]), label="damage D")
+    fig.savefig(png, dpi=130, bbox_inches="tight")  # crops the canvas only: the cells keep their size
+    plt.close(fig)
+
+
+def crack_type_map(title, run, png, outline=None, mark=None):
+    """Crack type of the run's last state on reference positions, each solid particle a square cell of
+    its spacing, its open flaws on top; outline: a further closed line (x, y lists in mm); mark:
+    (label, x, y) of a point (mm) drawn as a star."""
+    with h5py.File(last_state(run), "r") as f:
+        solid = f["kind"][:] == 0
+        xy = 1e3 * f["reference_position_m"][:, :2][solid]
+        crack_type = f["crack_type"][:][solid]
+    pad = 2e3 * spacing(run)
+    fig, ax = plt.subplots(figsize=(1.2 + 4.5 * np.ptp(xy[:, 0]) / np.ptp(xy[:, 1]), 5.2))
+    ax.set_xlim(xy[:, 0].min() - pad, xy[:, 0].max() + pad)
+    ax.set_ylim(xy[:, 1].min() - pad, xy[:, 1].max() + pad)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    fig.canvas.draw()  # the axes' final size, so a marker can span one spacing
+    cells = ax.scatter(xy[:, 0], xy[:, 1], c=crack_type, s=cell_area(ax, spacing(run)), marker="s", linewidths=0,
+                       cmap=ListedColormap(CRACK_COLOURS), vmin=-0.5, vmax=3.5)
+    for flaw in run["summary"]["open_flaws"]:
+        ax.plot(*flaw_outline(flaw), "-", color="#00a000", lw=1.0)
+    if outline:
+        ax.plot(*outline, "k-", lw=0.6)
+    if mark:
+        ax.plot(mark[1], mark[2], "*", ms=12, mfc="gold", mec="k", label=mark[0])
+        ax.legend(loc="upper right", fontsize=8)
+    box = ax.get_position()
+    bar = fig.colorbar(cells, cax=fig.add_axes([box.x1 + 0.02, box.y0, 0.03, box.height]), ticks=range(4))
+    bar.ax.set_yticklabels(CRACK_TYPES)
     fig.savefig(png, dpi=130, bbox_inches="tight")  # crops the canvas only: the cells keep their size
     plt.close(fig)

@@ -13,6 +13,7 @@ validation.json is reported as not run."""
 import argparse
 import glob
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -34,7 +35,9 @@ LEVELS = {  # name: (spacing as validate.py gets it, its other arguments)
     "0.25mm": ("2.5e-4", ["--seeds", "1", "--betas", "45", "--no-intact"]),
 }
 CI_LEVELS = ["2mm", "1mm"]
-KNOWN_KEYS = {"spacing_m", "platen_speed_m_s", "seeds", "betas", "checks", "strength_ratios", "runs"}
+KNOWN_KEYS = {"spacing_m", "platen_speed_m_s", "seeds", "betas", "checks", "strength_ratios", "runs", "brazilian",
+              "coalescence"}
+CRACK_TYPE_COLOURS = "red tensile, blue shear, purple shear then tensile"
 OBSERVED = {
     0: "tensile cracks from the middle of the flaw faces, growing vertically; shear/tensile cracks near the tips later",
     30: "tensile wing cracks at/near both tips; coplanar/oblique shear cracks from the tips later",
@@ -54,6 +57,7 @@ class Level:
     run folder in it that has finished (summary.json written), loaded by validate.load."""
 
     def __init__(self, work_dir, name):
+        self.name = name
         self.spacing = float(LEVELS[name][0])
         self.label = f"{self.spacing * 1e3:g} mm"
         folder = os.path.join(work_dir, f"dp_{name}")
@@ -112,7 +116,8 @@ def header_section(levels):
     tests = "tests/validation/make_report.py"
     production = [" ".join(["tests/validation/validate.py"] + validate_args(n, "OUT", BIN))
                   for n in LEVELS if n not in CI_LEVELS]
-    return ["# Validation report: single-flaw gypsum specimens (physics.md §5, checks 2, 9, 10, 11, 14)", "",
+    return ["# Validation report: gypsum specimens with one and two flaws, Brazilian discs (physics.md §5, "
+            "checks 2, 9–14)", "",
             "Regenerate with:", "", "```",
             "# the CI levels, 2 mm and 1 mm (minutes), then the report:",
             f"{tests} --sphfrac {BIN} OUT",
@@ -204,8 +209,8 @@ def per_angle_section(level):
                           "from vertical °", "axial stress at initiation MPa", "peak MPa",
                           "experiment (physics.md §4.4)"],
                          [first_crack_row(b, level.runs[f"beta{b}_seed1"]["summary"]) for b in betas]) + [
-        "", "Pictures (seed 1, 2 mm): crack type on reference positions (red tensile, blue shear, purple shear "
-        f"then tensile): {links['crack_type']}; damage at the end of the run (current positions): "
+        "", f"Pictures (seed 1, 2 mm): crack type on reference positions ({CRACK_TYPE_COLOURS}): "
+        f"{links['crack_type']}; damage at the end of the run (current positions): "
         f"{links['damage_final']}; crack-time maps and stress–strain curves beside them in `figures/`.", ""]
 
 
@@ -242,6 +247,169 @@ def hole_stress_section():
             "in the table are the ones run; `--quick` is the CI subset). Pictures: "
             "[circle](../verification/results/hoop_circle.png), "
             "[β = 90° ellipse](../verification/results/hoop_ellipse_b90.png).", ""] + text + [""]
+
+
+def fmt_ms(v):
+    return "–" if v is None else f"{1e3 * v:.3f}"
+
+
+def disc_outline(diameter):
+    """The disc's circle, x and y in mm."""
+    angles = [2 * math.pi * k / 128 for k in range(129)]
+    return [500 * diameter * math.cos(a) for a in angles], [500 * diameter * math.sin(a) for a in angles]
+
+
+def first_of(d):
+    centre, crush = d["first_central_tensile_s"], d["first_crushing_s"]
+    if centre is None:
+        return "neither" if crush is None else "crushing"
+    return "central crack" if crush is None or centre < crush else "crushing"
+
+
+def disc_row(level, case, d):
+    def marked(text, criterion):
+        return f"{text} ({check_mark(level, f'check12_{case}_{criterion}')})"
+
+    at = d["first_crushing_at_mm"]
+    crushing_at = "" if at is None else f" at ({at[0]:.2f}, {at[1]:.2f})"
+    return [f"{1e3 * d['diameter_m']:g}", f"{d['bts_Pa'] / 1e6:.2f}", f"{d['sigma_t_of_volume_Pa'] / 1e6:.2f}",
+            marked(f"{d['bts_Pa'] / d['sigma_t_of_volume_Pa']:.3f}", "bts_of_the_order_of_sigma_t"),
+            marked("–" if d["first_tensile_r_over_R"] is None else f"{d['first_tensile_r_over_R']:.2f}",
+                   "first_tensile_damage_near_centre"),
+            marked(("–" if d["main_crack_angle_deg"] is None else f"{d['main_crack_angle_deg']:.1f}°") + ", " +
+                   ("–" if d["main_crack_offset_over_R"] is None else f"{d['main_crack_offset_over_R']:.3f}"),
+                   "main_crack_along_loaded_diameter"),
+            fmt_ms(d["first_central_tensile_s"]), fmt_ms(d["first_crushing_s"]) + crushing_at,
+            marked(first_of(d), "crushing_after_central_crack"), f"{d['wall_s']:.0f}"]
+
+
+def size_effect_line(level):
+    small, large = (level.val["brazilian"][c] for c in validate.DISCS)
+    return (f"Size effect: measured BTS(54 mm) / BTS(40 mm) = {large['bts_Pa'] / small['bts_Pa']:.3f}; Weibull "
+            f"predicts σ_t(V_54) / σ_t(V_40) = (V_40 / V_54)^(1/9) = "
+            f"{large['sigma_t_of_volume_Pa'] / small['sigma_t_of_volume_Pa']:.3f} "
+            f"(`check12_size_effect_larger_disc_weaker`, measured < 1: "
+            f"{check_mark(level, 'check12_size_effect_larger_disc_weaker')}).")
+
+
+def disc_figure(level, case):
+    run = level.runs[case]
+    convergence.crack_type_map(f"{case}: crack type at the end (reference positions)", run,
+                               os.path.join(FIGURES, f"{case}_crack_type.png"),
+                               outline=disc_outline(level.val["brazilian"][case]["diameter_m"]))
+    return f"[D = {1e3 * level.val['brazilian'][case]['diameter_m']:g} mm](figures/{case}_crack_type.png)"
+
+
+def brazilian_section(levels):
+    lines = ["## Check 12: Brazilian discs", ""]
+    level = next((lv for lv in levels if lv.val and "brazilian" in lv.val), None)
+    if level is None:
+        return lines + ["Not run (validate.py `--groups brazilian`).", ""]
+    discs = level.val["brazilian"]
+    spacings = ", ".join(sorted({f"{1e3 * level.runs[c]['summary']['particle_spacing_m']:g} mm"
+                                 for c in discs if c in level.runs}))
+    lines += [f"The discs run in the {level.label} level's validate.py pass, so their run folders are "
+              f"`WORK_DIR/dp_{level.name}/<case>`, but at the discs' own case-file spacing ({spacings}) and platen "
+              "speed, not at the level's. σ_BTS = 2 F_peak / (π D t); σ_t of its volume = 3.2 MPa "
+              "(V_prism / V_disc)^(1/9), the Weibull mean strength of the disc with the prism's k. First tensile "
+              "crack: the earliest tensile-first crack, its distance from the centre over R (criterion ≤ 0.3). "
+              "Main crack: the line fitted to the particles cracked in tension within |y| ≤ R/2 in the last "
+              "snapshot, its angle from the loaded (vertical) diameter and its distance from the centre over R "
+              "(criterion ≤ 15°, ≤ 0.1). First central tensile crack: the earliest tensile crack starting within "
+              "0.3 R of the centre; first crushing: the earliest shear or mixed crack starting at |y| ≥ R/2 "
+              "(near a platen), criterion: the central crack first. Marks: the check 12 criteria "
+              "(`check12_<case>_*`).", ""]
+    lines += table(["D mm", "σ_BTS MPa", "σ_t of its volume MPa", "σ_BTS / σ_t", "first tensile crack r / R",
+                    "main crack: angle from the loaded diameter, offset / R", "first central tensile crack ms",
+                    "first crushing ms (at x, y mm)", "first", "wall s"],
+                   [disc_row(level, c, d) for c, d in discs.items()])
+    if all(c in discs for c in validate.DISCS):
+        lines += ["", size_effect_line(level)]
+    links = ", ".join(disc_figure(level, c) for c in discs if c in level.runs)
+    return lines + ["", f"Crack type at the end of each disc run on reference positions ({CRACK_TYPE_COLOURS}; "
+                    f"black: the disc's outline): {links}.", ""]
+
+
+def geometry_name(case, kind):
+    """wong_two_flaw_2a_30_0 -> 2a-30-0, stepped: Wong & Einstein's L-beta-alpha name and the kind."""
+    return f"{case[len('wong_two_flaw_'):].replace('_', '-')}, {kind}"
+
+
+def tips_met(tips):
+    """[1, 2] -> 1, 2 (inner/inner): tip 2 * flaw + t; the inner tips are 1 and 2; None = on a face."""
+    names = ["face" if t is None else "inner" if t in (1, 2) else "outer" for t in tips]
+    return ", ".join("–" if t is None else str(t) for t in tips) + f" ({'/'.join(names)})"
+
+
+def coalescence_row(level, case, kind, row):
+    c, run = row["coalescence"], level.runs.get(f"{case}_seed{row['seed']}")
+    head = [geometry_name(case, kind), row["seed"], fmt_mpa(row["peak_Pa"])]
+    if c is None:
+        return head + ["no coalescence"] + ["–"] * 7
+    after_peak = None if run is None else c["time_s"] - validate.time_at_peak(run)
+    return head + [fmt_mpa(c["axial_stress_Pa"]), f"{row['stress_over_peak']:.3f}",
+                   "–" if after_peak is None else f"{1e3 * after_peak:+.3f}",
+                   f"({1e3 * c['x_m']:.1f}, {1e3 * c['y_m']:.1f})", tips_met(c["tips"]), "/".join(c["faces"]),
+                   c["mechanism"], len(c["cracks"])]
+
+
+def history_interval(level):
+    """ms between the last two history rows of the level's first two-flaw run (the peak time's resolution)."""
+    run = next((level.runs[f"{case}_seed{row['seed']}"] for case, result in level.val["coalescence"].items()
+                for row in result["runs"] if f"{case}_seed{row['seed']}" in level.runs), None)
+    return "–" if run is None else fmt_ms(run["history"][-1]["time_s"] - run["history"][-2]["time_s"])
+
+
+def coalescence_level(level):
+    results = level.val["coalescence"]
+    rows = [coalescence_row(level, case, r["geometry"], row) for case, r in results.items() for row in r["runs"]]
+    marks = "; ".join(f"{geometry_name(case, r['geometry'])} "
+                      f"{check_mark(level, f'check13_{case}_inner_tips_coalesce_by_peak')}"
+                      for case, r in results.items())
+    return [f"### {level.label}", ""] + table(
+        ["geometry (L-β-α)", "seed", "peak MPa", "coalescence MPa", "coalescence / peak",
+         "coalescence − peak time ms", "at (x, y) mm", "tips met", "faces", "mechanism", "cracks in the chain"],
+        rows) + [
+        "", f"History sampled every {history_interval(level)} ms (the peak time's resolution). Check 13 (the inner "
+        f"tips 1 and 2 linked at or before the peak time, in 2 seeds or the level's only one): {marks}.", ""]
+
+
+def coalescence_figure(level, case, result):
+    c = next((row["coalescence"] for row in result["runs"] if row["seed"] == 1), None)
+    mark = c and ("coalescence", 1e3 * c["x_m"], 1e3 * c["y_m"])
+    convergence.crack_type_map(f"{geometry_name(case, result['geometry'])}, seed 1, {level.label}: crack type at the "
+                               "end", level.runs[f"{case}_seed1"], os.path.join(FIGURES, f"{case}_crack_type.png"),
+                               mark=mark)
+    return f"[{geometry_name(case, result['geometry'])}](figures/{case}_crack_type.png)"
+
+
+def coalescence_section(levels):
+    lines = ["## Check 13: two-flaw coalescence (Wong & Einstein 2009 L-beta-alpha geometries)", "",
+             "Two open flaws 12.7 mm long at β = 30°, their inner tips a ligament L = 2a = 12.7 mm apart along the "
+             "bridging angle α (2a-30-30 coplanar, 2a-30-0 stepped, 2a-30-90 stacked: the wings grow toward each "
+             "other), run at each level's spacing over its seeds. Coalescence (driver/crack_analysis.hpp): the "
+             "first moment a chain of linked cracks borders both flaws, at the platen stress of that step; its "
+             "point is the particle that completed the bridge (reference position). Tips met: tip 2 · flaw + t "
+             "(t = 0 the tip at −half length, 1 at +half length), so the inner tips are 1 and 2 and the outer "
+             "ones 0 and 3; – where the chain meets a face outside the tip zones. Faces: where the chain meets "
+             "each flaw. Mechanism: the crack types of the chain (tensile or shear when all of one type, else "
+             "mixed). Coalescence − peak time: negative before the peak, the peak time being that of the "
+             "largest axial stress in the run's history.csv. physics.md §4.3's nine coalescence categories "
+             "could not be read, so coalescence is reported by its mechanism and the tips it joins, not by "
+             "category number.", ""]
+    run_at = [lv for lv in levels if lv.val and "coalescence" in lv.val]
+    if not run_at:
+        return lines + ["Not run (validate.py `--groups two_flaw`).", ""]
+    for level in run_at:
+        lines += coalescence_level(level)
+    coarse = levels[0]
+    results = (coarse.val or {}).get("coalescence", {})
+    links = ", ".join(coalescence_figure(coarse, case, r) for case, r in results.items()
+                      if f"{case}_seed1" in coarse.runs)
+    if links:
+        lines += [f"Crack type at the end of the seed-1 runs at {coarse.label} on reference positions "
+                  f"({CRACK_TYPE_COLOURS}; green: the flaws; star: the coalescence point): {links}.", ""]
+    return lines
 
 
 def check_mark(level, name):
@@ -379,8 +547,8 @@ def main():
     os.makedirs(FIGURES, exist_ok=True)
     lines = (header_section(levels) + criteria_section(coarse) + tip_crack_section(levels) +
              per_angle_section(coarse) + strength_section(levels) + hole_stress_section() +
-             convergence_section(levels) + cost_section(levels) + extra_results_section(levels) +
-             disagreement_section(levels))
+             brazilian_section(levels) + coalescence_section(levels) + convergence_section(levels) +
+             cost_section(levels) + extra_results_section(levels) + disagreement_section(levels))
     with open(os.path.join(HERE, "REPORT.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("make_report: wrote tests/validation/REPORT.md")
