@@ -81,7 +81,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   std::cout << "sphfrac: case " << config.name << " on " << backend << " (" << ExecSpace().concurrency()
             << " threads): " << specimen.solids << " solid + "
             << specimen.particles.count - specimen.solids << " platen particles, " << flaws
-            << " flaws, dt = " << solver.dt() << " s" << std::endl;
+            << " Weibull flaws, dt = " << solver.dt() << " s" << std::endl;
 
   RunRecord record = restart ? restart->record : RunRecord{};
   auto& history = record.history;
@@ -302,6 +302,13 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
 int run_case(const CaseConfig& config, const RunOptions& options, const Checkpoint* restart) {
   const std::string backend = options.backend.empty() ? default_backend() : options.backend;
   Specimen specimen = build_specimen(config);
+  for (size_t f = 0; f < specimen.removed_by_flaw.size(); ++f)
+    if (specimen.removed_by_flaw[f] == 0 && config.flaws[f].aperture_m > 0.0) {
+      std::ostringstream spacing;
+      spacing << specimen.spacing_m;
+      throw CaseError("flaws[" + std::to_string(f) + "] removes no particle at specimen.particle_spacing_m = " +
+                      spacing.str() + ": it lies between lattice sites; refine the spacing or widen its aperture_m");
+    }
   if (restart && restart->solver.particles.count != specimen.particles.count)
     throw CaseError("the checkpoint holds " + std::to_string(restart->solver.particles.count) +
                     " particles but its case (specimen.*, flaws) builds " + std::to_string(specimen.particles.count));

@@ -94,13 +94,18 @@ Specimen build_specimen(const CaseConfig& config) {
   const double radius = 0.5 * s.diameter_m;
 
   std::vector<Point> solid;
+  std::vector<int> removed_by_flaw(config.flaws.size(), 0);
   int top_index = -1;  // highest lattice row holding a solid particle
   for (int j = 0; j < lattice.ny; ++j)
     for (int i = 0; i < lattice.nx; ++i) {
       const Point q = lattice.site(i, j);
       if (disc && q.x * q.x + q.y * q.y > radius * radius) continue;
       bool in_flaw = false;
-      for (const auto& f : config.flaws) in_flaw = in_flaw || inside_flaw(f, q.x, q.y, dp);
+      for (size_t f = 0; f < config.flaws.size(); ++f)
+        if (inside_flaw(config.flaws[f], q.x, q.y, dp)) {
+          in_flaw = true;
+          ++removed_by_flaw[f];
+        }
       if (in_flaw) continue;
       solid.push_back(q);
       top_index = std::max(top_index, j);
@@ -130,6 +135,7 @@ Specimen build_specimen(const CaseConfig& config) {
   out.loaded_width_m = disc ? s.diameter_m : lattice.nx * dp;
   out.loaded_height_m = (top_index - bottom_index + 1) * lattice.row_spacing;
   out.spacing_m = dp;
+  out.removed_by_flaw = removed_by_flaw;
   out.particle_area_m2 = lattice.area_per_particle();
   const int n = out.solids + static_cast<int>(platen.size());
   out.particles = Particles<Kokkos::HostSpace, 2>(n);

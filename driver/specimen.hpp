@@ -18,6 +18,7 @@ struct Specimen {
   double particle_area_m2 = 0.0;   // area each particle stands for (dp^2, or dp^2 sqrt(3)/2 hexagonal)
   double loaded_width_m = 0.0;     // lattice width (or disc diameter) under the platens
   double loaded_height_m = 0.0;    // initial platen gap less one row spacing: the lattice height
+  std::vector<int> removed_by_flaw;  // lattice sites each flaw removed
 };
 
 // Solids are numbered first, in lattice order; that numbering is the particle identity

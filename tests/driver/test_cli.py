@@ -99,6 +99,14 @@ for override, key in (("material.young_modulus_Pa=-1", "material.young_modulus_P
     expect(key in r.stdout, f"{override}: message does not name {key}: {r.stdout!r}")
     expect(not os.path.exists(out), f"{override}: output folder was created")
 
+# An open flaw that lies between lattice sites (beta = 0 at 2 mm: rows at +-1 mm, faces at
+# +-0.65 mm) would be a cut without a hole: exit 2 naming it, nothing written.
+out = os.path.join(work, "unresolved_flaw")
+r = run("run", os.path.join(cases, "wong_flaw_0.toml"), "-o", out, "--set", "specimen.particle_spacing_m=2e-3")
+expect(r.returncode == 2 and "flaws[0] removes no particle" in r.stdout,
+       f"unresolved flaw: exit {r.returncode}: {r.stdout!r}")
+expect(not os.path.exists(out), "unresolved flaw: output folder was created")
+
 # A short complete run writes every output.
 out = os.path.join(work, "short")
 r = run("run", os.path.join(cases, "elastic_block.toml"), "-o", out, "--set", "run.max_steps=200",

@@ -35,11 +35,13 @@ def spacing(run):
 
 def case_numbers(run):
     """Peak (Pa), initiation stress of the first tensile tip crack (Pa, lower of the two tips),
-    kink per tip (deg) and wing length at peak per tip (m); None where there is none."""
-    tips = validate.first_tip_cracks(run, validate.tip_reach(spacing(run)))
+    kink per tip (deg, of check 10c's crack) and wing length at peak per tip (m); None where
+    there is none."""
+    reach = validate.tip_reach(spacing(run))
+    tips, kinked = validate.first_tip_cracks(run, reach), validate.kinked_tip_cracks(run, reach)
     return {"peak": run["summary"]["peak_axial_stress_Pa"],
             "initiation": min((c["axial_stress_Pa"] for c in tips.values()), default=None),
-            "kink": {tip: tips[tip]["kink_angle_deg"] if tip in tips else None for tip, _ in TIPS},
+            "kink": {tip: kinked[tip]["kink_angle_deg"] if tip in kinked else None for tip, _ in TIPS},
             "wing": wing_lengths_at_peak(run)}
 
 

@@ -35,8 +35,8 @@ LEVELS = {  # name: (spacing as validate.py gets it, its other arguments)
     "0.25mm": ("2.5e-4", ["--seeds", "1", "--betas", "45", "--no-intact"]),
 }
 CI_LEVELS = ["2mm", "1mm"]
-KNOWN_KEYS = {"spacing_m", "platen_speed_m_s", "seeds", "betas", "checks", "strength_ratios", "runs", "brazilian",
-              "coalescence"}
+KNOWN_KEYS = {"spacing_m", "platen_speed_m_s", "seeds", "betas", "checks", "strength_ratios", "runs",
+              "unresolved_flaws", "brazilian", "coalescence"}
 CRACK_TYPE_COLOURS = "red tensile, blue shear, purple shear then tensile"
 OBSERVED = {
     0: "tensile cracks from the middle of the flaw faces, growing vertically; shear/tensile cracks near the tips later",
@@ -126,14 +126,22 @@ def header_section(levels):
             f"{tests} OUT",
             f"{tests} --sphfrac {BIN} OUT --levels {' '.join(LEVELS)}",
             "```", "",
-            "The `validation` ctest label runs the 2 mm level and asserts the criteria that pass.", "",
+            "The `validation` ctest label runs the 2 mm level (β = 30°, 45°, 60°, the discs, the two-flaw "
+            "cases) and the β = 0° and 90° controls at 1 mm, and asserts the criteria that pass.", "",
             "Model: DP φ = 30°, UCS-calibrated cohesion c₀ = 10.77 MPa, ψ = 0, cohesion softening "
             "(c = c₀ up to κᵖ = 0.01, then −1 GPa per unit κᵖ down to 0.2 c₀), Grady–Kipp m = 9, "
             "σ_t = 3.2 MPa, spectral-split coupling.", "", "## Levels", ""] + table(
-        ["spacing", "status", "platen speed m/s", "seeds", "β run", "finished run folders"],
+        ["spacing", "status", "platen speed m/s", "seeds", "β run", "β the solver refused", "finished run folders"],
         [[lv.label, lv.status(),
           lv.val["platen_speed_m_s"] if lv.val else "–", lv.val["seeds"] if lv.val else "–",
-          ", ".join(f"{b}°" for b in lv.betas) or "–", ", ".join(lv.runs) or "none"] for lv in levels]) + [""]
+          ", ".join(f"{b}°" for b in lv.betas) or "–", refused(lv), ", ".join(lv.runs) or "none"]
+         for lv in levels]) + [""]
+
+
+def refused(level):
+    """Flaw angles validate.py could not run at this level (the flaw lies between lattice sites)."""
+    unresolved = (level.val or {}).get("unresolved_flaws") or {}
+    return "; ".join(f"{b}°: {why}" for b, why in sorted(unresolved.items(), key=lambda kv: int(kv[0]))) or "–"
 
 
 def criteria_section(level):
@@ -161,7 +169,10 @@ def tip_crack_section(levels):
              "Measured on the particles' reference (initial) positions from the per-particle crack records: "
              "initiation = the crack's earliest particle; kink = the line through its particles cracked while "
              "the crack is inside the tip zone max(3 mm, 3 Δp), signed positive toward σ₁, from the flaw "
-             "plane's extension beyond the tip. Revised check 10c range: [(90° − β) − 25°, 90°].", ""]
+             "plane's extension beyond the tip. Revised check 10c range: [(90° − β) − 25°, 90°]. Each tip's row is "
+             f"the crack check 10c judges: its earliest tensile crack of at least {validate.MIN_KINK_PARTICLES} "
+             "particles (a crack of 2–3 particles gives only a lattice direction; this rule was set after "
+             "seeing β = 60° at 2 mm fit 120° to two particles).", ""]
     header = ["β", "seed", "tip", "stress at initiation MPa", "at (x, y) mm", "tip distance mm", "kink °", "face",
               "branch", "particles fitted", "overall from vertical °", "length mm", "10c range °", "10c"]
     for level in levels:
@@ -172,7 +183,7 @@ def tip_crack_section(levels):
         for beta in [b for b in (30, 45, 60) if b in level.betas]:
             for seed in level.val["seeds"]:
                 run = level.runs.get(f"beta{beta}_seed{seed}")
-                tips = validate.first_tip_cracks(run, reach) if run else {}
+                tips = validate.kinked_tip_cracks(run, reach) if run else {}
                 rows += [tip_row(beta, seed, tip, name, tips.get(tip)) for tip, name in convergence.TIPS]
         lines += [f"Spacing {level.label}:", ""] + table(header, rows) + [""]
     return lines

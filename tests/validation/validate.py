@@ -39,6 +39,10 @@ E_PLANE_STRAIN = 5.96e9 / (1.0 - 0.2 ** 2)
 REUSE = False  # --reuse: load finished runs instead of running them again
 
 
+class Unresolved(Exception):
+    """The solver refused the case: a flaw lies between lattice sites at this spacing."""
+
+
 def run(binary, case, outdir, overrides):
     if REUSE and os.path.exists(os.path.join(outdir, "summary.json")):
         return load(outdir)
@@ -46,6 +50,8 @@ def run(binary, case, outdir, overrides):
     for o in overrides:
         cmd += ["--set", o]
     result = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if result.returncode == 2 and "removes no particle" in result.stdout:
+        raise Unresolved(result.stdout.strip().splitlines()[-1])
     if result.returncode != 0:
         sys.exit(f"validate: {' '.join(cmd)} failed:\n{result.stdout}")
     return load(outdir)
@@ -286,11 +292,14 @@ def main():
                   [abs(slow_peak / peak - 1) < 0.05], "|peak(v/2)/peak(v) - 1| < 5%")
 
         # Check 10: wing cracks at 30, 45, 60 deg; controls at 0 and 90 deg.
-        runs = {}
+        runs, unresolved = {}, {}
         for beta in args.betas:
-            runs[beta] = [run(args.sphfrac, f"wong_flaw_{beta}", os.path.join(args.out, f"beta{beta}_seed{s}"),
-                              base + [f"loading.platen_speed_m_s={speed}", f"material.seed={s}"])
-                          for s in seeds]
+            try:
+                runs[beta] = [run(args.sphfrac, f"wong_flaw_{beta}", os.path.join(args.out, f"beta{beta}_seed{s}"),
+                                  base + [f"loading.platen_speed_m_s={speed}", f"material.seed={s}"])
+                              for s in seeds]
+            except Unresolved as why:  # reported, not run: its checks are absent at this spacing
+                unresolved[str(beta)] = str(why)
         reach = tip_reach(dp)
         for beta in [b for b in (30, 45, 60) if b in runs]:
             vals_a, pass_a, vals_b, pass_b, vals_c, pass_c, vals_d, pass_d, vals_e, pass_e = ([] for _ in range(10))
@@ -376,7 +385,8 @@ def main():
         run_costs = {os.path.basename(r["dir"]): {k: r["summary"][k] for k in
                                                   ("solid_particles", "steps", "wall_s", "particle_steps_per_s")}
                      for r in [x for x in (intact, intact_slow) if x] + [r for rs in runs.values() for r in rs]}
-        return {"betas": sorted(runs), "strength_ratios": strength_ratios, "runs": run_costs}
+        return {"betas": sorted(runs), "unresolved_flaws": unresolved, "strength_ratios": strength_ratios,
+                "runs": run_costs}
 
     result = {"spacing_m": dp, "platen_speed_m_s": args.platen_speed, "seeds": seeds, "checks": checks}
     if "uniaxial" in args.groups:
