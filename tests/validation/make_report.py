@@ -539,6 +539,12 @@ def disagreement_section(levels):
     if os.path.exists(notes):
         with open(notes) as f:
             lines += [f.read().strip(), ""]
+    variants = sorted(glob.glob(os.path.join(HERE, "results", "variants_*.md")))
+    if variants:
+        lines += ["### One angle and spacing per modelling variant", ""]
+        for path in variants:
+            with open(path) as f:
+                lines += [f.read().strip(), ""]
     return lines
 
 
