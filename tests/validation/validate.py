@@ -16,6 +16,7 @@ Exits non-zero if a criterion named with --assert fails (CI asserts those; the r
 reported in tests/validation/REPORT.md, failures included)."""
 import argparse
 import csv
+import glob
 import json
 import math
 import os
@@ -43,12 +44,26 @@ class Unresolved(Exception):
     """The solver refused the case: a flaw lies between lattice sites at this spacing."""
 
 
+def interrupted_checkpoint(outdir):
+    """The newest checkpoint of a run in outdir that was interrupted (SIGINT/SIGTERM: its
+    summary.json says so), or None."""
+    with open(os.path.join(outdir, "summary.json")) as f:
+        if not json.load(f)["stop_reason"].startswith("interrupted"):
+            return None
+    return max(glob.glob(os.path.join(outdir, "checkpoint_*.h5")), default=None)
+
+
 def run(binary, case, outdir, overrides):
-    if REUSE and os.path.exists(os.path.join(outdir, "summary.json")):
-        return load(outdir)
+    """Run a case into outdir; with --reuse a finished run is loaded and an interrupted one
+    continues from its newest checkpoint."""
     cmd = [binary, "run", os.path.join(CASES, case + ".toml"), "-o", outdir, "--force", "--no-plots"]
     for o in overrides:
         cmd += ["--set", o]
+    if REUSE and os.path.exists(os.path.join(outdir, "summary.json")):
+        checkpoint = interrupted_checkpoint(outdir)
+        if checkpoint is None:
+            return load(outdir)
+        cmd = [binary, "run", "--restart", checkpoint, "-o", outdir, "--force", "--no-plots"]
     result = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if result.returncode == 2 and "removes no particle" in result.stdout:
         raise Unresolved(result.stdout.strip().splitlines()[-1])
@@ -141,7 +156,6 @@ def disc_main_crack(r, radius):
     (tensile first, or shear then tensile) within the central half of the loaded diameter
     (|y| <= R/2), fitted by a line: (angle from the loading axis in degrees, distance of the
     line from the centre / R), or None for fewer than 3 such particles."""
-    import glob
     import h5py
     import numpy as np
     last = sorted(glob.glob(os.path.join(r["dir"], "snapshot_*.h5")))[-1]
