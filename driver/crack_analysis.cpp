@@ -85,24 +85,32 @@ double signed_kink_deg(const Vec2& outward, const Vec2& d) {
   return cross(outward, axis) > 0.0 ? turn : -turn;
 }
 
+// The normal of flaw f (its direction turned by +90 degrees).
+Vec2 flaw_normal(const FlawConfig& f) {
+  const Vec2 along = flaw_direction(f);
+  return {-along.y(), along.x()};
+}
+
+// Coordinates of q in flaw f's frame: along the flaw and along its normal, from its centre.
+Vec2 in_flaw_frame(const FlawConfig& f, const Vec2& q) {
+  const Vec2 rel = q - Vec2(f.center_x_m, f.center_y_m);
+  return {rel.dot(flaw_direction(f)), rel.dot(flaw_normal(f))};
+}
+
 // Which face of flaw f the reference point q leaves from.
 std::string face_of(const FlawConfig& f, const Vec2& q) {
-  const Vec2 along = flaw_direction(f), normal(-along.y(), along.x());
-  const Vec2 rel = q - Vec2(f.center_x_m, f.center_y_m);
-  if (std::abs(rel.dot(along)) > 0.5 * f.length_m) return "tip";
-  const double across = rel.dot(normal);
-  if (std::abs(normal.y()) > 1e-12) return across * normal.y() > 0.0 ? "upper" : "lower";
-  return across * normal.x() > 0.0 ? "right" : "left";
+  const Vec2 local = in_flaw_frame(f, q), normal = flaw_normal(f);
+  if (std::abs(local.x()) > 0.5 * f.length_m) return "tip";
+  if (std::abs(normal.y()) > 1e-12) return local.y() * normal.y() > 0.0 ? "upper" : "lower";
+  return local.y() * normal.x() > 0.0 ? "right" : "left";
 }
 
 // Distance from q to flaw f's slot rectangle (length x aperture, 0 inside): an ellipse or
 // rounded tips lie inside it, closer than the 1.5 dp that "borders" allows for.
 double distance_to_slot(const FlawConfig& f, const Vec2& q) {
-  const Vec2 along = flaw_direction(f), normal(-along.y(), along.x());
-  const Vec2 rel = q - Vec2(f.center_x_m, f.center_y_m);
-  const double out_along = std::max(0.0, std::abs(rel.dot(along)) - 0.5 * f.length_m);
-  const double out_across = std::max(0.0, std::abs(rel.dot(normal)) - 0.5 * f.aperture_m);
-  return std::hypot(out_along, out_across);
+  const Vec2 local = in_flaw_frame(f, q);
+  return std::hypot(std::max(0.0, std::abs(local.x()) - 0.5 * f.length_m),
+                    std::max(0.0, std::abs(local.y()) - 0.5 * f.aperture_m));
 }
 
 // Cracks joined by links, with the flaws each crack borders: union-find to see when a

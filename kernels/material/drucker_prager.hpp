@@ -31,13 +31,13 @@ struct DruckerPragerParams {
   double softening_Pa = 0.0;
   double softening_onset = 0.0;  // kappa_0 (dimensionless)
   double residual_cohesion_Pa = 0.0;
+  DpIntegration integration = DpIntegration::implicit_return;
 
   // kappa^p at which the cohesion reaches c_res (infinite without softening).
   KOKKOS_INLINE_FUNCTION double residual_kappa() const {
     return softening_Pa > 0.0 ? softening_onset + (cohesion_Pa - residual_cohesion_Pa) / softening_Pa
                               : kDpNoBreak;
   }
-  DpIntegration integration = DpIntegration::implicit_return;
 
   // (R24) plane-strain Mohr-Coulomb match; angles in radians.
   static DruckerPragerParams plane_strain(double friction_angle_rad, double cohesion,
@@ -81,14 +81,13 @@ KOKKOS_INLINE_FUNCTION double dp_softening_slope(const DruckerPragerParams& dp, 
 KOKKOS_INLINE_FUNCTION double dp_plastic_increment(const DruckerPragerParams& dp, double stiffness,
                                                    double f_trial, double kappa,
                                                    double cohesion_scale) {
-  const double breaks[2] = {dp.softening_onset, dp.residual_kappa()};
+  const double piece_ends[3] = {dp.softening_onset, dp.residual_kappa(), kDpNoBreak};
   double dlambda = 0.0;
   double f = f_trial;  // F after dlambda
-  for (int piece = 0; piece < 3; ++piece) {
+  for (const double piece_end : piece_ends) {
+    if (kappa + dlambda >= piece_end) continue;  // kappa already past this break
     const double slope = dp_softening_slope(dp, kappa + dlambda, cohesion_scale);
     const double step = f / (stiffness - slope);
-    const double piece_end = piece < 2 ? breaks[piece] : kDpNoBreak;
-    if (kappa + dlambda >= piece_end) continue;  // kappa already past this break
     if (kappa + dlambda + step <= piece_end) return dlambda + step;
     const double to_end = piece_end - (kappa + dlambda);
     f -= (stiffness - slope) * to_end;
