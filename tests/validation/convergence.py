@@ -22,7 +22,6 @@ import validate  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 from plot_results import CRACK_COLOURS, CRACK_TYPES, flaw_outline  # noqa: E402
 
-TIPS = ((1, "upper"), (0, "lower"))  # tip 1 lies at +half length along the flaw (validate.toward_sigma1_face)
 PEAK_TOLERANCE = 0.05        # check 14: the peak moves < 5 %
 INITIATION_TOLERANCE = 0.10  # the first tip crack's initiation stress moves < 10 %
 KINK_TOLERANCE_DEG = 10.0    # each tip's kink moves < 10 deg
@@ -40,8 +39,8 @@ def case_numbers(run):
     reach = validate.tip_reach(spacing(run))
     tips, kinked = validate.first_tip_cracks(run, reach), validate.kinked_tip_cracks(run, reach)
     return {"peak": run["summary"]["peak_axial_stress_Pa"],
-            "initiation": min((c["axial_stress_Pa"] for c in tips.values()), default=None),
-            "kink": {tip: kinked[tip]["kink_angle_deg"] if tip in kinked else None for tip, _ in TIPS},
+            "initiation": validate.tip_initiation_stress(tips),
+            "kink": {tip: kinked[tip]["kink_angle_deg"] if tip in kinked else None for tip, _ in validate.TIPS},
             "wing": wing_lengths_at_peak(run)}
 
 
@@ -113,7 +112,7 @@ def check14(coarse, fine):
 
     rows = [("peak", relative(coarse["peak"], fine["peak"]), PEAK_TOLERANCE),
             ("initiation", relative(coarse["initiation"], fine["initiation"]), INITIATION_TOLERANCE)]
-    for tip, name in TIPS:
+    for tip, name in validate.TIPS:
         a, b = coarse["kink"][tip], fine["kink"][tip]
         turn = None if a is None or b is None else (b - a + 180) % 360 - 180  # -180 and 180 are one direction
         rows.append((f"kink {name}", turn, KINK_TOLERANCE_DEG))

@@ -184,7 +184,7 @@ def tip_crack_section(levels):
             for seed in level.val["seeds"]:
                 run = level.runs.get(f"beta{beta}_seed{seed}")
                 tips = validate.kinked_tip_cracks(run, reach) if run else {}
-                rows += [tip_row(beta, seed, tip, name, tips.get(tip)) for tip, name in convergence.TIPS]
+                rows += [tip_row(beta, seed, tip, name, tips.get(tip)) for tip, name in validate.TIPS]
         lines += [f"Spacing {level.label}:", ""] + table(header, rows) + [""]
     return lines
 
@@ -460,8 +460,8 @@ def case_table(levels, case):
     runs = case_runs(levels, case)
     numbers = {lv: convergence.case_numbers(run) for lv, run in runs}
     rows = [[lv.label, fmt_mpa(n["peak"]), fmt_mpa(n["initiation"])] +
-            [fmt_deg(n["kink"].get(t)) for t, _ in convergence.TIPS] +
-            [fmt_mm(n["wing"].get(t)) for t, _ in convergence.TIPS] for lv, n in numbers.items()]
+            [fmt_deg(n["kink"].get(t)) for t, _ in validate.TIPS] +
+            [fmt_mm(n["wing"].get(t)) for t, _ in validate.TIPS] for lv, n in numbers.items()]
     if len(runs) >= 2:
         rows.append(change_row(runs[-2][0], runs[-1][0], numbers))
     missing = ", ".join(lv.label for lv in levels if lv not in numbers) or "none"

@@ -82,10 +82,15 @@ def load(outdir):
     return {"summary": summary, "cracks": cracks, "history": history, "dir": outdir}
 
 
+def peak_row(r):
+    """Index of the history row with the largest axial stress."""
+    history = r["history"]
+    return max(range(len(history)), key=lambda i: history[i]["axial_stress_Pa"])
+
+
 def post_peak_drop(r):
     """1 - (lowest axial stress after the peak) / peak."""
-    history = r["history"]
-    i_peak = max(range(len(history)), key=lambda i: history[i]["axial_stress_Pa"])
+    history, i_peak = r["history"], peak_row(r)
     peak = history[i_peak]["axial_stress_Pa"]
     return 1.0 - min(row["axial_stress_Pa"] for row in history[i_peak:]) / peak
 
@@ -122,6 +127,15 @@ def kinked_tip_cracks(r, reach):
     return first_tip_cracks(r, reach, MIN_KINK_PARTICLES)
 
 
+# A single flaw's tips by number and name: tip 1 lies at +half length along the flaw.
+TIPS = ((1, "upper"), (0, "lower"))
+
+
+def tip_initiation_stress(tips):
+    """The lower initiation stress (Pa) of the tips' cracks, None without any."""
+    return min((c["axial_stress_Pa"] for c in tips.values()), default=None)
+
+
 def tip_reach(spacing):
     """Check 10a's distance max(2h, w) from a tip (h = 1.3 dp, w = 1.3 mm)."""
     return max(2 * 1.3 * spacing, 1.3e-3)
@@ -144,6 +158,11 @@ def kink_passes(tip, crack, beta):
     low, high = kink_range(beta)
     k = crack["kink_angle_deg"]
     return k is not None and low <= k <= high and crack["face"] in (toward_sigma1_face(tip, beta), "tip")
+
+
+def kinks_pass(kinked, beta):
+    """Revised check 10c for one run: both tips have a kinked crack and each passes."""
+    return len(kinked) == 2 and all(kink_passes(t, c, beta) for t, c in kinked.items())
 
 
 def sigma_t_of_volume(volume):
@@ -221,8 +240,7 @@ def brazilian_checks(args, check):
 
 
 def time_at_peak(r):
-    history = r["history"]
-    return max(history, key=lambda row: row["axial_stress_Pa"])["time_s"]
+    return r["history"][peak_row(r)]["time_s"]
 
 
 def two_flaw_checks(args, base, seeds, check):
@@ -334,13 +352,14 @@ def main():
                 kinked = kinked_tip_cracks(r, reach)
                 kinks = [(c["kink_angle_deg"], c["face"], c["branch"]) for _, c in sorted(kinked.items())]
                 vals_c.append(kinks)
-                pass_c.append(len(kinked) == 2 and all(kink_passes(t, c, beta) for t, c in kinked.items()))
+                pass_c.append(kinks_pass(kinked, beta))
                 long_wings = [c for c in tips.values() if c["length_m"] >= 12.7e-3]
                 wing_dir = [c["angle_overall_from_vertical_deg"] for c in long_wings]
                 vals_d.append(wing_dir)
                 pass_d.append(bool(wing_dir) and all(w is not None and w <= 15 for w in wing_dir))
                 shear = shear_cracks(r)
-                wing_stress = min((c["axial_stress_Pa"] for c in tips.values()), default=math.inf)
+                initiation = tip_initiation_stress(tips)
+                wing_stress = math.inf if initiation is None else initiation
                 shear_stress = shear[0]["axial_stress_Pa"] if shear else math.inf
                 vals_e.append([wing_stress, shear_stress, r["summary"]["peak_axial_stress_Pa"]])
                 pass_e.append(wing_stress < shear_stress and wing_stress < r["summary"]["peak_axial_stress_Pa"])

@@ -28,11 +28,12 @@ def judge(r, beta, spacing):
     reach = validate.tip_reach(spacing)
     first = validate.first_tip_cracks(r, reach)
     kinked = validate.kinked_tip_cracks(r, reach)
+    initiation = validate.tip_initiation_stress(first)
     return {"peak_MPa": r["summary"]["peak_axial_stress_Pa"] / 1e6,
-            "initiation_MPa": min((c["axial_stress_Pa"] / 1e6 for c in first.values()), default=None),
+            "initiation_MPa": None if initiation is None else initiation / 1e6,
             "kinks": {name: (kinked[tip]["kink_angle_deg"], kinked[tip]["face"], kinked[tip]["particles"])
-                      if tip in kinked else None for tip, name in ((1, "upper"), (0, "lower"))},
-            "check10c": len(kinked) == 2 and all(validate.kink_passes(t, c, beta) for t, c in kinked.items())}
+                      if tip in kinked else None for tip, name in validate.TIPS},
+            "check10c": validate.kinks_pass(kinked, beta)}
 
 
 def main():
