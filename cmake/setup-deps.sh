@@ -5,7 +5,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 
 packages=(cmake g++ make patch xz-utils libeigen3-dev libhdf5-dev libgtest-dev
-          libtomlplusplus-dev libcli11-dev python3-h5py python3-matplotlib python3-numpy)
+          libtomlplusplus-dev libcli11-dev python3-h5py python3-matplotlib python3-meshio python3-numpy)
 "$root/cmake/install-packages.sh" setup-deps "${packages[@]}"
 
 if [ -z "${SPHFRAC_USE_SYSTEM_KOKKOS:-}" ]; then

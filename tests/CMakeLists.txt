@@ -135,3 +135,9 @@ file(GLOB _driver_parts_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/driv
 sphfrac_add_gtest(test_driver_parts ${_driver_parts_tests})
 target_link_libraries(test_driver_parts PRIVATE sphfrac_driver_parts)
 target_compile_definitions(test_driver_parts PRIVATE SPHFRAC_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+
+# The snapshots through a third-party XDMF reader (meshio) against the HDF5 datasets.
+add_test(NAME driver.xdmf_readers
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_xdmf_readers.py $<TARGET_FILE:sphfrac>
+                 ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/xdmf_readers)
+set_tests_properties(driver.xdmf_readers PROPERTIES LABELS unit TIMEOUT 900 ENVIRONMENT "OMP_PROC_BIND=false")
