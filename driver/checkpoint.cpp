@@ -11,23 +11,27 @@ namespace sphfrac {
 namespace {
 
 // 2: crack records (steps, position and principal stresses at the crack) added.
-constexpr const char* format_tag = "sphfrac checkpoint 2 (2-D)";
+// 3: only the fields flagged checkpointed (no scratch); a 2 holds them too and still loads.
+constexpr const char* format_tag = "sphfrac checkpoint 3 (2-D)";
+constexpr const char* readable_format_tags[] = {format_tag, "sphfrac checkpoint 2 (2-D)"};
 using HostParticles = Particles<Kokkos::HostSpace, 2>;
 
-// Every particle field as one dataset named by its label, shaped (count, components...).
+// Every checkpointed particle field as one dataset named by the field, shaped (count,
+// components...).
 template <class F>
-void for_each_particle_field(HostParticles p, F&& f) {
-  p.for_each_field_with(p, [&](auto& field, auto&) {
+void for_each_particle_field(const HostParticles& p, F&& f) {
+  p.for_each_field([&](const FieldInfo& info, auto& field) {
+    if (!info.has(field_checkpointed)) return;
     std::vector<hsize_t> dims;
     for (unsigned r = 0; r < std::decay_t<decltype(field)>::rank; ++r) dims.push_back(field.extent(r));
-    f(field, dims);
+    f(info, field, dims);
   });
 }
 
 void write_particles(hid_t file, const std::string& group, const HostParticles& p) {
   write_scalar<int>(file, group + "/count", p.count);
-  for_each_particle_field(p, [&](auto& field, const std::vector<hsize_t>& dims) {
-    write_array(file, group + "/" + field.label(), field.data(), dims);
+  for_each_particle_field(p, [&](const FieldInfo& info, auto& field, const std::vector<hsize_t>& dims) {
+    write_array(file, group + "/" + info.name, field.data(), dims);
   });
 }
 
@@ -35,8 +39,8 @@ HostParticles read_particles(const Hdf5Reader& in, const std::string& group) {
   const int count = read_scalar<int>(in, group + "/count");
   if (count < 0) throw Hdf5Error(in.path() + ": " + group + "/count is negative");
   HostParticles p(count);
-  for_each_particle_field(p, [&](auto& field, const std::vector<hsize_t>& dims) {
-    read_array(in, group + "/" + field.label(), field.data(), dims);
+  for_each_particle_field(p, [&](const FieldInfo& info, auto& field, const std::vector<hsize_t>& dims) {
+    read_array(in, group + "/" + info.name, field.data(), dims);
   });
   return p;
 }
@@ -157,7 +161,9 @@ void write_checkpoint(const std::string& path, const CaseSource& source, const S
 
 Checkpoint read_checkpoint(const std::string& path) {
   const Hdf5Reader in(path);
-  if (!in.has("format") || read_string(in, "format") != format_tag)
+  const std::string format = in.has("format") ? read_string(in, "format") : "";
+  if (std::find(std::begin(readable_format_tags), std::end(readable_format_tags), format) ==
+      std::end(readable_format_tags))
     throw Hdf5Error(path + " is not a sphfrac checkpoint (expected format \"" + format_tag + "\")");
   Checkpoint c;
   c.source.name = read_string(in, "case/name");

@@ -1,7 +1,7 @@
 #pragma once
 // Checkpoints (HDF5): the case a run came from, the complete solver state (every particle
-// field, flaws, damage and kappa^p included, in the solver's order, plus the positions of
-// the last neighbour build), the state at peak stress and the driver's record. Random
+// field the registry flags checkpointed, flaws, damage and kappa^p included, in the
+// solver's order, plus the positions of the last neighbour build), the state at peak stress and the driver's record. Random
 // flaws are drawn once at set-up from the seed and the particle identity, so the flaw
 // fields are the whole random state. `sphfrac run --restart FILE` continues from one.
 #include <string>

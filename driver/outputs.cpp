@@ -15,15 +15,37 @@ namespace {
 
 using HostParticles = Particles<Kokkos::HostSpace, 2>;
 
-// One snapshot dataset: its name, columns (1 = scalar; 2-D vectors are padded to 3 for
-// ParaView), how XDMF describes it, and the value of particle i, column c.
-struct SnapshotField {
-  const char* name;
-  int columns;
+// One dataset of a snapshot as the XDMF lists it.
+struct SnapshotDataset {
+  std::string name;
+  int columns;            // 1 = scalar
   const char* attribute;  // XDMF AttributeType
   bool geometry;          // also the grid's geometry (the current positions)
-  double (*value)(const HostParticles&, const MaterialModel&, int i, int c);
 };
+
+// Columns a field takes in a snapshot: 2-D spatial vectors are padded to 3 for ParaView.
+template <class View>
+int snapshot_columns(const View& v, SnapshotForm form) {
+  if (form == SnapshotForm::spatial_vector) return 3;
+  int columns = 1;
+  for (unsigned r = 1; r < View::rank; ++r) columns *= static_cast<int>(v.extent(r));
+  return columns;
+}
+template <class View>
+double snapshot_value(const View& v, int i, int c) {
+  if constexpr (View::rank == 1) {
+    return static_cast<double>(v(i));
+  } else if constexpr (View::rank == 2) {
+    return c < static_cast<int>(v.extent(1)) ? static_cast<double>(v(i, c)) : 0.0;  // padding
+  } else {
+    const int e2 = static_cast<int>(v.extent(2));
+    return static_cast<double>(v(i, c / e2, c % e2));
+  }
+}
+const char* attribute_type(SnapshotForm form, int columns) {
+  if (form == SnapshotForm::scalar) return "Scalar";
+  return form == SnapshotForm::spatial_vector || columns == 3 ? "Vector" : "Matrix";
+}
 
 // Per-particle crack type: 0 none, 1 tensile crack, 2 shear localisation, 3 shear first
 // and a tensile crack later.
@@ -31,38 +53,33 @@ double crack_type(const HostParticles& p, int i) {
   const bool tensile = p.tensile_crack_step(i) >= 0, shear = p.shear_crack_step(i) >= 0;
   return shear ? (tensile ? 3.0 : 2.0) : (tensile ? 1.0 : 0.0);
 }
-double padded(double x, double y, int c) { return c == 0 ? x : c == 1 ? y : 0.0; }
+
+// Scalars a snapshot derives from several fields (the particle fields themselves are
+// written as their registry entry says).
+struct DerivedOutput {
+  const char* name;
+  double (*value)(const HostParticles&, const MaterialModel&, int i);
+};
+const DerivedOutput derived_outputs[] = {
+    {"damage", [](const HostParticles& p, const MaterialModel& m, int i) { return damage_at<2>(m, p, i); }},
+    {"crack_type", [](const HostParticles& p, const MaterialModel&, int i) { return crack_type(p, i); }},
+};
+
+// The field whose snapshot dataset is also the XDMF grid's geometry.
+constexpr const char* geometry_field = "x";
 
 // The one list of what a snapshot holds: write_snapshot writes it, xdmf_for lists it.
-const SnapshotField snapshot_fields[] = {
-    {"position_m", 3, "Vector", true, [](const HostParticles& p, const MaterialModel&, int i, int c) {
-       return padded(p.x(i, 0), p.x(i, 1), c); }},
-    {"reference_position_m", 3, "Vector", false, [](const HostParticles& p, const MaterialModel&, int i, int c) {
-       return padded(p.x_initial(i, 0), p.x_initial(i, 1), c); }},
-    {"velocity_m_s", 3, "Vector", false, [](const HostParticles& p, const MaterialModel&, int i, int c) {
-       return padded(p.v(i, 0), p.v(i, 1), c); }},
-    {"stress_xx_yy_xy_zz_Pa", 4, "Matrix", false,
-     [](const HostParticles& p, const MaterialModel&, int i, int c) { return p.stress(i, c); }},
-    {"damage", 1, "Scalar", false, [](const HostParticles& p, const MaterialModel& m, int i, int) { return damage_at<2>(m, p, i); }},
-    {"plastic_multiplier", 1, "Scalar", false,
-     [](const HostParticles& p, const MaterialModel&, int i, int) { return p.plastic_multiplier(i); }},
-    {"density_kg_m3", 1, "Scalar", false, [](const HostParticles& p, const MaterialModel&, int i, int) { return p.rho(i); }},
-    {"kind", 1, "Scalar", false, [](const HostParticles& p, const MaterialModel&, int i, int) { return double(p.kind(i)); }},
-    {"id", 1, "Scalar", false, [](const HostParticles& p, const MaterialModel&, int i, int) { return double(p.id(i)); }},
-    {"crack_type", 1, "Scalar", false, [](const HostParticles& p, const MaterialModel&, int i, int) { return crack_type(p, i); }},
-    {"tensile_crack_time_s", 1, "Scalar", false,
-     [](const HostParticles& p, const MaterialModel&, int i, int) { return p.tensile_crack_time(i); }},
-    {"shear_crack_time_s", 1, "Scalar", false,
-     [](const HostParticles& p, const MaterialModel&, int i, int) { return p.shear_crack_time(i); }},
-    {"tensile_crack_step", 1, "Scalar", false,
-     [](const HostParticles& p, const MaterialModel&, int i, int) { return double(p.tensile_crack_step(i)); }},
-    {"shear_crack_step", 1, "Scalar", false,
-     [](const HostParticles& p, const MaterialModel&, int i, int) { return double(p.shear_crack_step(i)); }},
-    {"crack_position_m", 3, "Vector", false, [](const HostParticles& p, const MaterialModel&, int i, int c) {
-       return padded(p.crack_position(i, 0), p.crack_position(i, 1), c); }},
-    {"crack_principal_stress_Pa", 3, "Vector", false,
-     [](const HostParticles& p, const MaterialModel&, int i, int c) { return p.crack_principal_stress(i, c); }},
-};
+std::vector<SnapshotDataset> snapshot_datasets() {
+  std::vector<SnapshotDataset> datasets;
+  HostParticles(0).for_each_field([&](const FieldInfo& info, auto& field) {
+    if (info.snapshot == SnapshotForm::none) return;
+    const int columns = snapshot_columns(field, info.snapshot);
+    datasets.push_back({info.snapshot_name, columns, attribute_type(info.snapshot, columns),
+                        std::string(info.name) == geometry_field});
+  });
+  for (const auto& d : derived_outputs) datasets.push_back({d.name, 1, "Scalar", false});
+  return datasets;
+}
 
 }  // namespace
 
@@ -71,12 +88,22 @@ void write_snapshot(const std::string& path, const HostParticles& p, const Mater
   Hdf5Image image;
   const hsize_t n = static_cast<hsize_t>(p.count);
   std::vector<double> values;
-  for (const auto& f : snapshot_fields) {
-    values.resize(n * f.columns);
+  auto write = [&](const char* name, int columns) {
+    if (columns == 1) write_array(image.file(), name, values.data(), {n});
+    else write_array(image.file(), name, values.data(), {n, static_cast<hsize_t>(columns)});
+  };
+  p.for_each_field([&](const FieldInfo& info, auto& field) {
+    if (info.snapshot == SnapshotForm::none) return;
+    const int columns = snapshot_columns(field, info.snapshot);
+    values.resize(n * columns);
     for (int i = 0; i < p.count; ++i)
-      for (int c = 0; c < f.columns; ++c) values[i * f.columns + c] = f.value(p, model, i, c);
-    if (f.columns == 1) write_array(image.file(), f.name, values.data(), {n});
-    else write_array(image.file(), f.name, values.data(), {n, static_cast<hsize_t>(f.columns)});
+      for (int c = 0; c < columns; ++c) values[i * columns + c] = snapshot_value(field, i, c);
+    write(info.snapshot_name, columns);
+  });
+  for (const auto& d : derived_outputs) {
+    values.resize(n);
+    for (int i = 0; i < p.count; ++i) values[i] = d.value(p, model, i);
+    write(d.name, 1);
   }
   // The Polyvertex topology's connectivity: particle i is vertex i (XDMF readers such as
   // meshio need it spelled out).
@@ -90,12 +117,13 @@ void write_snapshot(const std::string& path, const HostParticles& p, const Mater
 }
 
 std::string xdmf_for(const std::vector<SnapshotInfo>& snapshots) {
+  static const std::vector<SnapshotDataset> datasets = snapshot_datasets();
   std::ostringstream x;
   x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
     << "<Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (const auto& s : snapshots) {
     const int n = s.particles;
-    auto data_item = [&](const SnapshotField& f) {
+    auto data_item = [&](const SnapshotDataset& f) {
       x << "   <DataItem Dimensions=\"" << n << (f.columns > 1 ? " " + std::to_string(f.columns) : "")
         << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << s.file << ":/" << f.name << "</DataItem>\n";
     };
@@ -105,7 +133,7 @@ std::string xdmf_for(const std::vector<SnapshotInfo>& snapshots) {
       << "   <DataItem Dimensions=\"" << n << " 1\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << s.file
       << ":/vertex_index</DataItem>\n"
       << "  </Topology>\n";
-    for (const auto& f : snapshot_fields) {
+    for (const auto& f : datasets) {
       if (f.geometry) {
         x << "  <Geometry GeometryType=\"XYZ\">\n";
         data_item(f);

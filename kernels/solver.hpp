@@ -40,7 +40,7 @@ struct NumericalFault : std::runtime_error {
 };
 
 // Everything a Solver needs to continue a run exactly (host copy, for checkpoints): the
-// particles in the solver's own order, the positions the neighbour list was last built
+// particles' checkpointed fields in the solver's own order, the positions the neighbour list was last built
 // from, and the stepping scalars.
 template <int Dim>
 struct SolverState {
@@ -96,7 +96,7 @@ class Solver {
 
   // Copies the state into `state` (allocated once with the particle count).
   void save_state(SolverState<Dim>& state) const {
-    copy_fields(state.particles, particles_);
+    copy_fields(state.particles, particles_, field_checkpointed);
     copy_view(state.positions_at_build, builder_.positions_at_build());
     state.time_s = time_;
     state.dt_s = dt_;

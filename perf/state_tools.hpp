@@ -28,9 +28,8 @@ double view_bytes(const View& v) {
 
 template <class MemorySpace, int Dim>
 double particle_bytes(const Particles<MemorySpace, Dim>& p) {
-  auto fields = p;
   double bytes = 0.0;
-  fields.for_each_field_with(fields, [&](auto& v, auto&) { bytes += view_bytes(v); });
+  p.for_each_field([&](const FieldInfo&, auto& v) { bytes += view_bytes(v); });
   return bytes;
 }
 

@@ -23,6 +23,89 @@ inline constexpr int pair_term_count = 2 * inplane_components<Dim> + 2;
 // velocity is prescribed.
 enum ParticleKind : int { kind_solid = 0, kind_boundary = 1 };
 
+// What a field is for, and what the operations over all fields do with it.
+enum class FieldGroup {
+  state,    // the physical state a step advances; needed to continue a run
+  scratch,  // rewritten every step before it is read (rates, packed terms)
+  output,   // records kept for the analysis (crack times), carried like state
+};
+enum FieldFlag : unsigned {
+  field_checkpointed = 1u << 0,  // saved in checkpoints, restored on restart
+  field_reordered = 1u << 1,     // permuted with its particle (cell-order sorting)
+  field_halo = 1u << 2,          // read at neighbours: copied to ghost particles (MPI issue)
+  field_migrated = 1u << 3,      // travels with a particle that moves to another rank (MPI issue)
+  // Whatever a run cannot continue without, carried wherever its particle goes.
+  field_persistent = field_checkpointed | field_reordered | field_migrated,
+};
+
+// How a snapshot writes a field: not at all, one column, a spatial vector (padded to 3
+// components for ParaView in 2-D), or its stored columns.
+enum class SnapshotForm { none, scalar, spatial_vector, columns };
+
+struct FieldInfo {
+  const char* name;           // the View label and the checkpoint dataset name
+  FieldGroup group;
+  unsigned flags;
+  SnapshotForm snapshot;
+  const char* snapshot_name;  // with its unit; nullptr when not written
+  const char* meaning;
+  constexpr bool has(unsigned flag) const { return (flags & flag) == flag; }
+};
+
+// Stress snapshot names the stored components in their order (load_sym).
+template <int Dim>
+inline constexpr const char* stress_snapshot_name = Dim == 2 ? "stress_xx_yy_xy_zz_Pa" : "stress_xx_yy_zz_xy_xz_yz_Pa";
+
+// Every particle field, declared once: FIELD(name, View data type, group, flags, snapshot
+// form, snapshot name, initial value, meaning). The struct's members, their allocation and
+// every operation over all fields (copy, reorder, checkpoint, snapshot, XDMF) come from
+// this list, so a field added here is carried everywhere its flags say.
+#define SPHFRAC_PARTICLE_FIELDS(FIELD)                                                                                \
+  FIELD(id, int*, state, field_persistent | field_halo, scalar, "id", 0,                                              \
+        "identity: survives reordering, keys random flaws")                                                           \
+  FIELD(kind, int*, state, field_persistent | field_halo, scalar, "kind", 0, "ParticleKind")                          \
+  FIELD(x, double* [Dim], state, field_persistent | field_halo, spatial_vector, "position_m", 0, "position, m")       \
+  FIELD(x_initial, double* [Dim], state, field_persistent | field_halo, spatial_vector, "reference_position_m", 0,    \
+        "position at the start of the run, m (strain gauge, cuts, crack analysis)")                                   \
+  FIELD(v, double* [Dim], state, field_persistent | field_halo, spatial_vector, "velocity_m_s", 0, "velocity, m/s")   \
+  FIELD(a, double* [Dim], state, field_persistent, none, nullptr, 0,                                                  \
+        "acceleration, m/s^2 (kick-drift-kick carries it into the next step)")                                        \
+  FIELD(v_prescribed, double*, state, field_persistent, none, nullptr, 0,                                             \
+        "boundary particles: normal (loading-axis) velocity, m/s")                                                    \
+  FIELD(mass, double*, state, field_persistent | field_halo, none, nullptr, 0, "kg (per unit thickness in 2-D: kg/m)")\
+  FIELD(rho, double*, state, field_persistent | field_halo, scalar, "density_kg_m3", 0, "density, kg/m^3")            \
+  FIELD(drho, double*, scratch, 0, none, nullptr, 0, "density rate (R20), kg/m^3/s")                                  \
+  FIELD(h, double*, state, field_persistent | field_halo, none, nullptr, 0, "smoothing length, m")                    \
+  FIELD(grad_v, double* [Dim][Dim], scratch, 0, none, nullptr, 0, "velocity gradient L (R17), 1/s")                   \
+  FIELD(stress, double* [stress_components<Dim>], state, field_persistent, columns, stress_snapshot_name<Dim>, 0,     \
+        "undamaged stress, Pa")                                                                                       \
+  FIELD(stress_damaged, double* [stress_components<Dim>], scratch, field_halo, none, nullptr, 0,                      \
+        "stress used by momentum (R37), Pa; platen particles copy a neighbour's")                                     \
+  FIELD(art_stress, double* [stress_components<Dim>], scratch, 0, none, nullptr, 0,                                   \
+        "Gray artificial stress R (R40-41), Pa m^6/kg^2")                                                             \
+  FIELD(pair_terms, double* [pair_term_count<Dim>], scratch, field_halo, none, nullptr, 0,                            \
+        "packed momentum factors read per neighbour (see pair_term_count)")                                           \
+  FIELD(plastic_multiplier, double*, state, field_persistent, scalar, "plastic_multiplier", 0,                        \
+        "accumulated kappa^p (R30)")                                                                                  \
+  FIELD(damage_root, double*, state, field_persistent, none, nullptr, 0, "D^(1/r) (R35)")                             \
+  FIELD(flaw_eps_min, double*, state, field_persistent, none, nullptr, 0, "weakest flaw activation strain (R32)")     \
+  FIELD(flaw_eps_max, double*, state, field_persistent, none, nullptr, 0, "strongest flaw activation strain")         \
+  FIELD(flaw_count, int*, state, field_persistent, none, nullptr, 0, "n_tot")                                         \
+  FIELD(flaw_active, double*, state, field_persistent, none, nullptr, 0,                                              \
+        "n_act (R34), non-decreasing; real-valued interpolation")                                                     \
+  FIELD(tensile_crack_time, double*, output, field_persistent, scalar, "tensile_crack_time_s", 0,                     \
+        "s; when D first crossed the tensile mark (0 = never)")                                                       \
+  FIELD(shear_crack_time, double*, output, field_persistent, scalar, "shear_crack_time_s", 0,                         \
+        "s; when kappa^p first crossed the shear mark before any tensile crack (0 = never)")                          \
+  FIELD(tensile_crack_step, std::int64_t*, output, field_persistent, scalar, "tensile_crack_step", -1,                \
+        "step of the tensile crack (-1 = never)")                                                                     \
+  FIELD(shear_crack_step, std::int64_t*, output, field_persistent, scalar, "shear_crack_step", -1,                    \
+        "step of the shear localisation (-1 = never)")                                                                \
+  FIELD(crack_position, double* [Dim], output, field_persistent, spatial_vector, "crack_position_m", 0,               \
+        "m, current position at the first crack")                                                                     \
+  FIELD(crack_principal_stress, double* [3], output, field_persistent, columns, "crack_principal_stress_Pa", 0,       \
+        "Pa, undamaged sigma~_1 >= sigma~_2 >= sigma~_3 at the first crack")
+
 template <class MemorySpace, int Dim>
 struct Particles {
   static constexpr int dim = Dim;
@@ -32,88 +115,44 @@ struct Particles {
   using view = Kokkos::View<T, MemorySpace>;
 
   int count = 0;
-  view<int*> id;             // identity: survives reordering, keys random flaws
-  view<int*> kind;           // ParticleKind
-  view<double* [Dim]> x;     // position, m
-  view<double* [Dim]> x_initial;  // position at the start of the run, m (strain gauge)
-  view<double* [Dim]> v;     // velocity, m/s
-  view<double* [Dim]> a;     // acceleration, m/s^2
-  view<double*> v_prescribed;  // boundary particles: normal (loading-axis) velocity, m/s
-  view<double*> mass;        // kg (per unit thickness in 2-D: kg/m)
-  view<double*> rho;         // density, kg/m^3
-  view<double*> drho;        // density rate, kg/m^3/s (R20)
-  view<double*> h;           // smoothing length, m
-  view<double* [Dim][Dim]> grad_v;  // velocity gradient L (R17), 1/s
-  view<double* [stress_components<Dim>]> stress;          // undamaged stress, Pa
-  view<double* [stress_components<Dim>]> stress_damaged;  // stress used by momentum (R37), Pa
-  view<double* [stress_components<Dim>]> art_stress;      // Gray artificial stress R (R40-41), Pa m^6/kg^2
-  view<double* [pair_term_count<Dim>]> pair_terms;        // packed momentum factors, see above
-  // Fields of the constitutive model (plasticity and damage).
-  view<double*> plastic_multiplier;  // accumulated kappa^p (R30)
-  view<double*> damage_root;         // D^(1/r) (R35)
-  view<double*> flaw_eps_min;        // weakest flaw activation strain (R32)
-  view<double*> flaw_eps_max;        // strongest flaw activation strain
-  view<int*> flaw_count;             // n_tot
-  view<double*> flaw_active;         // n_act (R34), non-decreasing; real-valued interpolation
-  // Crack records (stamped by record_cracks, diagnostics.hpp): when a particle first
-  // cracks in tension (D crosses the tensile mark) and when it first localises in shear
-  // (kappa^p crosses the shear mark while it is not yet a tensile crack), and its position
-  // and principal undamaged stresses at the first of the two. Time 0 / step -1 = never.
-  view<double*> tensile_crack_time;  // s
-  view<double*> shear_crack_time;    // s
-  view<std::int64_t*> tensile_crack_step;
-  view<std::int64_t*> shear_crack_step;
-  view<double* [Dim]> crack_position;            // m, current position when it cracked
-  view<double* [3]> crack_principal_stress;      // Pa, sigma~_1 >= sigma~_2 >= sigma~_3 then
+#define SPHFRAC_DECLARE_FIELD(name, type, group, flags, form, snapshot_name, initial, meaning) view<type> name;
+  SPHFRAC_PARTICLE_FIELDS(SPHFRAC_DECLARE_FIELD)
+#undef SPHFRAC_DECLARE_FIELD
+
+#define SPHFRAC_FIELD_INFO(name, type, group, flags, form, snapshot_name, initial, meaning) \
+  FieldInfo{#name, FieldGroup::group, unsigned(flags), SnapshotForm::form, snapshot_name, meaning},
+  static constexpr FieldInfo field_info[] = {SPHFRAC_PARTICLE_FIELDS(SPHFRAC_FIELD_INFO)};
+#undef SPHFRAC_FIELD_INFO
+  static constexpr int field_count = sizeof(field_info) / sizeof(field_info[0]);
 
   Particles() = default;
   explicit Particles(int n) : count(n) {
-    id = view<int*>("id", n);
-    kind = view<int*>("kind", n);
-    x = view<double* [Dim]>("x", n);
-    x_initial = view<double* [Dim]>("x_initial", n);
-    v = view<double* [Dim]>("v", n);
-    a = view<double* [Dim]>("a", n);
-    v_prescribed = view<double*>("v_prescribed", n);
-    mass = view<double*>("mass", n);
-    rho = view<double*>("rho", n);
-    drho = view<double*>("drho", n);
-    h = view<double*>("h", n);
-    grad_v = view<double* [Dim][Dim]>("grad_v", n);
-    stress = view<double* [stress_components<Dim>]>("stress", n);
-    stress_damaged = view<double* [stress_components<Dim>]>("stress_damaged", n);
-    art_stress = view<double* [stress_components<Dim>]>("art_stress", n);
-    pair_terms = view<double* [pair_term_count<Dim>]>("pair_terms", n);
-    plastic_multiplier = view<double*>("plastic_multiplier", n);
-    damage_root = view<double*>("damage_root", n);
-    flaw_eps_min = view<double*>("flaw_eps_min", n);
-    flaw_eps_max = view<double*>("flaw_eps_max", n);
-    flaw_count = view<int*>("flaw_count", n);
-    flaw_active = view<double*>("flaw_active", n);
-    tensile_crack_time = view<double*>("tensile_crack_time", n);
-    shear_crack_time = view<double*>("shear_crack_time", n);
-    tensile_crack_step = view<std::int64_t*>("tensile_crack_step", n);
-    shear_crack_step = view<std::int64_t*>("shear_crack_step", n);
-    Kokkos::deep_copy(tensile_crack_step, -1);
-    Kokkos::deep_copy(shear_crack_step, -1);
-    crack_position = view<double* [Dim]>("crack_position", n);
-    crack_principal_stress = view<double* [3]>("crack_principal_stress", n);
+#define SPHFRAC_ALLOCATE_FIELD(name, type, group, flags, form, snapshot_name, initial, meaning) \
+  name = view<type>(#name, n);                                                                     \
+  if constexpr (initial != 0) Kokkos::deep_copy(name, initial);
+    SPHFRAC_PARTICLE_FIELDS(SPHFRAC_ALLOCATE_FIELD)
+#undef SPHFRAC_ALLOCATE_FIELD
   }
 
-  // Applies f(view_a, view_b) to every pair of corresponding fields of two particle
-  // sets (copies, permutations, comparisons).
+  // Calls f(info, view) for every field, in declaration order.
+  template <class F>
+  void for_each_field(F&& f) const {
+    int k = 0;
+#define SPHFRAC_VISIT_FIELD(name, type, group, flags, form, snapshot_name, initial, meaning) f(field_info[k++], name);
+    SPHFRAC_PARTICLE_FIELDS(SPHFRAC_VISIT_FIELD)
+#undef SPHFRAC_VISIT_FIELD
+  }
+
+  // Calls f(info, view, other's view) for every pair of corresponding fields of two
+  // particle sets (copies, permutations, comparisons) whose flags include `required`.
   template <class Other, class F>
-  void for_each_field_with(Other& o, F&& f) {
-    f(id, o.id); f(kind, o.kind); f(x, o.x); f(x_initial, o.x_initial); f(v, o.v); f(a, o.a); f(v_prescribed, o.v_prescribed);
-    f(mass, o.mass);
-    f(rho, o.rho); f(drho, o.drho); f(h, o.h); f(grad_v, o.grad_v); f(stress, o.stress);
-    f(stress_damaged, o.stress_damaged); f(art_stress, o.art_stress); f(pair_terms, o.pair_terms);
-    f(plastic_multiplier, o.plastic_multiplier); f(damage_root, o.damage_root);
-    f(flaw_eps_min, o.flaw_eps_min); f(flaw_eps_max, o.flaw_eps_max);
-    f(flaw_count, o.flaw_count); f(flaw_active, o.flaw_active);
-    f(tensile_crack_time, o.tensile_crack_time); f(shear_crack_time, o.shear_crack_time);
-    f(tensile_crack_step, o.tensile_crack_step); f(shear_crack_step, o.shear_crack_step);
-    f(crack_position, o.crack_position); f(crack_principal_stress, o.crack_principal_stress);
+  void for_each_field_with(Other& o, F&& f, unsigned required = 0) const {
+    int k = 0;
+#define SPHFRAC_VISIT_FIELD_PAIR(name, type, group, flags, form, snapshot_name, initial, meaning) \
+  if (field_info[k].has(required)) f(field_info[k], name, o.name);                                   \
+  ++k;
+    SPHFRAC_PARTICLE_FIELDS(SPHFRAC_VISIT_FIELD_PAIR)
+#undef SPHFRAC_VISIT_FIELD_PAIR
   }
 };
 
@@ -131,11 +170,12 @@ void copy_view(const To& to, const From& from) {
   }
 }
 
-// Deep-copies every field of src into dst (same count, any two memory spaces). Views are
-// shared handles, so dst may be a shallow copy of the particles to write.
+// Deep-copies the fields of src whose flags include `required` (all by default) into dst
+// (same count, any two memory spaces). Views are shared handles, so dst may be a shallow
+// copy of the particles to write.
 template <class DstSpace, class SrcSpace, int Dim>
-void copy_fields(Particles<DstSpace, Dim> dst, Particles<SrcSpace, Dim> src) {
-  dst.for_each_field_with(src, [](auto& to, auto& from) { copy_view(to, from); });
+void copy_fields(Particles<DstSpace, Dim> dst, Particles<SrcSpace, Dim> src, unsigned required = 0) {
+  dst.for_each_field_with(src, [](const FieldInfo&, auto& to, auto& from) { copy_view(to, from); }, required);
 }
 
 template <class MemorySpace, int Dim>

@@ -1,6 +1,7 @@
 #pragma once
-// Reorders every particle field by a permutation (new i <- old order(i)), used once at
-// set-up to put particles in cell order so neighbour loops touch nearby memory.
+// Reorders the particle fields flagged `reordered` by a permutation (new i <- old
+// order(i)), used once at set-up to put particles in cell order so neighbour loops touch
+// nearby memory. Scratch fields come back zero: the step rewrites them before reading.
 #include "core/particles.hpp"
 
 namespace sphfrac {
@@ -33,8 +34,8 @@ Particles<typename ExecSpace::memory_space, Dim> reordered(
     const Particles<typename ExecSpace::memory_space, Dim>& p,
     const Kokkos::View<int*, typename ExecSpace::memory_space>& order) {
   Particles<typename ExecSpace::memory_space, Dim> out(p.count);
-  auto src = p;
-  out.for_each_field_with(src, [&](auto& dst, auto& s) { gather_rows<ExecSpace>(dst, s, order); });
+  out.for_each_field_with(
+      p, [&](const FieldInfo&, auto& dst, auto& src) { gather_rows<ExecSpace>(dst, src, order); }, field_reordered);
   return out;
 }
 

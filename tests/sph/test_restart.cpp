@@ -1,5 +1,6 @@
 // A run saved part-way and continued in a new Solver is the uninterrupted run, bit for
-// bit: the saved state holds every field and the positions of the last neighbour build.
+// bit: the saved state holds the checkpointed fields (no scratch) and the positions of the
+// last neighbour build.
 #include "backends.hpp"
 #include "sph/bar_fixture.hpp"
 
@@ -43,11 +44,11 @@ TYPED_TEST(Restart, ContinuedRunMatchesTheUninterruptedOneBitwise) {
   EXPECT_GT(damaged_at_end, damaged_at_save + nx) << "the bar did not crack in the second leg";
 
   int mismatched_fields = 0;
-  a.for_each_field_with(b, [&](auto& va, auto& vb) {
+  a.for_each_field_with(b, [&](const FieldInfo& field, auto& va, auto& vb) {
     const size_t n = va.span();
     for (size_t k = 0; k < n; ++k)
       if (va.data()[k] != vb.data()[k]) {
-        ADD_FAILURE() << "field " << va.label() << " differs at flat index " << k << ": " << va.data()[k]
+        ADD_FAILURE() << "field " << field.name << " differs at flat index " << k << ": " << va.data()[k]
                       << " vs " << vb.data()[k];
         ++mismatched_fields;
         return;
