@@ -125,7 +125,6 @@ class Solver {
       compute_rates<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.numerics, kernel);
     });
     update_stresses(dt);
-    record_cracks<ExecSpace, Dim>(exec_, particles_, config_.material, config_.crack_marks, time_ + dt, steps_ + 1);
     compute_forces();
     kick<ExecSpace, Dim>(exec_, particles_, 0.5 * dt);
     time_ += dt;
@@ -161,10 +160,9 @@ class Solver {
   Solver(const Particles<Kokkos::HostSpace, Dim>& particles, SolverConfig config, Unstarted)
       : config_(std::move(config)),
         particles_(create_device_copy<memory_space>(particles)),
-        builder_(particles.count, 2.0, config_.skin_m, segments_to_device<memory_space>(config_.cuts),
+        builder_(particles.count, support_radius_factor<Dim>(config_.numerics.kernel), config_.skin_m, segments_to_device<memory_space>(config_.cuts),
                  config_.cut_frame) {
-    const auto& e = config_.material.elastic;
-    p_wave_modulus_ = e.bulk_Pa + 4.0 * e.shear_Pa / 3.0;
+    p_wave_modulus_ = config_.material.elastic.p_wave_modulus();
     config_.numerics.uniform_smoothing_length_m = uniform_smoothing_length(particles);
   }
 
@@ -227,13 +225,14 @@ class Solver {
       if (p.h(i) != p.h(0)) return 0.0;
     return p.count > 0 ? p.h(0) : 0.0;
   }
+  // The stresses at the end of the step of length dt (0: refresh the momentum rows only).
   void update_stresses(double dt) {
-    update_particles<ExecSpace, Dim>(exec_, particles_, config_.material, config_.numerics, dt);
-    update_platen_particles<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.contact,
-                                            platen_speed_scale(time_ + dt));
+    update_particles<ExecSpace, Dim>(exec_, particles_, config_.material, config_.numerics, config_.crack_marks,
+                                     p_wave_modulus_, {dt, time_ + dt, steps_ + 1});
+    update_platen_particles<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.material, p_wave_modulus_,
+                                            config_.contact, platen_speed_scale(time_ + dt));
   }
   void compute_forces() {
-    prepare_pair_terms<ExecSpace, Dim>(exec_, particles_, p_wave_modulus_);
     with_kernel<Dim>(config_.numerics.kernel, [&](auto kernel) {
       compute_accelerations<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.numerics, kernel);
     });

@@ -125,7 +125,7 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
   out.push_back(context.record("gather_only", gather_s, gather_only_bytes, true));
   const double gather_pairs_per_s = *out.back().pair_interactions_per_s;
 
-  NeighborBuilder<ExecSpace, 2> builder(p.count, 2.0, setup.config.skin_m,
+  NeighborBuilder<ExecSpace, 2> builder(p.count, support_radius_factor<2>(numerics.kernel), setup.config.skin_m,
                                         Kokkos::View<Segment*, memory_space>("bench::no_cuts", 0));
   const double build_s = median_seconds(plan, nothing_to_prepare, [&] { builder.build(p); });
   out.push_back(context.record("neighbor_build", build_s, neighbor_build_bytes, false));
@@ -143,13 +143,14 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
   MaterialModel drucker_prager = setup.config.material;
   drucker_prager.damage = Damage::none;
   const MaterialModel& dp_gk = setup.config.material;
-  const double dt = solver.dt();
+  const double p_wave_modulus = setup.config.material.elastic.p_wave_modulus();
+  const ParticlePassStep next_step{solver.dt(), solver.time() + solver.dt(), solver.steps() + 1};
   const std::pair<const char*, MaterialModel> particle_passes[] = {
       {"particle_pass_elastic", elastic}, {"particle_pass_dp", drucker_prager},
       {"particle_pass_dp_gk", dp_gk}};
   for (const auto& [name, model] : particle_passes) {
     const double s = median_seconds(plan, restore_state, [&, &model = model] {
-      update_particles<ExecSpace, 2>(exec, p, model, numerics, dt);
+      update_particles<ExecSpace, 2>(exec, p, model, numerics, setup.config.crack_marks, p_wave_modulus, next_step);
     });
     out.push_back(context.record(name, s, particle_pass_bytes, false));
   }
@@ -159,12 +160,8 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
             << 100.0 * coverage.active_flaw_fraction << " % of the particles\n";
 
   restore_state();
-  const auto& moduli = setup.config.material.elastic;
-  const double p_wave_modulus = moduli.bulk_Pa + 4.0 * moduli.shear_Pa / 3.0;
   with_kernel<2>(numerics.kernel, [&](auto kernel) {
-    // The pass as the solver runs it: pack the per-particle factors, then the pair loop.
     const double s = median_seconds(plan, nothing_to_prepare, [&] {
-      prepare_pair_terms<ExecSpace, 2>(exec, p, p_wave_modulus);
       compute_accelerations<ExecSpace, 2>(exec, p, nl, numerics, kernel);
     });
     out.push_back(context.record("pair_pass_2", s, pair_pass_2_bytes, true));

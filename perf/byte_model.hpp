@@ -20,17 +20,17 @@ inline constexpr ByteModel gather_only_bytes{28.0, 4.0};
 inline constexpr ByteModel neighbor_build_bytes{180.0, 4.0};
 // Reads x, v, h, mass, rho (56) and offsets (4); writes grad_v and drho (40).
 inline constexpr ByteModel pair_pass_1_bytes{100.0, 4.0};
-// Reads the material state, kind, rho, drho, h, grad_v (136); writes the state, rho, the
-// damaged and the artificial stress (128). The same for every material model.
-inline constexpr ByteModel particle_pass_bytes{264.0, 0.0};
-// Packing: reads rho and the in-plane damaged and artificial stress (56), writes the packed
-// row (64). Pair loop: reads x, v, h, the packed row (104) and offsets (4). Gather: reads
-// mass and offsets (12), writes a (16). Per entry: index and reverse index in both loops
-// (16), the pair value written once per pair (8 per entry) and read by the gather (16).
-inline constexpr ByteModel pair_pass_2_bytes{120.0 + 108.0 + 28.0, 40.0};
+// Reads the material state, kind, rho, drho, h, grad_v (136) and the two crack steps (16);
+// writes the state, rho (64) and the momentum pass's packed row (64). The same for every
+// material model.
+inline constexpr ByteModel particle_pass_bytes{280.0, 0.0};
+// Pair loop: reads x, v, h, the packed row (104) and offsets (4). Gather: reads mass and
+// offsets (12), writes a (16). Per entry: index and reverse index in both loops (16), the
+// pair value written once per pair (8 per entry) and read by the gather (16).
+inline constexpr ByteModel pair_pass_2_bytes{108.0 + 28.0, 40.0};
 // Both pair passes, the particle pass, two kicks (104), drift (48), the step-limit
 // reduction (68) and the platen pass's kind test (4). Neighbour rebuilds are left out:
 // they are rare (see the rebuild count) and measured on their own.
-inline constexpr ByteModel full_step_bytes{100.0 + 264.0 + 256.0 + 104.0 + 48.0 + 68.0 + 4.0, 44.0};
+inline constexpr ByteModel full_step_bytes{100.0 + 280.0 + 136.0 + 104.0 + 48.0 + 68.0 + 4.0, 44.0};
 
 }  // namespace sphfrac::bench

@@ -79,12 +79,9 @@ inline constexpr const char* stress_snapshot_name = Dim == 2 ? "stress_xx_yy_xy_
   FIELD(grad_v, double* [Dim][Dim], scratch, 0, none, nullptr, 0, "velocity gradient L (R17), 1/s")                   \
   FIELD(stress, double* [stress_components<Dim>], state, field_persistent, columns, stress_snapshot_name<Dim>, 0,     \
         "undamaged stress, Pa")                                                                                       \
-  FIELD(stress_damaged, double* [stress_components<Dim>], scratch, field_halo, none, nullptr, 0,                      \
-        "stress used by momentum (R37), Pa; platen particles copy a neighbour's")                                     \
-  FIELD(art_stress, double* [stress_components<Dim>], scratch, 0, none, nullptr, 0,                                   \
-        "Gray artificial stress R (R40-41), Pa m^6/kg^2")                                                             \
   FIELD(pair_terms, double* [pair_term_count<Dim>], scratch, field_halo, none, nullptr, 0,                            \
-        "packed momentum factors read per neighbour (see pair_term_count)")                                           \
+        "the momentum pass's row, written by the particle and platen passes: sigma^D / rho^2 (R37), "             \
+        "Gray's R (R40-41), c_l, rho")                                           \
   FIELD(plastic_multiplier, double*, state, field_persistent, scalar, "plastic_multiplier", 0,                        \
         "accumulated kappa^p (R30)")                                                                                  \
   FIELD(damage_root, double*, state, field_persistent, none, nullptr, 0, "D^(1/r) (R35)")                             \
@@ -209,19 +206,20 @@ KOKKOS_INLINE_FUNCTION Sym3 load_sym(const View& s, int i) {
   }
   return t;
 }
+// Stored component c of t, in the order load_sym reads.
+template <int Dim>
+KOKKOS_INLINE_FUNCTION double stored_component(const Sym3& t, int c) {
+  if constexpr (Dim == 2) {
+    const double parts[4] = {t.xx, t.yy, t.xy, t.zz};
+    return parts[c];
+  } else {
+    const double parts[6] = {t.xx, t.yy, t.zz, t.xy, t.xz, t.yz};
+    return parts[c];
+  }
+}
 template <int Dim, class View>
 KOKKOS_INLINE_FUNCTION void store_sym(const View& s, int i, const Sym3& t) {
-  s(i, 0) = t.xx;
-  s(i, 1) = t.yy;
-  if constexpr (Dim == 2) {
-    s(i, 2) = t.xy;
-    s(i, 3) = t.zz;
-  } else {
-    s(i, 2) = t.zz;
-    s(i, 3) = t.xy;
-    s(i, 4) = t.xz;
-    s(i, 5) = t.yz;
-  }
+  for (int c = 0; c < stress_components<Dim>; ++c) s(i, c) = stored_component<Dim>(t, c);
 }
 // Column of in-plane component (alpha, beta) in a stored stress (and in pair_terms):
 // diagonal first, then xy (2-D) or xy, xz, yz (3-D).

@@ -18,10 +18,10 @@ struct ElasticModuli {
     m.shear_Pa = young_Pa / (2.0 * (1.0 + poisson_ratio));
     return m;
   }
-  // Longitudinal (P-wave) speed c_l = sqrt((K + 4G/3) / rho), used by R35, R43, R46.
-  KOKKOS_INLINE_FUNCTION double p_wave_speed(double density) const {
-    return sqrt_((bulk_Pa + 4.0 * shear_Pa / 3.0) / density);
-  }
+  // P-wave modulus M = K + 4G/3 and the longitudinal speed c_l = sqrt(M / rho), used by
+  // R35, R43, R46.
+  KOKKOS_INLINE_FUNCTION double p_wave_modulus() const { return bulk_Pa + 4.0 * shear_Pa / 3.0; }
+  KOKKOS_INLINE_FUNCTION double p_wave_speed(double density) const { return sqrt_(p_wave_modulus() / density); }
 };
 
 // (R18) strain rate and (R19) spin from the velocity gradient L (3x3; zero beyond Dim).

@@ -101,4 +101,12 @@ void with_kernel(KernelKind kind, F&& f) {
   else f(CubicSpline<Dim>{});
 }
 
+// kappa: the support radius in units of h of the kernel chosen at run time.
+template <int Dim>
+double support_radius_factor(KernelKind kind) {
+  double kappa = 0.0;
+  with_kernel<Dim>(kind, [&](auto kernel) { kappa = decltype(kernel)::support; });
+  return kappa;
+}
+
 }  // namespace sphfrac

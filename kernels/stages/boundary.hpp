@@ -1,11 +1,15 @@
 #pragma once
 // Rigid loading platens made of boundary particles (physics.md 2.13). Boundary particles
 // move with their prescribed velocity (the integrator does not kick them) and carry the
-// stress of the nearest solid particle (Bui-style copy) so the contact transmits load.
+// damaged stress of the nearest solid particle (Bui-style copy), written into their
+// momentum row, so the contact transmits load. Run after the particle pass.
 // Frictionless contact: the copied shear stress is dropped and the platen particle takes
 // the tangential velocity of that solid particle, so the platen exerts no shear.
 #include "core/particles.hpp"
+#include "material/material_model.hpp"
 #include "neighbors/neighbor_list.hpp"
+#include "stages/material_state_io.hpp"
+#include "stages/pair_terms.hpp"
 
 namespace sphfrac {
 
@@ -17,7 +21,8 @@ template <class ExecSpace, int Dim>
 void update_platen_particles(const ExecSpace& exec,
                              const Particles<typename ExecSpace::memory_space, Dim>& p,
                              const NeighborList<typename ExecSpace::memory_space>& nl,
-                             Contact contact, double speed_scale) {
+                             const MaterialModel& model, double p_wave_modulus_Pa, Contact contact,
+                             double speed_scale) {
   constexpr int normal = Dim - 1;  // loading axis: y in 2-D, z in 3-D
   const bool frictionless = contact == Contact::frictionless;
   Kokkos::parallel_for(
@@ -40,14 +45,13 @@ void update_platen_particles(const ExecSpace& exec,
         p.v(i, normal) = speed_scale * p.v_prescribed(i);
         Sym3 s;  // no solid within reach: a stress-free platen particle
         if (nearest >= 0) {
-          s = load_sym<Dim>(p.stress_damaged, nearest);
+          s = damaged_stress(model, load_material_state<Dim>(p, nearest));  // (R37), as its particle pass had it
           if (frictionless) {
             s.xy = s.xz = s.yz = 0.0;
             for (int d = 0; d < normal; ++d) p.v(i, d) = p.v(nearest, d);
           }
         }
-        store_sym<Dim>(p.stress_damaged, i, s);
-        store_sym<Dim>(p.art_stress, i, Sym3{});
+        store_pair_terms<Dim>(p, i, s, Sym3{}, p_wave_modulus_Pa);
       });
 }
 

@@ -1,10 +1,6 @@
 #pragma once
 // Whole-specimen reductions for the history file (run on a cadence, not every step).
 #include "core/particles.hpp"
-#include "material/principal.hpp"
-#include "stages/material_state_io.hpp"
-
-#include <cstdint>
 
 namespace sphfrac {
 
@@ -25,40 +21,6 @@ struct Diagnostics {
     return det > 0.0 ? (gauge_y * gauge_u - gauge_n * gauge_yu) / det : 0.0;
   }
 };
-
-// Crack-record thresholds (physics.md 2.13).
-struct CrackMarks {
-  double tensile_damage = 0.9;             // D at which a particle counts as a tensile crack
-  double shear_plastic_multiplier = 5e-3;  // kappa^p at which it counts as a shear crack
-};
-
-// Stamps each solid particle's crack records at the step they first hold (Particles:
-// crack records). A particle that is already a tensile crack gets no shear record, so its
-// type is whichever came first; one that localised in shear may still crack in tension.
-template <class ExecSpace, int Dim>
-void record_cracks(const ExecSpace& exec, const Particles<typename ExecSpace::memory_space, Dim>& p,
-                   const MaterialModel& model, const CrackMarks& marks, double time, std::int64_t step) {
-  Kokkos::parallel_for(
-      "sphfrac::diagnostics::crack_records", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
-      KOKKOS_LAMBDA(int i) {
-        if (p.kind(i) != kind_solid || p.tensile_crack_step(i) >= 0) return;
-        const bool tensile = damage_at<Dim>(model, p, i) >= marks.tensile_damage;
-        const bool shear = p.shear_crack_step(i) < 0 && p.plastic_multiplier(i) >= marks.shear_plastic_multiplier;
-        if (!tensile && !shear) return;
-        if (p.shear_crack_step(i) < 0) {  // the first record: where and under what stress
-          for (int d = 0; d < Dim; ++d) p.crack_position(i, d) = p.x(i, d);
-          const Vec<3> principal = principal_values(load_sym<Dim>(p.stress, i));
-          for (int c = 0; c < 3; ++c) p.crack_principal_stress(i, c) = principal[c];
-        }
-        if (tensile) {
-          p.tensile_crack_time(i) = time;
-          p.tensile_crack_step(i) = step;
-        } else {
-          p.shear_crack_time(i) = time;
-          p.shear_crack_step(i) = step;
-        }
-      });
-}
 
 template <class ExecSpace, int Dim>
 struct DiagnosticsReduction : JoinByMerge<DiagnosticsReduction<ExecSpace, Dim>, Diagnostics> {

@@ -8,26 +8,6 @@
 
 namespace sphfrac {
 
-// Packs what the momentum pass reads per neighbour into one row (see pair_terms):
-// sigma^D / rho^2, R, c_l = sqrt(M / rho) and rho. Run after all stresses are final.
-template <class ExecSpace, int Dim>
-void prepare_pair_terms(const ExecSpace& exec, const Particles<typename ExecSpace::memory_space, Dim>& p,
-                        double p_wave_modulus_Pa) {
-  constexpr int n_sym = inplane_components<Dim>;
-  Kokkos::parallel_for(
-      "sphfrac::pair_pass_momentum::prepare", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
-      KOKKOS_LAMBDA(int i) {
-        const double rho = p.rho(i);
-        const double inv_rho2 = 1.0 / (rho * rho);
-        for (int k = 0; k < n_sym; ++k) {
-          p.pair_terms(i, k) = p.stress_damaged(i, k) * inv_rho2;
-          p.pair_terms(i, n_sym + k) = p.art_stress(i, k);
-        }
-        p.pair_terms(i, 2 * n_sym) = sqrt_(p_wave_modulus_Pa / rho);
-        p.pair_terms(i, 2 * n_sym + 1) = rho;
-      });
-}
-
 // Each pair's momentum term F_ab = [sigma_a/rho_a^2 + sigma_b/rho_b^2 - Pi_ab I + f^n (R_a + R_b)]
 // . grad_a W_ab (R44 without the mass) is antisymmetric, F_ba = -F_ab, bit for bit (every
 // factor is symmetric in a and b or changes sign exactly). So it is evaluated once per pair,

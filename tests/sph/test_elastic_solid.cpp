@@ -112,10 +112,12 @@ TYPED_TEST(ElasticSolid, JaumannRateRotatesStressWithTheBody) {
   const int steps = 2000;
   const double dt = 0.5 * M_PI / omega / steps;
   const double c = std::cos(omega * dt), s = std::sin(omega * dt);
+  const double p_wave_modulus = config.material.elastic.p_wave_modulus();
   for (int n = 0; n < steps; ++n) {
     set_rigid_rotation_velocity<TypeParam>(p, omega);
     compute_rates(TypeParam(), p, builder.list(), config.numerics, CubicSpline<2>{});
-    update_particles<TypeParam, 2>(TypeParam(), p, config.material, config.numerics, dt);
+    update_particles<TypeParam, 2>(TypeParam(), p, config.material, config.numerics, config.crack_marks,
+                                   p_wave_modulus, {dt, (n + 1) * dt, n + 1});
     rotate_positions<TypeParam>(p, c, s);
   }
   auto stress = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.stress);

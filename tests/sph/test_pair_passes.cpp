@@ -7,12 +7,14 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "backends.hpp"
 #include "lattice.hpp"
 #include "neighbors/neighbor_list.hpp"
 #include "stages/pair_pass_momentum.hpp"
 #include "stages/pair_pass_rates.hpp"
+#include "stages/pair_terms.hpp"
 
 namespace sphfrac {
 namespace {
@@ -22,11 +24,17 @@ constexpr double dp = 0.5e-3, rho0 = 1600.0, p_wave_modulus = 6.0e9;
 // A jittered lattice with random velocities, densities, stresses and artificial
 // stresses, two particles on the same spot (r = 0: no interaction) and one far away
 // (no neighbours). varying_h: h differs from particle to particle.
-Particles<Kokkos::HostSpace, 2> random_cloud(bool varying_h) {
+struct Cloud {
+  Particles<Kokkos::HostSpace, 2> p;
+  std::vector<Sym3> damaged, artificial;  // sigma^D and Gray's R (in-plane), packed into pair_terms
+};
+
+Cloud random_cloud(bool varying_h) {
   auto lattice = testing::square_lattice(17, 13, dp, 1.3, rho0);
   testing::jitter(lattice, 0.35 * dp, 7);
   const int n = lattice.count + 2;
   Particles<Kokkos::HostSpace, 2> p(n);
+  std::vector<Sym3> damaged(n), artificial(n);
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int k = 0; k < n; ++k) {
@@ -40,13 +48,12 @@ Particles<Kokkos::HostSpace, 2> random_cloud(bool varying_h) {
     p.rho(k) = rho0 * (1.0 + 0.05 * u(rng));
     p.mass(k) = rho0 * dp * dp * (1.0 + 0.1 * u(rng));
     p.h(k) = 1.3 * dp * (varying_h ? 1.0 + 0.2 * u(rng) : 1.0);
-    for (int c = 0; c < 4; ++c) {
-      p.stress_damaged(k, c) = 2.0e7 * u(rng);
-      p.art_stress(k, c) = c < 3 ? 3.0e-3 * u(rng) : 0.0;  // Pa m^6/kg^2, in-plane only
-    }
+    for (double* c : {&damaged[k].xx, &damaged[k].yy, &damaged[k].xy, &damaged[k].zz}) *c = 2.0e7 * u(rng);
+    for (double* c : {&artificial[k].xx, &artificial[k].yy, &artificial[k].xy}) *c = 3.0e-3 * u(rng);  // Pa m^6/kg^2
+    store_pair_terms<2>(p, k, damaged[k], artificial[k], p_wave_modulus);
   }
   p.x(n - 1, 0) = 1.0;  // isolated
-  return p;
+  return {p, damaged, artificial};
 }
 
 struct Pair {
@@ -68,9 +75,7 @@ Pair pair_of(const Particles<Kokkos::HostSpace, 2>& p, int a, int b) {
   return q;
 }
 
-double in_plane(const Kokkos::View<double* [4], Kokkos::HostSpace>& s, int k, int al, int be) {
-  return s(k, inplane_index<2>(al, be));
-}
+double in_plane(const Sym3& s, int al, int be) { return al != be ? s.xy : (al == 0 ? s.xx : s.yy); }
 
 template <class ExecSpace>
 class PairPasses : public ::testing::Test {
@@ -79,7 +84,8 @@ class PairPasses : public ::testing::Test {
 
   template <class Kernel>
   static void check(bool varying_h, const SphNumerics& base, Kernel kernel) {
-    auto host = random_cloud(varying_h);
+    const Cloud cloud = random_cloud(varying_h);
+    const auto& host = cloud.p;
     SphNumerics num = base;
     num.reference_spacing_m = dp;
     num.uniform_smoothing_length_m = varying_h ? 0.0 : host.h(0);
@@ -100,7 +106,6 @@ class PairPasses : public ::testing::Test {
     ASSERT_GT(beyond_support, 0);
 
     compute_rates(ExecSpace(), p, builder.list(), num, kernel);
-    prepare_pair_terms(ExecSpace(), p, p_wave_modulus);
     compute_accelerations(ExecSpace(), p, builder.list(), num, kernel);
     auto L = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.grad_v);
     auto drho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.drho);
@@ -132,9 +137,9 @@ class PairPasses : public ::testing::Test {
         const double fn = std::pow(q.w / Kernel::value(dp, q.h), num.art_stress_exponent);
         for (int al = 0; al < 2; ++al)
           for (int be = 0; be < 2; ++be) {
-            const double t = in_plane(host.stress_damaged, a, al, be) / (host.rho(a) * host.rho(a)) +
-                             in_plane(host.stress_damaged, b, al, be) / (host.rho(b) * host.rho(b)) +
-                             fn * (in_plane(host.art_stress, a, al, be) + in_plane(host.art_stress, b, al, be)) -
+            const double t = in_plane(cloud.damaged[a], al, be) / (host.rho(a) * host.rho(a)) +
+                             in_plane(cloud.damaged[b], al, be) / (host.rho(b) * host.rho(b)) +
+                             fn * (in_plane(cloud.artificial[a], al, be) + in_plane(cloud.artificial[b], al, be)) -
                              (al == be ? viscosity : 0.0);
             expected_a[al] += host.mass(b) * t * grad[be];
           }
