@@ -13,9 +13,9 @@
 
 #include "core/backends.hpp"
 #include "checkpoint.hpp"
-#include "crack_analysis.hpp"
 #include "model_setup.hpp"
 #include "outputs.hpp"
+#include "run_summary.hpp"
 #include "solver.hpp"
 #include "specimen.hpp"
 
@@ -31,34 +31,6 @@ std::string snapshot_name(long step) {
   char name[64];
   std::snprintf(name, sizeof name, "snapshot_%08ld.h5", step);
   return name;
-}
-
-// Axial stress at time t, interpolated in the history.
-double stress_at_time(const std::vector<HistoryRow>& history, double t) {
-  if (history.empty()) return NAN;
-  for (size_t k = 1; k < history.size(); ++k)
-    if (history[k].time_s >= t) {
-      const auto &a = history[k - 1], &b = history[k];
-      const double w = b.time_s > a.time_s ? (t - a.time_s) / (b.time_s - a.time_s) : 1.0;
-      return a.axial_stress_Pa + w * (b.axial_stress_Pa - a.axial_stress_Pa);
-    }
-  return history.back().axial_stress_Pa;
-}
-
-// The open flaws' geometry (for pictures and analysis scripts).
-std::string open_flaws_json(const std::vector<FlawConfig>& flaws) {
-  std::string out = "[";
-  for (size_t k = 0; k < flaws.size(); ++k) {
-    const auto& f = flaws[k];
-    out += (k ? ", " : "") + json_object({{"center_x_m", json_number(f.center_x_m)},
-                                          {"center_y_m", json_number(f.center_y_m)},
-                                          {"length_m", json_number(f.length_m)},
-                                          {"aperture_m", json_number(f.aperture_m)},
-                                          {"angle_deg", json_number(f.angle_deg)},
-                                          {"shape", json_string(std::string(flaw_shape_name(f.shape)))},
-                                          {"tip", json_string(std::string(flaw_tip_name(f.tip)))}});
-  }
-  return out + "]";
 }
 
 template <class ExecSpace>
@@ -243,49 +215,14 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   const double modulus = modulus_from(&HistoryRow::gauge_axial_strain);
   const double platen_modulus = modulus_from(&HistoryRow::axial_strain);
   copy_state(host);
-  const CrackSet cracks = find_cracks(crack_records(host), config.flaws, specimen.spacing_m,
-                                      [&](double t) { return stress_at_time(history, t); });
-  write_text_atomically(folder + "/cracks.json", cracks_json(cracks));
-  const Crack *first_tensile = nullptr, *first_shear = nullptr;
-  int tensile = 0, shear = 0, mixed = 0;
-  for (const auto& c : cracks.cracks) {
-    (c.type == "tensile" ? tensile : c.type == "mixed" ? mixed : shear) += 1;
-    const Crack*& first = c.type == "tensile" ? first_tensile : first_shear;
-    if (!first) first = &c;
-  }
-  auto first_json = [](const Crack* c) { return c ? crack_json(*c) : std::string("null"); };
   const long steps = solver.steps();
-  const long steps_run = steps - first_step;
-  const std::string summary = json_object({
-      {"case", json_string(config.name)},
-      {"backend", json_string(backend)},
-      {"threads", std::to_string(ExecSpace().concurrency())},
-      {"particles", std::to_string(specimen.particles.count)},
-      {"solid_particles", std::to_string(specimen.solids)},
-      {"flaws", std::to_string(flaws)},
-      {"particle_spacing_m", json_number(specimen.spacing_m)},
-      {"open_flaws", open_flaws_json(config.flaws)},
-      {"steps", std::to_string(steps)},
-      {"wall_s", json_number(wall_s)},
-      {"steps_this_run", std::to_string(steps_run)},
-      {"restarted_at_step", restart ? std::to_string(first_step) : "null"},
-      {"particle_steps_per_s", json_number(steps_run * double(specimen.particles.count) / wall_s)},
-      {"stop_reason", json_string(stop_reason)},
-      {"peak_axial_stress_Pa", json_number(peak_stress)},
-      {"strain_at_peak", json_number(strain_at_peak)},
-      {"apparent_modulus_Pa", json_number(modulus)},
-      {"apparent_modulus_platen_Pa", json_number(platen_modulus)},
-      {"brazilian_tensile_strength_Pa", disc ? json_number(brazilian_per_axial * peak_stress) : "null"},
-      {"first_tensile_crack", first_json(first_tensile)},
-      {"first_shear_crack", first_json(first_shear)},
-      {"cracks", json_object({{"tensile", std::to_string(tensile)},
-                              {"shear", std::to_string(shear)},
-                              {"mixed", std::to_string(mixed)},
-                              {"links", std::to_string(cracks.links.size())}})},
-      {"first_coalescence",
-       cracks.coalescences.empty() ? "null" : coalescence_json(cracks.coalescences.front())},
-  });
-  write_text_atomically(folder + "/summary.json", summary + "\n");
+  const RunTally tally{backend, ExecSpace().concurrency(), flaws, steps, first_step, restart != nullptr,
+                       wall_s, stop_reason};
+  write_run_summary(folder, config, specimen, tally, record,
+                    {{"apparent_modulus_Pa", json_number(modulus)},
+                     {"apparent_modulus_platen_Pa", json_number(platen_modulus)},
+                     {"brazilian_tensile_strength_Pa", disc ? json_number(brazilian_per_axial * peak_stress) : "null"}},
+                    host);
   std::cout << "sphfrac: " << stop_reason << " after " << steps << " steps, " << wall_s
             << " s; peak axial stress " << peak_stress / 1e6 << " MPa at strain " << strain_at_peak
             << "\nsphfrac: outputs in " << folder << std::endl;  // before the plot script prints

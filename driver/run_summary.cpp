@@ -1,0 +1,97 @@
+#include "run_summary.hpp"
+
+#include <cmath>
+
+#include "atomic_file.hpp"
+#include "crack_analysis.hpp"
+#include "outputs.hpp"
+
+namespace sphfrac {
+namespace {
+
+// Axial stress at time t, interpolated in the history.
+double stress_at_time(const std::vector<HistoryRow>& history, double t) {
+  if (history.empty()) return NAN;
+  for (size_t k = 1; k < history.size(); ++k)
+    if (history[k].time_s >= t) {
+      const auto &a = history[k - 1], &b = history[k];
+      const double w = b.time_s > a.time_s ? (t - a.time_s) / (b.time_s - a.time_s) : 1.0;
+      return a.axial_stress_Pa + w * (b.axial_stress_Pa - a.axial_stress_Pa);
+    }
+  return history.back().axial_stress_Pa;
+}
+
+// The open flaws' geometry (for pictures and analysis scripts).
+std::string open_flaws_json(const std::vector<FlawConfig>& flaws) {
+  std::string out = "[";
+  for (size_t k = 0; k < flaws.size(); ++k) {
+    const auto& f = flaws[k];
+    out += (k ? ", " : "") + json_object({{"center_x_m", json_number(f.center_x_m)},
+                                          {"center_y_m", json_number(f.center_y_m)},
+                                          {"length_m", json_number(f.length_m)},
+                                          {"aperture_m", json_number(f.aperture_m)},
+                                          {"angle_deg", json_number(f.angle_deg)},
+                                          {"shape", json_string(std::string(flaw_shape_name(f.shape)))},
+                                          {"tip", json_string(std::string(flaw_tip_name(f.tip)))}});
+  }
+  return out + "]";
+}
+
+// summary.json's crack fields: the first tensile and shear crack, the counts by type and
+// the first coalescence.
+std::vector<std::pair<std::string, std::string>> crack_summary_fields(const CrackSet& cracks) {
+  const Crack *first_tensile = nullptr, *first_shear = nullptr;
+  int tensile = 0, shear = 0, mixed = 0;
+  for (const auto& c : cracks.cracks) {
+    (c.type == "tensile" ? tensile : c.type == "mixed" ? mixed : shear) += 1;
+    const Crack*& first = c.type == "tensile" ? first_tensile : first_shear;
+    if (!first) first = &c;
+  }
+  auto first_json = [](const Crack* c) { return c ? crack_json(*c) : std::string("null"); };
+  return {
+      {"first_tensile_crack", first_json(first_tensile)},
+      {"first_shear_crack", first_json(first_shear)},
+      {"cracks", json_object({{"tensile", std::to_string(tensile)},
+                              {"shear", std::to_string(shear)},
+                              {"mixed", std::to_string(mixed)},
+                              {"links", std::to_string(cracks.links.size())}})},
+      {"first_coalescence",
+       cracks.coalescences.empty() ? "null" : coalescence_json(cracks.coalescences.front())},
+  };
+}
+
+}  // namespace
+
+void write_run_summary(const std::string& folder, const CaseConfig& config, const Specimen& specimen,
+                       const RunTally& tally, const RunRecord& record,
+                       const std::vector<std::pair<std::string, std::string>>& experiment_fields,
+                       const Particles<Kokkos::HostSpace, 2>& final_state) {
+  const CrackSet cracks = find_cracks(crack_records(final_state), config.flaws, specimen.spacing_m,
+                                      [&](double t) { return stress_at_time(record.history, t); });
+  write_text_atomically(folder + "/cracks.json", cracks_json(cracks));
+  const long steps_run = tally.steps - tally.first_step;
+  std::vector<std::pair<std::string, std::string>> fields = {
+      {"case", json_string(config.name)},
+      {"backend", json_string(tally.backend)},
+      {"threads", std::to_string(tally.threads)},
+      {"particles", std::to_string(specimen.particles.count)},
+      {"solid_particles", std::to_string(specimen.solids)},
+      {"flaws", std::to_string(tally.weibull_flaws)},
+      {"particle_spacing_m", json_number(specimen.spacing_m)},
+      {"open_flaws", open_flaws_json(config.flaws)},
+      {"steps", std::to_string(tally.steps)},
+      {"wall_s", json_number(tally.wall_s)},
+      {"steps_this_run", std::to_string(steps_run)},
+      {"restarted_at_step", tally.restarted ? std::to_string(tally.first_step) : "null"},
+      {"particle_steps_per_s", json_number(steps_run * double(specimen.particles.count) / tally.wall_s)},
+      {"stop_reason", json_string(tally.stop_reason)},
+      {"peak_axial_stress_Pa", json_number(record.peak_stress_Pa)},
+      {"strain_at_peak", json_number(record.strain_at_peak)},
+  };
+  fields.insert(fields.end(), experiment_fields.begin(), experiment_fields.end());
+  const auto crack_fields = crack_summary_fields(cracks);
+  fields.insert(fields.end(), crack_fields.begin(), crack_fields.end());
+  write_text_atomically(folder + "/summary.json", json_object(fields) + "\n");
+}
+
+}  // namespace sphfrac

@@ -1,0 +1,34 @@
+#pragma once
+// The end-of-run reports: cracks.json (the cracks found in the final state) and
+// summary.json (the case, how the run went, the peak, the experiment's own fields and the
+// crack summary: first tensile and shear crack, counts, first coalescence).
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "case_config.hpp"
+#include "run_record.hpp"
+#include "specimen.hpp"
+
+namespace sphfrac {
+
+// How the run went, as summary.json reports it.
+struct RunTally {
+  std::string backend;
+  int threads = 0;
+  long weibull_flaws = 0;
+  long steps = 0;              // solver steps in all, earlier runs of a restart included
+  long first_step = 0;         // this run's: 0, or the step it restarted at
+  bool restarted = false;
+  double wall_s = 0.0;         // this run's
+  std::string stop_reason;
+};
+
+// Writes cracks.json and summary.json into folder. final_state: the particles at the end
+// (host copy); experiment_fields: JSON text by key, placed after the peak.
+void write_run_summary(const std::string& folder, const CaseConfig& config, const Specimen& specimen,
+                       const RunTally& tally, const RunRecord& record,
+                       const std::vector<std::pair<std::string, std::string>>& experiment_fields,
+                       const Particles<Kokkos::HostSpace, 2>& final_state);
+
+}  // namespace sphfrac
