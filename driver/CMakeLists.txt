@@ -10,9 +10,11 @@ if(CMAKE_CXX_COMPILER MATCHES "nvcc_wrapper$")
   target_compile_options(sphfrac_case PRIVATE --host-only)
 endif()
 
-# Specimen building, crack analysis and output files: the driver's parts that tests use too.
+# Specimen building, the experiments (experiments/), crack analysis and output files: the
+# driver's parts that tests use too.
 add_library(sphfrac_driver_parts STATIC specimen.cpp model_setup.cpp outputs.cpp crack_analysis.cpp
-            atomic_file.cpp hdf5_io.cpp checkpoint.cpp run_summary.cpp)
+            atomic_file.cpp hdf5_io.cpp checkpoint.cpp run_summary.cpp
+            experiments/experiment.cpp experiments/uniaxial_compression.cpp experiments/brazilian_disc.cpp)
 target_include_directories(sphfrac_driver_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sphfrac_driver_parts PUBLIC sphfrac_case sphfrac_kernels_headers HDF5::HDF5
                       PRIVATE sphfrac_warnings)

@@ -5,14 +5,15 @@
 
 #include <chrono>
 #include <csignal>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "core/backends.hpp"
 #include "checkpoint.hpp"
+#include "experiments/experiment.hpp"
 #include "model_setup.hpp"
 #include "outputs.hpp"
 #include "run_summary.hpp"
@@ -34,7 +35,7 @@ std::string snapshot_name(long step) {
 }
 
 template <class ExecSpace>
-int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specimen,
+int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specimen, const Experiment& experiment,
            const std::string& backend, const Checkpoint* restart) {
   // The flaws of a restarted run are in its particle state.
   const long flaws = restart ? restart->flaws : assign_weibull_flaws(config, specimen);
@@ -44,8 +45,6 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
                                         : Solver<ExecSpace, 2>(specimen.particles, solver_config);
   const long first_step = solver.steps();
   const MaterialModel& model = solver_config.material;
-  const double width = specimen.loaded_width_m, height = specimen.loaded_height_m;
-  const double thickness = config.specimen.thickness_m, v_p = config.loading.platen_speed_m_s;
   const bool terminal = isatty(STDOUT_FILENO);
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
@@ -58,8 +57,6 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   RunRecord record = restart ? restart->record : RunRecord{};
   auto& history = record.history;
   auto& snapshots = record.snapshots;
-  double& peak_stress = record.peak_stress_Pa;
-  double& strain_at_peak = record.strain_at_peak;
   // Host buffers allocated once: no allocation in the loop.
   auto host = create_host_copy(solver.particles());
   SolverState<2> checkpoint_state(host.count);
@@ -99,28 +96,11 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
     // A restarted run finds the row, snapshot and checkpoint of its first step recorded.
     const bool history_step = solver.steps() % history_every == 0;
     if (history_step && (history.empty() || history.back().step != solver.steps())) {
-      const Diagnostics d = solver.diagnostics(height / 6.0);
-      HistoryRow row;
-      row.time_s = solver.time();
-      row.step = solver.steps();
-      row.axial_strain = 2.0 * v_p * solver.platen_travel_per_speed(solver.time()) / height;
-      row.gauge_axial_strain = d.gauge_strain();
-      // Compression positive: the solid pushes the top platen up and the bottom one down.
-      row.axial_stress_Pa = 0.5 * (d.top_platen_force - d.bottom_platen_force) / width;
-      row.platen_force_N = d.top_platen_force * thickness;
-      row.kinetic_energy_J = d.kinetic_energy * thickness;
-      row.damaged_fraction = d.solids ? double(d.cracked) / d.solids : 0.0;
-      row.plastic_fraction = d.solids ? double(d.plastic) / d.solids : 0.0;
-      row.dt_s = solver.dt();
+      const double t = solver.time();
+      const SolverClock clock{t, solver.steps(), solver.dt(), solver.platen_travel_per_speed(t)};
+      const HistoryRow row = experiment.observe(solver.diagnostics(experiment.gauge_half_length_m()), clock);
       history.push_back(row);
-      const bool new_peak = row.axial_stress_Pa > peak_stress;
-      if (new_peak) {
-        peak_stress = row.axial_stress_Pa;
-        strain_at_peak = row.axial_strain;
-        record.peak_time_s = row.time_s;
-        record.peak_step = row.step;
-        copy_fields(peak_state, solver.particles());
-      }
+      if (experiment.track_peak(row, record)) copy_fields(peak_state, solver.particles());
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
       if (terminal || wall - last_report > 10.0) {
         last_report = wall;
@@ -133,14 +113,8 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
         else std::cout << line.str() << std::endl;
       }
     }
-    if (history_step && history.back().step == solver.steps()) {
-      const HistoryRow& row = history.back();
-      if (run.stop_after_peak_fraction && peak_stress > 0.0 && row.axial_strain > strain_at_peak &&
-          row.axial_stress_Pa < *run.stop_after_peak_fraction * peak_stress)
-        stop_reason = "stress fell below the post-peak fraction";
-      if (run.target_axial_strain && row.axial_strain >= *run.target_axial_strain)
-        stop_reason = "target axial strain reached";
-    }
+    if (history_step)  // this step's row is the last one now
+      if (const char* reason = experiment.stop_reason(history.back(), record)) stop_reason = reason;
     if (run.end_time_s && solver.time() >= *run.end_time_s) stop_reason = "end time reached";
     if (run.max_steps && solver.steps() >= *run.max_steps) stop_reason = "step limit reached";
     if (!stop_reason.empty()) break;
@@ -172,59 +146,13 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
     snapshot();
     checkpoint();
   }
-
-  // A disc's indirect tensile (Brazilian) strength: sigma_BTS = 2 F / (pi D t), with the
-  // axial stress F / (D t) the history already holds.
-  const bool disc = config.specimen.shape == SpecimenConfig::Shape::disc;
-  const double brazilian_per_axial = 2.0 / M_PI;
-  std::ostringstream csv;
-  csv << "time_s,step,axial_strain,gauge_axial_strain,axial_stress_Pa,platen_force_N,kinetic_energy_J,"
-         "damaged_fraction,plastic_fraction,dt_s"
-      << (disc ? ",brazilian_stress_Pa\n" : "\n");
-  for (const auto& r : history) {
-    char line[512];
-    std::snprintf(line, sizeof line, "%.9e,%ld,%.9e,%.9e,%.9e,%.9e,%.9e,%.6f,%.6f,%.6e", r.time_s, r.step,
-                  r.axial_strain, r.gauge_axial_strain, r.axial_stress_Pa, r.platen_force_N, r.kinetic_energy_J,
-                  r.damaged_fraction, r.plastic_fraction, r.dt_s);
-    csv << line;
-    if (disc) {
-      std::snprintf(line, sizeof line, ",%.9e", brazilian_per_axial * r.axial_stress_Pa);
-      csv << line;
-    }
-    csv << "\n";
-  }
-  write_text_atomically(folder + "/history.csv", csv.str());
-
-  // Apparent modulus: least-squares slope of stress against strain over the rising branch
-  // between 10% and 50% of the peak (a fit, not a two-point secant, so residual stress-wave
-  // ringing averages out). The gauge strain is measured on the specimen's central third,
-  // as strain gauges would; the platen strain also holds the platen-contact compliance.
-  auto modulus_from = [&](double HistoryRow::*strain) {
-    double n = 0, se = 0, ss = 0, see = 0, ses = 0;
-    for (const auto& r : history) {
-      if (r.axial_strain > strain_at_peak) break;
-      if (r.axial_stress_Pa < 0.1 * peak_stress || r.axial_stress_Pa > 0.5 * peak_stress) continue;
-      n += 1;
-      se += r.*strain;
-      ss += r.axial_stress_Pa;
-      see += r.*strain * r.*strain;
-      ses += r.*strain * r.axial_stress_Pa;
-    }
-    return n >= 3 && n * see - se * se > 0.0 ? (n * ses - se * ss) / (n * see - se * se) : NAN;
-  };
-  const double modulus = modulus_from(&HistoryRow::gauge_axial_strain);
-  const double platen_modulus = modulus_from(&HistoryRow::axial_strain);
+  write_text_atomically(folder + "/history.csv", history_csv(experiment, history));
   copy_state(host);
-  const long steps = solver.steps();
-  const RunTally tally{backend, ExecSpace().concurrency(), flaws, steps, first_step, restart != nullptr,
+  const RunTally tally{backend, ExecSpace().concurrency(), flaws, solver.steps(), first_step, restart != nullptr,
                        wall_s, stop_reason};
-  write_run_summary(folder, config, specimen, tally, record,
-                    {{"apparent_modulus_Pa", json_number(modulus)},
-                     {"apparent_modulus_platen_Pa", json_number(platen_modulus)},
-                     {"brazilian_tensile_strength_Pa", disc ? json_number(brazilian_per_axial * peak_stress) : "null"}},
-                    host);
-  std::cout << "sphfrac: " << stop_reason << " after " << steps << " steps, " << wall_s
-            << " s; peak axial stress " << peak_stress / 1e6 << " MPa at strain " << strain_at_peak
+  write_run_summary(folder, config, specimen, tally, record, experiment.summary_fields(record), host);
+  std::cout << "sphfrac: " << stop_reason << " after " << solver.steps() << " steps, " << wall_s
+            << " s; peak axial stress " << record.peak_stress_Pa / 1e6 << " MPa at strain " << record.strain_at_peak
             << "\nsphfrac: outputs in " << folder << std::endl;  // before the plot script prints
   if (!options.plot_script.empty() && exit_code != 3) {
     const std::string cmd = "/usr/bin/python3 '" + options.plot_script + "' '" + folder + "'";
@@ -254,9 +182,10 @@ int run_case(const CaseConfig& config, const RunOptions& options, const Checkpoi
   if (ec) throw CaseError("cannot create output folder " + options.output_dir + ": " + ec.message());
   if (const int removed = remove_stale_staging_files(options.output_dir))
     std::cout << "sphfrac: removed " << removed << " unfinished file(s) left by an earlier run\n";
+  const std::unique_ptr<Experiment> experiment = make_experiment(config, specimen);
   int code = 0;
   with_backend(backend, [&](auto exec) {
-    code = run_on<decltype(exec)>(config, options, specimen, backend, restart);
+    code = run_on<decltype(exec)>(config, options, specimen, *experiment, backend, restart);
   });
   return code;
 }
