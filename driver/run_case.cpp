@@ -34,6 +34,41 @@ std::string snapshot_name(long step) {
   return name;
 }
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The progress line at history rows: rewritten in place on a terminal, every 10 s into a log.
+class ProgressLine {
+ public:
+  ProgressLine(std::chrono::steady_clock::time_point start, long first_step, int particles)
+      : start_(start), first_step_(first_step), particles_(particles) {}
+
+  void report(const HistoryRow& row) {
+    const double wall = seconds_since(start_);
+    if (!terminal_ && wall - last_report_s_ <= 10.0) return;
+    last_report_s_ = wall;
+    std::ostringstream line;
+    line << "step " << row.step << "  t = " << row.time_s << " s  strain = " << row.axial_strain
+         << "  stress = " << row.axial_stress_Pa / 1e6 << " MPa  "
+         << (wall > 0 ? (row.step - first_step_) * double(particles_) / wall : 0.0) << " particle-steps/s";
+    if (terminal_) std::cout << "\r" << line.str() << "   " << std::flush;
+    else std::cout << line.str() << std::endl;
+  }
+
+  // Ends the line a terminal shows.
+  void finish() const {
+    if (terminal_) std::cout << "\n";
+  }
+
+ private:
+  const bool terminal_ = isatty(STDOUT_FILENO);
+  std::chrono::steady_clock::time_point start_;
+  long first_step_;
+  int particles_;
+  double last_report_s_ = 0.0;
+};
+
 template <class ExecSpace>
 int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specimen, const Experiment& experiment,
            const std::string& backend, const Checkpoint* restart) {
@@ -45,7 +80,6 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
                                         : Solver<ExecSpace, 2>(specimen.particles, solver_config);
   const long first_step = solver.steps();
   const MaterialModel& model = solver_config.material;
-  const bool terminal = isatty(STDOUT_FILENO);
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   if (restart) std::cout << "sphfrac: restarting at step " << first_step << " (t = " << solver.time() << " s)\n";
@@ -84,6 +118,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
     prune_checkpoints(folder, static_cast<int>(config.output.checkpoints_kept));
     last_checkpoint_step = solver.steps();
   };
+  ProgressLine progress(t_start, first_step, specimen.particles.count);
 
   const auto& run = config.run;
   const long history_every = config.output.history_every_steps;
@@ -91,7 +126,6 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   const long checkpoint_every = config.output.checkpoint_every_steps;
   std::string stop_reason;
   int exit_code = 0;
-  double last_report = 0.0;
   for (;;) {
     // A restarted run finds the row, snapshot and checkpoint of its first step recorded.
     const bool history_step = solver.steps() % history_every == 0;
@@ -101,17 +135,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
       const HistoryRow row = experiment.observe(solver.diagnostics(experiment.gauge_half_length_m()), clock);
       history.push_back(row);
       if (experiment.track_peak(row, record)) copy_fields(peak_state, solver.particles());
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-      if (terminal || wall - last_report > 10.0) {
-        last_report = wall;
-        std::ostringstream line;
-        line << "step " << solver.steps() << "  t = " << row.time_s << " s  strain = " << row.axial_strain
-             << "  stress = " << row.axial_stress_Pa / 1e6 << " MPa  "
-             << (wall > 0 ? (solver.steps() - first_step) * double(specimen.particles.count) / wall : 0.0)
-             << " particle-steps/s";
-        if (terminal) std::cout << "\r" << line.str() << "   " << std::flush;
-        else std::cout << line.str() << std::endl;
-      }
+      progress.report(row);
     }
     if (history_step)  // this step's row is the last one now
       if (const char* reason = experiment.stop_reason(history.back(), record)) stop_reason = reason;
@@ -137,8 +161,8 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
       break;
     }
   }
-  if (terminal) std::cout << "\n";
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  progress.finish();
+  const double wall_s = seconds_since(t_start);
   copy_fields(peak_host, peak_state);
   write_snapshot(folder + "/peak.h5", peak_host, model, record.peak_time_s, record.peak_step);
   // After a fault, blowup.h5 holds the last state and the last checkpoint stays the one to restart from.
