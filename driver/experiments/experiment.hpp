@@ -29,6 +29,7 @@ class Experiment {
 
   // Half the strain gauge's length about the specimen centre, for Solver::diagnostics.
   virtual double gauge_half_length_m() const = 0;
+  // The history row of the state the diagnostics were taken of.
   virtual HistoryRow observe(const Diagnostics& d, const SolverClock& clock) const = 0;
   // Moves record's peak to row if it is a new peak; true then (the driver keeps that state).
   virtual bool track_peak(const HistoryRow& row, RunRecord& record) const = 0;
