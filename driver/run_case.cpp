@@ -134,7 +134,8 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
       const SolverClock clock{t, solver.steps(), solver.dt(), solver.platen_travel_per_speed(t)};
       const HistoryRow row = experiment.observe(solver.diagnostics(experiment.gauge_half_length_m()), clock);
       history.push_back(row);
-      if (experiment.track_peak(row, record)) copy_fields(peak_state, solver.particles());
+      // peak.h5 and the checkpoints read only checkpointed fields: the scratch stays behind.
+      if (experiment.track_peak(row, record)) copy_fields(peak_state, solver.particles(), field_checkpointed);
       progress.report(row);
     }
     if (history_step)  // this step's row is the last one now
