@@ -4,6 +4,9 @@
 // Pairs are kept if |x_ab| < kappa h_ab + skin with h_ab = (h_a + h_b)/2. The list is
 // deterministic: within a cell particles are ordered by index, cells are visited in a
 // fixed order, so sums over neighbours do not depend on the thread count or backend.
+#include <stdexcept>
+#include <string>
+
 #include "core/particles.hpp"
 #include "neighbors/cuts.hpp"
 
@@ -40,6 +43,10 @@ class NeighborBuilder {
   NeighborBuilder(int n_particles, double support_radius_factor, double skin_m,
                   Kokkos::View<Segment*, memory_space> cuts, CutFrame frame = CutFrame::reference)
       : kappa_(support_radius_factor), skin_(skin_m), cuts_(cuts), cut_frame_(frame) {
+    // Cuts are segments in the x-y plane; in 3-D they would block nothing, silently.
+    if (Dim != 2 && cuts.extent(0) > 0)
+      throw std::invalid_argument("neighbour search: cuts are 2-D segments, a " + std::to_string(Dim) +
+                                  "-D run cannot use them (a 3-D flaw needs a cut surface)");
     list_.offsets = Kokkos::View<int*, memory_space>("neighbors::offsets", n_particles + 1);
     x_at_build_ = Kokkos::View<double* [Dim], memory_space>("neighbors::x_at_build", n_particles);
     cell_of_ = Kokkos::View<int*, memory_space>("neighbors::cell_of", n_particles);

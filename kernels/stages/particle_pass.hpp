@@ -54,7 +54,7 @@ void update_particles(const ExecSpace& exec, const Particles<typename ExecSpace:
           stamp_crack_records<Dim>(p, i, state, model, marks, at.time_s, at.step);
         }
         const Sym3 damaged = damaged_stress(model, state);
-        store_pair_terms<Dim>(p, i, damaged, gray_artificial_stress(damaged, p.rho(i), art_epsilon),
+        store_pair_terms<Dim>(p, i, damaged, gray_artificial_stress<Dim>(damaged, p.rho(i), art_epsilon),
                               p_wave_modulus_Pa);
       });
 }

@@ -1,5 +1,6 @@
-// Gray artificial stress (R38-R41) against a host reference from Eigen's 2x2 eigensolver:
-// R = sum over the in-plane principal stresses sigma_i > 0 of -epsilon sigma_i / rho^2 n_i n_i^T.
+// Gray artificial stress (R38-R41) against host references from Eigen's eigensolvers:
+// R = sum over the principal stresses sigma_i > 0 of -epsilon sigma_i / rho^2 n_i n_i^T,
+// in-plane (2x2) for plane strain and over the full 3x3 tensor in 3-D.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -67,8 +68,54 @@ std::vector<Sym3> run_gray(const std::vector<Sym3>& in_host, double epsilon) {
   Kokkos::View<Sym3*, typename Exec::memory_space> out("out", in_host.size());
   Kokkos::parallel_for(
       "test_artificial_stress::gray", Kokkos::RangePolicy<Exec>(0, in_host.size()),
-      KOKKOS_LAMBDA(const int i) { out(i) = gray_artificial_stress(in(i), kDensity, epsilon); });
+      KOKKOS_LAMBDA(const int i) { out(i) = gray_artificial_stress<2>(in(i), kDensity, epsilon); });
   return to_host(out);
+}
+
+template <class Exec>
+std::vector<Sym3> run_gray_3d(const std::vector<Sym3>& in_host) {
+  auto in = to_backend<Exec>(in_host);
+  Kokkos::View<Sym3*, typename Exec::memory_space> out("out", in_host.size());
+  Kokkos::parallel_for(
+      "test_artificial_stress::gray_3d", Kokkos::RangePolicy<Exec>(0, in_host.size()),
+      KOKKOS_LAMBDA(const int i) { out(i) = gray_artificial_stress<3>(in(i), kDensity, kEpsilon); });
+  return to_host(out);
+}
+
+// Full 3-D tensors (shear in every plane), and plane tensors whose zz is tensile: the
+// 3-D rule must act on zz too, where the plane-strain one ignores it.
+TYPED_TEST(ArtificialStress, Gray3dMatchesEigenReference) {
+  Xoshiro256 rng(23);
+  std::vector<Sym3> in;
+  for (int i = 0; i < 300; ++i) {
+    Sym3 t = plane(uniform(rng, -2e7, 2e7), uniform(rng, -2e7, 2e7), uniform(rng, -2e7, 2e7), uniform(rng, -2e7, 2e7));
+    if (i % 3 != 0) {
+      t.xz = uniform(rng, -2e7, 2e7);
+      t.yz = uniform(rng, -2e7, 2e7);
+    }
+    in.push_back(t);
+  }
+  in.push_back(plane(-3e6, -2e6, 0.0, 4e6));  // only zz in tension
+  const auto out = run_gray_3d<TypeParam>(in);
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    SCOPED_TRACE("stress " + std::to_string(i));
+    const Sym3& s = in[i];
+    Eigen::Matrix3d m;
+    m << s.xx, s.xy, s.xz, s.xy, s.yy, s.yz, s.xz, s.yz, s.zz;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(m);
+    Eigen::Matrix3d ref = Eigen::Matrix3d::Zero();
+    for (int k = 0; k < 3; ++k) {
+      const double sigma = eig.eigenvalues()(k);
+      if (sigma > 0.0)
+        ref += (-kEpsilon * sigma / (kDensity * kDensity)) * eig.eigenvectors().col(k) *
+               eig.eigenvectors().col(k).transpose();
+    }
+    const double scale = kEpsilon * std::max(m.cwiseAbs().sum(), 1.0) / (kDensity * kDensity);
+    const double got[6] = {out[i].xx, out[i].yy, out[i].zz, out[i].xy, out[i].xz, out[i].yz};
+    const double want[6] = {ref(0, 0), ref(1, 1), ref(2, 2), ref(0, 1), ref(0, 2), ref(1, 2)};
+    for (int c = 0; c < 6; ++c) EXPECT_NEAR(got[c], want[c], 1e-12 * scale) << "component " << c;
+  }
+  EXPECT_LT(out.back().zz, 0.0) << "a tensile zz must give an artificial stress in 3-D";
 }
 
 TYPED_TEST(ArtificialStress, GrayMatchesEigenReference) {

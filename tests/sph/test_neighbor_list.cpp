@@ -148,5 +148,46 @@ TYPED_TEST(NeighborListTest, SkinCoversSmallMotionAndRebuildHandlesLargeMotion) 
   EXPECT_EQ(builder.builds(), 2);
 }
 
+// 3-D: a jittered cubic block against brute force; cuts (2-D segments) are refused rather
+// than silently ignored.
+TYPED_TEST(NeighborListTest, ThreeDimensionalListMatchesBruteForceAndRefusesCuts) {
+  const int side = 7;
+  const double dp = 1.0;
+  Particles<Kokkos::HostSpace, 3> host(side * side * side);
+  unsigned state = 5;
+  auto jitter = [&] {
+    state = state * 1103515245u + 12345u;
+    return 0.3 * dp * ((state >> 8) % 1000 / 1000.0 - 0.5);
+  };
+  for (int k = 0; k < host.count; ++k) {
+    const int c[3] = {k % side, (k / side) % side, k / (side * side)};
+    for (int d = 0; d < 3; ++d) host.x(k, d) = c[d] * dp + jitter();
+    host.h(k) = 1.3 * dp;
+  }
+  const double skin = 0.2 * dp;
+  PairSet expected;
+  for (int i = 0; i < host.count; ++i)
+    for (int j = 0; j < host.count; ++j) {
+      double r2 = 0.0;
+      for (int d = 0; d < 3; ++d) r2 += (host.x(i, d) - host.x(j, d)) * (host.x(i, d) - host.x(j, d));
+      const double reach = kappa * 1.3 * dp + skin;
+      if (i != j && r2 < reach * reach) expected.insert({i, j});
+    }
+  auto p = create_device_copy<typename TestFixture::Mem>(host);
+  NeighborBuilder<TypeParam, 3> builder(p.count, kappa, skin, Kokkos::View<Segment*, typename TestFixture::Mem>());
+  builder.build(p);
+  const auto& list = builder.list();
+  auto offsets = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.offsets);
+  auto neighbors = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.neighbors);
+  PairSet got;
+  for (int i = 0; i < host.count; ++i)
+    for (int k = offsets(i); k < offsets(i + 1); ++k) got.insert({i, neighbors(k)});
+  EXPECT_EQ(got, expected);
+  EXPECT_GT(expected.size(), size_t(host.count) * 40);
+
+  Kokkos::View<Segment*, typename TestFixture::Mem> one_cut("cut", 1);
+  EXPECT_THROW((NeighborBuilder<TypeParam, 3>(p.count, kappa, skin, one_cut)), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace sphfrac
