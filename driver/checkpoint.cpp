@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <type_traits>
 
 #include "hdf5_io.hpp"
@@ -29,7 +30,9 @@ void for_each_particle_field(const HostParticles& p, F&& f) {
 }
 
 void write_particles(hid_t file, const std::string& group, const HostParticles& p) {
-  write_scalar<int>(file, group + "/count", p.count);
+  // Ghosts are rebuilt from their owners; a checkpoint holds owned particles only.
+  if (p.n_total != p.n_owned) throw std::logic_error("checkpoint: the particles carry ghost rows");
+  write_scalar<int>(file, group + "/count", p.n_owned);
   for_each_particle_field(p, [&](const FieldInfo& info, auto& field, const std::vector<hsize_t>& dims) {
     write_array(file, group + "/" + info.name, field.data(), dims);
   });
@@ -171,7 +174,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   c.source.overrides = read_strings(in, "case/overrides");
   c.flaws = read_scalar<std::int64_t>(in, "case/flaws");
   c.solver.particles = read_particles(in, "solver/particles");
-  const int n = c.solver.particles.count;
+  const int n = c.solver.particles.n_owned;
   c.solver.positions_at_build = decltype(c.solver.positions_at_build)("positions_at_build", n);
   read_array(in, "solver/positions_at_build", c.solver.positions_at_build.data(), {static_cast<hsize_t>(n), 2});
   c.solver.time_s = read_scalar<double>(in, "solver/time_s");
@@ -182,7 +185,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   read_array(in, "solver/domain_lo_m", c.solver.bounds.lo, {2});
   read_array(in, "solver/domain_hi_m", c.solver.bounds.hi, {2});
   c.peak_state = read_particles(in, "peak/particles");
-  if (c.peak_state.count != n) throw Hdf5Error(path + ": peak/particles/count differs from solver/particles/count");
+  if (c.peak_state.n_owned != n) throw Hdf5Error(path + ": peak/particles/count differs from solver/particles/count");
   c.record = read_record(in);
   return c;
 }

@@ -366,7 +366,7 @@ CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawCon
 
 std::vector<CrackRecord> crack_records(const Particles<Kokkos::HostSpace, 2>& p) {
   std::vector<CrackRecord> out;
-  for (int i = 0; i < p.count; ++i) {
+  for (int i = 0; i < p.n_owned; ++i) {
     if (p.kind(i) != kind_solid) continue;
     const bool tensile = p.tensile_crack_step(i) >= 0, shear = p.shear_crack_step(i) >= 0;
     if (!tensile && !shear) continue;

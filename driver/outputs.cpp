@@ -86,7 +86,7 @@ std::vector<SnapshotDataset> snapshot_datasets() {
 void write_snapshot(const std::string& path, const HostParticles& p, const MaterialModel& model, double time_s,
                     long step) {
   Hdf5Image image;
-  const hsize_t n = static_cast<hsize_t>(p.count);
+  const hsize_t n = static_cast<hsize_t>(p.n_owned);
   std::vector<double> values;
   auto write = [&](const char* name, int columns) {
     if (columns == 1) write_array(image.file(), name, values.data(), {n});
@@ -96,19 +96,19 @@ void write_snapshot(const std::string& path, const HostParticles& p, const Mater
     if (info.snapshot == SnapshotForm::none) return;
     const int columns = snapshot_columns(field, info.snapshot);
     values.resize(n * columns);
-    for (int i = 0; i < p.count; ++i)
+    for (int i = 0; i < p.n_owned; ++i)
       for (int c = 0; c < columns; ++c) values[i * columns + c] = snapshot_value(field, i, c);
     write(info.snapshot_name, columns);
   });
   for (const auto& d : derived_outputs) {
     values.resize(n);
-    for (int i = 0; i < p.count; ++i) values[i] = d.value(p, model, i);
+    for (int i = 0; i < p.n_owned; ++i) values[i] = d.value(p, model, i);
     write(d.name, 1);
   }
   // The Polyvertex topology's connectivity: particle i is vertex i (XDMF readers such as
   // meshio need it spelled out).
   std::vector<int> vertex_index(n);
-  for (int i = 0; i < p.count; ++i) vertex_index[i] = i;
+  for (int i = 0; i < p.n_owned; ++i) vertex_index[i] = i;
   write_array(image.file(), "vertex_index", vertex_index.data(), {n, 1});
   const double step_value = static_cast<double>(step);
   write_array(image.file(), "time_s", &time_s, {1});

@@ -85,7 +85,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   if (restart) std::cout << "sphfrac: restarting at step " << first_step << " (t = " << solver.time() << " s)\n";
   std::cout << "sphfrac: case " << config.name << " on " << backend << " (" << ExecSpace().concurrency()
             << " threads): " << specimen.solids << " solid + "
-            << specimen.particles.count - specimen.solids << " platen particles, " << flaws
+            << specimen.particles.n_owned - specimen.solids << " platen particles, " << flaws
             << " Weibull flaws, dt = " << solver.dt() << " s" << std::endl;
 
   RunRecord record = restart ? restart->record : RunRecord{};
@@ -93,10 +93,10 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   auto& snapshots = record.snapshots;
   // Host buffers allocated once: no allocation in the loop.
   auto host = create_host_copy(solver.particles());
-  SolverState<2> checkpoint_state(host.count);
-  Particles<Kokkos::HostSpace, 2> peak_host(host.count);
+  SolverState<2> checkpoint_state(host.n_owned);
+  Particles<Kokkos::HostSpace, 2> peak_host(host.n_owned);
   // The state at peak stress stays on the device until the end (device-to-device copies).
-  Particles<typename ExecSpace::memory_space, 2> peak_state(host.count);
+  Particles<typename ExecSpace::memory_space, 2> peak_state(host.n_owned);
   if (restart) copy_fields(peak_state, restart->peak_state);
   const std::string& folder = options.output_dir;
   auto copy_state = [&](Particles<Kokkos::HostSpace, 2>& dst) { copy_fields(dst, solver.particles()); };
@@ -105,7 +105,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
     const std::string name = snapshot_name(solver.steps());
     copy_state(host);
     write_snapshot(folder + "/" + name, host, model, solver.time(), solver.steps());
-    snapshots.push_back({name, solver.time(), solver.steps(), host.count});
+    snapshots.push_back({name, solver.time(), solver.steps(), host.n_owned});
     write_text_atomically(folder + "/particles.xdmf", xdmf_for(snapshots));
   };
   long last_checkpoint_step = restart ? first_step : -1;
@@ -118,7 +118,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
     prune_checkpoints(folder, static_cast<int>(config.output.checkpoints_kept));
     last_checkpoint_step = solver.steps();
   };
-  ProgressLine progress(t_start, first_step, specimen.particles.count);
+  ProgressLine progress(t_start, first_step, specimen.particles.n_owned);
 
   const auto& run = config.run;
   const long history_every = config.output.history_every_steps;
@@ -199,9 +199,9 @@ int run_case(const CaseConfig& config, const RunOptions& options, const Checkpoi
       throw CaseError("flaws[" + std::to_string(f) + "] removes no particle at specimen.particle_spacing_m = " +
                       spacing.str() + ": it lies between lattice sites; refine the spacing or widen its aperture_m");
     }
-  if (restart && restart->solver.particles.count != specimen.particles.count)
-    throw CaseError("the checkpoint holds " + std::to_string(restart->solver.particles.count) +
-                    " particles but its case (specimen.*, flaws) builds " + std::to_string(specimen.particles.count));
+  if (restart && restart->solver.particles.n_owned != specimen.particles.n_owned)
+    throw CaseError("the checkpoint holds " + std::to_string(restart->solver.particles.n_owned) +
+                    " particles but its case (specimen.*, flaws) builds " + std::to_string(specimen.particles.n_owned));
   std::error_code ec;  // under a regular file, read-only, ...: bad input, before any step
   fs::create_directories(options.output_dir, ec);
   if (ec) throw CaseError("cannot create output folder " + options.output_dir + ": " + ec.message());

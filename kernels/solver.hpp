@@ -72,10 +72,10 @@ class Solver {
     builder_.build(particles_);
     update_stresses(0.0);
     compute_forces();
-    bounds_ = domain_around(initial);
+    domain_ = SerialDomain<Dim>(domain_around(initial));
     initial_max_neighbors_ = builder_.list().max_count;
     dt_ = next_dt(step_limits<ExecSpace, Dim>(exec_, particles_, builder_.positions_at_build(),
-                                              config_.numerics.cfl, p_wave_modulus_, bounds_, 0.0));
+                                              config_.numerics.cfl, p_wave_modulus_, domain_.local_box(), 0.0));
     initial_dt_ = dt_;
   }
 
@@ -83,7 +83,7 @@ class Solver {
   // and the neighbour list rebuilt from the same positions give the same steps, bit for bit.
   Solver(const SolverState<Dim>& state, SolverConfig config) : Solver(state.particles, std::move(config), Unstarted{}) {
     ParticlesT at_build = particles_;
-    at_build.x = Kokkos::View<double* [Dim], memory_space>("positions_at_build", particles_.count);
+    at_build.x = Kokkos::View<double* [Dim], memory_space>("positions_at_build", particles_.n_total);
     copy_view(at_build.x, state.positions_at_build);
     builder_.build(at_build);
     time_ = state.time_s;
@@ -91,7 +91,7 @@ class Solver {
     initial_dt_ = state.initial_dt_s;
     steps_ = state.steps;
     initial_max_neighbors_ = state.initial_max_neighbors;
-    bounds_ = state.bounds;
+    domain_ = SerialDomain<Dim>(state.bounds);
   }
 
   // Copies the state into `state` (allocated once with the particle count).
@@ -103,15 +103,18 @@ class Solver {
     state.initial_dt_s = initial_dt_;
     state.steps = steps_;
     state.initial_max_neighbors = initial_max_neighbors_;
-    state.bounds = bounds_;
+    state.bounds = domain_.local_box();
   }
 
   // One kick-drift-kick step (R45).
   void step() {
     const double dt = dt_;
-    const StepLimits limits = step_limits<ExecSpace, Dim>(
-        exec_, particles_, builder_.positions_at_build(), config_.numerics.cfl, p_wave_modulus_, bounds_, dt);
+    StepLimits limits = step_limits<ExecSpace, Dim>(exec_, particles_, builder_.positions_at_build(),
+                                                    config_.numerics.cfl, p_wave_modulus_, domain_.local_box(), dt);
     if (limits.first_fault >= 0) fault(limits.first_fault, "");
+    // Every process takes the same time step and rebuilds its list at the same step.
+    limits.dt_max = domain_.global_min(limits.dt_max);
+    limits.max_displacement2 = domain_.global_max(limits.max_displacement2);
     kick<ExecSpace, Dim>(exec_, particles_, 0.5 * dt);
     drift<ExecSpace, Dim>(exec_, particles_, dt);
     if (limits.max_displacement2 > builder_.rebuild_threshold_squared()) {
@@ -121,6 +124,7 @@ class Solver {
         fault(-1, "neighbour count " + std::to_string(builder_.list().max_count) + " beyond 4x the initial " +
                       std::to_string(initial_max_neighbors_));
     }
+    domain_.exchange_halo(particles_);  // positions and velocities after the drift
     with_kernel<Dim>(config_.numerics.kernel, [&](auto kernel) {
       compute_rates<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.numerics, kernel);
     });
@@ -160,7 +164,8 @@ class Solver {
   Solver(const Particles<Kokkos::HostSpace, Dim>& particles, SolverConfig config, Unstarted)
       : config_(std::move(config)),
         particles_(create_device_copy<memory_space>(particles)),
-        builder_(particles.count, support_radius_factor<Dim>(config_.numerics.kernel), config_.skin_m, segments_to_device<memory_space>(config_.cuts),
+        builder_(particles.n_total, support_radius_factor<Dim>(config_.numerics.kernel), config_.skin_m,
+                 segments_to_device<memory_space>(config_.cuts),
                  config_.cut_frame) {
     p_wave_modulus_ = config_.material.elastic.p_wave_modulus();
     config_.numerics.uniform_smoothing_length_m = uniform_smoothing_length(particles);
@@ -171,8 +176,8 @@ class Solver {
     DomainBounds<Dim> b;
     double extent = 0.0;
     for (int d = 0; d < Dim; ++d) {
-      b.lo[d] = b.hi[d] = p.count ? p.x(0, d) : 0.0;
-      for (int i = 1; i < p.count; ++i) {
+      b.lo[d] = b.hi[d] = p.n_owned ? p.x(0, d) : 0.0;
+      for (int i = 1; i < p.n_owned; ++i) {
         b.lo[d] = std::min(b.lo[d], p.x(i, d));
         b.hi[d] = std::max(b.hi[d], p.x(i, d));
       }
@@ -192,7 +197,7 @@ class Solver {
     const auto p = create_host_copy(particles_);
     if (i < 0) {
       i = 0;
-      for (int k = 1; k < p.count; ++k) {
+      for (int k = 1; k < p.n_owned; ++k) {
         double s = 0.0, best = 0.0;
         for (int d = 0; d < Dim; ++d) {
           s += p.v(k, d) * p.v(k, d);
@@ -221,18 +226,20 @@ class Solver {
 
   // h if every particle has the same smoothing length, else 0.
   static double uniform_smoothing_length(const Particles<Kokkos::HostSpace, Dim>& p) {
-    for (int i = 1; i < p.count; ++i)
+    for (int i = 1; i < p.n_owned; ++i)
       if (p.h(i) != p.h(0)) return 0.0;
-    return p.count > 0 ? p.h(0) : 0.0;
+    return p.n_owned > 0 ? p.h(0) : 0.0;
   }
   // The stresses at the end of the step of length dt (0: refresh the momentum rows only).
   void update_stresses(double dt) {
     update_particles<ExecSpace, Dim>(exec_, particles_, config_.material, config_.numerics, config_.crack_marks,
                                      p_wave_modulus_, {dt, time_ + dt, steps_ + 1});
+    domain_.exchange_halo(particles_);  // the platen pass reads its nearest solid's new state
     update_platen_particles<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.material, p_wave_modulus_,
                                             config_.contact, platen_speed_scale(time_ + dt));
   }
   void compute_forces() {
+    domain_.exchange_halo(particles_);  // the momentum rows the particle and platen passes wrote
     with_kernel<Dim>(config_.numerics.kernel, [&](auto kernel) {
       compute_accelerations<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.numerics, kernel);
     });
@@ -250,7 +257,7 @@ class Solver {
   ParticlesT particles_;
   NeighborBuilder<ExecSpace, Dim> builder_;
   double p_wave_modulus_ = 0.0;
-  DomainBounds<Dim> bounds_{};
+  SerialDomain<Dim> domain_;
   int initial_max_neighbors_ = 0;
   double initial_dt_ = 0.0;
   double dt_ = 0.0;

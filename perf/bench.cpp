@@ -115,17 +115,17 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
   const auto nl = solver.neighbors().list();
   const auto saved = snapshot_of(p);
   const auto restore_state = [&] { restore(p, saved); };
-  const RecordContext context{backend, exec.concurrency(), p.count, static_cast<double>(nl.total)};
+  const RecordContext context{backend, exec.concurrency(), p.n_owned, static_cast<double>(nl.total)};
   const SphNumerics& numerics = setup.config.numerics;
   std::vector<Measurement> out;
 
-  Kokkos::View<double*, memory_space> sink("bench::gather_sink", p.count);
+  Kokkos::View<double*, memory_space> sink("bench::gather_sink", p.n_owned);
   const double gather_s = median_seconds(plan, nothing_to_prepare,
                                          [&] { gather_neighbor_positions(exec, p, nl, sink); });
   out.push_back(context.record("gather_only", gather_s, gather_only_bytes, true));
   const double gather_pairs_per_s = *out.back().pair_interactions_per_s;
 
-  NeighborBuilder<ExecSpace, 2> builder(p.count, support_radius_factor<2>(numerics.kernel), setup.config.skin_m,
+  NeighborBuilder<ExecSpace, 2> builder(p.n_owned, support_radius_factor<2>(numerics.kernel), setup.config.skin_m,
                                         Kokkos::View<Segment*, memory_space>("bench::no_cuts", 0));
   const double build_s = median_seconds(plan, nothing_to_prepare, [&] { builder.build(p); });
   out.push_back(context.record("neighbor_build", build_s, neighbor_build_bytes, false));
@@ -155,7 +155,7 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
     out.push_back(context.record(name, s, particle_pass_bytes, false));
   }
   const PathCoverage coverage = path_coverage<ExecSpace, 2>(p);
-  std::cout << "  [" << backend << ", N=" << p.count << "] after particle_pass_dp_gk: plastic in "
+  std::cout << "  [" << backend << ", N=" << p.n_owned << "] after particle_pass_dp_gk: plastic in "
             << 100.0 * coverage.plastic_fraction << " %, active flaws in "
             << 100.0 * coverage.active_flaw_fraction << " % of the particles\n";
 
@@ -174,10 +174,10 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
     m.share_of_step = m.seconds / step_s;
     if (m.pair_interactions_per_s) m.ratio_to_gather_only = *m.pair_interactions_per_s / gather_pairs_per_s;
   }
-  std::cout << "  [" << backend << ", N=" << p.count << "] memory per particle: "
-            << particle_bytes(p) / p.count << " B particle Views + "
-            << neighbor_list_bytes(solver.neighbors()) / p.count << " B neighbour list = "
-            << (particle_bytes(p) + neighbor_list_bytes(solver.neighbors())) / p.count << " B\n";
+  std::cout << "  [" << backend << ", N=" << p.n_owned << "] memory per particle: "
+            << particle_bytes(p) / p.n_owned << " B particle Views + "
+            << neighbor_list_bytes(solver.neighbors()) / p.n_owned << " B neighbour list = "
+            << (particle_bytes(p) + neighbor_list_bytes(solver.neighbors())) / p.n_owned << " B\n";
   return out;
 }
 
@@ -189,7 +189,7 @@ Measurement measure_specimen(const ExecSpace& exec, const std::string& backend,
   const int builds_before = solver.neighbors().builds();
   const long steps_before = solver.steps();
   const double seconds = median_seconds(plan, nothing_to_prepare, [&] { solver.step(); });
-  const RecordContext context{backend, exec.concurrency(), solver.particles().count,
+  const RecordContext context{backend, exec.concurrency(), solver.particles().n_owned,
                               static_cast<double>(solver.neighbors().list().total)};
   // The platens move at least as far as any particle early in the run, so they bound the
   // rebuild rate from below: one rebuild per (skin / 2) of platen travel.

@@ -44,7 +44,7 @@ void gather_neighbor_positions(const ExecSpace& exec,
                                const Kokkos::View<double*, typename ExecSpace::memory_space>& sink) {
   const auto x = p.x;
   Kokkos::parallel_for(
-      "sphfrac::bench::gather_only", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+      "sphfrac::bench::gather_only", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.n_owned),
       KOKKOS_LAMBDA(int a) {
         double sum = 0.0;
         for (int k = nl.begin(a); k < nl.end(a); ++k) {

@@ -10,7 +10,7 @@ namespace sphfrac::bench {
 
 template <class MemorySpace, int Dim>
 Particles<MemorySpace, Dim> snapshot_of(const Particles<MemorySpace, Dim>& live) {
-  Particles<MemorySpace, Dim> saved(live.count);
+  Particles<MemorySpace, Dim> saved(live.n_owned);
   copy_fields(saved, live);
   return saved;
 }
@@ -53,12 +53,12 @@ PathCoverage path_coverage(const Particles<typename ExecSpace::memory_space, Dim
   const auto active = p.flaw_active;
   int plastic = 0, flawed = 0;
   Kokkos::parallel_reduce(
-      "sphfrac::bench::count_plastic", Kokkos::RangePolicy<ExecSpace>(0, p.count),
+      "sphfrac::bench::count_plastic", Kokkos::RangePolicy<ExecSpace>(0, p.n_owned),
       KOKKOS_LAMBDA(int i, int& sum) { sum += kappa(i) > 0.0 ? 1 : 0; }, plastic);
   Kokkos::parallel_reduce(
-      "sphfrac::bench::count_active_flaws", Kokkos::RangePolicy<ExecSpace>(0, p.count),
+      "sphfrac::bench::count_active_flaws", Kokkos::RangePolicy<ExecSpace>(0, p.n_owned),
       KOKKOS_LAMBDA(int i, int& sum) { sum += active(i) > 0.0 ? 1 : 0; }, flawed);
-  return {static_cast<double>(plastic) / p.count, static_cast<double>(flawed) / p.count};
+  return {static_cast<double>(plastic) / p.n_owned, static_cast<double>(flawed) / p.n_owned};
 }
 
 }  // namespace sphfrac::bench

@@ -21,7 +21,7 @@ std::vector<double> run_case(const std::string& backend) {
   const double dp = 1e-3;
   auto host = testing::square_lattice(40, 30, dp, 1.3, 1600.0);
   testing::jitter(host, 0.05 * dp, 17);
-  for (int k = 0; k < host.count; ++k) {
+  for (int k = 0; k < host.n_owned; ++k) {
     host.v(k, 0) = 12.0 * std::sin(0.37 * k);
     host.v(k, 1) = 9.0 * std::cos(0.11 * k);
   }
@@ -36,9 +36,9 @@ std::vector<double> run_case(const std::string& backend) {
   m.plasticity = Plasticity::drucker_prager;
   m.dp = DruckerPragerParams::plane_strain(0.5236, 10.77e6, 0.0);
   m.damage = Damage::grady_kipp;
-  const std::vector<double> volumes(host.count, dp * dp * 0.0254);
-  const auto flaws = assign_flaws(volumes, 9.0, weibull_k_from_strength(3.2e6, 5.96e9, 9.0, host.count * volumes[0]), 7);
-  for (int k = 0; k < host.count; ++k) {
+  const std::vector<double> volumes(host.n_owned, dp * dp * 0.0254);
+  const auto flaws = assign_flaws(volumes, 9.0, weibull_k_from_strength(3.2e6, 5.96e9, 9.0, host.n_owned * volumes[0]), 7);
+  for (int k = 0; k < host.n_owned; ++k) {
     host.flaw_eps_min(k) = flaws.per_particle[k].eps_min;
     host.flaw_eps_max(k) = flaws.per_particle[k].eps_max;
     host.flaw_count(k) = flaws.per_particle[k].n_flaws;
@@ -51,9 +51,9 @@ std::vector<double> run_case(const std::string& backend) {
     auto p = create_host_copy(solver.particles());
     // Rows in particle-identity order, whatever order the solver keeps them in.
     constexpr size_t width = 10;
-    state.assign(static_cast<size_t>(p.count) * width, 0.0);
+    state.assign(static_cast<size_t>(p.n_owned) * width, 0.0);
     int damaged = 0, plastic = 0;
-    for (int k = 0; k < p.count; ++k) {
+    for (int k = 0; k < p.n_owned; ++k) {
       double* row = &state[static_cast<size_t>(p.id(k)) * width];
       row[0] = p.x(k, 0); row[1] = p.x(k, 1); row[2] = p.v(k, 0); row[3] = p.v(k, 1);
       row[4] = p.rho(k); row[5] = p.stress(k, 0); row[6] = p.stress(k, 1); row[7] = p.stress(k, 2);

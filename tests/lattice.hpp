@@ -29,7 +29,7 @@ inline Particles<Kokkos::HostSpace, 2> square_lattice(int nx, int ny, double dp,
 inline void jitter(Particles<Kokkos::HostSpace, 2>& p, double amplitude, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-amplitude, amplitude);
-  for (int k = 0; k < p.count; ++k)
+  for (int k = 0; k < p.n_owned; ++k)
     for (int d = 0; d < 2; ++d) p.x(k, d) += u(rng);
 }
 

@@ -72,23 +72,26 @@ inline constexpr const char* stress_snapshot_name = Dim == 2 ? "stress_xx_yy_xy_
         "acceleration, m/s^2 (kick-drift-kick carries it into the next step)")                                        \
   FIELD(v_prescribed, double*, state, field_persistent, none, nullptr, 0,                                             \
         "boundary particles: normal (loading-axis) velocity, m/s")                                                    \
-  FIELD(mass, double*, state, field_persistent | field_halo, none, nullptr, 0, "kg (per unit thickness in 2-D: kg/m)")\
+  FIELD(mass, double*, state, field_persistent | field_halo, none, nullptr, 0, "kg (per unit thickness in 2-D: kg/m)") \
   FIELD(rho, double*, state, field_persistent | field_halo, scalar, "density_kg_m3", 0, "density, kg/m^3")            \
   FIELD(drho, double*, scratch, 0, none, nullptr, 0, "density rate (R20), kg/m^3/s")                                  \
   FIELD(h, double*, state, field_persistent | field_halo, none, nullptr, 0, "smoothing length, m")                    \
   FIELD(grad_v, double* [Dim][Dim], scratch, 0, none, nullptr, 0, "velocity gradient L (R17), 1/s")                   \
-  FIELD(stress, double* [stress_components<Dim>], state, field_persistent, columns, stress_snapshot_name<Dim>, 0,     \
+  FIELD(stress, double* [stress_components<Dim>], state, field_persistent | field_halo, columns,                      \
+        stress_snapshot_name<Dim>, 0,                                                                                 \
         "undamaged stress, Pa")                                                                                       \
   FIELD(pair_terms, double* [pair_term_count<Dim>], scratch, field_halo, none, nullptr, 0,                            \
-        "the momentum pass's row, written by the particle and platen passes: sigma^D / rho^2 (R37), "             \
-        "Gray's R (R40-41), c_l, rho")                                           \
-  FIELD(plastic_multiplier, double*, state, field_persistent, scalar, "plastic_multiplier", 0,                        \
+        "the momentum pass's row, written by the particle and platen passes: sigma^D / rho^2 (R37), "                 \
+        "Gray's R (R40-41), c_l, rho")                                                                                \
+  FIELD(plastic_multiplier, double*, state, field_persistent | field_halo, scalar, "plastic_multiplier", 0,           \
         "accumulated kappa^p (R30)")                                                                                  \
-  FIELD(damage_root, double*, state, field_persistent, none, nullptr, 0, "D^(1/r) (R35)")                             \
-  FIELD(flaw_eps_min, double*, state, field_persistent, none, nullptr, 0, "weakest flaw activation strain (R32)")     \
-  FIELD(flaw_eps_max, double*, state, field_persistent, none, nullptr, 0, "strongest flaw activation strain")         \
-  FIELD(flaw_count, int*, state, field_persistent, none, nullptr, 0, "n_tot")                                         \
-  FIELD(flaw_active, double*, state, field_persistent, none, nullptr, 0,                                              \
+  FIELD(damage_root, double*, state, field_persistent | field_halo, none, nullptr, 0, "D^(1/r) (R35)")                \
+  FIELD(flaw_eps_min, double*, state, field_persistent | field_halo, none, nullptr, 0,                                \
+        "weakest flaw activation strain (R32)")                                                                       \
+  FIELD(flaw_eps_max, double*, state, field_persistent | field_halo, none, nullptr, 0,                                \
+        "strongest flaw activation strain")                                                                           \
+  FIELD(flaw_count, int*, state, field_persistent | field_halo, none, nullptr, 0, "n_tot")                            \
+  FIELD(flaw_active, double*, state, field_persistent | field_halo, none, nullptr, 0,                                 \
         "n_act (R34), non-decreasing; real-valued interpolation")                                                     \
   FIELD(tensile_crack_time, double*, output, field_persistent, scalar, "tensile_crack_time_s", 0,                     \
         "s; when D first crossed the tensile mark (0 = never)")                                                       \
@@ -111,7 +114,11 @@ struct Particles {
   template <class T>
   using view = Kokkos::View<T, MemorySpace>;
 
-  int count = 0;
+  // Rows [0, n_owned) are the particles this process updates; rows [n_owned, n_total) are
+  // ghosts (copies of particles another rank or a periodic image owns) that neighbours
+  // read and nothing updates. The serial domain has none: n_owned == n_total.
+  int n_owned = 0;
+  int n_total = 0;
 #define SPHFRAC_DECLARE_FIELD(name, type, group, flags, form, snapshot_name, initial, meaning) view<type> name;
   SPHFRAC_PARTICLE_FIELDS(SPHFRAC_DECLARE_FIELD)
 #undef SPHFRAC_DECLARE_FIELD
@@ -123,7 +130,8 @@ struct Particles {
   static constexpr int field_count = sizeof(field_info) / sizeof(field_info[0]);
 
   Particles() = default;
-  explicit Particles(int n) : count(n) {
+  // n owned particles, no ghosts.
+  explicit Particles(int n) : n_owned(n), n_total(n) {
 #define SPHFRAC_ALLOCATE_FIELD(name, type, group, flags, form, snapshot_name, initial, meaning) \
   name = view<type>(#name, n);                                                                     \
   if constexpr (initial != 0) Kokkos::deep_copy(name, initial);
@@ -168,7 +176,7 @@ void copy_view(const To& to, const From& from) {
 }
 
 // Deep-copies the fields of src whose flags include `required` (all by default) into dst
-// (same count, any two memory spaces). Views are shared handles, so dst may be a shallow
+// (same row counts, any two memory spaces). Views are shared handles, so dst may be a shallow
 // copy of the particles to write.
 template <class DstSpace, class SrcSpace, int Dim>
 void copy_fields(Particles<DstSpace, Dim> dst, Particles<SrcSpace, Dim> src, unsigned required = 0) {
@@ -177,14 +185,16 @@ void copy_fields(Particles<DstSpace, Dim> dst, Particles<SrcSpace, Dim> src, uns
 
 template <class MemorySpace, int Dim>
 Particles<Kokkos::HostSpace, Dim> create_host_copy(const Particles<MemorySpace, Dim>& p) {
-  Particles<Kokkos::HostSpace, Dim> host(p.count);
+  Particles<Kokkos::HostSpace, Dim> host(p.n_total);
+  host.n_owned = p.n_owned;
   copy_fields(host, p);
   return host;
 }
 
 template <class MemorySpace, int Dim>
 Particles<MemorySpace, Dim> create_device_copy(const Particles<Kokkos::HostSpace, Dim>& host) {
-  Particles<MemorySpace, Dim> p(host.count);
+  Particles<MemorySpace, Dim> p(host.n_total);
+  p.n_owned = host.n_owned;
   copy_fields(p, host);
   return p;
 }

@@ -33,7 +33,8 @@ template <class ExecSpace, int Dim>
 Particles<typename ExecSpace::memory_space, Dim> reordered(
     const Particles<typename ExecSpace::memory_space, Dim>& p,
     const Kokkos::View<int*, typename ExecSpace::memory_space>& order) {
-  Particles<typename ExecSpace::memory_space, Dim> out(p.count);
+  Particles<typename ExecSpace::memory_space, Dim> out(p.n_total);
+  out.n_owned = p.n_owned;
   out.for_each_field_with(
       p, [&](const FieldInfo&, auto& dst, auto& src) { gather_rows<ExecSpace>(dst, src, order); }, field_reordered);
   return out;

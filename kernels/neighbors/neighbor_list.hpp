@@ -64,11 +64,12 @@ class NeighborBuilder {
   // Squared largest displacement allowed before the list must be rebuilt.
   double rebuild_threshold_squared() const { return 0.25 * skin_ * skin_; }
 
+  // Lists every owned particle against owned and ghost particles (rows of the list are
+  // the owned particles; ghosts are binned and listed as neighbours, but have no row).
   void build(const ParticlesT& p) {
-    const int n = p.count;
     compute_grid(p);
     bin_particles(p);
-    count_and_fill(p, n);
+    count_and_fill(p);
     Kokkos::deep_copy(ExecSpace(), x_at_build_, p.x);
     ++builds_;
   }
@@ -87,7 +88,7 @@ class NeighborBuilder {
     const auto h = p.h;
     double h_max = 0.0;
     Kokkos::parallel_reduce(
-        "sphfrac::neighbors::max_h", Kokkos::RangePolicy<ExecSpace>(0, p.count),
+        "sphfrac::neighbors::max_h", Kokkos::RangePolicy<ExecSpace>(0, p.n_total),
         KOKKOS_LAMBDA(int i, double& m) { m = h(i) > m ? h(i) : m; },
         Kokkos::Max<double>(h_max));
     grid_.cell_size = kappa_ * h_max + skin_;
@@ -95,7 +96,7 @@ class NeighborBuilder {
     for (int d = 0; d < Dim; ++d) {
       Kokkos::MinMaxScalar<double> bounds;
       Kokkos::parallel_reduce(
-          "sphfrac::neighbors::bounds", Kokkos::RangePolicy<ExecSpace>(0, p.count),
+          "sphfrac::neighbors::bounds", Kokkos::RangePolicy<ExecSpace>(0, p.n_total),
           KOKKOS_LAMBDA(int i, Kokkos::MinMaxScalar<double>& b) {
             b.min_val = x(i, d) < b.min_val ? x(i, d) : b.min_val;
             b.max_val = x(i, d) > b.max_val ? x(i, d) : b.max_val;
@@ -124,7 +125,7 @@ class NeighborBuilder {
     const auto start = cell_start_;
     const auto cursor = cell_cursor_;
     const auto sorted = cell_sorted_;
-    const int n = p.count;
+    const int n = p.n_total;
     Kokkos::deep_copy(ExecSpace(), Kokkos::subview(start, Kokkos::make_pair(0, g.cells + 1)), 0);
     Kokkos::parallel_for(
         "sphfrac::neighbors::count_per_cell", Kokkos::RangePolicy<ExecSpace>(0, n),
@@ -207,7 +208,8 @@ class NeighborBuilder {
     }
   }
 
-  void count_and_fill(const ParticlesT& p, int n) {
+  void count_and_fill(const ParticlesT& p) {
+    const int n = p.n_owned, n_binned = p.n_total;
     const Grid g = grid_;
     const auto start = cell_start_;
     const auto sorted = cell_sorted_;
@@ -218,8 +220,9 @@ class NeighborBuilder {
     const auto offsets = list_.offsets;
     // Visiting particles in cell order keeps neighbouring threads on nearby memory.
     Kokkos::parallel_for(
-        "sphfrac::neighbors::count", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
+        "sphfrac::neighbors::count", Kokkos::RangePolicy<ExecSpace>(0, n_binned), KOKKOS_LAMBDA(int k) {
           const int i = sorted(k);
+          if (i >= n) return;  // a ghost: no row
           int c = 0;
           for_each_candidate(g, i, p, start, sorted, cuts, frame, kappa, skin, [&](int) { ++c; });
           counts(i) = c;
@@ -250,8 +253,9 @@ class NeighborBuilder {
     }
     const auto neighbors = list_.neighbors;
     Kokkos::parallel_for(
-        "sphfrac::neighbors::fill", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
+        "sphfrac::neighbors::fill", Kokkos::RangePolicy<ExecSpace>(0, n_binned), KOKKOS_LAMBDA(int k) {
           const int i = sorted(k);
+          if (i >= n) return;
           int slot = offsets(i);
           for_each_candidate(g, i, p, start, sorted, cuts, frame, kappa, skin,
                              [&](int j) { neighbors(slot++) = j; });
@@ -261,9 +265,10 @@ class NeighborBuilder {
         "sphfrac::neighbors::reverse", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int a) {
           for (int k = offsets(a); k < offsets(a + 1); ++k) {
             const int b = neighbors(k);
-            int found = -1;
-            for (int m = offsets(b); m < offsets(b + 1) && found < 0; ++m)
-              if (neighbors(m) == a) found = m;
+            int found = -1;  // a ghost b has no list: the pair is evaluated at a
+            if (b < n)
+              for (int m = offsets(b); m < offsets(b + 1) && found < 0; ++m)
+                if (neighbors(m) == a) found = m;
             reverse(k) = found;
           }
         });

@@ -26,7 +26,7 @@ void update_platen_particles(const ExecSpace& exec,
   constexpr int normal = Dim - 1;  // loading axis: y in 2-D, z in 3-D
   const bool frictionless = contact == Contact::frictionless;
   Kokkos::parallel_for(
-      "sphfrac::boundary::platens", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+      "sphfrac::boundary::platens", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.n_owned),
       KOKKOS_LAMBDA(int i) {
         if (p.kind(i) != kind_boundary) return;
         int nearest = -1;

@@ -74,7 +74,7 @@ Diagnostics compute_diagnostics(const ExecSpace& exec,
                                 const Particles<typename ExecSpace::memory_space, Dim>& p,
                                 double gauge_half_length_m) {
   Diagnostics d;
-  Kokkos::parallel_reduce("sphfrac::diagnostics", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+  Kokkos::parallel_reduce("sphfrac::diagnostics", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.n_owned),
                           DiagnosticsReduction<ExecSpace, Dim>{{}, p, gauge_half_length_m}, d);
   return d;
 }

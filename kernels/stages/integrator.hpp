@@ -3,6 +3,7 @@
 // step starts from: health check, CFL time step (R46) and the largest displacement since
 // the neighbour list was built, as it will be after the step's drift (Verlet skin).
 #include "core/particles.hpp"
+#include "domain/serial_domain.hpp"
 
 namespace sphfrac {
 
@@ -12,7 +13,7 @@ template <class ExecSpace, int Dim>
 void kick(const ExecSpace& exec, const Particles<typename ExecSpace::memory_space, Dim>& p,
           double half_dt) {
   Kokkos::parallel_for(
-      "sphfrac::integrator::kick", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+      "sphfrac::integrator::kick", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.n_owned),
       KOKKOS_LAMBDA(int i) {
         if (p.kind(i) != kind_solid) return;
         for (int d = 0; d < Dim; ++d) p.v(i, d) += half_dt * p.a(i, d);
@@ -25,7 +26,7 @@ template <class ExecSpace, int Dim>
 void drift(const ExecSpace& exec, const Particles<typename ExecSpace::memory_space, Dim>& p,
            double dt) {
   Kokkos::parallel_for(
-      "sphfrac::integrator::drift", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+      "sphfrac::integrator::drift", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.n_owned),
       KOKKOS_LAMBDA(int i) {
         for (int d = 0; d < Dim; ++d) p.x(i, d) += dt * p.v(i, d);
       });
@@ -35,12 +36,6 @@ struct StepLimits {
   double dt_max = 0.0;              // s, CFL bound over solid particles (R46)
   double max_displacement2 = 0.0;   // m^2, since the last neighbour build
   int first_fault = -1;             // lowest index with a non-finite field or out of the domain
-};
-
-// Box no particle may leave (a particle outside it has been flung out by a blow-up).
-template <int Dim>
-struct DomainBounds {
-  double lo[Dim], hi[Dim];
 };
 
 // One reduction per step gives both the next time step and the rebuild decision.
@@ -99,7 +94,7 @@ StepLimits step_limits(const ExecSpace& exec,
                        double cfl, double p_wave_modulus_Pa, const DomainBounds<Dim>& bounds, double dt) {
   StepLimits result;
   Kokkos::parallel_reduce("sphfrac::integrator::step_limits",
-                          Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+                          Kokkos::RangePolicy<ExecSpace>(exec, 0, p.n_owned),
                           StepLimitsReduction<ExecSpace, Dim>{{}, p, x_at_build, cfl, p_wave_modulus_Pa, bounds, dt},
                           result);
   return result;

@@ -31,7 +31,7 @@ void compute_accelerations(const ExecSpace& exec,
   // f_ab = W(r)/W(dp) (R42): 1/W(dp) once per launch when h is uniform.
   const double inv_w_dp_uniform = scale_of.is_uniform() ? 1.0 / Kernel::pair(dp, scale_of.uniform.inv_h).w : 0.0;
   Kokkos::parallel_for(
-      "sphfrac::pair_pass_momentum::pairs", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+      "sphfrac::pair_pass_momentum::pairs", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.n_owned),
       KOKKOS_LAMBDA(int a) {
         double own[pair_term_count<Dim>];
         for (int k = 0; k < pair_term_count<Dim>; ++k) own[k] = terms(a, k);
@@ -73,7 +73,7 @@ void compute_accelerations(const ExecSpace& exec,
         }
       });
   Kokkos::parallel_for(
-      "sphfrac::pair_pass_momentum::gather", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+      "sphfrac::pair_pass_momentum::gather", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.n_owned),
       KOKKOS_LAMBDA(int a) {
         double acc[Dim] = {};
         for (int k = nl.begin(a); k < nl.end(a); ++k) {

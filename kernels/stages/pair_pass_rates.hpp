@@ -49,7 +49,7 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
   const bool correct = num.gradient_correction;
   const PairScaleSource<Kernel> scale_of(num.uniform_smoothing_length_m);
   Kokkos::parallel_for(
-      "sphfrac::pair_pass_rates", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+      "sphfrac::pair_pass_rates", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.n_owned),
       KOKKOS_LAMBDA(int a) {
         double G[Dim][Dim] = {};  // sum V_b (v_b - v_a) (x) grad_a W_ab
         double B[Dim][Dim] = {};  // sum V_b (x_b - x_a) (x) grad_a W_ab (correction only)

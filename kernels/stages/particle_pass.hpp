@@ -38,7 +38,7 @@ void update_particles(const ExecSpace& exec, const Particles<typename ExecSpace:
                       double p_wave_modulus_Pa, ParticlePassStep at) {
   const double art_epsilon = num.art_stress_epsilon;
   Kokkos::parallel_for(
-      "sphfrac::particle_pass", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.count),
+      "sphfrac::particle_pass", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.n_owned),
       KOKKOS_LAMBDA(int i) {
         if (p.kind(i) != kind_solid) return;
         MaterialState state = load_material_state<Dim>(p, i);

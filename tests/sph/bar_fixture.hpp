@@ -14,13 +14,13 @@ inline constexpr int nx = 10, ny = 40, platen_rows = 3;
 inline Particles<Kokkos::HostSpace, 2> bar_between_platens(double separation_speed) {
   auto solid = square_lattice(nx, ny, dp, 1.3, rho0);
   const int n_platen = 2 * platen_rows * nx;
-  Particles<Kokkos::HostSpace, 2> p(solid.count + n_platen);
-  for (int k = 0; k < solid.count; ++k) {
+  Particles<Kokkos::HostSpace, 2> p(solid.n_owned + n_platen);
+  for (int k = 0; k < solid.n_owned; ++k) {
     p.id(k) = k;
     p.x(k, 0) = solid.x(k, 0);
     p.x(k, 1) = solid.x(k, 1);
   }
-  int k = solid.count;
+  int k = solid.n_owned;
   for (int side = 0; side < 2; ++side)
     for (int r = 0; r < platen_rows; ++r)
       for (int i = 0; i < nx; ++i, ++k) {
@@ -31,15 +31,15 @@ inline Particles<Kokkos::HostSpace, 2> bar_between_platens(double separation_spe
         p.v_prescribed(k) = side == 0 ? separation_speed : -separation_speed;
         p.v(k, 1) = p.v_prescribed(k);
       }
-  for (int q = 0; q < p.count; ++q) {
+  for (int q = 0; q < p.n_owned; ++q) {
     p.rho(q) = rho0;
     p.mass(q) = rho0 * dp * dp;
     p.h(q) = 1.3 * dp;
   }
-  std::vector<double> volumes(solid.count, dp * dp * thickness);
-  const double k_weibull = weibull_k_from_strength(3.2e6, young, 9.0, solid.count * dp * dp * thickness);
+  std::vector<double> volumes(solid.n_owned, dp * dp * thickness);
+  const double k_weibull = weibull_k_from_strength(3.2e6, young, 9.0, solid.n_owned * dp * dp * thickness);
   const FlawAssignment flaws = assign_flaws(volumes, 9.0, k_weibull, 2024);
-  for (int q = 0; q < solid.count; ++q) {
+  for (int q = 0; q < solid.n_owned; ++q) {
     p.flaw_eps_min(q) = flaws.per_particle[q].eps_min;
     p.flaw_eps_max(q) = flaws.per_particle[q].eps_max;
     p.flaw_count(q) = flaws.per_particle[q].n_flaws;

@@ -54,7 +54,7 @@ TYPED_TEST(ElasticSolid, PWaveSpeedInUniaxialStrain) {
   auto front = [&]() {
     auto p = create_host_copy(solver.particles());
     double weighted = 0.0, total = 0.0;
-    for (int k = 0; k < p.count; ++k)
+    for (int k = 0; k < p.n_owned; ++k)
       if (p.x(k, 0) > 0.5 * length) {
         const double w = p.v(k, 0) * p.v(k, 0);
         weighted += w * p.x(k, 0);
@@ -77,7 +77,7 @@ template <class ExecSpace>
 void set_rigid_rotation_velocity(const Particles<typename ExecSpace::memory_space, 2>& p,
                                  double omega) {
   Kokkos::parallel_for(
-      "test::rigid_rotation_velocity", Kokkos::RangePolicy<ExecSpace>(0, p.count),
+      "test::rigid_rotation_velocity", Kokkos::RangePolicy<ExecSpace>(0, p.n_owned),
       KOKKOS_LAMBDA(int i) {
         p.v(i, 0) = -omega * p.x(i, 1);
         p.v(i, 1) = omega * p.x(i, 0);
@@ -87,7 +87,7 @@ template <class ExecSpace>
 void rotate_positions(const Particles<typename ExecSpace::memory_space, 2>& p, double c,
                       double s) {
   Kokkos::parallel_for(
-      "test::rigid_rotation_positions", Kokkos::RangePolicy<ExecSpace>(0, p.count),
+      "test::rigid_rotation_positions", Kokkos::RangePolicy<ExecSpace>(0, p.n_owned),
       KOKKOS_LAMBDA(int i) {
         const double x = p.x(i, 0), y = p.x(i, 1);
         p.x(i, 0) = c * x - s * y;
@@ -101,9 +101,9 @@ TYPED_TEST(ElasticSolid, JaumannRateRotatesStressWithTheBody) {
   using Mem = typename TypeParam::memory_space;
   const double dp = 1e-3, omega = 100.0;  // rad/s
   auto host = testing::square_lattice(20, 20, dp, 1.3, rho0, -9.5 * dp, -9.5 * dp);
-  for (int k = 0; k < host.count; ++k) host.stress(k, 0) = -10e6;
+  for (int k = 0; k < host.n_owned; ++k) host.stress(k, 0) = -10e6;
   auto p = create_device_copy<Mem>(host);
-  NeighborBuilder<TypeParam, 2> builder(p.count, 2.0, 0.0, Kokkos::View<Segment*, Mem>());
+  NeighborBuilder<TypeParam, 2> builder(p.n_owned, 2.0, 0.0, Kokkos::View<Segment*, Mem>());
   builder.build(p);  // rigid motion: the neighbour set never changes
   SolverConfig config = elastic_config(dp);
   // Corrected gradients make L of a rigid rotation exact at the block's free edges too, so
@@ -121,7 +121,7 @@ TYPED_TEST(ElasticSolid, JaumannRateRotatesStressWithTheBody) {
     rotate_positions<TypeParam>(p, c, s);
   }
   auto stress = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.stress);
-  for (int k = 0; k < p.count; ++k) {
+  for (int k = 0; k < p.n_owned; ++k) {
     EXPECT_NEAR(stress(k, 0), 0.0, 0.1e6) << "particle " << k;
     EXPECT_NEAR(stress(k, 1), -10e6, 0.1e6) << "particle " << k;
     EXPECT_NEAR(stress(k, 2), 0.0, 0.1e6) << "particle " << k;
@@ -136,7 +136,7 @@ template <class ExecSpace>
 void random_velocities(Particles<Kokkos::HostSpace, 2>& host, double amplitude) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(-amplitude, amplitude);
-  for (int k = 0; k < host.count; ++k)
+  for (int k = 0; k < host.n_owned; ++k)
     for (int d = 0; d < 2; ++d) host.v(k, d) = u(rng);
 }
 
@@ -151,7 +151,7 @@ TYPED_TEST(ElasticSolid, LinearMomentumConservedToRoundOff) {
   auto momentum = [&](double& px, double& py, double& scale) {
     auto p = create_host_copy(solver.particles());
     px = py = scale = 0.0;
-    for (int k = 0; k < p.count; ++k) {
+    for (int k = 0; k < p.n_owned; ++k) {
       px += p.mass(k) * p.v(k, 0);
       py += p.mass(k) * p.v(k, 1);
       scale += p.mass(k) * std::hypot(p.v(k, 0), p.v(k, 1));
@@ -175,7 +175,7 @@ template <class ExecSpace>
 double largest_energy_drift(long steps, long every) {
   const double dp = 1e-3, side = 20;
   auto host = testing::square_lattice(side, side, dp, 1.3, rho0);
-  for (int k = 0; k < host.count; ++k) host.v(k, 0) = 0.5 * std::sin(M_PI * host.x(k, 1) / (side * dp));
+  for (int k = 0; k < host.n_owned; ++k) host.v(k, 0) = 0.5 * std::sin(M_PI * host.x(k, 1) / (side * dp));
   SolverConfig config = elastic_config(dp);
   config.numerics.viscosity_alpha = config.numerics.viscosity_beta = 0.0;
   config.numerics.art_stress_epsilon = 0.0;
@@ -184,7 +184,7 @@ double largest_energy_drift(long steps, long every) {
   auto energy = [&]() {
     auto p = create_host_copy(solver.particles());
     double e = 0.0;
-    for (int k = 0; k < p.count; ++k) {
+    for (int k = 0; k < p.n_owned; ++k) {
       const Sym3 sigma = load_sym<2>(p.stress, k);
       const Sym3 dev = sigma.deviator();
       const double strain_energy_density =
@@ -223,12 +223,12 @@ TYPED_TEST(ElasticSolid, SoakHundredThousandStepsEnergyDriftBelowOnePercent) {
 TYPED_TEST(ElasticSolid, DefaultNumericsNeverGainEnergy) {
   const double dp = 1e-3, side = 20;
   auto host = testing::square_lattice(side, side, dp, 1.3, rho0);
-  for (int k = 0; k < host.count; ++k) host.v(k, 0) = 0.5 * std::sin(M_PI * host.x(k, 1) / (side * dp));
+  for (int k = 0; k < host.n_owned; ++k) host.v(k, 0) = 0.5 * std::sin(M_PI * host.x(k, 1) / (side * dp));
   Solver<TypeParam, 2> solver(host, elastic_config(dp));
   auto kinetic = [&]() {
     auto p = create_host_copy(solver.particles());
     double e = 0.0;
-    for (int k = 0; k < p.count; ++k)
+    for (int k = 0; k < p.n_owned; ++k)
       e += 0.5 * p.mass(k) * (p.v(k, 0) * p.v(k, 0) + p.v(k, 1) * p.v(k, 1));
     return e;
   };

@@ -53,7 +53,7 @@ TEST(FieldRegistry, EntriesAreUniqueAndTheirFlagsConsistent) {
 
 TEST(FieldRegistry, NewParticlesStartFromTheRegisteredInitialValues) {
   const HostParticles p(4);
-  for (int i = 0; i < p.count; ++i) {
+  for (int i = 0; i < p.n_owned; ++i) {
     EXPECT_EQ(p.tensile_crack_step(i), -1);
     EXPECT_EQ(p.shear_crack_step(i), -1);
     EXPECT_EQ(p.tensile_crack_time(i), 0.0);

@@ -17,7 +17,7 @@ std::vector<double> damage_after_loading(double separation_speed, int steps) {
   for (int n = 0; n < steps; ++n) solver.step();
   auto p = create_host_copy(solver.particles());
   std::vector<double> damage_by_id(nx * ny, -1.0);
-  for (int i = 0; i < p.count; ++i) {
+  for (int i = 0; i < p.n_owned; ++i) {
     if (p.kind(i) != kind_solid) continue;
     damage_by_id[p.id(i)] = damage_at<2>(config.material, p, i);
   }

@@ -20,8 +20,8 @@ PairSet brute_force_pairs(const Particles<Kokkos::HostSpace, 2>& p, double skin,
                           const std::vector<Segment>& cuts, CutFrame frame = CutFrame::current) {
   const auto& at = frame == CutFrame::reference ? p.x_initial : p.x;
   PairSet pairs;
-  for (int i = 0; i < p.count; ++i)
-    for (int j = 0; j < p.count; ++j) {
+  for (int i = 0; i < p.n_owned; ++i)
+    for (int j = 0; j < p.n_owned; ++j) {
       if (i == j) continue;
       const double dx = p.x(i, 0) - p.x(j, 0), dy = p.x(i, 1) - p.x(j, 1);
       const double reach = kappa * 0.5 * (p.h(i) + p.h(j)) + skin;
@@ -68,10 +68,10 @@ class NeighborListTest : public ::testing::Test {
   static void expect_matches_brute_force(Particles<Kokkos::HostSpace, 2>& host, double skin,
                                          const std::vector<Segment>& cuts, CutFrame frame = CutFrame::current) {
     auto p = create_device_copy<Mem>(host);
-    NeighborBuilder<ExecSpace, 2> builder(p.count, kappa, skin, to_device(cuts), frame);
+    NeighborBuilder<ExecSpace, 2> builder(p.n_owned, kappa, skin, to_device(cuts), frame);
     builder.build(p);
     const PairSet expected = brute_force_pairs(host, skin, cuts, frame);
-    const PairSet actual = device_pairs(builder.list(), p.count);
+    const PairSet actual = device_pairs(builder.list(), p.n_owned);
     EXPECT_GT(expected.size(), 0u);
     EXPECT_EQ(actual, expected);
   }
@@ -86,7 +86,7 @@ TYPED_TEST(NeighborListTest, LatticeMatchesBruteForce) {
 TYPED_TEST(NeighborListTest, RandomParticlesWithVaryingSmoothingLengthMatchBruteForce) {
   auto host = testing::square_lattice(30, 30, 1e-3, 1.3, 1600.0);
   testing::jitter(host, 0.45e-3, 7);
-  for (int k = 0; k < host.count; ++k) host.h(k) *= 1.0 + 0.3 * ((k * 7919) % 13) / 13.0;
+  for (int k = 0; k < host.n_owned; ++k) host.h(k) *= 1.0 + 0.3 * ((k * 7919) % 13) / 13.0;
   this->expect_matches_brute_force(host, 0.2e-3, {});
 }
 
@@ -110,7 +110,7 @@ TYPED_TEST(NeighborListTest, ReferenceCutsIgnoreCurrentPositions) {
   const std::vector<Segment> cuts = {{8.3e-3, 14.6e-3, 21.7e-3, 14.6e-3}};
   // The row just above the cut moves down across it, by 0.6 dp.
   int moved = 0;
-  for (int k = 0; k < host.count; ++k)
+  for (int k = 0; k < host.n_owned; ++k)
     if (std::abs(host.x(k, 1) - 15e-3) < 1e-9 && host.x(k, 0) > 9e-3 && host.x(k, 0) < 21e-3) {
       host.x(k, 1) -= 0.6e-3;
       ++moved;
@@ -129,9 +129,9 @@ TYPED_TEST(NeighborListTest, SkinCoversSmallMotionAndRebuildHandlesLargeMotion) 
   const double dp = 1e-3, skin = 0.3e-3;
   auto host = testing::square_lattice(25, 25, dp, 1.3, 1600.0);
   auto p = create_device_copy<typename TypeParam::memory_space>(host);
-  NeighborBuilder<TypeParam, 2> builder(p.count, kappa, skin, this->to_device({}));
+  NeighborBuilder<TypeParam, 2> builder(p.n_owned, kappa, skin, this->to_device({}));
   builder.build(p);
-  const PairSet old_pairs = this->device_pairs(builder.list(), p.count);
+  const PairSet old_pairs = this->device_pairs(builder.list(), p.n_owned);
 
   testing::jitter(host, 0.49 * skin / std::sqrt(2.0), 3);  // |displacement| < skin/2
   for (const auto& pair : brute_force_pairs(host, 0.0, {}))
@@ -144,7 +144,7 @@ TYPED_TEST(NeighborListTest, SkinCoversSmallMotionAndRebuildHandlesLargeMotion) 
   EXPECT_TRUE(stale);
   copy_view(p.x, host.x);
   builder.build(p);
-  EXPECT_EQ(this->device_pairs(builder.list(), p.count), brute_force_pairs(host, skin, {}));
+  EXPECT_EQ(this->device_pairs(builder.list(), p.n_owned), brute_force_pairs(host, skin, {}));
   EXPECT_EQ(builder.builds(), 2);
 }
 
@@ -159,34 +159,34 @@ TYPED_TEST(NeighborListTest, ThreeDimensionalListMatchesBruteForceAndRefusesCuts
     state = state * 1103515245u + 12345u;
     return 0.3 * dp * ((state >> 8) % 1000 / 1000.0 - 0.5);
   };
-  for (int k = 0; k < host.count; ++k) {
+  for (int k = 0; k < host.n_owned; ++k) {
     const int c[3] = {k % side, (k / side) % side, k / (side * side)};
     for (int d = 0; d < 3; ++d) host.x(k, d) = c[d] * dp + jitter();
     host.h(k) = 1.3 * dp;
   }
   const double skin = 0.2 * dp;
   PairSet expected;
-  for (int i = 0; i < host.count; ++i)
-    for (int j = 0; j < host.count; ++j) {
+  for (int i = 0; i < host.n_owned; ++i)
+    for (int j = 0; j < host.n_owned; ++j) {
       double r2 = 0.0;
       for (int d = 0; d < 3; ++d) r2 += (host.x(i, d) - host.x(j, d)) * (host.x(i, d) - host.x(j, d));
       const double reach = kappa * 1.3 * dp + skin;
       if (i != j && r2 < reach * reach) expected.insert({i, j});
     }
   auto p = create_device_copy<typename TestFixture::Mem>(host);
-  NeighborBuilder<TypeParam, 3> builder(p.count, kappa, skin, Kokkos::View<Segment*, typename TestFixture::Mem>());
+  NeighborBuilder<TypeParam, 3> builder(p.n_owned, kappa, skin, Kokkos::View<Segment*, typename TestFixture::Mem>());
   builder.build(p);
   const auto& list = builder.list();
   auto offsets = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.offsets);
   auto neighbors = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.neighbors);
   PairSet got;
-  for (int i = 0; i < host.count; ++i)
+  for (int i = 0; i < host.n_owned; ++i)
     for (int k = offsets(i); k < offsets(i + 1); ++k) got.insert({i, neighbors(k)});
   EXPECT_EQ(got, expected);
-  EXPECT_GT(expected.size(), size_t(host.count) * 40);
+  EXPECT_GT(expected.size(), size_t(host.n_owned) * 40);
 
   Kokkos::View<Segment*, typename TestFixture::Mem> one_cut("cut", 1);
-  EXPECT_THROW((NeighborBuilder<TypeParam, 3>(p.count, kappa, skin, one_cut)), std::invalid_argument);
+  EXPECT_THROW((NeighborBuilder<TypeParam, 3>(p.n_owned, kappa, skin, one_cut)), std::invalid_argument);
 }
 
 }  // namespace

@@ -43,7 +43,7 @@ TYPED_TEST(NumericalFaults, NonFiniteVelocityNamesParticleAndField) {
 TYPED_TEST(NumericalFaults, UnstableTimeStepStopsWithAFault) {
   const double dp = 1e-3;
   auto host = testing::square_lattice(12, 12, dp, 1.3, 1600.0);
-  for (int k = 0; k < host.count; ++k) host.v(k, 0) = 0.1 * std::sin(0.7 * k);
+  for (int k = 0; k < host.n_owned; ++k) host.v(k, 0) = 0.1 * std::sin(0.7 * k);
   SolverConfig config = elastic(dp);
   config.fixed_dt_s = 50.0 * 0.2 * 1.3 * dp / 2034.0;
   Solver<TypeParam, 2> solver(host, config);

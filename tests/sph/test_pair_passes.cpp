@@ -32,13 +32,13 @@ struct Cloud {
 Cloud random_cloud(bool varying_h) {
   auto lattice = testing::square_lattice(17, 13, dp, 1.3, rho0);
   testing::jitter(lattice, 0.35 * dp, 7);
-  const int n = lattice.count + 2;
+  const int n = lattice.n_owned + 2;
   Particles<Kokkos::HostSpace, 2> p(n);
   std::vector<Sym3> damaged(n), artificial(n);
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int k = 0; k < n; ++k) {
-    const int from = k < lattice.count ? k : 40;  // particle n-2 duplicates particle 40
+    const int from = k < lattice.n_owned ? k : 40;  // particle n-2 duplicates particle 40
     p.id(k) = k;
     p.kind(k) = kind_solid;
     for (int d = 0; d < 2; ++d) {
@@ -90,14 +90,14 @@ class PairPasses : public ::testing::Test {
     num.reference_spacing_m = dp;
     num.uniform_smoothing_length_m = varying_h ? 0.0 : host.h(0);
     auto p = create_device_copy<Mem>(host);
-    NeighborBuilder<ExecSpace, 2> builder(p.count, Kernel::support, 0.3 * dp, Kokkos::View<Segment*, Mem>());
+    NeighborBuilder<ExecSpace, 2> builder(p.n_owned, Kernel::support, 0.3 * dp, Kokkos::View<Segment*, Mem>());
     builder.build(p);
     ASSERT_GT(builder.list().max_count, 12);
     int beyond_support = 0;  // listed pairs (skin) that the kernel must ignore
     {
       auto offsets = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), builder.list().offsets);
       auto indices = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), builder.list().neighbors);
-      for (int a = 0; a < host.count; ++a)
+      for (int a = 0; a < host.n_owned; ++a)
         for (int k = offsets(a); k < offsets(a + 1); ++k) {
           const Pair q = pair_of<Kernel>(host, a, indices(k));
           beyond_support += q.r > 0.0 && !q.interacts;
@@ -112,9 +112,9 @@ class PairPasses : public ::testing::Test {
     auto acc = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.a);
 
     double worst_L = 0.0, worst_drho = 0.0, worst_a = 0.0, scale_L = 0.0, scale_drho = 0.0, scale_a = 0.0;
-    for (int a = 0; a < host.count; ++a) {
+    for (int a = 0; a < host.n_owned; ++a) {
       double G[2][2] = {}, B[2][2] = {}, expected_a[2] = {};
-      for (int b = 0; b < host.count; ++b) {
+      for (int b = 0; b < host.n_owned; ++b) {
         const Pair q = pair_of<Kernel>(host, a, b);
         if (!q.interacts) continue;
         const double grad[2] = {q.xab[0] / q.r * q.dw_dr, q.xab[1] / q.r * q.dw_dr};
@@ -168,7 +168,7 @@ class PairPasses : public ::testing::Test {
     EXPECT_LE(worst_L, 1e-12 * scale_L);
     EXPECT_LE(worst_drho, 1e-12 * scale_drho);
     EXPECT_LE(worst_a, 1e-12 * scale_a);
-    const int isolated = host.count - 1;
+    const int isolated = host.n_owned - 1;
     EXPECT_EQ(acc(isolated, 0), 0.0);
     EXPECT_EQ(drho(isolated), 0.0);
   }

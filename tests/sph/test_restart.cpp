@@ -24,7 +24,7 @@ TYPED_TEST(Restart, ContinuedRunMatchesTheUninterruptedOneBitwise) {
 
   Solver<TypeParam, 2> first(initial, config);
   for (int n = 0; n < first_leg; ++n) first.step();
-  SolverState<2> saved(first.particles().count);
+  SolverState<2> saved(first.particles().n_owned);
   first.save_state(saved);
   Solver<TypeParam, 2> continued(saved, config);
   for (int n = 0; n < second_leg; ++n) continued.step();
@@ -37,7 +37,7 @@ TYPED_TEST(Restart, ContinuedRunMatchesTheUninterruptedOneBitwise) {
   auto a = create_host_copy(uninterrupted.particles());
   auto b = create_host_copy(continued.particles());
   int damaged_at_save = 0, damaged_at_end = 0;
-  for (int i = 0; i < a.count; ++i) {
+  for (int i = 0; i < a.n_owned; ++i) {
     damaged_at_save += saved.particles.damage_root(i) > 0.5;
     damaged_at_end += a.damage_root(i) > 0.5;
   }

@@ -18,11 +18,11 @@ TYPED_TEST(VelocityGradient, LinearFieldIsExactForCorrectedGradient) {
   const double dp = 0.5e-3;
   auto host = testing::square_lattice(30, 30, dp, 1.3, 1600.0);
   testing::jitter(host, 0.2 * dp, 19);  // irregular spacing: no lattice symmetry to help
-  for (int k = 0; k < host.count; ++k)
+  for (int k = 0; k < host.n_owned; ++k)
     for (int al = 0; al < 2; ++al)
       host.v(k, al) = A[al][0] * host.x(k, 0) + A[al][1] * host.x(k, 1) + 0.01 * (al + 1);
   auto p = create_device_copy<Mem>(host);
-  NeighborBuilder<TypeParam, 2> builder(p.count, 2.0, 0.1 * dp, Kokkos::View<Segment*, Mem>());
+  NeighborBuilder<TypeParam, 2> builder(p.n_owned, 2.0, 0.1 * dp, Kokkos::View<Segment*, Mem>());
   builder.build(p);
   SphNumerics num;
   num.gradient_correction = true;
@@ -31,7 +31,7 @@ TYPED_TEST(VelocityGradient, LinearFieldIsExactForCorrectedGradient) {
     with_kernel<2>(kind, [&](auto kernel) { compute_rates(TypeParam(), p, builder.list(), num, kernel); });
     auto L = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.grad_v);
     double worst = 0.0;
-    for (int k = 0; k < p.count; ++k)
+    for (int k = 0; k < p.n_owned; ++k)
       for (int al = 0; al < 2; ++al)
         for (int be = 0; be < 2; ++be) worst = std::max(worst, std::abs(L(k, al, be) - A[al][be]));
     EXPECT_LT(worst, 1e-10 * 2.1);  // relative to the largest entry of A
@@ -49,10 +49,10 @@ TYPED_TEST(VelocityGradient, DensityRateOfUniformExpansionInTheInterior) {
   using Mem = typename TypeParam::memory_space;
   const double rate = 3.0, dp = 0.5e-3, rho0 = 1600.0;  // v = rate * x: div v = 2 rate
   auto host = testing::square_lattice(31, 31, dp, 1.3, rho0);
-  for (int k = 0; k < host.count; ++k)
+  for (int k = 0; k < host.n_owned; ++k)
     for (int d = 0; d < 2; ++d) host.v(k, d) = rate * host.x(k, d);
   auto p = create_device_copy<Mem>(host);
-  NeighborBuilder<TypeParam, 2> builder(p.count, 2.0, 0.0, Kokkos::View<Segment*, Mem>());
+  NeighborBuilder<TypeParam, 2> builder(p.n_owned, 2.0, 0.0, Kokkos::View<Segment*, Mem>());
   builder.build(p);
   const int centre = 15 * 31 + 15;
   SphNumerics num;

@@ -212,7 +212,7 @@ TEST(CrackAnalysis, CrackTypeFollowsWhichRecordCameFirst) {
 TEST(CrackAnalysis, DeformedStateMeasuredOnReferencePositions) {
   const auto base = wings(60.0);
   Particles<Kokkos::HostSpace, 2> p(static_cast<int>(base.size()) + 1);
-  for (int i = 0; i < p.count - 1; ++i) {
+  for (int i = 0; i < p.n_owned - 1; ++i) {
     const auto& b = base[i];
     p.id(i) = b.id;
     p.kind(i) = kind_solid;
@@ -223,7 +223,7 @@ TEST(CrackAnalysis, DeformedStateMeasuredOnReferencePositions) {
     p.tensile_crack_time(i) = b.time_s;
     p.tensile_crack_step(i) = b.step;
   }
-  p.kind(p.count - 1) = kind_solid;  // an uncracked particle: no record
+  p.kind(p.n_owned - 1) = kind_solid;  // an uncracked particle: no record
   const auto records = crack_records(p);
   ASSERT_EQ(records.size(), base.size());
   EXPECT_DOUBLE_EQ(records[0].x_m, 1.3 * base[0].x_ref_m + 0.4 * base[0].y_ref_m + 2e-3);

@@ -27,9 +27,9 @@ double point_symmetry_error(const Specimen& s) {
   const double cell = 0.25 * s.spacing_m;
   std::multimap<std::pair<long, long>, int> grid;
   auto key = [&](double x, double y) { return std::make_pair(std::lround(x / cell), std::lround(y / cell)); };
-  for (int i = 0; i < p.count; ++i) grid.insert({key(p.x(i, 0), p.x(i, 1)), i});
+  for (int i = 0; i < p.n_owned; ++i) grid.insert({key(p.x(i, 0), p.x(i, 1)), i});
   double worst = 0.0;
-  for (int i = 0; i < p.count; ++i) {
+  for (int i = 0; i < p.n_owned; ++i) {
     const double mx = -p.x(i, 0), my = -p.x(i, 1);
     double best = INFINITY;
     const auto k = key(mx, my);
@@ -54,7 +54,7 @@ TEST(Specimen, PointSymmetricOnEveryLatticeWithAndWithoutAFlaw) {
             name, {std::string("specimen.particle_spacing_m=") + spacing,
                    std::string("specimen.lattice=\"") + lattice + "\""}));
         EXPECT_LT(point_symmetry_error(s), 1e-12) << name << " " << lattice << " " << spacing;
-        EXPECT_EQ(s.particles.count % 2, 0) << name << " " << lattice << " " << spacing;
+        EXPECT_EQ(s.particles.n_owned % 2, 0) << name << " " << lattice << " " << spacing;
       }
 }
 
@@ -63,7 +63,7 @@ TEST(Specimen, LatticeFillsTheSpecimenWithEqualMarginsAndPlatensAtTheSameGap) {
   const auto& p = s.particles;
   double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
   double top_platen = INFINITY, bottom_platen = -INFINITY;
-  for (int i = 0; i < p.count; ++i) {
+  for (int i = 0; i < p.n_owned; ++i) {
     if (p.kind(i) == kind_solid) {
       for (int d = 0; d < 2; ++d) {
         lo[d] = std::min(lo[d], p.x(i, d));
@@ -137,7 +137,7 @@ TEST(Specimen, LoadingStripsKeepThePlatensWithinTheirWidth) {
   const Specimen specimen = build_specimen(config);
   const auto& p = specimen.particles;
   int top = 0, bottom = 0;
-  for (int i = specimen.solids; i < p.count; ++i) {
+  for (int i = specimen.solids; i < p.n_owned; ++i) {
     EXPECT_LE(std::abs(p.x(i, 0)), 0.002 + 1e-15);
     (p.x(i, 1) > 0.0 ? top : bottom) += 1;
   }
