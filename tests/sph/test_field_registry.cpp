@@ -7,24 +7,16 @@
 #include <vector>
 
 #include "backends.hpp"
+#include "field_values.hpp"
 #include "core/reorder.hpp"
 
 namespace sphfrac {
 namespace {
 
+using testing::fill_every_field;
+using testing::flattened;
+
 using HostParticles = Particles<Kokkos::HostSpace, 2>;
-
-// A value no two (field, flat index) pairs share and that survives the field's type.
-double tag(int field, size_t flat) { return 1000.0 * (field + 1) + static_cast<double>(flat); }
-
-void fill_every_field(const HostParticles& p) {
-  int k = 0;
-  p.for_each_field([&](const FieldInfo&, auto& v) {
-    using T = typename std::decay_t<decltype(v)>::value_type;
-    for (size_t flat = 0; flat < v.span(); ++flat) v.data()[flat] = static_cast<T>(tag(k, flat));
-    ++k;
-  });
-}
 
 TEST(FieldRegistry, EntriesAreUniqueAndTheirFlagsConsistent) {
   std::set<std::string> names, snapshot_names;
@@ -59,13 +51,6 @@ TEST(FieldRegistry, NewParticlesStartFromTheRegisteredInitialValues) {
     EXPECT_EQ(p.tensile_crack_time(i), 0.0);
     EXPECT_EQ(p.rho(i), 0.0);
   }
-}
-
-// Every field's values in row-major order, in registry order.
-std::vector<std::vector<double>> flattened(const HostParticles& p) {
-  std::vector<std::vector<double>> fields;
-  p.for_each_field([&](const FieldInfo&, auto& v) { fields.emplace_back(v.data(), v.data() + v.span()); });
-  return fields;
 }
 
 template <class ExecSpace>

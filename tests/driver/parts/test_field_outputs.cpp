@@ -11,30 +11,18 @@
 #include <vector>
 
 #include "checkpoint.hpp"
+#include "field_values.hpp"
 #include "hdf5_io.hpp"
 #include "outputs.hpp"
 
 namespace sphfrac {
 namespace {
 
+using testing::fill_every_field;
+using testing::flattened;
+
 using HostParticles = Particles<Kokkos::HostSpace, 2>;
 constexpr int n = 6;
-
-// Distinct values per (field, flat index), valid for every field type.
-void fill_every_field(const HostParticles& p) {
-  int k = 0;
-  p.for_each_field([&](const FieldInfo&, auto& v) {
-    using T = typename std::decay_t<decltype(v)>::value_type;
-    for (size_t flat = 0; flat < v.span(); ++flat) v.data()[flat] = static_cast<T>(1000 * (k + 1) + flat);
-    ++k;
-  });
-}
-
-std::vector<std::vector<double>> flattened(const HostParticles& p) {
-  std::vector<std::vector<double>> fields;
-  p.for_each_field([&](const FieldInfo&, auto& v) { fields.emplace_back(v.data(), v.data() + v.span()); });
-  return fields;
-}
 
 std::string scratch_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("sphfrac_" + std::to_string(getpid()) + "_" + name)).string();
