@@ -1,8 +1,9 @@
 # Case parsing (no Kokkos) and the sphfrac executable.
 add_library(sphfrac_case STATIC case_config.cpp)
 target_include_directories(sphfrac_case PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# material/drucker_prager_match.hpp only: plain C++, no Kokkos.
-target_include_directories(sphfrac_case PRIVATE ${PROJECT_SOURCE_DIR}/kernels)
+# core/vocabulary.hpp (the choices shared with the kernels, in its public header) and
+# material/drucker_prager_match.hpp: plain C++, no Kokkos.
+target_include_directories(sphfrac_case PUBLIC ${PROJECT_SOURCE_DIR}/kernels)
 target_link_libraries(sphfrac_case PUBLIC tomlplusplus::tomlplusplus PRIVATE sphfrac_warnings)
 # No Kokkos in it: under nvcc_wrapper (CUDA builds) compile it with the host compiler
 # alone, since nvcc's front end (cudafe++, CUDA 13) mis-parses toml++'s generic lambdas.

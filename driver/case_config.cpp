@@ -103,7 +103,7 @@ constexpr Choice<SphConfig::FlawCut> kFlawCuts[] = {{"reference", SphConfig::Fla
                                                     {"none", SphConfig::FlawCut::none}};
 constexpr Choice<Plasticity> kPlasticities[] = {{"none", Plasticity::none},
                                                 {"drucker_prager", Plasticity::drucker_prager}};
-constexpr Choice<DpIntegration> kDpIntegrations[] = {{"implicit", DpIntegration::implicit},
+constexpr Choice<DpIntegration> kDpIntegrations[] = {{"implicit", DpIntegration::implicit_return},
                                                      {"bui_explicit", DpIntegration::bui_explicit}};
 constexpr Choice<Damage> kDamages[] = {{"none", Damage::none}, {"grady_kipp", Damage::grady_kipp}};
 constexpr Choice<DamageExponent> kDamageExponents[] = {

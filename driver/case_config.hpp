@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/vocabulary.hpp"
+
 namespace sphfrac {
 
 // Any problem with a case: the message names the offending key and what was allowed.
@@ -48,12 +50,13 @@ struct FlawConfig {
 };
 
 struct MaterialConfig {
-  enum class Plasticity { none, drucker_prager };
-  enum class DpIntegration { implicit, bui_explicit };
-  enum class Damage { none, grady_kipp };
+  using Plasticity = sphfrac::Plasticity;  // the kernels' names (core/vocabulary.hpp)
+  using DpIntegration = sphfrac::DpIntegration;
+  using Damage = sphfrac::Damage;
+  using Coupling = sphfrac::Coupling;
+  // Choices the set-up turns into numbers (the root exponent r, the growth length factor).
   enum class DamageExponent { cube_root, dimension_root };
   enum class GrowthLength { two_h, h };
-  enum class Coupling { spectral_split, benz_asphaug };
 
   double density_kg_m3 = 1600.0;
   double young_modulus_Pa = 5.96e9;
@@ -66,7 +69,7 @@ struct MaterialConfig {
   double dilatancy_angle_deg = 0.0;
   std::optional<double> cohesion_Pa;  // exactly one of cohesion_Pa and ucs_Pa holds a value
   std::optional<double> ucs_Pa;
-  DpIntegration dp_integration = DpIntegration::implicit;
+  DpIntegration dp_integration = DpIntegration::implicit_return;
   double softening_modulus_Pa = 0.0;  // 0 = perfect plasticity
   double softening_onset_plastic_multiplier = 0.0;  // kappa^p where softening starts
   double residual_cohesion_Pa = 0.0;
@@ -85,7 +88,7 @@ struct MaterialConfig {
 };
 
 struct SphConfig {
-  enum class Kernel { cubic_spline, wendland_c2 };
+  using Kernel = KernelKind;
   Kernel kernel = Kernel::cubic_spline;
   double h_over_dp = 1.3;
   double viscosity_alpha = 1.0;
@@ -103,7 +106,7 @@ struct SphConfig {
 };
 
 struct LoadingConfig {
-  enum class Contact { frictionless, bonded };
+  using Contact = sphfrac::Contact;
   double platen_speed_m_s = 0.05;  // each platen, towards the specimen
   Contact contact = Contact::frictionless;
   int platen_rows = 3;

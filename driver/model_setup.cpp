@@ -14,27 +14,24 @@ MaterialModel make_material(const CaseConfig& config) {
   MaterialModel model;
   model.elastic = ElasticModuli::from_young_poisson(m.young_modulus_Pa, m.poisson_ratio);
   model.density0_kg_m3 = m.density_kg_m3;
-  if (m.plasticity == MaterialConfig::Plasticity::drucker_prager) {
-    model.plasticity = Plasticity::drucker_prager;
+  model.plasticity = m.plasticity;
+  if (m.plasticity == Plasticity::drucker_prager) {
     const double phi = m.friction_angle_deg * degree;
     const double cohesion = m.cohesion_Pa ? *m.cohesion_Pa : cohesion_from_ucs(*m.ucs_Pa, phi);
     model.dp = DruckerPragerParams::plane_strain(phi, cohesion, m.dilatancy_angle_deg * degree);
     model.dp.softening_Pa = m.softening_modulus_Pa;
     model.dp.softening_onset = m.softening_onset_plastic_multiplier;
     model.dp.residual_cohesion_Pa = m.residual_cohesion_Pa;
-    model.dp.integration = m.dp_integration == MaterialConfig::DpIntegration::bui_explicit
-                               ? DpIntegration::bui_explicit
-                               : DpIntegration::implicit_return;
+    model.dp.integration = m.dp_integration;
   }
-  if (m.damage == MaterialConfig::Damage::grady_kipp) {
-    model.damage = Damage::grady_kipp;
+  model.damage = m.damage;
+  if (m.damage == Damage::grady_kipp) {
     model.gk.weibull_m = m.weibull_m;
     model.gk.crack_speed_factor = m.crack_speed_factor;
     model.gk.growth_length_factor = m.growth_length == MaterialConfig::GrowthLength::h ? 1.0 : 2.0;
     model.gk.root_exponent = m.damage_exponent == MaterialConfig::DamageExponent::dimension_root ? 2 : 3;
   }
-  model.coupling = m.coupling == MaterialConfig::Coupling::benz_asphaug ? Coupling::benz_asphaug
-                                                                         : Coupling::spectral_split;
+  model.coupling = m.coupling;
   model.degrade_cohesion = m.degrade_cohesion;
   return model;
 }
@@ -45,8 +42,7 @@ SolverConfig make_solver_config(const CaseConfig& config, const Specimen& specim
   SolverConfig c;
   const auto& s = config.sph;
   const double dp = config.specimen.particle_spacing_m;
-  c.numerics.kernel = s.kernel == SphConfig::Kernel::wendland_c2 ? KernelKind::wendland_c2
-                                                                 : KernelKind::cubic_spline;
+  c.numerics.kernel = s.kernel;
   c.numerics.reference_spacing_m = dp;
   c.numerics.viscosity_alpha = s.viscosity_alpha;
   c.numerics.viscosity_beta = s.viscosity_beta;
@@ -57,8 +53,7 @@ SolverConfig make_solver_config(const CaseConfig& config, const Specimen& specim
   c.numerics.gradient_correction = s.gradient_correction;
   c.material = make_material(config);
   c.skin_m = s.skin_over_h * s.h_over_dp * dp;
-  c.contact = config.loading.contact == LoadingConfig::Contact::bonded ? Contact::bonded
-                                                                       : Contact::frictionless;
+  c.contact = config.loading.contact;
   c.cuts = specimen.cuts;
   c.cut_frame = s.flaw_cut == SphConfig::FlawCut::current ? CutFrame::current : CutFrame::reference;
   c.platen_ramp_time_s = config.loading.ramp_time_s;
@@ -67,7 +62,7 @@ SolverConfig make_solver_config(const CaseConfig& config, const Specimen& specim
 
 long assign_weibull_flaws(const CaseConfig& config, Specimen& specimen) {
   const auto& m = config.material;
-  if (m.damage != MaterialConfig::Damage::grady_kipp) return 0;
+  if (m.damage != Damage::grady_kipp) return 0;
   const double volume = specimen.particle_area_m2 * config.specimen.thickness_m;
   auto& p = specimen.particles;
   // Volumes in m^3 (area x thickness), so k is per m^3 as in physics.md 3.3.

@@ -8,14 +8,13 @@
 // correction in kappa^p. Bui's explicit rate form (R26-R27 + R29) is kept selectable; the
 // two agree as dt -> 0.
 #include "core/tensor.hpp"
+#include "core/vocabulary.hpp"
 #include "material/drucker_prager_match.hpp"
 #include "material/elastic.hpp"
 
 #include <cmath>
 
 namespace sphfrac {
-
-enum class DpIntegration { implicit_return, bui_explicit };
 
 // kappa^p of a break that never comes (no softening).
 constexpr double kDpNoBreak = 1e300;

@@ -1,16 +1,13 @@
 #pragma once
 // The per-particle constitutive update: one plain, trivially copyable model description
 // with runtime switches, applied by the SPH particle pass to each particle's state.
+#include "core/vocabulary.hpp"
 #include "material/coupling.hpp"
 #include "material/drucker_prager.hpp"
 #include "material/elastic.hpp"
 #include "material/grady_kipp.hpp"
 
 namespace sphfrac {
-
-enum class Plasticity { none, drucker_prager };
-enum class Damage { none, grady_kipp };
-enum class Coupling { spectral_split, benz_asphaug };
 
 struct MaterialModel {
   ElasticModuli elastic;

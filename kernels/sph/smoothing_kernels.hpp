@@ -2,10 +2,9 @@
 // SPH smoothing kernels with support radius 2h (kappa = 2, physics.md 2.1), in 1, 2, 3-D.
 // W(r, h) and dW/dr; the pair gradient is grad_a W_ab = (x_ab / r) dW/dr.
 #include "core/compat.hpp"
+#include "core/vocabulary.hpp"
 
 namespace sphfrac {
-
-enum class KernelKind { cubic_spline, wendland_c2 };
 
 // W and (dW/dr)/r of one pair, so the pair gradient is x_ab * grad_factor.
 struct KernelPair {

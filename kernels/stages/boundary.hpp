@@ -6,14 +6,13 @@
 // Frictionless contact: the copied shear stress is dropped and the platen particle takes
 // the tangential velocity of that solid particle, so the platen exerts no shear.
 #include "core/particles.hpp"
+#include "core/vocabulary.hpp"
 #include "material/material_model.hpp"
 #include "neighbors/neighbor_list.hpp"
 #include "stages/material_state_io.hpp"
 #include "stages/pair_terms.hpp"
 
 namespace sphfrac {
-
-enum class Contact { frictionless, bonded };
 
 // Each boundary particle moves along the loading axis at speed_scale * p.v_prescribed
 // (speed_scale ramps the loading up from rest).

@@ -171,7 +171,7 @@ TEST(Defaults, MinimalCaseFillsTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(m.friction_angle_deg, 30.0);
   EXPECT_EQ(m.ucs_Pa, 34.5e6);
   EXPECT_FALSE(m.cohesion_Pa.has_value());
-  EXPECT_EQ(m.dp_integration, MaterialConfig::DpIntegration::implicit);
+  EXPECT_EQ(m.dp_integration, MaterialConfig::DpIntegration::implicit_return);
   EXPECT_DOUBLE_EQ(m.softening_modulus_Pa, 0.0);
   EXPECT_EQ(m.damage, MaterialConfig::Damage::none);
   EXPECT_DOUBLE_EQ(m.weibull_m, 9.0);

@@ -29,7 +29,8 @@ include("${SPHFRAC_ROOT}/cmake/Warnings.cmake")
 find_package(tomlplusplus REQUIRED)
 
 add_executable(fuzz_case_parser fuzz_case_parser.cpp "${SPHFRAC_ROOT}/driver/case_config.cpp")
-# case_config.cpp reads the Kokkos-free kernels/material/drucker_prager_match.hpp.
+# case_config.cpp reads the Kokkos-free kernels/core/vocabulary.hpp and
+# kernels/material/drucker_prager_match.hpp.
 target_include_directories(fuzz_case_parser PRIVATE "${SPHFRAC_ROOT}/driver" "${SPHFRAC_ROOT}/kernels")
 # -O1 -g and no NDEBUG: fast enough to fuzz, readable stacks, assertions kept.
 # -fno-sanitize-recover=all makes a UBSan finding a crash that libFuzzer saves.

@@ -1,0 +1,13 @@
+#pragma once
+// The model choices a case makes, named once for the kernels and for the case reader
+// (which has no Kokkos, so this header includes nothing).
+namespace sphfrac {
+
+enum class Plasticity { none, drucker_prager };
+enum class DpIntegration { implicit_return, bui_explicit };  // implicit cone return or Bui's explicit form
+enum class Damage { none, grady_kipp };
+enum class Coupling { spectral_split, benz_asphaug };        // how damage degrades the stress (R37)
+enum class KernelKind { cubic_spline, wendland_c2 };
+enum class Contact { frictionless, bonded };                // platen contact
+
+}  // namespace sphfrac
