@@ -1,28 +1,21 @@
 #pragma once
-// The Brazilian test: a disc compressed across a diameter between platens. It is loaded and
-// measured as the uniaxial test is (its axial stress F / (D t)); it adds the indirect
-// tensile stress 2F / (pi D t) to the history and the Brazilian tensile strength, the one
-// at peak load, to the summary.
+// The Brazilian test: a disc compressed across a diameter between platens. It is loaded,
+// measured and stopped as the uniaxial test is (its axial stress F / (D t)); it adds the
+// indirect tensile stress 2F / (pi D t) to the history and the Brazilian tensile strength,
+// the one at peak load, to the summary.
 #include "uniaxial_compression.hpp"
 
 namespace sphfrac {
 
-class BrazilianDisc final : public Experiment {
+class BrazilianDisc final : public UniaxialCompression {
  public:
-  BrazilianDisc(const CaseConfig& config, const Specimen& specimen);
+  using UniaxialCompression::UniaxialCompression;
 
-  double gauge_half_length_m() const override;
-  HistoryRow observe(const Diagnostics& d, const SolverClock& clock) const override;
-  bool track_peak(const HistoryRow& row, RunRecord& record) const override;
-  const char* stop_reason(const HistoryRow& row, const RunRecord& record) const override;
   // The uniaxial columns and brazilian_stress_Pa.
   std::string csv_header() const override;
   std::string csv_row(const HistoryRow& row) const override;
   // The uniaxial test's apparent modulus fields and brazilian_tensile_strength_Pa.
   std::vector<std::pair<std::string, std::string>> summary_fields(const RunRecord& record) const override;
-
- private:
-  UniaxialCompression diametral_compression_;
 };
 
 }  // namespace sphfrac

@@ -8,7 +8,7 @@
 
 namespace sphfrac {
 
-class UniaxialCompression final : public Experiment {
+class UniaxialCompression : public Experiment {
  public:
   UniaxialCompression(const CaseConfig& config, const Specimen& specimen);
 
