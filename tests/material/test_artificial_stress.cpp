@@ -62,23 +62,14 @@ Eigen::Matrix2d reference(const Sym3& s) {
   return r;
 }
 
-template <class Exec>
+// Gray's stress of every tensor on the backend, in Dim dimensions (2: plane strain).
+template <class Exec, int Dim = 2>
 std::vector<Sym3> run_gray(const std::vector<Sym3>& in_host, double epsilon) {
   auto in = to_backend<Exec>(in_host);
   Kokkos::View<Sym3*, typename Exec::memory_space> out("out", in_host.size());
   Kokkos::parallel_for(
       "test_artificial_stress::gray", Kokkos::RangePolicy<Exec>(0, in_host.size()),
-      KOKKOS_LAMBDA(const int i) { out(i) = gray_artificial_stress<2>(in(i), kDensity, epsilon); });
-  return to_host(out);
-}
-
-template <class Exec>
-std::vector<Sym3> run_gray_3d(const std::vector<Sym3>& in_host) {
-  auto in = to_backend<Exec>(in_host);
-  Kokkos::View<Sym3*, typename Exec::memory_space> out("out", in_host.size());
-  Kokkos::parallel_for(
-      "test_artificial_stress::gray_3d", Kokkos::RangePolicy<Exec>(0, in_host.size()),
-      KOKKOS_LAMBDA(const int i) { out(i) = gray_artificial_stress<3>(in(i), kDensity, kEpsilon); });
+      KOKKOS_LAMBDA(const int i) { out(i) = gray_artificial_stress<Dim>(in(i), kDensity, epsilon); });
   return to_host(out);
 }
 
@@ -96,7 +87,7 @@ TYPED_TEST(ArtificialStress, Gray3dMatchesEigenReference) {
     in.push_back(t);
   }
   in.push_back(plane(-3e6, -2e6, 0.0, 4e6));  // only zz in tension
-  const auto out = run_gray_3d<TypeParam>(in);
+  const auto out = run_gray<TypeParam, 3>(in, kEpsilon);
   for (std::size_t i = 0; i < in.size(); ++i) {
     SCOPED_TRACE("stress " + std::to_string(i));
     const Sym3& s = in[i];
