@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "material/drucker_prager_match.hpp"
+#include "material/elastic_moduli.hpp"
 
 namespace sphfrac {
 namespace {
@@ -23,8 +24,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxParticleCount = 5.0e7;
 // Coarser than this the specimen is only a few particles across.
 constexpr double kMaxSpacingOverSpecimenSize = 0.1;
-// Both kernels have support radius kappa h with kappa = 2 (physics.md 2.1).
-constexpr double kKernelSupportOverH = 2.0;
 // Quasi-static loading: each platen moves at most 1 % of the P-wave speed.
 constexpr double kMaxPlatenSpeedOverWaveSpeed = 0.01;
 constexpr double kDefaultUcs_Pa = 34.5e6;
@@ -344,6 +343,7 @@ SpecimenConfig read_specimen(const toml::table& table, const CaseContext& contex
   specimen.particle_spacing_m =
       reader.number("particle_spacing_m", specimen.particle_spacing_m, Range::positive());
   specimen.thickness_m = reader.number("thickness_m", specimen.thickness_m, Range::positive());
+  specimen.dimension = static_cast<int>(reader.integer("dimension", specimen.dimension, IntegerRange{2, 3}));
   specimen.lattice = reader.choice("lattice", specimen.lattice, kLattices);
   if (specimen.lattice == Lattice::jittered) {
     specimen.lattice_jitter_fraction = reader.number("lattice_jitter_fraction", specimen.lattice_jitter_fraction,
@@ -551,16 +551,15 @@ MaterialConfig read_material(const toml::table& table, const CaseContext& contex
                                             " is outside the allowed range " + range + origin);
   }
   // The softened yield strength k_c(kappa) must fall slower than G, or the plastic
-  // corrector's denominator changes sign: H k_c/c < G with k_c/c = 3/sqrt(9 + 12 tan^2 phi).
-  const double tan_phi = std::tan(m.friction_angle_deg * kPi / 180.0);
-  const double shear_modulus_Pa = m.young_modulus_Pa / (2.0 * (1.0 + m.poisson_ratio));
+  // corrector's denominator changes sign: H k_c/c < G with the solver's R24 match of k_c/c.
+  const double shear_modulus_Pa = ElasticModuli::from_young_poisson(m.young_modulus_Pa, m.poisson_ratio).shear_Pa;
   const double softening_limit_Pa =
-      shear_modulus_Pa * std::sqrt(9.0 + 12.0 * tan_phi * tan_phi) / 3.0;
+      shear_modulus_Pa / plane_strain_match(m.friction_angle_deg * kPi / 180.0).kc_per_cohesion;
   if (m.softening_modulus_Pa >= softening_limit_Pa) {
     reader.fail("softening_modulus_Pa",
                 "material.softening_modulus_Pa = " + format_number(m.softening_modulus_Pa) +
                     " is outside the allowed range [0, " + format_number(softening_limit_Pa) +
-                    ") (G sqrt(9 + 12 tan^2 phi) / 3)");
+                    ") (G c / k_c with the R24 match of k_c / c)");
   }
   if (m.weibull_k_per_m3 && m.tensile_strength_Pa) {
     reader.fail("weibull_k_per_m3",
@@ -606,11 +605,8 @@ LoadingConfig read_loading(const toml::table& table, const MaterialConfig& mater
   l.platen_width_m = reader.optional_number("platen_width_m", Range::positive());
   reader.finish();
 
-  const double poisson = material.poisson_ratio;
-  const double bulk_Pa = material.young_modulus_Pa / (3.0 * (1.0 - 2.0 * poisson));
-  const double shear_Pa = material.young_modulus_Pa / (2.0 * (1.0 + poisson));
-  const double wave_speed_m_s =
-      std::sqrt((bulk_Pa + 4.0 * shear_Pa / 3.0) / material.density_kg_m3);
+  const double wave_speed_m_s = ElasticModuli::from_young_poisson(material.young_modulus_Pa, material.poisson_ratio)
+                                    .p_wave_speed(material.density_kg_m3);
   const double speed_limit_m_s = kMaxPlatenSpeedOverWaveSpeed * wave_speed_m_s;
   if (l.platen_speed_m_s > speed_limit_m_s) {
     reader.fail("platen_speed_m_s",
@@ -620,11 +616,12 @@ LoadingConfig read_loading(const toml::table& table, const MaterialConfig& mater
                     format_number(wave_speed_m_s) + " m/s) the loading is not quasi-static");
   }
   // Rows at 1..n spacings behind the surface must cover the kernel support kappa h.
-  const int rows_needed = static_cast<int>(std::ceil(kKernelSupportOverH * sph.h_over_dp));
+  const double support_over_h = kernel_support_over_h(sph.kernel);
+  const int rows_needed = static_cast<int>(std::ceil(support_over_h * sph.h_over_dp));
   if (l.platen_rows < rows_needed) {
     reader.fail("platen_rows", "loading.platen_rows = " + std::to_string(l.platen_rows) +
-                                   " is too few: the kernel support needs at least ceil(2 x "
-                                   "sph.h_over_dp) = " +
+                                   " is too few: the kernel support needs at least ceil(" +
+                                   format_number(support_over_h) + " x sph.h_over_dp) = " +
                                    std::to_string(rows_needed));
   }
   return l;

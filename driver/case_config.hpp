@@ -32,6 +32,7 @@ struct SpecimenConfig {
   double diameter_m = 0.0;  // disc only
   double particle_spacing_m = 1.0e-3;
   double thickness_m = 0.0254;  // out-of-plane: force units and the Weibull volume
+  int dimension = 2;  // 2: plane strain; 3: a solid (picks the build's Dim = 2 or 3 code)
 };
 
 // An open flaw rotated by angle_deg from the horizontal: a slot (length x aperture, with

@@ -13,14 +13,24 @@ namespace {
 
 // 2: crack records (steps, position and principal stresses at the crack) added.
 // 3: only the fields flagged checkpointed (no scratch); a 2 holds them too and still loads.
-constexpr const char* format_tag = "sphfrac checkpoint 3 (2-D)";
-constexpr const char* readable_format_tags[] = {format_tag, "sphfrac checkpoint 2 (2-D)"};
-using HostParticles = Particles<Kokkos::HostSpace, 2>;
+// The tag names the dimension: a checkpoint restarts only the solver of its own Dim.
+template <int Dim>
+std::string format_tag() {
+  return "sphfrac checkpoint 3 (" + std::to_string(Dim) + "-D)";
+}
+template <int Dim>
+bool readable_format(const std::string& tag) {
+  return tag == format_tag<Dim>() || (Dim == 2 && tag == "sphfrac checkpoint 2 (2-D)");
+}
+template <int Dim>
+using HostParticles = Particles<Kokkos::HostSpace, Dim>;
+
+std::string format_of(const Hdf5Reader& in) { return in.has("format") ? read_string(in, "format") : ""; }
 
 // Every checkpointed particle field as one dataset named by the field, shaped (count,
 // components...).
-template <class F>
-void for_each_particle_field(const HostParticles& p, F&& f) {
+template <int Dim, class F>
+void for_each_particle_field(const HostParticles<Dim>& p, F&& f) {
   p.for_each_field([&](const FieldInfo& info, auto& field) {
     if (!info.has(field_checkpointed)) return;
     std::vector<hsize_t> dims;
@@ -29,7 +39,8 @@ void for_each_particle_field(const HostParticles& p, F&& f) {
   });
 }
 
-void write_particles(hid_t file, const std::string& group, const HostParticles& p) {
+template <int Dim>
+void write_particles(hid_t file, const std::string& group, const HostParticles<Dim>& p) {
   // Ghosts are rebuilt from their owners; a checkpoint holds owned particles only.
   if (p.n_total != p.n_owned) throw std::logic_error("checkpoint: the particles carry ghost rows");
   write_scalar<int>(file, group + "/count", p.n_owned);
@@ -38,10 +49,11 @@ void write_particles(hid_t file, const std::string& group, const HostParticles& 
   });
 }
 
-HostParticles read_particles(const Hdf5Reader& in, const std::string& group) {
+template <int Dim>
+HostParticles<Dim> read_particles(const Hdf5Reader& in, const std::string& group) {
   const int count = read_scalar<int>(in, group + "/count");
   if (count < 0) throw Hdf5Error(in.path() + ": " + group + "/count is negative");
-  HostParticles p(count);
+  HostParticles<Dim> p(count);
   for_each_particle_field(p, [&](const FieldInfo& info, auto& field, const std::vector<hsize_t>& dims) {
     read_array(in, group + "/" + info.name, field.data(), dims);
   });
@@ -138,57 +150,73 @@ std::string checkpoint_name(long step) {
   return name;
 }
 
-void write_checkpoint(const std::string& path, const CaseSource& source, const SolverState<2>& solver,
-                      const HostParticles& peak_state, const RunRecord& record, long flaws) {
+template <int Dim>
+void write_checkpoint(const std::string& path, const CaseSource& source, const SolverState<Dim>& solver,
+                      const HostParticles<Dim>& peak_state, const RunRecord& record, long flaws) {
   Hdf5Image image;
   const hid_t file = image.file();
-  write_string(file, "format", format_tag);
+  write_string(file, "format", format_tag<Dim>());
   write_string(file, "case/name", source.name);
   write_string(file, "case/text", source.text);
   write_strings(file, "case/overrides", source.overrides);
   write_scalar<std::int64_t>(file, "case/flaws", flaws);
   write_particles(file, "solver/particles", solver.particles);
   write_array(file, "solver/positions_at_build", solver.positions_at_build.data(),
-              {static_cast<hsize_t>(solver.positions_at_build.extent(0)), 2});
+              {static_cast<hsize_t>(solver.positions_at_build.extent(0)), Dim});
   write_scalar(file, "solver/time_s", solver.time_s);
   write_scalar(file, "solver/dt_s", solver.dt_s);
   write_scalar(file, "solver/initial_dt_s", solver.initial_dt_s);
   write_scalar<std::int64_t>(file, "solver/steps", solver.steps);
   write_scalar(file, "solver/initial_max_neighbors", solver.initial_max_neighbors);
-  write_array(file, "solver/domain_lo_m", solver.bounds.lo, {2});
-  write_array(file, "solver/domain_hi_m", solver.bounds.hi, {2});
+  write_array(file, "solver/domain_lo_m", solver.bounds.lo, {Dim});
+  write_array(file, "solver/domain_hi_m", solver.bounds.hi, {Dim});
   write_particles(file, "peak/particles", peak_state);
   write_record(file, record);
   image.save_atomically(path);
 }
 
-Checkpoint read_checkpoint(const std::string& path) {
+CaseSource read_checkpoint_case(const std::string& path) {
   const Hdf5Reader in(path);
-  const std::string format = in.has("format") ? read_string(in, "format") : "";
-  if (std::find(std::begin(readable_format_tags), std::end(readable_format_tags), format) ==
-      std::end(readable_format_tags))
-    throw Hdf5Error(path + " is not a sphfrac checkpoint (expected format \"" + format_tag + "\")");
-  Checkpoint c;
-  c.source.name = read_string(in, "case/name");
-  c.source.text = read_string(in, "case/text");
-  c.source.overrides = read_strings(in, "case/overrides");
+  const std::string format = format_of(in);
+  if (!readable_format<2>(format) && !readable_format<3>(format))
+    throw Hdf5Error(path + " is not a sphfrac checkpoint (expected format \"" + format_tag<2>() + "\" or \"" +
+                    format_tag<3>() + "\")");
+  return {read_string(in, "case/name"), read_string(in, "case/text"), read_strings(in, "case/overrides")};
+}
+
+template <int Dim>
+Checkpoint<Dim> read_checkpoint(const std::string& path) {
+  const Hdf5Reader in(path);
+  const std::string format = format_of(in);
+  if (!readable_format<Dim>(format))
+    throw Hdf5Error(path + " is not a " + std::to_string(Dim) + "-D sphfrac checkpoint (expected format \"" +
+                    format_tag<Dim>() + "\", found \"" + format + "\")");
+  Checkpoint<Dim> c;
+  c.source = read_checkpoint_case(path);
   c.flaws = read_scalar<std::int64_t>(in, "case/flaws");
-  c.solver.particles = read_particles(in, "solver/particles");
+  c.solver.particles = read_particles<Dim>(in, "solver/particles");
   const int n = c.solver.particles.n_owned;
   c.solver.positions_at_build = decltype(c.solver.positions_at_build)("positions_at_build", n);
-  read_array(in, "solver/positions_at_build", c.solver.positions_at_build.data(), {static_cast<hsize_t>(n), 2});
+  read_array(in, "solver/positions_at_build", c.solver.positions_at_build.data(), {static_cast<hsize_t>(n), Dim});
   c.solver.time_s = read_scalar<double>(in, "solver/time_s");
   c.solver.dt_s = read_scalar<double>(in, "solver/dt_s");
   c.solver.initial_dt_s = read_scalar<double>(in, "solver/initial_dt_s");
   c.solver.steps = read_scalar<std::int64_t>(in, "solver/steps");
   c.solver.initial_max_neighbors = read_scalar<int>(in, "solver/initial_max_neighbors");
-  read_array(in, "solver/domain_lo_m", c.solver.bounds.lo, {2});
-  read_array(in, "solver/domain_hi_m", c.solver.bounds.hi, {2});
-  c.peak_state = read_particles(in, "peak/particles");
+  read_array(in, "solver/domain_lo_m", c.solver.bounds.lo, {Dim});
+  read_array(in, "solver/domain_hi_m", c.solver.bounds.hi, {Dim});
+  c.peak_state = read_particles<Dim>(in, "peak/particles");
   if (c.peak_state.n_owned != n) throw Hdf5Error(path + ": peak/particles/count differs from solver/particles/count");
   c.record = read_record(in);
   return c;
 }
+
+template void write_checkpoint<2>(const std::string&, const CaseSource&, const SolverState<2>&,
+                                  const HostParticles<2>&, const RunRecord&, long);
+template void write_checkpoint<3>(const std::string&, const CaseSource&, const SolverState<3>&,
+                                  const HostParticles<3>&, const RunRecord&, long);
+template Checkpoint<2> read_checkpoint<2>(const std::string&);
+template Checkpoint<3> read_checkpoint<3>(const std::string&);
 
 void prune_checkpoints(const std::string& folder, int keep) {
   namespace fs = std::filesystem;

@@ -19,10 +19,11 @@ struct CaseSource {
   std::vector<std::string> overrides;
 };
 
+template <int Dim>
 struct Checkpoint {
   CaseSource source;
-  SolverState<2> solver;
-  Particles<Kokkos::HostSpace, 2> peak_state;
+  SolverState<Dim> solver;
+  Particles<Kokkos::HostSpace, Dim> peak_state;
   RunRecord record;
   long flaws = 0;
 };
@@ -31,11 +32,15 @@ struct Checkpoint {
 std::string checkpoint_name(long step);
 
 // Written whole (atomic_file.hpp).
-void write_checkpoint(const std::string& path, const CaseSource& source, const SolverState<2>& solver,
-                      const Particles<Kokkos::HostSpace, 2>& peak_state, const RunRecord& record, long flaws);
+template <int Dim>
+void write_checkpoint(const std::string& path, const CaseSource& source, const SolverState<Dim>& solver,
+                      const Particles<Kokkos::HostSpace, Dim>& peak_state, const RunRecord& record, long flaws);
 
-// Throws Hdf5Error naming the file and what is missing or malformed.
-Checkpoint read_checkpoint(const std::string& path);
+// The case a checkpoint of either dimension was made from (its case decides the Dim to
+// read the rest with). Both throw Hdf5Error naming the file and what is missing or malformed.
+CaseSource read_checkpoint_case(const std::string& path);
+template <int Dim>
+Checkpoint<Dim> read_checkpoint(const std::string& path);
 
 // Deletes all but the newest `keep` checkpoint_*.h5 files in folder (by step).
 void prune_checkpoints(const std::string& folder, int keep);

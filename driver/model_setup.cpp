@@ -29,7 +29,8 @@ MaterialModel make_material(const CaseConfig& config) {
     model.gk.weibull_m = m.weibull_m;
     model.gk.crack_speed_factor = m.crack_speed_factor;
     model.gk.growth_length_factor = m.growth_length == MaterialConfig::GrowthLength::h ? 1.0 : 2.0;
-    model.gk.root_exponent = m.damage_exponent == MaterialConfig::DamageExponent::dimension_root ? 2 : 3;
+    model.gk.root_exponent =
+        m.damage_exponent == MaterialConfig::DamageExponent::dimension_root ? config.specimen.dimension : 3;
   }
   model.coupling = m.coupling;
   model.degrade_cohesion = m.degrade_cohesion;
@@ -38,7 +39,7 @@ MaterialModel make_material(const CaseConfig& config) {
 
 }  // namespace
 
-SolverConfig make_solver_config(const CaseConfig& config, const Specimen& specimen) {
+SolverConfig make_solver_config(const CaseConfig& config, const SpecimenLayout& specimen) {
   SolverConfig c;
   const auto& s = config.sph;
   const double dp = config.specimen.particle_spacing_m;
@@ -60,12 +61,13 @@ SolverConfig make_solver_config(const CaseConfig& config, const Specimen& specim
   return c;
 }
 
-long assign_weibull_flaws(const CaseConfig& config, Specimen& specimen) {
+template <int Dim>
+long assign_weibull_flaws(const CaseConfig& config, Specimen<Dim>& specimen) {
   const auto& m = config.material;
   if (m.damage != Damage::grady_kipp) return 0;
-  const double volume = specimen.particle_area_m2 * config.specimen.thickness_m;
+  // Volumes in m^3, so k is per m^3 as in physics.md 3.3.
+  const double volume = particle_volume_m3<Dim>(config, specimen);
   auto& p = specimen.particles;
-  // Volumes in m^3 (area x thickness), so k is per m^3 as in physics.md 3.3.
   std::vector<double> volume_by_id(specimen.solids, volume);
   const double total_volume = specimen.solids * volume;
   const double k = m.weibull_k_per_m3
@@ -81,5 +83,8 @@ long assign_weibull_flaws(const CaseConfig& config, Specimen& specimen) {
   }
   return static_cast<long>(flaws.total_flaws);
 }
+
+template long assign_weibull_flaws<2>(const CaseConfig&, Specimen<2>&);
+template long assign_weibull_flaws<3>(const CaseConfig&, Specimen<3>&);
 
 }  // namespace sphfrac

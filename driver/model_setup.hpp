@@ -6,10 +6,11 @@
 
 namespace sphfrac {
 
-SolverConfig make_solver_config(const CaseConfig& config, const Specimen& specimen);
+SolverConfig make_solver_config(const CaseConfig& config, const SpecimenLayout& specimen);
 
 // (R31-R32) Benz-Asphaug flaws for the solid particles, keyed by seed and particle id.
 // Returns the total flaw count; does nothing (returns 0) when damage is off.
-long assign_weibull_flaws(const CaseConfig& config, Specimen& specimen);
+template <int Dim>
+long assign_weibull_flaws(const CaseConfig& config, Specimen<Dim>& specimen);
 
 }  // namespace sphfrac

@@ -13,7 +13,8 @@ namespace sphfrac {
 
 namespace {
 
-using HostParticles = Particles<Kokkos::HostSpace, 2>;
+template <int Dim>
+using HostParticles = Particles<Kokkos::HostSpace, Dim>;
 
 // One dataset of a snapshot as the XDMF lists it.
 struct SnapshotDataset {
@@ -23,7 +24,7 @@ struct SnapshotDataset {
   bool geometry;          // also the grid's geometry (the current positions)
 };
 
-// Columns a field takes in a snapshot: 2-D spatial vectors are padded to 3 for ParaView.
+// Columns a field takes in a snapshot: spatial vectors have 3 (2-D ones padded) for ParaView.
 template <class View>
 int snapshot_columns(const View& v, SnapshotForm form) {
   if (form == SnapshotForm::spatial_vector) return 3;
@@ -49,41 +50,46 @@ const char* attribute_type(SnapshotForm form, int columns) {
 
 // Per-particle crack type: 0 none, 1 tensile crack, 2 shear localisation, 3 shear first
 // and a tensile crack later.
-double crack_type(const HostParticles& p, int i) {
+template <int Dim>
+double crack_type(const HostParticles<Dim>& p, int i) {
   const bool tensile = p.tensile_crack_step(i) >= 0, shear = p.shear_crack_step(i) >= 0;
   return shear ? (tensile ? 3.0 : 2.0) : (tensile ? 1.0 : 0.0);
 }
 
 // Scalars a snapshot derives from several fields (the particle fields themselves are
 // written as their registry entry says).
+template <int Dim>
 struct DerivedOutput {
   const char* name;
-  double (*value)(const HostParticles&, const MaterialModel&, int i);
+  double (*value)(const HostParticles<Dim>&, const MaterialModel&, int i);
 };
-const DerivedOutput derived_outputs[] = {
-    {"damage", [](const HostParticles& p, const MaterialModel& m, int i) { return damage_at<2>(m, p, i); }},
-    {"crack_type", [](const HostParticles& p, const MaterialModel&, int i) { return crack_type(p, i); }},
+template <int Dim>
+const DerivedOutput<Dim> derived_outputs[] = {
+    {"damage", [](const HostParticles<Dim>& p, const MaterialModel& m, int i) { return damage_at<Dim>(m, p, i); }},
+    {"crack_type", [](const HostParticles<Dim>& p, const MaterialModel&, int i) { return crack_type(p, i); }},
 };
 
 // The field whose snapshot dataset is also the XDMF grid's geometry.
 constexpr const char* geometry_field = "x";
 
 // The one list of what a snapshot holds: write_snapshot writes it, xdmf_for lists it.
+template <int Dim>
 std::vector<SnapshotDataset> snapshot_datasets() {
   std::vector<SnapshotDataset> datasets;
-  HostParticles(0).for_each_field([&](const FieldInfo& info, auto& field) {
+  HostParticles<Dim>(0).for_each_field([&](const FieldInfo& info, auto& field) {
     if (info.snapshot == SnapshotForm::none) return;
     const int columns = snapshot_columns(field, info.snapshot);
     datasets.push_back({info.snapshot_name, columns, attribute_type(info.snapshot, columns),
                         std::string(info.name) == geometry_field});
   });
-  for (const auto& d : derived_outputs) datasets.push_back({d.name, 1, "Scalar", false});
+  for (const auto& d : derived_outputs<Dim>) datasets.push_back({d.name, 1, "Scalar", false});
   return datasets;
 }
 
 }  // namespace
 
-void write_snapshot(const std::string& path, const HostParticles& p, const MaterialModel& model, double time_s,
+template <int Dim>
+void write_snapshot(const std::string& path, const HostParticles<Dim>& p, const MaterialModel& model, double time_s,
                     long step) {
   Hdf5Image image;
   const hsize_t n = static_cast<hsize_t>(p.n_owned);
@@ -100,7 +106,7 @@ void write_snapshot(const std::string& path, const HostParticles& p, const Mater
       for (int c = 0; c < columns; ++c) values[i * columns + c] = snapshot_value(field, i, c);
     write(info.snapshot_name, columns);
   });
-  for (const auto& d : derived_outputs) {
+  for (const auto& d : derived_outputs<Dim>) {
     values.resize(n);
     for (int i = 0; i < p.n_owned; ++i) values[i] = d.value(p, model, i);
     write(d.name, 1);
@@ -116,8 +122,9 @@ void write_snapshot(const std::string& path, const HostParticles& p, const Mater
   image.save_atomically(path);
 }
 
+template <int Dim>
 std::string xdmf_for(const std::vector<SnapshotInfo>& snapshots) {
-  static const std::vector<SnapshotDataset> datasets = snapshot_datasets();
+  static const std::vector<SnapshotDataset> datasets = snapshot_datasets<Dim>();
   std::ostringstream x;
   x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
     << "<Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
@@ -148,6 +155,11 @@ std::string xdmf_for(const std::vector<SnapshotInfo>& snapshots) {
   x << "</Grid>\n</Domain>\n</Xdmf>\n";
   return x.str();
 }
+
+template void write_snapshot<2>(const std::string&, const HostParticles<2>&, const MaterialModel&, double, long);
+template void write_snapshot<3>(const std::string&, const HostParticles<3>&, const MaterialModel&, double, long);
+template std::string xdmf_for<2>(const std::vector<SnapshotInfo>&);
+template std::string xdmf_for<3>(const std::vector<SnapshotInfo>&);
 
 std::string json_number(double v) {
   if (!std::isfinite(v)) return "null";

@@ -18,11 +18,14 @@ struct SnapshotInfo {
   int particles;
 };
 
-// One HDF5 snapshot of every particle field (2-D), written atomically.
-void write_snapshot(const std::string& path, const Particles<Kokkos::HostSpace, 2>& p,
+// One HDF5 snapshot of every particle field the registry lists for snapshots, written
+// atomically (Dim = 2 or 3).
+template <int Dim>
+void write_snapshot(const std::string& path, const Particles<Kokkos::HostSpace, Dim>& p,
                     const MaterialModel& model, double time_s, long step);
 
 // XDMF time series over the complete snapshots, for ParaView.
+template <int Dim>
 std::string xdmf_for(const std::vector<SnapshotInfo>& snapshots);
 
 // Minimal JSON building: values are already-formatted JSON text.

@@ -3,17 +3,20 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "core/backends.hpp"
 #include "checkpoint.hpp"
 #include "experiments/experiment.hpp"
+#include "hdf5_io.hpp"
 #include "model_setup.hpp"
 #include "outputs.hpp"
 #include "run_summary.hpp"
@@ -69,15 +72,15 @@ class ProgressLine {
   double last_report_s_ = 0.0;
 };
 
-template <class ExecSpace>
-int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specimen, const Experiment& experiment,
-           const std::string& backend, const Checkpoint* restart) {
+template <class ExecSpace, int Dim>
+int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& specimen, const Experiment& experiment,
+           const std::string& backend, const Checkpoint<Dim>* restart) {
   // The flaws of a restarted run are in its particle state.
   const long flaws = restart ? restart->flaws : assign_weibull_flaws(config, specimen);
   const SolverConfig solver_config = make_solver_config(config, specimen);
   const auto t_start = std::chrono::steady_clock::now();
-  Solver<ExecSpace, 2> solver = restart ? Solver<ExecSpace, 2>(restart->solver, solver_config)
-                                        : Solver<ExecSpace, 2>(specimen.particles, solver_config);
+  Solver<ExecSpace, Dim> solver = restart ? Solver<ExecSpace, Dim>(restart->solver, solver_config)
+                                          : Solver<ExecSpace, Dim>(specimen.particles, solver_config);
   const long first_step = solver.steps();
   const MaterialModel& model = solver_config.material;
   std::signal(SIGINT, on_interrupt);
@@ -93,20 +96,20 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   auto& snapshots = record.snapshots;
   // Host buffers allocated once: no allocation in the loop.
   auto host = create_host_copy(solver.particles());
-  SolverState<2> checkpoint_state(host.n_owned);
-  Particles<Kokkos::HostSpace, 2> peak_host(host.n_owned);
+  SolverState<Dim> checkpoint_state(host.n_owned);
+  Particles<Kokkos::HostSpace, Dim> peak_host(host.n_owned);
   // The state at peak stress stays on the device until the end (device-to-device copies).
-  Particles<typename ExecSpace::memory_space, 2> peak_state(host.n_owned);
+  Particles<typename ExecSpace::memory_space, Dim> peak_state(host.n_owned);
   if (restart) copy_fields(peak_state, restart->peak_state);
   const std::string& folder = options.output_dir;
-  auto copy_state = [&](Particles<Kokkos::HostSpace, 2>& dst) { copy_fields(dst, solver.particles()); };
+  auto copy_state = [&](Particles<Kokkos::HostSpace, Dim>& dst) { copy_fields(dst, solver.particles()); };
   auto snapshot = [&] {
     if (!snapshots.empty() && snapshots.back().step == solver.steps()) return;  // already written
     const std::string name = snapshot_name(solver.steps());
     copy_state(host);
     write_snapshot(folder + "/" + name, host, model, solver.time(), solver.steps());
     snapshots.push_back({name, solver.time(), solver.steps(), host.n_owned});
-    write_text_atomically(folder + "/particles.xdmf", xdmf_for(snapshots));
+    write_text_atomically(folder + "/particles.xdmf", xdmf_for<Dim>(snapshots));
   };
   long last_checkpoint_step = restart ? first_step : -1;
   auto checkpoint = [&] {
@@ -187,11 +190,33 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen& specim
   return exit_code;
 }
 
-}  // namespace
+// The checkpoint to restart from, read with the dimension its case gives; malformed
+// contents are bad input. Run elsewhere than in the checkpoint's folder, the earlier
+// snapshots are absent and the XDMF lists only the files present.
+template <int Dim>
+std::optional<Checkpoint<Dim>> restart_checkpoint(const RunOptions& options) {
+  if (options.restart_path.empty()) return std::nullopt;
+  std::optional<Checkpoint<Dim>> restart;
+  try {
+    restart = read_checkpoint<Dim>(options.restart_path);
+  } catch (const Hdf5Error& e) {
+    throw CaseError(e.what());
+  }
+  const fs::path checkpoint_folder = fs::path(options.restart_path).parent_path();
+  std::error_code ec;
+  if (!fs::equivalent(options.output_dir, checkpoint_folder.empty() ? "." : checkpoint_folder, ec)) {
+    auto& shots = restart->record.snapshots;
+    shots.erase(std::remove_if(shots.begin(), shots.end(),
+                               [&](const auto& s) { return !fs::exists(fs::path(options.output_dir) / s.file, ec); }),
+                shots.end());
+  }
+  return restart;
+}
 
-int run_case(const CaseConfig& config, const RunOptions& options, const Checkpoint* restart) {
+template <int Dim>
+int run_in_dimension(const CaseConfig& config, const RunOptions& options) {
   const std::string backend = options.backend.empty() ? default_backend() : options.backend;
-  Specimen specimen = build_specimen(config);
+  Specimen<Dim> specimen = build_specimen<Dim>(config);
   for (size_t f = 0; f < specimen.removed_by_flaw.size(); ++f)
     if (specimen.removed_by_flaw[f] == 0 && config.flaws[f].aperture_m > 0.0) {
       std::ostringstream spacing;
@@ -199,6 +224,7 @@ int run_case(const CaseConfig& config, const RunOptions& options, const Checkpoi
       throw CaseError("flaws[" + std::to_string(f) + "] removes no particle at specimen.particle_spacing_m = " +
                       spacing.str() + ": it lies between lattice sites; refine the spacing or widen its aperture_m");
     }
+  const std::optional<Checkpoint<Dim>> restart = restart_checkpoint<Dim>(options);
   if (restart && restart->solver.particles.n_owned != specimen.particles.n_owned)
     throw CaseError("the checkpoint holds " + std::to_string(restart->solver.particles.n_owned) +
                     " particles but its case (specimen.*, flaws) builds " + std::to_string(specimen.particles.n_owned));
@@ -210,9 +236,16 @@ int run_case(const CaseConfig& config, const RunOptions& options, const Checkpoi
   const std::unique_ptr<Experiment> experiment = make_experiment(config, specimen);
   int code = 0;
   with_backend(backend, [&](auto exec) {
-    code = run_on<decltype(exec)>(config, options, specimen, *experiment, backend, restart);
+    code = run_on<decltype(exec), Dim>(config, options, specimen, *experiment, backend, restart ? &*restart : nullptr);
   });
   return code;
+}
+
+}  // namespace
+
+int run_case(const CaseConfig& config, const RunOptions& options) {
+  // One binary runs both: the case's specimen.dimension picks the compiled Dim.
+  return config.specimen.dimension == 3 ? run_in_dimension<3>(config, options) : run_in_dimension<2>(config, options);
 }
 
 }  // namespace sphfrac

@@ -1,6 +1,7 @@
 #include "run_summary.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "atomic_file.hpp"
 #include "crack_analysis.hpp"
@@ -60,12 +61,10 @@ std::vector<std::pair<std::string, std::string>> crack_summary_fields(const Crac
   };
 }
 
-}  // namespace
-
-void write_run_summary(const std::string& folder, const CaseConfig& config, const Specimen& specimen,
-                       const RunTally& tally, const RunRecord& record,
-                       const std::vector<std::pair<std::string, std::string>>& experiment_fields,
-                       const Particles<Kokkos::HostSpace, 2>& final_state) {
+void write_plane_run_summary(const std::string& folder, const CaseConfig& config, const SpecimenLayout& specimen,
+                             const RunTally& tally, const RunRecord& record,
+                             const std::vector<std::pair<std::string, std::string>>& experiment_fields,
+                             const Particles<Kokkos::HostSpace, 2>& final_state) {
   const CrackSet cracks = find_cracks(crack_records(final_state), config.flaws, specimen.spacing_m,
                                       [&](double t) { return stress_at_time(record.history, t); });
   write_text_atomically(folder + "/cracks.json", cracks_json(cracks));
@@ -74,7 +73,7 @@ void write_run_summary(const std::string& folder, const CaseConfig& config, cons
       {"case", json_string(config.name)},
       {"backend", json_string(tally.backend)},
       {"threads", std::to_string(tally.threads)},
-      {"particles", std::to_string(specimen.particles.n_owned)},
+      {"particles", std::to_string(final_state.n_owned)},
       {"solid_particles", std::to_string(specimen.solids)},
       {"flaws", std::to_string(tally.weibull_flaws)},
       {"particle_spacing_m", json_number(specimen.spacing_m)},
@@ -83,7 +82,7 @@ void write_run_summary(const std::string& folder, const CaseConfig& config, cons
       {"wall_s", json_number(tally.wall_s)},
       {"steps_this_run", std::to_string(steps_run)},
       {"restarted_at_step", tally.restarted ? std::to_string(tally.first_step) : "null"},
-      {"particle_steps_per_s", json_number(steps_run * double(specimen.particles.n_owned) / tally.wall_s)},
+      {"particle_steps_per_s", json_number(steps_run * double(final_state.n_owned) / tally.wall_s)},
       {"stop_reason", json_string(tally.stop_reason)},
       {"peak_axial_stress_Pa", json_number(record.peak_stress_Pa)},
       {"strain_at_peak", json_number(record.strain_at_peak)},
@@ -93,5 +92,26 @@ void write_run_summary(const std::string& folder, const CaseConfig& config, cons
   fields.insert(fields.end(), crack_fields.begin(), crack_fields.end());
   write_text_atomically(folder + "/summary.json", json_object(fields) + "\n");
 }
+
+}  // namespace
+
+template <int Dim>
+void write_run_summary(const std::string& folder, const CaseConfig& config, const SpecimenLayout& specimen,
+                       const RunTally& tally, const RunRecord& record,
+                       const std::vector<std::pair<std::string, std::string>>& experiment_fields,
+                       const Particles<Kokkos::HostSpace, Dim>& final_state) {
+  // The crack analysis (crack_analysis.hpp) measures in the x-y plane: no 3-D form yet.
+  if constexpr (Dim == 2)
+    write_plane_run_summary(folder, config, specimen, tally, record, experiment_fields, final_state);
+  else
+    throw std::logic_error("the crack analysis behind cracks.json and summary.json is 2-D; a 3-D run cannot report");
+}
+
+template void write_run_summary<2>(const std::string&, const CaseConfig&, const SpecimenLayout&, const RunTally&,
+                                   const RunRecord&, const std::vector<std::pair<std::string, std::string>>&,
+                                   const Particles<Kokkos::HostSpace, 2>&);
+template void write_run_summary<3>(const std::string&, const CaseConfig&, const SpecimenLayout&, const RunTally&,
+                                   const RunRecord&, const std::vector<std::pair<std::string, std::string>>&,
+                                   const Particles<Kokkos::HostSpace, 3>&);
 
 }  // namespace sphfrac

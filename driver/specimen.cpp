@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <string>
 
 namespace sphfrac {
 namespace {
@@ -82,9 +83,7 @@ struct Lattice {
   double area_per_particle() const { return dp * row_spacing; }
 };
 
-}  // namespace
-
-Specimen build_specimen(const CaseConfig& config) {
+Specimen<2> build_plane_specimen(const CaseConfig& config) {
   const auto& s = config.specimen;
   const double dp = s.particle_spacing_m;
   const bool disc = s.shape == SpecimenConfig::Shape::disc;
@@ -129,14 +128,14 @@ Specimen build_specimen(const CaseConfig& config) {
         platen_speed.push_back(side == 0 ? -config.loading.platen_speed_m_s : config.loading.platen_speed_m_s);
       }
 
-  Specimen out;
+  Specimen<2> out;
   out.solids = static_cast<int>(solid.size());
   // What the platens load: the lattice's own extent (each particle stands for one cell).
   out.loaded_width_m = disc ? s.diameter_m : lattice.nx * dp;
   out.loaded_height_m = (top_index - bottom_index + 1) * lattice.row_spacing;
   out.spacing_m = dp;
   out.removed_by_flaw = removed_by_flaw;
-  out.particle_area_m2 = lattice.area_per_particle();
+  out.particle_measure = lattice.area_per_particle();
   const int n = out.solids + static_cast<int>(platen.size());
   out.particles = Particles<Kokkos::HostSpace, 2>(n);
   auto& p = out.particles;
@@ -149,7 +148,7 @@ Specimen build_specimen(const CaseConfig& config) {
     p.x(k, 0) = p.x_initial(k, 0) = q.x;
     p.x(k, 1) = p.x_initial(k, 1) = q.y;
     p.rho(k) = rho;
-    p.mass(k) = rho * out.particle_area_m2;  // per unit thickness
+    p.mass(k) = rho * out.particle_measure;  // per unit thickness
     p.h(k) = config.sph.h_over_dp * dp;
     if (!is_solid) {
       p.v_prescribed(k) = platen_speed[k - out.solids];
@@ -164,5 +163,20 @@ Specimen build_specimen(const CaseConfig& config) {
   }
   return out;
 }
+
+}  // namespace
+
+template <int Dim>
+Specimen<Dim> build_specimen(const CaseConfig& config) {
+  if constexpr (Dim == 2)
+    return build_plane_specimen(config);
+  else
+    throw CaseError("specimen.dimension = " + std::to_string(config.specimen.dimension) +
+                    ": 3-D specimens (prisms, cylinders, planar flaws) have no builder yet; the allowed "
+                    "value today is 2");
+}
+
+template Specimen<2> build_specimen<2>(const CaseConfig&);
+template Specimen<3> build_specimen<3>(const CaseConfig&);
 
 }  // namespace sphfrac

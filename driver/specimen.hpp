@@ -1,7 +1,7 @@
 #pragma once
 // Builds the particle set of a case: the specimen on a lattice centred on the specimen
 // centre (point-symmetric), open flaws (particles removed, centre line as a cut) and the
-// rigid loading platens.
+// rigid loading platens. 2-D (plane strain); the 3-D builder is not written yet.
 #include <vector>
 
 #include "case_config.hpp"
@@ -10,19 +10,36 @@
 
 namespace sphfrac {
 
-struct Specimen {
-  Particles<Kokkos::HostSpace, 2> particles;  // solids first, then platen particles
-  std::vector<Segment> cuts;                  // one per flaw, tip to tip (none if sph.flaw_cut = none)
+// What experiments, reports and the model set-up need of a specimen, in any dimension.
+struct SpecimenLayout {
+  std::vector<Segment> cuts;       // one per flaw, tip to tip (none if sph.flaw_cut = none)
   int solids = 0;
   double spacing_m = 0.0;          // lattice spacing dp
-  double particle_area_m2 = 0.0;   // area each particle stands for (dp^2, or dp^2 sqrt(3)/2 hexagonal)
+  // What each particle stands for, m^Dim: its area in 2-D (dp^2, or dp^2 sqrt(3)/2
+  // hexagonal; masses are then per unit thickness, as the plane-strain forces are), its
+  // volume in 3-D.
+  double particle_measure = 0.0;
   double loaded_width_m = 0.0;     // lattice width (or disc diameter) under the platens
   double loaded_height_m = 0.0;    // initial platen gap less one row spacing: the lattice height
   std::vector<int> removed_by_flaw;  // lattice sites each flaw removed
 };
 
+template <int Dim>
+struct Specimen : SpecimenLayout {
+  Particles<Kokkos::HostSpace, Dim> particles;  // solids first, then platen particles
+};
+
 // Solids are numbered first, in lattice order; that numbering is the particle identity
-// that keys the random flaws.
-Specimen build_specimen(const CaseConfig& config);
+// that keys the random flaws. Throws CaseError for a dimension without a builder.
+template <int Dim>
+Specimen<Dim> build_specimen(const CaseConfig& config);
+
+// The volume one particle stands for, m^3 (the Weibull flaw volume, physics.md 3.3): in
+// 2-D its area times specimen.thickness_m.
+template <int Dim>
+double particle_volume_m3(const CaseConfig& config, const SpecimenLayout& layout) {
+  static_assert(Dim == 2 || Dim == 3, "specimens are 2-D or 3-D");
+  return Dim == 2 ? layout.particle_measure * config.specimen.thickness_m : layout.particle_measure;
+}
 
 }  // namespace sphfrac

@@ -3,11 +3,9 @@
 // Exit codes: 0 success, 1 I/O error, 2 bad input (nothing written), 3 numerical fault,
 // 4 interrupted (SIGINT/SIGTERM; outputs and a final checkpoint complete).
 #include <CLI/CLI.hpp>
-#include <algorithm>
 #include <Kokkos_Core.hpp>
 #include <filesystem>
 #include <iostream>
-#include <optional>
 
 #include "case_config.hpp"
 #include "core/backends.hpp"
@@ -87,7 +85,6 @@ int main(int argc, char** argv) {
   }
   sphfrac::CaseConfig config;
   sphfrac::RunOptions options;
-  std::optional<sphfrac::Checkpoint> restart;
   try {
     if (case_path.empty() == restart_path.empty())
       throw sphfrac::CaseError("give either a case file or --restart CHECKPOINT");
@@ -97,22 +94,15 @@ int main(int argc, char** argv) {
       options.source = {fs::path(case_path).stem().string(), sphfrac::read_case_text(case_path), overrides};
     } else {
       check_restart_overrides(overrides);
-      restart = sphfrac::read_checkpoint(restart_path);
-      options.source = restart->source;
+      options.source = sphfrac::read_checkpoint_case(restart_path);
       options.source.overrides.insert(options.source.overrides.end(), overrides.begin(), overrides.end());
+      options.restart_path = restart_path;
       config = sphfrac::parse_case(options.source.text, options.source.overrides, options.source.name);
       const std::string checkpoint_folder = fs::path(restart_path).parent_path().string();
       if (output_dir.empty()) output_dir = checkpoint_folder.empty() ? "." : checkpoint_folder;
       std::error_code ec;
-      if (fs::equivalent(output_dir, checkpoint_folder.empty() ? "." : checkpoint_folder, ec)) {
-        force = true;  // continuing in the checkpoint's own folder is what a restart is for
-      } else {
-        // Elsewhere the earlier snapshots are absent, and the XDMF lists only files present.
-        auto& shots = restart->record.snapshots;
-        shots.erase(std::remove_if(shots.begin(), shots.end(),
-                                   [&](const auto& s) { return !fs::exists(fs::path(output_dir) / s.file, ec); }),
-                    shots.end());
-      }
+      // Continuing in the checkpoint's own folder is what a restart is for.
+      if (fs::equivalent(output_dir, checkpoint_folder.empty() ? "." : checkpoint_folder, ec)) force = true;
     }
     if (!backend.empty()) sphfrac::with_backend(backend, [](auto) {});
   } catch (const std::exception& e) {
@@ -128,7 +118,7 @@ int main(int argc, char** argv) {
   options.backend = backend;
   if (!no_plots && config.output.write_png) options.plot_script = SPHFRAC_PLOT_SCRIPT;
   try {
-    return sphfrac::run_case(config, options, restart ? &*restart : nullptr);
+    return sphfrac::run_case(config, options);
   } catch (const sphfrac::CaseError& e) {  // found only once the specimen is built; nothing written yet
     std::cerr << "sphfrac: " << e.what() << "\n";
     return 2;

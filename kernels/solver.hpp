@@ -164,7 +164,7 @@ class Solver {
   Solver(const Particles<Kokkos::HostSpace, Dim>& particles, SolverConfig config, Unstarted)
       : config_(std::move(config)),
         particles_(create_device_copy<memory_space>(particles)),
-        builder_(particles.n_total, support_radius_factor<Dim>(config_.numerics.kernel), config_.skin_m,
+        builder_(particles.n_total, kernel_support_over_h(config_.numerics.kernel), config_.skin_m,
                  segments_to_device<memory_space>(config_.cuts),
                  config_.cut_frame) {
     p_wave_modulus_ = config_.material.elastic.p_wave_modulus();

@@ -125,7 +125,7 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
   out.push_back(context.record("gather_only", gather_s, gather_only_bytes, true));
   const double gather_pairs_per_s = *out.back().pair_interactions_per_s;
 
-  NeighborBuilder<ExecSpace, 2> builder(p.n_owned, support_radius_factor<2>(numerics.kernel), setup.config.skin_m,
+  NeighborBuilder<ExecSpace, 2> builder(p.n_owned, kernel_support_over_h(numerics.kernel), setup.config.skin_m,
                                         Kokkos::View<Segment*, memory_space>("bench::no_cuts", 0));
   const double build_s = median_seconds(plan, nothing_to_prepare, [&] { builder.build(p); });
   out.push_back(context.record("neighbor_build", build_s, neighbor_build_bytes, false));

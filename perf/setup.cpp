@@ -26,11 +26,11 @@ BlockSetup make_loaded_block(const std::string& case_path, long target_particles
   const double centre = 0.5 * (side - 1) * dp;
 
   BlockSetup setup;
-  Specimen& block = setup.block;
+  Specimen<2>& block = setup.block;
   block.solids = n;
   block.loaded_width_m = block.loaded_height_m = side * dp;
   block.spacing_m = dp;
-  block.particle_area_m2 = dp * dp;
+  block.particle_measure = dp * dp;
   block.particles = Particles<Kokkos::HostSpace, 2>(n);
   auto& p = block.particles;
   for (int j = 0; j < side; ++j)
@@ -77,7 +77,7 @@ SpecimenSetup make_flawed_specimen(const std::string& case_path, long target_par
                 std::sqrt(area / static_cast<double>(target_particles)));
   const CaseConfig config = load_case(case_path, {spacing});
   SpecimenSetup setup;
-  setup.specimen = build_specimen(config);
+  setup.specimen = build_specimen<2>(config);
   assign_weibull_flaws(config, setup.specimen);
   setup.config = make_solver_config(config, setup.specimen);
   setup.platen_speed_m_s = config.loading.platen_speed_m_s;

@@ -10,13 +10,13 @@
 namespace sphfrac::bench {
 
 struct BlockSetup {
-  Specimen block;  // square lattice, no platens, no cuts
+  Specimen<2> block;  // square lattice, no platens, no cuts
   SolverConfig config;
   double yield_strength_Pa = 0.0;  // k_c of the case's Drucker-Prager cone
 };
 
 struct SpecimenSetup {
-  Specimen specimen;
+  Specimen<2> specimen;
   SolverConfig config;
   double platen_speed_m_s = 0.0;
 };

@@ -5,7 +5,7 @@
 
 namespace sphfrac {
 
-std::unique_ptr<Experiment> make_experiment(const CaseConfig& config, const Specimen& specimen) {
+std::unique_ptr<Experiment> make_experiment(const CaseConfig& config, const SpecimenLayout& specimen) {
   if (config.specimen.shape == SpecimenConfig::Shape::disc) return std::make_unique<BrazilianDisc>(config, specimen);
   return std::make_unique<UniaxialCompression>(config, specimen);
 }

@@ -45,7 +45,7 @@ class Experiment {
 };
 
 // A disc gets the Brazilian test, a rectangle the uniaxial compression test.
-std::unique_ptr<Experiment> make_experiment(const CaseConfig& config, const Specimen& specimen);
+std::unique_ptr<Experiment> make_experiment(const CaseConfig& config, const SpecimenLayout& specimen);
 
 // The whole history.csv.
 std::string history_csv(const Experiment& experiment, const std::vector<HistoryRow>& history);

@@ -28,7 +28,7 @@ double apparent_modulus(const RunRecord& record, double HistoryRow::*strain) {
 
 }  // namespace
 
-UniaxialCompression::UniaxialCompression(const CaseConfig& config, const Specimen& specimen)
+UniaxialCompression::UniaxialCompression(const CaseConfig& config, const SpecimenLayout& specimen)
     : loaded_width_m_(specimen.loaded_width_m),
       loaded_height_m_(specimen.loaded_height_m),
       thickness_m_(config.specimen.thickness_m),

@@ -10,7 +10,7 @@ namespace sphfrac {
 
 class UniaxialCompression : public Experiment {
  public:
-  UniaxialCompression(const CaseConfig& config, const Specimen& specimen);
+  UniaxialCompression(const CaseConfig& config, const SpecimenLayout& specimen);
 
   double gauge_half_length_m() const override;
   HistoryRow observe(const Diagnostics& d, const SolverClock& clock) const override;

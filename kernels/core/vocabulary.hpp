@@ -10,4 +10,14 @@ enum class Coupling { spectral_split, benz_asphaug };        // how damage degra
 enum class KernelKind { cubic_spline, wendland_c2 };
 enum class Contact { frictionless, bonded };                // platen contact
 
+// kappa: the support radius in units of h (physics.md 2.1); both kernels reach 2h. The
+// kernels' `support` constants and the reader's platen-depth check take it from here.
+constexpr double kernel_support_over_h(KernelKind kind) {
+  switch (kind) {
+    case KernelKind::cubic_spline: return 2.0;
+    case KernelKind::wendland_c2: return 2.0;
+  }
+  return 0.0;
+}
+
 }  // namespace sphfrac

@@ -15,7 +15,7 @@ struct KernelPair {
 // (R16) Cubic B-spline (Monaghan & Lattanzio 1985), support q < 2.
 template <int Dim>
 struct CubicSpline {
-  static constexpr double support = 2.0;
+  static constexpr double support = kernel_support_over_h(KernelKind::cubic_spline);
   KOKKOS_INLINE_FUNCTION static double norm(double h) { return norm_of_inverse(1.0 / h); }
   KOKKOS_INLINE_FUNCTION static double value(double r, double h) {
     const double q = r / h;
@@ -59,7 +59,7 @@ struct CubicSpline {
 // 2-D/3-D: W = a (1 - q/2)^4 (1 + 2q); 1-D (C2 in 1-D): W = a (1 - q/2)^3 (1 + 3q/2).
 template <int Dim>
 struct WendlandC2 {
-  static constexpr double support = 2.0;
+  static constexpr double support = kernel_support_over_h(KernelKind::wendland_c2);
   KOKKOS_INLINE_FUNCTION static double norm(double h) { return norm_of_inverse(1.0 / h); }
   KOKKOS_INLINE_FUNCTION static double value(double r, double h) {
     const double q = r / h;
@@ -98,14 +98,6 @@ template <int Dim, class F>
 void with_kernel(KernelKind kind, F&& f) {
   if (kind == KernelKind::wendland_c2) f(WendlandC2<Dim>{});
   else f(CubicSpline<Dim>{});
-}
-
-// kappa: the support radius in units of h of the kernel chosen at run time.
-template <int Dim>
-double support_radius_factor(KernelKind kind) {
-  double kappa = 0.0;
-  with_kernel<Dim>(kind, [&](auto kernel) { kappa = decltype(kernel)::support; });
-  return kappa;
 }
 
 }  // namespace sphfrac

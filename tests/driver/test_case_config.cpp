@@ -161,6 +161,7 @@ TEST(Defaults, MinimalCaseFillsTheDocumentedDefaults) {
   const CaseConfig config = parse_case(minimal_case_with(), {}, "minimal");
   EXPECT_EQ(config.name, "minimal");
   EXPECT_DOUBLE_EQ(config.specimen.thickness_m, 0.0254);
+  EXPECT_EQ(config.specimen.dimension, 2);
   EXPECT_TRUE(config.flaws.empty());
 
   const MaterialConfig& m = config.material;
@@ -339,6 +340,14 @@ TEST(CaseErrors, FractionalArtificialStressExponent) {
   expect_case_error(minimal_case_with("sph.artificial_stress_exponent = 2.5\n"),
                     "sph.artificial_stress_exponent must be an integer");
   expect_case_error(minimal_case_with("sph.artificial_stress_exponent = 9\n"), "sph.artificial_stress_exponent");
+}
+
+TEST(CaseErrors, DimensionIsTwoOrThree) {
+  EXPECT_EQ(parse_case(minimal_case_with(), {"specimen.dimension=3"}, "c").specimen.dimension, 3);
+  for (const char* bad : {"specimen.dimension=1", "specimen.dimension=4"})
+    expect_case_error(minimal_case_with(), {bad}, "specimen.dimension = " + std::string(bad).substr(19) +
+                                                      " is outside the allowed range [2, 3]");
+  expect_case_error(minimal_case_with(), {"specimen.dimension=2.5"}, "specimen.dimension must be an integer");
 }
 
 TEST(CaseErrors, FractionalMaxSteps) {

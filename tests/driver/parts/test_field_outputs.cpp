@@ -1,13 +1,15 @@
 // The files that iterate the particle field registry: a checkpoint restores every field
 // flagged checkpointed (and only those), a snapshot holds every field with a snapshot
 // form under its snapshot name, and the XDMF lists every dataset a snapshot holds. A
-// field added to the registry is covered here without touching this file.
+// field added to the registry is covered here without touching this file. Each test runs in
+// 2-D and 3-D: the writers are the same code for both.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
 #include <filesystem>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "checkpoint.hpp"
@@ -21,23 +23,46 @@ namespace {
 using testing::fill_every_field;
 using testing::flattened;
 
-using HostParticles = Particles<Kokkos::HostSpace, 2>;
 constexpr int n = 6;
+
+template <class DimConstant>
+class FieldOutputs : public ::testing::Test {
+ public:
+  static constexpr int dimension = DimConstant::value;
+};
+using Dimensions = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
+TYPED_TEST_SUITE(FieldOutputs, Dimensions);
 
 std::string scratch_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("sphfrac_" + std::to_string(getpid()) + "_" + name)).string();
 }
 
-TEST(FieldOutputs, CheckpointRestoresExactlyTheCheckpointedFields) {
-  SolverState<2> state(n);
+TYPED_TEST(FieldOutputs, CheckpointRestoresExactlyTheCheckpointedFields) {
+  constexpr int Dim = TestFixture::dimension;
+  using HostParticles = Particles<Kokkos::HostSpace, Dim>;
+  SolverState<Dim> state(n);
   fill_every_field(state.particles);
-  for (int i = 0; i < n; ++i) state.positions_at_build(i, 0) = state.positions_at_build(i, 1) = 0.5 * i;
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < Dim; ++d) state.positions_at_build(i, d) = 0.5 * i + 0.125 * d;
+  for (int d = 0; d < Dim; ++d) {
+    state.bounds.lo[d] = -1.0 - d;
+    state.bounds.hi[d] = 2.0 + d;
+  }
   HostParticles peak(n);
   fill_every_field(peak);
   const std::string path = scratch_path("checkpoint.h5");
   write_checkpoint(path, CaseSource{"registry", "text", {}}, state, peak, RunRecord{}, 0);
-  const Checkpoint back = read_checkpoint(path);
+  const Checkpoint<Dim> back = read_checkpoint<Dim>(path);
+  // The other dimension's reader refuses it, naming the file.
+  EXPECT_THROW(read_checkpoint<5 - Dim>(path), Hdf5Error);
+  EXPECT_EQ(read_checkpoint_case(path).name, "registry");
   std::filesystem::remove(path);
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < Dim; ++d) EXPECT_EQ(back.solver.positions_at_build(i, d), 0.5 * i + 0.125 * d);
+  for (int d = 0; d < Dim; ++d) {
+    EXPECT_EQ(back.solver.bounds.lo[d], -1.0 - d);
+    EXPECT_EQ(back.solver.bounds.hi[d], 2.0 + d);
+  }
   const auto written = flattened(state.particles), fresh = flattened(HostParticles(n));
   const auto read = flattened(back.solver.particles), read_peak = flattened(back.peak_state);
   for (int k = 0; k < HostParticles::field_count; ++k) {
@@ -47,13 +72,15 @@ TEST(FieldOutputs, CheckpointRestoresExactlyTheCheckpointedFields) {
   }
 }
 
-TEST(FieldOutputs, SnapshotHoldsEverySnapshotFieldAndTheXdmfListsEachDataset) {
+TYPED_TEST(FieldOutputs, SnapshotHoldsEverySnapshotFieldAndTheXdmfListsEachDataset) {
+  constexpr int Dim = TestFixture::dimension;
+  using HostParticles = Particles<Kokkos::HostSpace, Dim>;
   const HostParticles p(n);
   fill_every_field(p);
   const std::string path = scratch_path("snapshot.h5");
   write_snapshot(path, p, MaterialModel{}, 1.5e-4, 42);
   const Hdf5Reader in(path);
-  const std::string xdmf = xdmf_for({{"snapshot.h5", 1.5e-4, 42, n}});
+  const std::string xdmf = xdmf_for<Dim>({{"snapshot.h5", 1.5e-4, 42, n}});
   int written = 0;
   p.for_each_field([&](const FieldInfo& info, auto& v) {
     if (info.snapshot == SnapshotForm::none) {
@@ -66,7 +93,7 @@ TEST(FieldOutputs, SnapshotHoldsEverySnapshotFieldAndTheXdmfListsEachDataset) {
         << "the XDMF does not list " << info.snapshot_name;
     const auto dims = dataset_dims(in, info.snapshot_name);
     const size_t row = v.span() / n, columns = dims.size() > 1 ? dims[1] : 1;
-    if (info.snapshot == SnapshotForm::spatial_vector) EXPECT_EQ(columns, 3u) << info.name << ": padded to 3";
+    if (info.snapshot == SnapshotForm::spatial_vector) EXPECT_EQ(columns, 3u) << info.name << ": 3 columns";
     else EXPECT_EQ(columns, row) << info.name;
     std::vector<double> values(n * columns);
     read_array(in, info.snapshot_name, values.data(), dims);

@@ -22,7 +22,7 @@ CaseConfig shipped_case(const std::string& name, std::vector<std::string> overri
 
 // Largest distance from any particle's point image (-x, -y) to the nearest particle of
 // the same kind; the search is over a hash of rounded coordinates.
-double point_symmetry_error(const Specimen& s) {
+double point_symmetry_error(const Specimen<2>& s) {
   const auto& p = s.particles;
   const double cell = 0.25 * s.spacing_m;
   std::multimap<std::pair<long, long>, int> grid;
@@ -50,7 +50,7 @@ TEST(Specimen, PointSymmetricOnEveryLatticeWithAndWithoutAFlaw) {
   for (const char* lattice : {"square", "hexagonal", "jittered"})
     for (const char* name : {"gypsum_intact", "wong_flaw_30", "wong_flaw_45", "wong_flaw_60", "wong_flaw_90"})
       for (const char* spacing : {"2e-3", "1e-3", "0.7e-3"}) {
-        const Specimen s = build_specimen(shipped_case(
+        const Specimen<2> s = build_specimen<2>(shipped_case(
             name, {std::string("specimen.particle_spacing_m=") + spacing,
                    std::string("specimen.lattice=\"") + lattice + "\""}));
         EXPECT_LT(point_symmetry_error(s), 1e-12) << name << " " << lattice << " " << spacing;
@@ -59,7 +59,7 @@ TEST(Specimen, PointSymmetricOnEveryLatticeWithAndWithoutAFlaw) {
 }
 
 TEST(Specimen, LatticeFillsTheSpecimenWithEqualMarginsAndPlatensAtTheSameGap) {
-  const Specimen s = build_specimen(shipped_case("gypsum_intact", {"specimen.particle_spacing_m=1e-3"}));
+  const Specimen<2> s = build_specimen<2>(shipped_case("gypsum_intact", {"specimen.particle_spacing_m=1e-3"}));
   const auto& p = s.particles;
   double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
   double top_platen = INFINITY, bottom_platen = -INFINITY;
@@ -91,7 +91,7 @@ TEST(Specimen, LatticeFillsTheSpecimenWithEqualMarginsAndPlatensAtTheSameGap) {
 TEST(Specimen, FlawFacesSitAtTheSameMeanDistanceFromTheFlawLine) {
   for (const char* name : {"wong_flaw_30", "wong_flaw_45", "wong_flaw_60"}) {
     const CaseConfig config = shipped_case(name, {"specimen.particle_spacing_m=0.5e-3"});
-    const Specimen s = build_specimen(config);
+    const Specimen<2> s = build_specimen<2>(config);
     const FlawConfig& f = config.flaws.at(0);
     const double c = std::cos(f.angle_deg * M_PI / 180), sn = std::sin(f.angle_deg * M_PI / 180);
     std::map<long, double> nearest[2];  // per lattice-sized bin along the flaw
@@ -122,8 +122,8 @@ TEST(Specimen, RoundedTipsAndEllipsesRemoveWhatTheirShapeCovers) {
     std::vector<std::string> o = {"specimen.particle_spacing_m=0.25e-3", "flaws[0].angle_deg=30",
                                   "flaws[0].length_m=0.04", "flaws[0].aperture_m=0.02"};
     o.insert(o.end(), extra.begin(), extra.end());
-    const int intact = build_specimen(shipped_case("gypsum_intact", {o[0]})).solids;
-    return (intact - build_specimen(shipped_case("wong_flaw_45", o)).solids) * dp * dp;
+    const int intact = build_specimen<2>(shipped_case("gypsum_intact", {o[0]})).solids;
+    return (intact - build_specimen<2>(shipped_case("wong_flaw_45", o)).solids) * dp * dp;
   };
   EXPECT_NEAR(removed_area({}), a * w, 0.01 * a * w);
   EXPECT_NEAR(removed_area({"flaws[0].tip=\"rounded\""}), a * w - (1 - M_PI / 4) * w * w, 0.01 * a * w);
@@ -134,7 +134,7 @@ TEST(Specimen, RoundedTipsAndEllipsesRemoveWhatTheirShapeCovers) {
 // the same strips at top and bottom, on a disc as on a prism.
 TEST(Specimen, LoadingStripsKeepThePlatensWithinTheirWidth) {
   const CaseConfig config = shipped_case("brazilian_disc_40", {"loading.platen_width_m=0.004"});
-  const Specimen specimen = build_specimen(config);
+  const Specimen<2> specimen = build_specimen<2>(config);
   const auto& p = specimen.particles;
   int top = 0, bottom = 0;
   for (int i = specimen.solids; i < p.n_owned; ++i) {
