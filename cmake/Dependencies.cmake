@@ -16,6 +16,14 @@ else()
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Eigen serves host code only (the crack analysis and test references, never a kernel):
+# its headers as system headers (they trip -Wshadow/-Wextra under some compilers), in
+# plain host mode under nvcc, without its __host__ __device__ annotations.
+add_library(sphfrac_eigen INTERFACE)
+target_link_libraries(sphfrac_eigen INTERFACE Eigen3::Eigen)
+get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(sphfrac_eigen SYSTEM INTERFACE ${_eigen_inc})
+target_compile_definitions(sphfrac_eigen INTERFACE EIGEN_NO_CUDA)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -18,7 +18,7 @@ add_library(sphfrac_driver_parts STATIC specimen.cpp model_setup.cpp outputs.cpp
             experiments/experiment.cpp experiments/uniaxial_compression.cpp experiments/brazilian_disc.cpp)
 target_include_directories(sphfrac_driver_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sphfrac_driver_parts PUBLIC sphfrac_case sphfrac_kernels_headers HDF5::HDF5
-                      PRIVATE sphfrac_warnings)
+                      PRIVATE sphfrac_eigen sphfrac_warnings)
 
 add_executable(sphfrac sphfrac.cpp run_case.cpp)
 target_link_libraries(sphfrac PRIVATE sphfrac_driver_parts CLI11::CLI11 sphfrac_warnings)

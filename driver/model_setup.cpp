@@ -18,11 +18,11 @@ MaterialModel make_material(const CaseConfig& config) {
   if (m.plasticity == Plasticity::drucker_prager) {
     const double phi = m.friction_angle_deg * degree;
     const double cohesion = m.cohesion_Pa ? *m.cohesion_Pa : cohesion_from_ucs(*m.ucs_Pa, phi);
-    model.dp = DruckerPragerParams::plane_strain(phi, cohesion, m.dilatancy_angle_deg * degree);
-    model.dp.softening_Pa = m.softening_modulus_Pa;
-    model.dp.softening_onset = m.softening_onset_plastic_multiplier;
-    model.dp.residual_cohesion_Pa = m.residual_cohesion_Pa;
-    model.dp.integration = m.dp_integration;
+    model.drucker_prager = DruckerPragerParams::plane_strain(phi, cohesion, m.dilatancy_angle_deg * degree);
+    model.drucker_prager.softening_Pa = m.softening_modulus_Pa;
+    model.drucker_prager.softening_onset = m.softening_onset_plastic_multiplier;
+    model.drucker_prager.residual_cohesion_Pa = m.residual_cohesion_Pa;
+    model.drucker_prager.integration = m.dp_integration;
   }
   model.damage = m.damage;
   if (m.damage == Damage::grady_kipp) {
@@ -42,9 +42,9 @@ MaterialModel make_material(const CaseConfig& config) {
 SolverConfig make_solver_config(const CaseConfig& config, const SpecimenLayout& specimen) {
   SolverConfig c;
   const auto& s = config.sph;
-  const double dp = config.specimen.particle_spacing_m;
+  const double spacing_m = config.specimen.particle_spacing_m;
   c.numerics.kernel = s.kernel;
-  c.numerics.reference_spacing_m = dp;
+  c.numerics.reference_spacing_m = spacing_m;
   c.numerics.viscosity_alpha = s.viscosity_alpha;
   c.numerics.viscosity_beta = s.viscosity_beta;
   c.numerics.viscosity_eta2_factor = s.viscosity_eta2_factor;
@@ -53,7 +53,7 @@ SolverConfig make_solver_config(const CaseConfig& config, const SpecimenLayout& 
   c.numerics.cfl = s.cfl;
   c.numerics.gradient_correction = s.gradient_correction;
   c.material = make_material(config);
-  c.skin_m = s.skin_over_h * s.h_over_dp * dp;
+  c.skin_m = s.skin_over_h * s.h_over_dp * spacing_m;
   c.contact = config.loading.contact;
   c.cuts = specimen.cuts;
   c.cut_frame = s.flaw_cut == SphConfig::FlawCut::current ? CutFrame::current : CutFrame::reference;

@@ -47,7 +47,7 @@ BlockSetup make_loaded_block(const std::string& case_path, long target_particles
       p.h(k) = config.sph.h_over_dp * dp;
     }
 
-  const DruckerPragerParams dp_params = make_solver_config(config, block).material.dp;
+  const DruckerPragerParams dp_params = make_solver_config(config, block).material.drucker_prager;
   setup.yield_strength_Pa = dp_params.kc_per_cohesion * dp_params.cohesion_Pa;
   // After the return, pure shear keeps sigma_1 = k_c. The last particle to receive a flaw
   // gets it near flaw number N ln N, at strain (sigma_t / E) (N ln N)^(1/m) (R32).

@@ -17,6 +17,7 @@ endfunction()
 file(GLOB _material_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/material/*.cpp)
 if(_material_tests)
   sphfrac_add_gtest(test_material ${_material_tests})
+  target_link_libraries(test_material PRIVATE sphfrac_eigen)  # the reference eigen-solvers
 endif()
 file(GLOB _sph_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sph/*.cpp)
 if(_sph_tests)

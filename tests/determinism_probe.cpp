@@ -34,7 +34,7 @@ std::vector<double> run_case(const std::string& backend) {
   m.elastic = ElasticModuli::from_young_poisson(5.96e9, 0.2);
   m.density0_kg_m3 = 1600.0;
   m.plasticity = Plasticity::drucker_prager;
-  m.dp = DruckerPragerParams::plane_strain(0.5236, 10.77e6, 0.0);
+  m.drucker_prager = DruckerPragerParams::plane_strain(0.5236, 10.77e6, 0.0);
   m.damage = Damage::grady_kipp;
   const std::vector<double> volumes(host.n_owned, dp * dp * 0.0254);
   const auto flaws = assign_flaws(volumes, 9.0, weibull_k_from_strength(3.2e6, 5.96e9, 9.0, host.n_owned * volumes[0]), 7);

@@ -13,7 +13,7 @@ struct MaterialModel {
   ElasticModuli elastic;
   double density0_kg_m3 = 0.0;  // reference density (set-up); the update takes the current one
   Plasticity plasticity = Plasticity::none;
-  DruckerPragerParams dp;
+  DruckerPragerParams drucker_prager;
   Damage damage = Damage::none;
   GradyKippParams gk;
   Coupling coupling = Coupling::spectral_split;
@@ -43,7 +43,7 @@ KOKKOS_INLINE_FUNCTION void update_material(const MaterialModel& model, Material
   if (model.plasticity == Plasticity::drucker_prager) {
     const double cohesion_scale =
         model.degrade_cohesion ? degraded_cohesion_scale(damage_of(model, state)) : 1.0;
-    const PlasticStep step = dp_step(model.dp, model.elastic, state.stress, strain_rate, spin, dt,
+    const PlasticStep step = dp_step(model.drucker_prager, model.elastic, state.stress, strain_rate, spin, dt,
                                      state.plastic_multiplier, cohesion_scale);
     state.stress = step.stress;
     state.plastic_multiplier += step.plastic_increment;

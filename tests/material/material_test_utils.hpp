@@ -69,8 +69,8 @@ inline MaterialModel gypsum_model(Plasticity plasticity, DpIntegration integrati
   model.elastic = ElasticModuli::from_young_poisson(kYoung, kPoisson);
   model.density0_kg_m3 = kDensity;
   model.plasticity = plasticity;
-  model.dp = DruckerPragerParams::plane_strain(30.0 * kPi / 180.0, kCohesion, 0.0);
-  model.dp.integration = integration;
+  model.drucker_prager = DruckerPragerParams::plane_strain(30.0 * kPi / 180.0, kCohesion, 0.0);
+  model.drucker_prager.integration = integration;
   return model;
 }
 

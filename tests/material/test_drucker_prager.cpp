@@ -140,14 +140,14 @@ TYPED_TEST(DruckerPrager, HydrostaticTensionEndsExactlyAtApex) {
       gypsum_model(Plasticity::drucker_prager, DpIntegration::bui_explicit)};
   const auto stresses = run_hydrostatic_extension<TypeParam>(models);
   for (std::size_t i = 0; i < models.size(); ++i) {
-    const double k_c = models[i].dp.kc_per_cohesion * models[i].dp.cohesion_Pa;
+    const double k_c = models[i].drucker_prager.kc_per_cohesion * models[i].drucker_prager.cohesion_Pa;
     const Sym3& s = stresses[i];
     EXPECT_EQ(s.xx, s.yy);
     EXPECT_EQ(s.yy, s.zz);
     EXPECT_EQ(s.xy, 0.0);
     EXPECT_EQ(s.xz, 0.0);
     EXPECT_EQ(s.yz, 0.0);
-    EXPECT_NEAR(s.trace(), k_c / models[i].dp.alpha_phi, 1e-14 * k_c / models[i].dp.alpha_phi);
+    EXPECT_NEAR(s.trace(), k_c / models[i].drucker_prager.alpha_phi, 1e-14 * k_c / models[i].drucker_prager.alpha_phi);
   }
 }
 
@@ -176,8 +176,8 @@ TYPED_TEST(DruckerPrager, PlaneStrainUniaxialCompressionOnsetAndLimit) {
       gypsum_model(Plasticity::drucker_prager, DpIntegration::implicit_return),
       gypsum_model(Plasticity::drucker_prager, DpIntegration::bui_explicit)};
   const auto history = run_uniaxial_compression<TypeParam>(models);
-  const double alpha = models[0].dp.alpha_phi;
-  const double k_c = models[0].dp.kc_per_cohesion * models[0].dp.cohesion_Pa;
+  const double alpha = models[0].drucker_prager.alpha_phi;
+  const double k_c = models[0].drucker_prager.kc_per_cohesion * models[0].drucker_prager.cohesion_Pa;
   const double nu = kPoisson;
   const double onset = k_c / (std::sqrt((1.0 - nu + nu * nu) / 3.0) - alpha * (1.0 + nu));
   const double limit = k_c / (0.5 - 1.5 * alpha);

@@ -109,7 +109,7 @@ TYPED_TEST(MaterialUpdate, OptionsDispatch) {
   MaterialModel model = gypsum_model(Plasticity::drucker_prager, DpIntegration::implicit_return);
   model.damage = Damage::grady_kipp;
   model.degrade_cohesion = true;
-  const double k_c = model.dp.kc_per_cohesion * model.dp.cohesion_Pa;
+  const double k_c = model.drucker_prager.kc_per_cohesion * model.drucker_prager.cohesion_Pa;
   // Half damaged (one of two flaws active, root at its cap), stress just inside the intact
   // surface under mild compression.
   MaterialState state;
@@ -120,7 +120,7 @@ TYPED_TEST(MaterialUpdate, OptionsDispatch) {
   state.damage_root = damage_root_cap(1, 2, model.gk.root_exponent);
   Xoshiro256 rng(17);
   const double mean = -5e6;
-  state.stress = (1.0 - 1e-6) * (k_c - 3.0 * model.dp.alpha_phi * mean) *
+  state.stress = (1.0 - 1e-6) * (k_c - 3.0 * model.drucker_prager.alpha_phi * mean) *
                      random_unit_deviator(rng, true) +
                  mean * Sym3::identity();
   const auto r = run_dispatch<TypeParam>(model, state);
@@ -132,7 +132,7 @@ TYPED_TEST(MaterialUpdate, OptionsDispatch) {
   EXPECT_TRUE(bitwise_equal(r.damaged_benz_asphaug, r.benz_asphaug_direct));
   EXPECT_FALSE(bitwise_equal(r.damaged_spectral, r.damaged_benz_asphaug));
   // With c <- (1 - D) c_0 the state is returned onto the halved surface; without, it stays.
-  EXPECT_NEAR(reference_yield(model.dp.alpha_phi, 0.5 * k_c, r.degraded.stress), 0.0, 1e-8 * k_c);
+  EXPECT_NEAR(reference_yield(model.drucker_prager.alpha_phi, 0.5 * k_c, r.degraded.stress), 0.0, 1e-8 * k_c);
   EXPECT_GT(r.degraded.plastic_multiplier, 0.0);
   EXPECT_EQ(r.intact.plastic_multiplier, 0.0);
   EXPECT_EQ(r.degraded.damage_root, state.damage_root);  // at the cap: no further growth
