@@ -104,6 +104,9 @@ constexpr Choice<Plasticity> kPlasticities[] = {{"none", Plasticity::none},
                                                 {"drucker_prager", Plasticity::drucker_prager}};
 constexpr Choice<DpIntegration> kDpIntegrations[] = {{"implicit", DpIntegration::implicit_return},
                                                      {"bui_explicit", DpIntegration::bui_explicit}};
+constexpr Choice<DruckerPragerCone> kDruckerPragerCones[] = {{"plane_strain", DruckerPragerCone::plane_strain},
+                                                             {"outer", DruckerPragerCone::outer},
+                                                             {"inner", DruckerPragerCone::inner}};
 constexpr Choice<Damage> kDamages[] = {{"none", Damage::none}, {"grady_kipp", Damage::grady_kipp}};
 constexpr Choice<DamageExponent> kDamageExponents[] = {
     {"cube_root", DamageExponent::cube_root}, {"dimension_root", DamageExponent::dimension_root}};
@@ -484,7 +487,7 @@ std::vector<FlawConfig> read_flaws(const toml::table& root, const SpecimenConfig
   return flaws;
 }
 
-MaterialConfig read_material(const toml::table& table, const CaseContext& context) {
+MaterialConfig read_material(const toml::table& table, int dimension, const CaseContext& context) {
   TableReader reader(table, "material", context);
   MaterialConfig m;
   m.density_kg_m3 = reader.number("density_kg_m3", m.density_kg_m3, Range::positive());
@@ -499,6 +502,7 @@ MaterialConfig read_material(const toml::table& table, const CaseContext& contex
   m.cohesion_Pa = reader.optional_number("cohesion_Pa", Range::positive());
   m.ucs_Pa = reader.optional_number("ucs_Pa", Range::positive());
   m.dp_integration = reader.choice("dp_integration", m.dp_integration, kDpIntegrations);
+  m.drucker_prager_cone = reader.choice("drucker_prager_cone", m.drucker_prager_cone, kDruckerPragerCones);
   m.softening_modulus_Pa =
       reader.number("softening_modulus_Pa", m.softening_modulus_Pa, Range::non_negative());
   m.softening_onset_plastic_multiplier =
@@ -533,10 +537,17 @@ MaterialConfig read_material(const toml::table& table, const CaseContext& contex
   }
   const bool ucs_given = m.ucs_Pa.has_value();
   if (!m.cohesion_Pa && !m.ucs_Pa) m.ucs_Pa = kDefaultUcs_Pa;
+  const DruckerPragerMatch match = drucker_prager_match(m.drucker_prager_cone, m.friction_angle_deg * kPi / 180.0);
+  if (!m.cohesion_Pa && !(uniaxial_limit_denominator(match, dimension) > 0.0)) {
+    reader.fail("friction_angle_deg",
+                "material.friction_angle_deg = " + format_number(m.friction_angle_deg) + " with drucker_prager_cone = " +
+                    std::string(name_of(m.drucker_prager_cone, kDruckerPragerCones)) + " in " + std::to_string(dimension) +
+                    "-D gives a cone with no uniaxial limit, so no cohesion matches material.ucs_Pa: give "
+                    "material.cohesion_Pa, a smaller angle or another cone");
+  }
   // Softening follows max(c_res, c_0 - H (kappa - kappa_0)): c_res above the cohesion in effect, given or
   // derived from the UCS as the solver derives it, would make the material stronger.
-  const double cohesion_Pa =
-      m.cohesion_Pa ? *m.cohesion_Pa : cohesion_from_ucs(*m.ucs_Pa, m.friction_angle_deg * kPi / 180.0);
+  const double cohesion_Pa = m.cohesion_Pa ? *m.cohesion_Pa : cohesion_from_ucs(*m.ucs_Pa, match, dimension);
   if (m.residual_cohesion_Pa > cohesion_Pa) {
     const std::string range = std::string("[0, ") + (m.cohesion_Pa ? "material.cohesion_Pa" : "c") +
                               " = " + format_number(cohesion_Pa) + "]";
@@ -551,15 +562,14 @@ MaterialConfig read_material(const toml::table& table, const CaseContext& contex
                                             " is outside the allowed range " + range + origin);
   }
   // The softened yield strength k_c(kappa) must fall slower than G, or the plastic
-  // corrector's denominator changes sign: H k_c/c < G with the solver's R24 match of k_c/c.
+  // corrector's denominator changes sign: H k_c/c < G with the solver's k_c/c of the cone.
   const double shear_modulus_Pa = ElasticModuli::from_young_poisson(m.young_modulus_Pa, m.poisson_ratio).shear_Pa;
-  const double softening_limit_Pa =
-      shear_modulus_Pa / plane_strain_match(m.friction_angle_deg * kPi / 180.0).kc_per_cohesion;
+  const double softening_limit_Pa = shear_modulus_Pa / match.kc_per_cohesion;
   if (m.softening_modulus_Pa >= softening_limit_Pa) {
     reader.fail("softening_modulus_Pa",
                 "material.softening_modulus_Pa = " + format_number(m.softening_modulus_Pa) +
                     " is outside the allowed range [0, " + format_number(softening_limit_Pa) +
-                    ") (G c / k_c with the R24 match of k_c / c)");
+                    ") (G c / k_c of material.drucker_prager_cone)");
   }
   if (m.weibull_k_per_m3 && m.tensile_strength_Pa) {
     reader.fail("weibull_k_per_m3",
@@ -750,7 +760,7 @@ CaseConfig read_case(std::string_view toml_text, const std::vector<std::string>&
   CaseConfig config;
   config.specimen = read_specimen(section_table(root, "specimen", context), context);
   config.flaws = read_flaws(root, config.specimen, context);
-  config.material = read_material(section_table(root, "material", context), context);
+  config.material = read_material(section_table(root, "material", context), config.specimen.dimension, context);
   config.sph = read_sph(section_table(root, "sph", context), context);
   config.loading =
       read_loading(section_table(root, "loading", context), config.material, config.sph, context);

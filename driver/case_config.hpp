@@ -53,6 +53,7 @@ struct FlawConfig {
 struct MaterialConfig {
   using Plasticity = sphfrac::Plasticity;  // the kernels' names (core/vocabulary.hpp)
   using DpIntegration = sphfrac::DpIntegration;
+  using DruckerPragerCone = sphfrac::DruckerPragerCone;
   using Damage = sphfrac::Damage;
   using Coupling = sphfrac::Coupling;
   // Choices the set-up turns into numbers (the root exponent r, the growth length factor).
@@ -71,6 +72,7 @@ struct MaterialConfig {
   std::optional<double> cohesion_Pa;  // exactly one of cohesion_Pa and ucs_Pa holds a value
   std::optional<double> ucs_Pa;
   DpIntegration dp_integration = DpIntegration::implicit_return;
+  DruckerPragerCone drucker_prager_cone = DruckerPragerCone::plane_strain;
   double softening_modulus_Pa = 0.0;  // 0 = perfect plasticity
   double softening_onset_plastic_multiplier = 0.0;  // kappa^p where softening starts
   double residual_cohesion_Pa = 0.0;

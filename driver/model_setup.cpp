@@ -17,8 +17,12 @@ MaterialModel make_material(const CaseConfig& config) {
   model.plasticity = m.plasticity;
   if (m.plasticity == Plasticity::drucker_prager) {
     const double phi = m.friction_angle_deg * degree;
-    const double cohesion = m.cohesion_Pa ? *m.cohesion_Pa : cohesion_from_ucs(*m.ucs_Pa, phi);
-    model.drucker_prager = DruckerPragerParams::plane_strain(phi, cohesion, m.dilatancy_angle_deg * degree);
+    const int dimension = config.specimen.dimension;
+    const double cohesion =
+        m.cohesion_Pa ? *m.cohesion_Pa
+                      : cohesion_from_ucs(*m.ucs_Pa, drucker_prager_match(m.drucker_prager_cone, phi), dimension);
+    model.drucker_prager =
+        DruckerPragerParams::matched(m.drucker_prager_cone, phi, cohesion, m.dilatancy_angle_deg * degree);
     model.drucker_prager.softening_Pa = m.softening_modulus_Pa;
     model.drucker_prager.softening_onset = m.softening_onset_plastic_multiplier;
     model.drucker_prager.residual_cohesion_Pa = m.residual_cohesion_Pa;

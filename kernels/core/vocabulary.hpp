@@ -5,6 +5,7 @@ namespace sphfrac {
 
 enum class Plasticity { none, drucker_prager };
 enum class DpIntegration { implicit_return, bui_explicit };  // implicit cone return or Bui's explicit form
+enum class DruckerPragerCone { plane_strain, outer, inner };  // which Mohr-Coulomb match (R24 or a 3-D cone)
 enum class Damage { none, grady_kipp };
 enum class Coupling { spectral_split, benz_asphaug };        // how damage degrades the stress (R37)
 enum class KernelKind { cubic_spline, wendland_c2 };

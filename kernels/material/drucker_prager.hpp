@@ -38,16 +38,21 @@ struct DruckerPragerParams {
                               : kDpNoBreak;
   }
 
-  // (R24) plane-strain Mohr-Coulomb match; angles in radians.
-  static DruckerPragerParams plane_strain(double friction_angle_rad, double cohesion,
-                                          double dilatancy_angle_rad) {
-    const DruckerPragerMatch match = plane_strain_match(friction_angle_rad);
+  // The cone matched to Mohr-Coulomb as `cone` says (drucker_prager_match.hpp); angles in
+  // radians.
+  static DruckerPragerParams matched(DruckerPragerCone cone, double friction_angle_rad, double cohesion,
+                                     double dilatancy_angle_rad) {
+    const DruckerPragerMatch match = drucker_prager_match(cone, friction_angle_rad);
     DruckerPragerParams p;
     p.alpha_phi = match.alpha_phi;
     p.kc_per_cohesion = match.kc_per_cohesion;
     p.cohesion_Pa = cohesion;
     p.sin_psi = std::sin(dilatancy_angle_rad);
     return p;
+  }
+  // (R24) the plane-strain match, the default.
+  static DruckerPragerParams plane_strain(double friction_angle_rad, double cohesion, double dilatancy_angle_rad) {
+    return matched(DruckerPragerCone::plane_strain, friction_angle_rad, cohesion, dilatancy_angle_rad);
   }
 };
 

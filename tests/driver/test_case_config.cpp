@@ -350,6 +350,24 @@ TEST(CaseErrors, DimensionIsTwoOrThree) {
   expect_case_error(minimal_case_with(), {"specimen.dimension=2.5"}, "specimen.dimension must be an integer");
 }
 
+TEST(CaseErrors, DruckerPragerConeNeedsAUniaxialLimitToMatchTheUcs) {
+  const CaseConfig defaults = parse_case(minimal_case_with(), {}, "c");
+  EXPECT_EQ(defaults.material.drucker_prager_cone, DruckerPragerCone::plane_strain);
+  EXPECT_EQ(parse_case(minimal_case_with(), {"material.drucker_prager_cone=\"inner\""}, "c").material.drucker_prager_cone,
+            DruckerPragerCone::inner);
+  expect_case_error(minimal_case_with(), {"material.drucker_prager_cone=\"middle\""}, "material.drucker_prager_cone");
+  // The outer cone has no plane-strain uniaxial limit past phi = 42.2 deg: no cohesion
+  // matches a UCS there, but a given cohesion is fine, and so is 3-D.
+  const std::vector<std::string> wide = {"material.drucker_prager_cone=\"outer\"", "material.friction_angle_deg=45"};
+  expect_case_error(minimal_case_with(), wide, "material.friction_angle_deg = 45 with drucker_prager_cone = outer in 2-D");
+  std::vector<std::string> given = wide;
+  given.push_back("material.cohesion_Pa=5e6");
+  EXPECT_NO_THROW(parse_case(minimal_case_with(), given, "c"));
+  std::vector<std::string> solid = wide;
+  solid.push_back("specimen.dimension=3");
+  EXPECT_NO_THROW(parse_case(minimal_case_with(), solid, "c"));
+}
+
 TEST(CaseErrors, FractionalMaxSteps) {
   expect_case_error(kSpecimen + "[run]\nmax_steps = 10.5\n", "run.max_steps must be an integer");
 }

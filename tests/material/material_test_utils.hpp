@@ -74,37 +74,57 @@ inline MaterialModel gypsum_model(Plasticity plasticity, DpIntegration integrati
   return model;
 }
 
-KOKKOS_INLINE_FUNCTION MaterialState advance_with_lateral_rate(const MaterialModel& model,
-                                                               const MaterialState& before,
-                                                               double lateral_rate,
-                                                               double axial_rate, double dt,
-                                                               double density, double h) {
+// Axes of a stress-free-lateral test: the loaded ones all get the prescribed rate, the free
+// ones share one rate that keeps their stress 0 (isotropy keeps them equal), the rest are
+// held at zero strain rate (plane strain).
+struct LoadedAxes {
+  bool loaded[3];
+  bool free[3];
+};
+inline constexpr LoadedAxes plane_strain_uniaxial{{false, true, false}, {true, false, false}};
+inline constexpr LoadedAxes triaxial_uniaxial{{false, true, false}, {true, false, true}};  // free x, z
+inline constexpr LoadedAxes equal_biaxial{{true, true, false}, {false, false, true}};      // free z
+
+KOKKOS_INLINE_FUNCTION MaterialState advance_with_rates(const MaterialModel& model, const MaterialState& before,
+                                                        const LoadedAxes& axes, double free_rate,
+                                                        double loaded_rate, double dt, double density, double h) {
   MaterialState after = before;
-  Sym3 rate;
-  rate.xx = lateral_rate;
-  rate.yy = axial_rate;
-  update_material(model, after, rate, Spin{}, dt, density, h);
+  double rate[3];
+  for (int d = 0; d < 3; ++d) rate[d] = axes.loaded[d] ? loaded_rate : (axes.free[d] ? free_rate : 0.0);
+  Sym3 strain_rate;
+  strain_rate.xx = rate[0];
+  strain_rate.yy = rate[1];
+  strain_rate.zz = rate[2];
+  update_material(model, after, strain_rate, Spin{}, dt, density, h);
   return after;
 }
 
-// One step of plane-strain uniaxial stress: eps_dot_yy prescribed, eps_dot_zz = 0, and
-// eps_dot_xx found by secant iteration on the update itself so that sigma_xx = 0 after it.
-KOKKOS_INLINE_FUNCTION MaterialState uniaxial_stress_step(const MaterialModel& model,
-                                                          const MaterialState& before,
-                                                          double axial_rate, double dt,
-                                                          double density, double h) {
+KOKKOS_INLINE_FUNCTION double free_axis_stress(const MaterialState& state, const LoadedAxes& axes) {
+  return axes.free[0] ? state.stress.xx : (axes.free[1] ? state.stress.yy : state.stress.zz);
+}
+
+// One step: the loaded axes' rate prescribed, the free axes' rate found by secant iteration
+// on the update itself so that their stress is 0 after it.
+KOKKOS_INLINE_FUNCTION MaterialState stress_free_step(const MaterialModel& model, const MaterialState& before,
+                                                      const LoadedAxes& axes, double loaded_rate, double dt,
+                                                      double density, double h) {
   constexpr double tolerance_Pa = 1e-4;
+  int n_loaded = 0, n_free = 0;
+  for (int d = 0; d < 3; ++d) {
+    n_loaded += axes.loaded[d];
+    n_free += axes.free[d];
+  }
   const double lame = model.elastic.bulk_Pa - 2.0 * model.elastic.shear_Pa / 3.0;
-  const double lateral_modulus = lame + 2.0 * model.elastic.shear_Pa;
+  const double free_modulus = n_free * lame + 2.0 * model.elastic.shear_Pa;
   // Elastic guess, then secant steps.
-  double x_prev = -(lame * axial_rate + before.stress.xx / dt) / lateral_modulus;
-  MaterialState after = advance_with_lateral_rate(model, before, x_prev, axial_rate, dt, density, h);
-  double f_prev = after.stress.xx;
+  double x_prev = -(n_loaded * lame * loaded_rate + free_axis_stress(before, axes) / dt) / free_modulus;
+  MaterialState after = advance_with_rates(model, before, axes, x_prev, loaded_rate, dt, density, h);
+  double f_prev = free_axis_stress(after, axes);
   if (fabs_(f_prev) <= tolerance_Pa) return after;
-  double x = x_prev - f_prev / (dt * lateral_modulus);
+  double x = x_prev - f_prev / (dt * free_modulus);
   for (int iteration = 0; iteration < 40; ++iteration) {
-    after = advance_with_lateral_rate(model, before, x, axial_rate, dt, density, h);
-    const double f = after.stress.xx;
+    after = advance_with_rates(model, before, axes, x, loaded_rate, dt, density, h);
+    const double f = free_axis_stress(after, axes);
     if (fabs_(f) <= tolerance_Pa || f == f_prev) break;
     const double x_next = x - f * (x - x_prev) / (f - f_prev);
     x_prev = x;
@@ -112,6 +132,12 @@ KOKKOS_INLINE_FUNCTION MaterialState uniaxial_stress_step(const MaterialModel& m
     x = x_next;
   }
   return after;
+}
+
+// Plane-strain uniaxial stress: eps_dot_yy prescribed, eps_dot_zz = 0, sigma_xx = 0.
+KOKKOS_INLINE_FUNCTION MaterialState uniaxial_stress_step(const MaterialModel& model, const MaterialState& before,
+                                                          double axial_rate, double dt, double density, double h) {
+  return stress_free_step(model, before, plane_strain_uniaxial, axial_rate, dt, density, h);
 }
 
 }  // namespace sphfrac::testing

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "backends.hpp"
@@ -24,8 +25,37 @@ TEST(DruckerPragerCalibration, PlaneStrainConstantsAndCohesionFromUcs) {
   const auto dp = DruckerPragerParams::plane_strain(30.0 * kDegree, 10.77e6, 0.0);
   EXPECT_NEAR(dp.alpha_phi, 0.1601, 1e-4);
   EXPECT_NEAR(dp.kc_per_cohesion * dp.cohesion_Pa, 8.96e6, 0.01e6);
-  EXPECT_NEAR(cohesion_from_ucs(34.5e6, 30.0 * kDegree), 10.77e6, 0.01e6);
-  EXPECT_NEAR(cohesion_from_ucs(34.5e6, 45.0 * kDegree), 9.10e6, 0.01e6);
+  for (const auto& [phi_deg, cohesion] : {std::pair{30.0, 10.77e6}, std::pair{45.0, 9.10e6}})
+    EXPECT_NEAR(cohesion_from_ucs(34.5e6, drucker_prager_match(DruckerPragerCone::plane_strain, phi_deg * kDegree), 2),
+                cohesion, 0.01e6);
+}
+
+// The 3-D cones against Mohr-Coulomb written out here: the outer cone shares MC's
+// compression meridian (sigma_1 = sigma_2 > sigma_3), the inner one its extension meridian,
+// and with free lateral faces the outer cone's UCS is MC's 2 c cos phi / (1 - sin phi).
+TEST(DruckerPragerCalibration, ThreeDimensionalConesMatchMohrCoulomb) {
+  for (const double phi_deg : {20.0, 30.0, 45.0}) {
+    const double phi = phi_deg * kDegree, s = std::sin(phi), c = std::cos(phi);
+    const DruckerPragerMatch outer = drucker_prager_match(DruckerPragerCone::outer, phi);
+    const DruckerPragerMatch inner = drucker_prager_match(DruckerPragerCone::inner, phi);
+    // MC (sigma_1 - sigma_3 = -(sigma_1 + sigma_3) sin phi + 2 c cos phi, tension positive)
+    // fails at q = (2 c cos phi + 2 p sin phi) / (1 - sin phi) both in triaxial compression
+    // (-p, -p, -p - q) and in triaxial extension (-p, -p - q, -p - q), p the confinement;
+    // sqrt(J2) = q / sqrt3 in both, I1 = -3p - q and -3p - 2q.
+    for (const double p : {0.0, 5e6, 20e6}) {
+      const double q = (2.0 * kCohesion * c + 2.0 * p * s) / (1.0 - s);
+      EXPECT_NEAR(q / std::sqrt(3.0) + outer.alpha_phi * (-3.0 * p - q), outer.kc_per_cohesion * kCohesion,
+                  1e-6 * kCohesion) << phi_deg << " deg, p = " << p;
+      EXPECT_NEAR(q / std::sqrt(3.0) + inner.alpha_phi * (-3.0 * p - 2.0 * q), inner.kc_per_cohesion * kCohesion,
+                  1e-6 * kCohesion) << phi_deg << " deg, p = " << p;
+    }
+    EXPECT_NEAR(cohesion_from_ucs(34.5e6, outer, 3), 34.5e6 * (1.0 - s) / (2.0 * c), 1.0);
+  }
+  // The outer cone is too wide for plane strain past sin phi = 3 sqrt3 / (6 + sqrt3),
+  // phi = 42.2 deg: no uniaxial limit there; the inner cone always has one.
+  EXPECT_GT(uniaxial_limit_denominator(drucker_prager_match(DruckerPragerCone::outer, 42.0 * kDegree), 2), 0.0);
+  EXPECT_LT(uniaxial_limit_denominator(drucker_prager_match(DruckerPragerCone::outer, 42.5 * kDegree), 2), 0.0);
+  EXPECT_GT(uniaxial_limit_denominator(drucker_prager_match(DruckerPragerCone::inner, 69.9 * kDegree), 2), 0.0);
 }
 
 struct ReturnResult {
@@ -210,6 +240,51 @@ TYPED_TEST(DruckerPrager, PlaneStrainUniaxialCompressionOnsetAndLimit) {
     EXPECT_NEAR(last.zz / last.yy, 0.5, 0.005);
     EXPECT_GT(run[kUniaxialSteps - 1].plastic_multiplier, 0.0);
   }
+}
+
+template <class Exec>
+std::vector<double> run_stress_free_limits(const std::vector<MaterialModel>& models, const LoadedAxes& axes) {
+  auto d_models = to_backend<Exec>(models);
+  Kokkos::View<double*, typename Exec::memory_space> out("out", models.size());
+  Kokkos::parallel_for(
+      "test_drucker_prager::kernel_5", Kokkos::RangePolicy<Exec>(0, models.size()), KOKKOS_LAMBDA(const int i) {
+        MaterialState state;
+        for (int step = 0; step < kUniaxialSteps; ++step)
+          state = stress_free_step(d_models(i), state, axes, -15.0, 1e-6, kDensity, 1e-3);
+        out(i) = -state.stress.yy;
+      });
+  return to_host(out);
+}
+
+// A single point with free lateral faces in 3-D, perfectly plastic, psi = 0: the stress
+// path is proportional, so the load climbs straight to the cone's limit k_c / (1/sqrt3 -
+// alpha) in uniaxial compression and k_c / (1/sqrt3 - 2 alpha) in equal biaxial
+// compression, for every cone; and the outer (inner) cone's uniaxial (biaxial) limit is
+// Mohr-Coulomb's 2 c cos phi / (1 - sin phi) for the same c.
+TYPED_TEST(DruckerPrager, ThreeDimensionalConesReachTheirUniaxialAndBiaxialLimits) {
+  const double phi = 30.0 * kDegree;
+  const double mohr_coulomb_ucs = 2.0 * kCohesion * std::cos(phi) / (1.0 - std::sin(phi));
+  std::vector<MaterialModel> models;
+  for (const DruckerPragerCone cone : {DruckerPragerCone::plane_strain, DruckerPragerCone::outer, DruckerPragerCone::inner})
+    for (const DpIntegration integration : {DpIntegration::implicit_return, DpIntegration::bui_explicit}) {
+      MaterialModel m = gypsum_model(Plasticity::drucker_prager, integration);
+      m.drucker_prager = DruckerPragerParams::matched(cone, phi, kCohesion, 0.0);
+      m.drucker_prager.integration = integration;
+      models.push_back(m);
+    }
+  const auto uniaxial = run_stress_free_limits<TypeParam>(models, triaxial_uniaxial);
+  const auto biaxial = run_stress_free_limits<TypeParam>(models, equal_biaxial);
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const double alpha = models[i].drucker_prager.alpha_phi;
+    const double k_c = models[i].drucker_prager.kc_per_cohesion * kCohesion;
+    SCOPED_TRACE(i);
+    EXPECT_NEAR(uniaxial[i], k_c / (1.0 / std::sqrt(3.0) - alpha), 1e-3 * uniaxial[i]);
+    EXPECT_NEAR(biaxial[i], k_c / (1.0 / std::sqrt(3.0) - 2.0 * alpha), 1e-3 * biaxial[i]);
+  }
+  EXPECT_NEAR(uniaxial[2], mohr_coulomb_ucs, 1e-3 * mohr_coulomb_ucs);  // outer, implicit
+  EXPECT_NEAR(uniaxial[3], mohr_coulomb_ucs, 1e-3 * mohr_coulomb_ucs);  // outer, Bui
+  EXPECT_NEAR(biaxial[4], mohr_coulomb_ucs, 1e-3 * mohr_coulomb_ucs);   // inner, implicit
+  EXPECT_NEAR(biaxial[5], mohr_coulomb_ucs, 1e-3 * mohr_coulomb_ucs);   // inner, Bui
 }
 
 template <class Exec>

@@ -56,7 +56,9 @@ inline SolverConfig full_model() {
   m.elastic = ElasticModuli::from_young_poisson(young, 0.2);
   m.density0_kg_m3 = rho0;
   m.plasticity = Plasticity::drucker_prager;
-  m.drucker_prager = DruckerPragerParams::plane_strain(30.0 * M_PI / 180.0, cohesion_from_ucs(34.5e6, 30.0 * M_PI / 180.0), 0.0);
+  const double phi = 30.0 * M_PI / 180.0;
+  m.drucker_prager = DruckerPragerParams::plane_strain(
+      phi, cohesion_from_ucs(34.5e6, drucker_prager_match(DruckerPragerCone::plane_strain, phi), 2), 0.0);
   m.damage = Damage::grady_kipp;
   m.gk.weibull_m = 9.0;
   return c;
