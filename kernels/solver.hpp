@@ -66,13 +66,13 @@ class Solver {
       : Solver(initial, std::move(config), Unstarted{}) {
     // The reference configuration (crack records, strain gauge, cuts) is the initial one.
     Kokkos::deep_copy(exec_, particles_.x_initial, particles_.x);
+    domain_ = SerialDomain<Dim>(domain_around(initial));
     // Put particles in cell order once, so neighbour loops touch nearby memory.
-    builder_.build(particles_);
+    builder_.build(particles_, domain_);
     particles_ = reordered<ExecSpace, Dim>(particles_, builder_.cell_order());
-    builder_.build(particles_);
+    builder_.build(particles_, domain_);
     update_stresses(0.0);
     compute_forces();
-    domain_ = SerialDomain<Dim>(domain_around(initial));
     initial_max_neighbors_ = builder_.list().max_count;
     dt_ = next_dt(step_limits<ExecSpace, Dim>(exec_, particles_, builder_.positions_at_build(),
                                               config_.numerics.cfl, p_wave_modulus_, domain_.local_box(), 0.0));
@@ -85,13 +85,13 @@ class Solver {
     ParticlesT at_build = particles_;
     at_build.x = Kokkos::View<double* [Dim], memory_space>("positions_at_build", particles_.n_total);
     copy_view(at_build.x, state.positions_at_build);
-    builder_.build(at_build);
+    domain_ = SerialDomain<Dim>(state.bounds);
+    builder_.build(at_build, domain_);
     time_ = state.time_s;
     dt_ = state.dt_s;
     initial_dt_ = state.initial_dt_s;
     steps_ = state.steps;
     initial_max_neighbors_ = state.initial_max_neighbors;
-    domain_ = SerialDomain<Dim>(state.bounds);
   }
 
   // Copies the state into `state` (allocated once with the particle count).
@@ -118,7 +118,7 @@ class Solver {
     kick<ExecSpace, Dim>(exec_, particles_, 0.5 * dt);
     drift<ExecSpace, Dim>(exec_, particles_, dt);
     if (limits.max_displacement2 > builder_.rebuild_threshold_squared()) {
-      builder_.build(particles_);
+      builder_.build(particles_, domain_);
       // Particles piling up (tensile instability, a collapsed crack face) before a crash.
       if (builder_.list().max_count > 4 * initial_max_neighbors_)
         fault(-1, "neighbour count " + std::to_string(builder_.list().max_count) + " beyond 4x the initial " +

@@ -1,13 +1,16 @@
 #pragma once
 // Neighbour search on the device: cell bins (counting sort), a CSR full neighbour list
 // built with parallel_scan, a Verlet skin, and cuts no pair may cross (physics.md 2.1).
-// Pairs are kept if |x_ab| < kappa h_ab + skin with h_ab = (h_a + h_b)/2. The list is
-// deterministic: within a cell particles are ordered by index, cells are visited in a
-// fixed order, so sums over neighbours do not depend on the thread count or backend.
+// Pairs are kept if |x_ab| < kappa h_ab + skin with h_ab = (h_a + h_b)/2. The order of a
+// particle's neighbours depends on global quantities only, so sums over neighbours do not
+// depend on the thread count, the backend, the row order or (later) the rank count: the
+// cell grid comes from global reductions through the domain, cells are visited in a fixed
+// stencil order, and within a cell particles are ordered by their global id.
 #include <stdexcept>
 #include <string>
 
 #include "core/particles.hpp"
+#include "domain/serial_domain.hpp"
 #include "neighbors/cuts.hpp"
 
 namespace sphfrac {
@@ -66,13 +69,17 @@ class NeighborBuilder {
 
   // Lists every owned particle against owned and ghost particles (rows of the list are
   // the owned particles; ghosts are binned and listed as neighbours, but have no row).
-  void build(const ParticlesT& p) {
-    compute_grid(p);
+  // The domain supplies the global reductions the cell grid is computed with.
+  template <class Domain>
+  void build(const ParticlesT& p, const Domain& domain) {
+    compute_grid(p, domain);
     bin_particles(p);
     count_and_fill(p);
     Kokkos::deep_copy(ExecSpace(), x_at_build_, p.x);
     ++builds_;
   }
+  // One process, no periodic images.
+  void build(const ParticlesT& p) { build(p, SerialDomain<Dim>()); }
 
   // The steps of build() below are public only because nvcc rejects extended
   // (KOKKOS_LAMBDA) lambdas in private or protected member functions; not an interface.
@@ -83,7 +90,10 @@ class NeighborBuilder {
     int cells;
   };
 
-  void compute_grid(const ParticlesT& p) {
+  // Cell size kappa h_max + skin and origin half a cell below the lowest particle, both
+  // from global reductions: every rank computes the same cells.
+  template <class Domain>
+  void compute_grid(const ParticlesT& p, const Domain& domain) {
     const auto x = p.x;
     const auto h = p.h;
     double h_max = 0.0;
@@ -91,7 +101,7 @@ class NeighborBuilder {
         "sphfrac::neighbors::max_h", Kokkos::RangePolicy<ExecSpace>(0, p.n_total),
         KOKKOS_LAMBDA(int i, double& m) { m = h(i) > m ? h(i) : m; },
         Kokkos::Max<double>(h_max));
-    grid_.cell_size = kappa_ * h_max + skin_;
+    grid_.cell_size = kappa_ * domain.global_max(h_max) + skin_;
     grid_.cells = 1;
     for (int d = 0; d < Dim; ++d) {
       Kokkos::MinMaxScalar<double> bounds;
@@ -102,7 +112,7 @@ class NeighborBuilder {
             b.max_val = x(i, d) > b.max_val ? x(i, d) : b.max_val;
           },
           Kokkos::MinMax<double>(bounds));
-      const double lo = bounds.min_val, hi = bounds.max_val;
+      const double lo = domain.global_min(bounds.min_val), hi = domain.global_max(bounds.max_val);
       grid_.origin[d] = lo - 0.5 * grid_.cell_size;
       grid_.dims[d] = static_cast<int>((hi - grid_.origin[d]) / grid_.cell_size) + 2;
       grid_.cells *= grid_.dims[d];
@@ -125,6 +135,7 @@ class NeighborBuilder {
     const auto start = cell_start_;
     const auto cursor = cell_cursor_;
     const auto sorted = cell_sorted_;
+    const auto id = p.id;
     const int n = p.n_total;
     Kokkos::deep_copy(ExecSpace(), Kokkos::subview(start, Kokkos::make_pair(0, g.cells + 1)), 0);
     Kokkos::parallel_for(
@@ -147,14 +158,16 @@ class NeighborBuilder {
     Kokkos::parallel_for(
         "sphfrac::neighbors::fill_cells", Kokkos::RangePolicy<ExecSpace>(0, n),
         KOKKOS_LAMBDA(int i) { sorted(Kokkos::atomic_fetch_add(&cursor(cell_of(i)), 1)) = i; });
-    // Atomic fills leave an arbitrary order inside a cell; sort it for determinism.
+    // Atomic fills leave an arbitrary order inside a cell; sort it by global id (the row
+    // index only breaks ties between duplicate ids, which a valid set has not).
     Kokkos::parallel_for(
         "sphfrac::neighbors::sort_within_cells", Kokkos::RangePolicy<ExecSpace>(0, g.cells),
         KOKKOS_LAMBDA(int c) {
+          auto before = [&](int a, int b) { return id(a) != id(b) ? id(a) < id(b) : a < b; };
           for (int k = start(c) + 1; k < start(c + 1); ++k) {
             const int value = sorted(k);
             int j = k - 1;
-            while (j >= start(c) && sorted(j) > value) {
+            while (j >= start(c) && before(value, sorted(j))) {
               sorted(j + 1) = sorted(j);
               --j;
             }

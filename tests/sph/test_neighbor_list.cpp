@@ -1,6 +1,9 @@
 // The device neighbour list against a brute-force O(N^2) search on the host.
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <numeric>
+#include <random>
 #include <set>
 #include <utility>
 #include <vector>
@@ -146,6 +149,43 @@ TYPED_TEST(NeighborListTest, SkinCoversSmallMotionAndRebuildHandlesLargeMotion) 
   builder.build(p);
   EXPECT_EQ(this->device_pairs(builder.list(), p.n_owned), brute_force_pairs(host, skin, {}));
   EXPECT_EQ(builder.builds(), 2);
+}
+
+// The rows of `p` in the order `order` (new row i is old row order[i]), every field.
+Particles<Kokkos::HostSpace, 2> permuted(const Particles<Kokkos::HostSpace, 2>& p, const std::vector<int>& order) {
+  Particles<Kokkos::HostSpace, 2> out(p.n_owned);
+  p.for_each_field_with(out, [&](const FieldInfo&, auto& from, auto& to) {
+    const size_t row = from.span() / p.n_owned;
+    for (size_t i = 0; i < order.size(); ++i)
+      for (size_t c = 0; c < row; ++c) to.data()[i * row + c] = from.data()[order[i] * row + c];
+  });
+  return out;
+}
+
+// The order a particle's neighbours are listed in (which fixes the order of every sum
+// over them) depends on the particles' ids and positions, not on their rows: the same
+// set in shuffled rows lists, for every id, the same neighbour ids in the same order.
+TYPED_TEST(NeighborListTest, NeighbourOrderFollowsIdsNotRows) {
+  auto host = testing::square_lattice(30, 20, 1e-3, 1.3, 1600.0);
+  testing::jitter(host, 0.4e-3, 17);
+  std::vector<int> order(host.n_owned);
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), std::mt19937(3));
+  auto listed_ids = [&](const Particles<Kokkos::HostSpace, 2>& h) {
+    auto p = create_device_copy<typename TestFixture::Mem>(h);
+    NeighborBuilder<TypeParam, 2> builder(p.n_owned, kappa, 0.2e-3, this->to_device({}));
+    builder.build(p);
+    auto offsets = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), builder.list().offsets);
+    auto neighbors = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), builder.list().neighbors);
+    std::map<int, std::vector<int>> by_id;
+    for (int i = 0; i < h.n_owned; ++i)
+      for (int k = offsets(i); k < offsets(i + 1); ++k) by_id[h.id(i)].push_back(h.id(neighbors(k)));
+    return by_id;
+  };
+  const auto in_order = listed_ids(host);
+  const auto shuffled = listed_ids(permuted(host, order));
+  ASSERT_EQ(in_order.size(), size_t(host.n_owned));
+  EXPECT_EQ(in_order, shuffled);
 }
 
 // 3-D: a jittered cubic block against brute force; cuts (2-D segments) are refused rather
