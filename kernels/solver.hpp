@@ -30,6 +30,7 @@ struct SolverConfig {
   CrackMarks crack_marks;
   std::vector<Segment> cuts;    // segments no pair may cross (2-D)
   CutFrame cut_frame = CutFrame::reference;  // positions the cuts are tested against
+  Periodicity periodicity;      // axes that wrap (ghost images), none by default
 };
 
 // A numerical blow-up: names the step, the particle and the field that went wrong.
@@ -40,8 +41,9 @@ struct NumericalFault : std::runtime_error {
 };
 
 // Everything a Solver needs to continue a run exactly (host copy, for checkpoints): the
-// particles' checkpointed fields in the solver's own order, the positions the neighbour list was last built
-// from, and the stepping scalars.
+// owned particles' checkpointed fields in the solver's own order, the positions the
+// neighbour list was last built from, and the stepping scalars. No ghosts: the restarted
+// solver makes them again from the positions at the last build.
 template <int Dim>
 struct SolverState {
   Particles<Kokkos::HostSpace, Dim> particles;
@@ -60,17 +62,19 @@ class Solver {
  public:
   using memory_space = typename ExecSpace::memory_space;
   using ParticlesT = Particles<memory_space, Dim>;
+  using DomainT = SerialDomain<ExecSpace, Dim>;
 
   // A new run from the initial particles (any order).
   Solver(const Particles<Kokkos::HostSpace, Dim>& initial, SolverConfig config)
       : Solver(initial, std::move(config), Unstarted{}) {
     // The reference configuration (crack records, strain gauge, cuts) is the initial one.
     Kokkos::deep_copy(exec_, particles_.x_initial, particles_.x);
-    domain_ = SerialDomain<Dim>(domain_around(initial));
-    // Put particles in cell order once, so neighbour loops touch nearby memory.
+    domain_ = DomainT(domain_around(initial), config_.periodicity);
+    // Put particles in cell order once (before there are ghosts), so neighbour loops
+    // touch nearby memory.
     builder_.build(particles_, domain_);
     particles_ = reordered<ExecSpace, Dim>(particles_, builder_.cell_order());
-    builder_.build(particles_, domain_);
+    rebuild_neighbors();
     update_stresses(0.0);
     compute_forces();
     initial_max_neighbors_ = builder_.list().max_count;
@@ -80,13 +84,16 @@ class Solver {
   }
 
   // Continues the run saved by save_state, with the same config: the same particle order
-  // and the neighbour list rebuilt from the same positions give the same steps, bit for bit.
+  // and the ghosts and neighbour list rebuilt from the same positions give the same steps,
+  // bit for bit. (The ghost rows' contents are refreshed before anything reads them.)
   Solver(const SolverState<Dim>& state, SolverConfig config) : Solver(state.particles, std::move(config), Unstarted{}) {
-    ParticlesT at_build = particles_;
-    at_build.x = Kokkos::View<double* [Dim], memory_space>("positions_at_build", particles_.n_total);
-    copy_view(at_build.x, state.positions_at_build);
-    domain_ = SerialDomain<Dim>(state.bounds);
-    builder_.build(at_build, domain_);
+    const int n = particles_.n_owned;
+    Kokkos::View<double* [Dim], memory_space> x_now("x_now", n);
+    Kokkos::deep_copy(exec_, x_now, particles_.x);
+    copy_view(particles_.x, state.positions_at_build);
+    domain_ = DomainT(state.bounds, config_.periodicity);
+    rebuild_neighbors();  // wraps nothing: the positions were wrapped before that build
+    Kokkos::deep_copy(exec_, leading_rows(particles_.x, n), x_now);
     time_ = state.time_s;
     dt_ = state.dt_s;
     initial_dt_ = state.initial_dt_s;
@@ -94,10 +101,11 @@ class Solver {
     initial_max_neighbors_ = state.initial_max_neighbors;
   }
 
-  // Copies the state into `state` (allocated once with the particle count).
+  // Copies the state of the owned rows into `state` (allocated once with their count).
   void save_state(SolverState<Dim>& state) const {
-    copy_fields(state.particles, particles_, field_checkpointed);
-    copy_view(state.positions_at_build, builder_.positions_at_build());
+    const int n = particles_.n_owned;
+    copy_leading_rows(state.particles, particles_, n, field_checkpointed);
+    copy_view(state.positions_at_build, leading_rows(builder_.positions_at_build(), n));
     state.time_s = time_;
     state.dt_s = dt_;
     state.initial_dt_s = initial_dt_;
@@ -118,7 +126,7 @@ class Solver {
     kick<ExecSpace, Dim>(exec_, particles_, 0.5 * dt);
     drift<ExecSpace, Dim>(exec_, particles_, dt);
     if (limits.max_displacement2 > builder_.rebuild_threshold_squared()) {
-      builder_.build(particles_, domain_);
+      rebuild_neighbors();
       // Particles piling up (tensile instability, a collapsed crack face) before a crash.
       if (builder_.list().max_count > 4 * initial_max_neighbors_)
         fault(-1, "neighbour count " + std::to_string(builder_.list().max_count) + " beyond 4x the initial " +
@@ -141,7 +149,7 @@ class Solver {
   // Reductions for the history: platen forces, energy, crack fractions, strain gauge over
   // |initial position along the loading axis| < gauge_half_length_m (a host sync).
   Diagnostics diagnostics(double gauge_half_length_m = 0.0) const {
-    return compute_diagnostics<ExecSpace, Dim>(exec_, particles_, gauge_half_length_m);
+    return compute_diagnostics<ExecSpace, Dim>(exec_, particles_, domain_, gauge_half_length_m);
   }
 
   // Platen displacement per unit prescribed speed up to time t (integral of the ramp).
@@ -153,6 +161,7 @@ class Solver {
 
   const ParticlesT& particles() const { return particles_; }
   const NeighborBuilder<ExecSpace, Dim>& neighbors() const { return builder_; }
+  const DomainT& domain() const { return domain_; }
   const SolverConfig& config() const { return config_; }
   double time() const { return time_; }
   double dt() const { return dt_; }
@@ -169,6 +178,14 @@ class Solver {
                  config_.cut_frame) {
     p_wave_modulus_ = config_.material.elastic.p_wave_modulus();
     config_.numerics.uniform_smoothing_length_m = uniform_smoothing_length(particles);
+    if (config_.periodicity.any() && !config_.cuts.empty())
+      throw std::invalid_argument("solver: cuts are not imaged across periodic faces; a run has cuts or periodic axes");
+  }
+
+  // Wraps the owned particles, makes the ghosts (periodic images) and lists neighbours.
+  void rebuild_neighbors() {
+    domain_.update_ghosts(particles_, builder_.cell_size(particles_, domain_));
+    builder_.build(particles_, domain_);
   }
 
   // Initial bounding box grown by its largest extent on every side.
@@ -257,7 +274,7 @@ class Solver {
   ParticlesT particles_;
   NeighborBuilder<ExecSpace, Dim> builder_;
   double p_wave_modulus_ = 0.0;
-  SerialDomain<Dim> domain_;
+  DomainT domain_;
   int initial_max_neighbors_ = 0;
   double initial_dt_ = 0.0;
   double dt_ = 0.0;

@@ -115,8 +115,9 @@ struct Particles {
   using view = Kokkos::View<T, MemorySpace>;
 
   // Rows [0, n_owned) are the particles this process updates; rows [n_owned, n_total) are
-  // ghosts (copies of particles another rank or a periodic image owns) that neighbours
-  // read and nothing updates. The serial domain has none: n_owned == n_total.
+  // ghosts (copies of particles another rank owns, or periodic images) that neighbours
+  // read and nothing updates; rows up to capacity() are room for more ghosts. Without
+  // ghosts n_owned == n_total == capacity().
   int n_owned = 0;
   int n_total = 0;
 #define SPHFRAC_DECLARE_FIELD(name, type, group, flags, form, snapshot_name, initial, meaning) view<type> name;
@@ -139,6 +140,8 @@ struct Particles {
 #undef SPHFRAC_ALLOCATE_FIELD
   }
 
+  int capacity() const { return static_cast<int>(id.extent(0)); }
+
   // Calls f(info, view) for every field, in declaration order.
   template <class F>
   void for_each_field(F&& f) const {
@@ -146,6 +149,16 @@ struct Particles {
 #define SPHFRAC_VISIT_FIELD(name, type, group, flags, form, snapshot_name, initial, meaning) f(field_info[k++], name);
     SPHFRAC_PARTICLE_FIELDS(SPHFRAC_VISIT_FIELD)
 #undef SPHFRAC_VISIT_FIELD
+  }
+
+  // Calls f(view) for every field flagged field_halo; callable in a kernel, so that one
+  // launch refreshes every halo field of a row.
+  template <class F>
+  KOKKOS_INLINE_FUNCTION void for_each_halo_field(F&& f) const {
+#define SPHFRAC_VISIT_HALO_FIELD(name, type, group, flags, form, snapshot_name, initial, meaning) \
+  if constexpr (((flags) & field_halo) != 0) f(name);
+    SPHFRAC_PARTICLE_FIELDS(SPHFRAC_VISIT_HALO_FIELD)
+#undef SPHFRAC_VISIT_HALO_FIELD
   }
 
   // Calls f(info, view, other's view) for every pair of corresponding fields of two
@@ -183,18 +196,47 @@ void copy_fields(Particles<DstSpace, Dim> dst, Particles<SrcSpace, Dim> src, uns
   dst.for_each_field_with(src, [](const FieldInfo&, auto& to, auto& from) { copy_view(to, from); }, required);
 }
 
+// The first n rows of a field (n <= its extent).
+template <class View>
+auto leading_rows(const View& v, int n) {
+  if constexpr (View::rank == 1) return Kokkos::subview(v, Kokkos::make_pair(0, n));
+  else if constexpr (View::rank == 2) return Kokkos::subview(v, Kokkos::make_pair(0, n), Kokkos::ALL);
+  else return Kokkos::subview(v, Kokkos::make_pair(0, n), Kokkos::ALL, Kokkos::ALL);
+}
+
+// Copies rows [0, n) of the fields of src whose flags include `required` into dst (any two
+// memory spaces, any capacities >= n).
+template <class DstSpace, class SrcSpace, int Dim>
+void copy_leading_rows(Particles<DstSpace, Dim> dst, Particles<SrcSpace, Dim> src, int n, unsigned required = 0) {
+  dst.for_each_field_with(
+      src, [n](const FieldInfo&, auto& to, auto& from) { copy_view(leading_rows(to, n), leading_rows(from, n)); },
+      required);
+}
+
+// The same particles with room for `capacity` rows (>= p.n_total), every field copied.
+template <class MemorySpace, int Dim>
+Particles<MemorySpace, Dim> with_capacity(const Particles<MemorySpace, Dim>& p, int capacity) {
+  Particles<MemorySpace, Dim> out(capacity);
+  out.n_owned = p.n_owned;
+  out.n_total = p.n_total;
+  copy_leading_rows(out, p, p.n_total);
+  return out;
+}
+
 template <class MemorySpace, int Dim>
 Particles<Kokkos::HostSpace, Dim> create_host_copy(const Particles<MemorySpace, Dim>& p) {
-  Particles<Kokkos::HostSpace, Dim> host(p.n_total);
+  Particles<Kokkos::HostSpace, Dim> host(p.capacity());
   host.n_owned = p.n_owned;
+  host.n_total = p.n_total;
   copy_fields(host, p);
   return host;
 }
 
 template <class MemorySpace, int Dim>
 Particles<MemorySpace, Dim> create_device_copy(const Particles<Kokkos::HostSpace, Dim>& host) {
-  Particles<MemorySpace, Dim> p(host.n_total);
+  Particles<MemorySpace, Dim> p(host.capacity());
   p.n_owned = host.n_owned;
+  p.n_total = host.n_total;
   copy_fields(p, host);
   return p;
 }

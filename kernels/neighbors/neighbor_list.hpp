@@ -5,7 +5,8 @@
 // particle's neighbours depends on global quantities only, so sums over neighbours do not
 // depend on the thread count, the backend, the row order or (later) the rank count: the
 // cell grid comes from global reductions through the domain, cells are visited in a fixed
-// stencil order, and within a cell particles are ordered by their global id.
+// stencil order, and within a cell particles are ordered by their global id (a periodic
+// image shares its particle's id and is told apart by its image shift, also global).
 #include <stdexcept>
 #include <string>
 
@@ -50,18 +51,15 @@ class NeighborBuilder {
     if (Dim != 2 && cuts.extent(0) > 0)
       throw std::invalid_argument("neighbour search: cuts are 2-D segments, a " + std::to_string(Dim) +
                                   "-D run cannot use them (a 3-D flaw needs a cut surface)");
-    list_.offsets = Kokkos::View<int*, memory_space>("neighbors::offsets", n_particles + 1);
-    x_at_build_ = Kokkos::View<double* [Dim], memory_space>("neighbors::x_at_build", n_particles);
-    cell_of_ = Kokkos::View<int*, memory_space>("neighbors::cell_of", n_particles);
-    cell_sorted_ = Kokkos::View<int*, memory_space>("neighbors::cell_sorted", n_particles);
-    counts_ = Kokkos::View<int*, memory_space>("neighbors::counts", n_particles);
+    allocate_rows(n_particles);
   }
 
   const NeighborList<memory_space>& list() const { return list_; }
   double skin() const { return skin_; }
   int builds() const { return builds_; }
   const Kokkos::View<double* [Dim], memory_space>& positions_at_build() const { return x_at_build_; }
-  // Particle indices in cell order after the last build (for locality reordering).
+  // Row indices (owned and ghost) in cell order after the last build (for locality
+  // reordering, done before there are ghosts).
   const Kokkos::View<int*, memory_space>& cell_order() const { return cell_sorted_; }
 
   // Squared largest displacement allowed before the list must be rebuilt.
@@ -72,14 +70,28 @@ class NeighborBuilder {
   // The domain supplies the global reductions the cell grid is computed with.
   template <class Domain>
   void build(const ParticlesT& p, const Domain& domain) {
+    fit_capacity(p);
     compute_grid(p, domain);
-    bin_particles(p);
+    bin_particles(p, domain.image_codes());
     count_and_fill(p);
     Kokkos::deep_copy(ExecSpace(), x_at_build_, p.x);
     ++builds_;
   }
   // One process, no periodic images.
-  void build(const ParticlesT& p) { build(p, SerialDomain<Dim>()); }
+  void build(const ParticlesT& p) { build(p, SerialDomain<ExecSpace, Dim>()); }
+
+  // The cell size kappa h_max + skin: the farthest two particles can be and still be
+  // listed, hence also how far from a periodic face particles need images. Ghosts copy
+  // their owners' h, so the owned rows of every process give h_max.
+  template <class Domain>
+  double cell_size(const ParticlesT& p, const Domain& domain) const {
+    const auto h = p.h;
+    double h_max = 0.0;
+    Kokkos::parallel_reduce(
+        "sphfrac::neighbors::max_h", Kokkos::RangePolicy<ExecSpace>(0, p.n_owned),
+        KOKKOS_LAMBDA(int i, double& m) { m = h(i) > m ? h(i) : m; }, Kokkos::Max<double>(h_max));
+    return kappa_ * domain.global_max(h_max) + skin_;
+  }
 
   // The steps of build() below are public only because nvcc rejects extended
   // (KOKKOS_LAMBDA) lambdas in private or protected member functions; not an interface.
@@ -90,18 +102,24 @@ class NeighborBuilder {
     int cells;
   };
 
+  // The per-particle scratch follows the particles' capacity (it grows at rebuilds only).
+  void fit_capacity(const ParticlesT& p) {
+    if (static_cast<int>(x_at_build_.extent(0)) != p.capacity()) allocate_rows(p.capacity());
+  }
+  void allocate_rows(int rows) {
+    list_.offsets = Kokkos::View<int*, memory_space>("neighbors::offsets", rows + 1);
+    x_at_build_ = Kokkos::View<double* [Dim], memory_space>("neighbors::x_at_build", rows);
+    cell_of_ = Kokkos::View<int*, memory_space>("neighbors::cell_of", rows);
+    cell_sorted_ = Kokkos::View<int*, memory_space>("neighbors::cell_sorted", rows);
+    counts_ = Kokkos::View<int*, memory_space>("neighbors::counts", rows);
+  }
+
   // Cell size kappa h_max + skin and origin half a cell below the lowest particle, both
   // from global reductions: every rank computes the same cells.
   template <class Domain>
   void compute_grid(const ParticlesT& p, const Domain& domain) {
     const auto x = p.x;
-    const auto h = p.h;
-    double h_max = 0.0;
-    Kokkos::parallel_reduce(
-        "sphfrac::neighbors::max_h", Kokkos::RangePolicy<ExecSpace>(0, p.n_total),
-        KOKKOS_LAMBDA(int i, double& m) { m = h(i) > m ? h(i) : m; },
-        Kokkos::Max<double>(h_max));
-    grid_.cell_size = kappa_ * domain.global_max(h_max) + skin_;
+    grid_.cell_size = cell_size(p, domain);
     grid_.cells = 1;
     for (int d = 0; d < Dim; ++d) {
       Kokkos::MinMaxScalar<double> bounds;
@@ -128,7 +146,8 @@ class NeighborBuilder {
     return c < 0 ? 0 : (c >= g.dims[d] ? g.dims[d] - 1 : c);
   }
 
-  void bin_particles(const ParticlesT& p) {
+  template <class Images>
+  void bin_particles(const ParticlesT& p, const Images& image) {
     const Grid g = grid_;
     const auto x = p.x;
     const auto cell_of = cell_of_;
@@ -158,12 +177,15 @@ class NeighborBuilder {
     Kokkos::parallel_for(
         "sphfrac::neighbors::fill_cells", Kokkos::RangePolicy<ExecSpace>(0, n),
         KOKKOS_LAMBDA(int i) { sorted(Kokkos::atomic_fetch_add(&cursor(cell_of(i)), 1)) = i; });
-    // Atomic fills leave an arbitrary order inside a cell; sort it by global id (the row
-    // index only breaks ties between duplicate ids, which a valid set has not).
+    // Atomic fills leave an arbitrary order inside a cell; sort it by global id, then image
+    // shift (the row index only breaks ties a valid particle set does not have).
     Kokkos::parallel_for(
         "sphfrac::neighbors::sort_within_cells", Kokkos::RangePolicy<ExecSpace>(0, g.cells),
         KOKKOS_LAMBDA(int c) {
-          auto before = [&](int a, int b) { return id(a) != id(b) ? id(a) < id(b) : a < b; };
+          auto before = [&](int a, int b) {
+            if (id(a) != id(b)) return id(a) < id(b);
+            return image(a) != image(b) ? image(a) < image(b) : a < b;
+          };
           for (int k = start(c) + 1; k < start(c + 1); ++k) {
             const int value = sorted(k);
             int j = k - 1;

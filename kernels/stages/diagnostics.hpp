@@ -1,5 +1,7 @@
 #pragma once
 // Whole-specimen reductions for the history file (run on a cadence, not every step).
+#include <initializer_list>
+
 #include "core/particles.hpp"
 
 namespace sphfrac {
@@ -69,13 +71,18 @@ struct DiagnosticsReduction : JoinByMerge<DiagnosticsReduction<ExecSpace, Dim>, 
   }
 };
 
-template <class ExecSpace, int Dim>
+// Over the owned rows of every process (ghosts would count their owners twice).
+template <class ExecSpace, int Dim, class Domain>
 Diagnostics compute_diagnostics(const ExecSpace& exec,
                                 const Particles<typename ExecSpace::memory_space, Dim>& p,
-                                double gauge_half_length_m) {
+                                const Domain& domain, double gauge_half_length_m) {
   Diagnostics d;
   Kokkos::parallel_reduce("sphfrac::diagnostics", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.n_owned),
                           DiagnosticsReduction<ExecSpace, Dim>{{}, p, gauge_half_length_m}, d);
+  for (double* sum : {&d.top_platen_force, &d.bottom_platen_force, &d.kinetic_energy, &d.gauge_n, &d.gauge_y,
+                      &d.gauge_yy, &d.gauge_u, &d.gauge_yu})
+    *sum = domain.global_sum(*sum);
+  for (int* count : {&d.solids, &d.cracked, &d.plastic}) *count = domain.global_sum(*count);
   return d;
 }
 

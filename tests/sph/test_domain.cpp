@@ -123,7 +123,7 @@ TYPED_TEST(OwnedAndGhostRows, GhostsAreNeighboursWithoutRowsAndOwnedResultsMatch
 
 TEST(SerialDomain, OwnsEverythingAndReducesToTheLocalValue) {
   DomainBounds<2> box{{-1.0, -2.0}, {3.0, 4.0}};
-  const SerialDomain<2> domain(box);
+  const SerialDomain<Kokkos::DefaultHostExecutionSpace, 2> domain(box);
   EXPECT_EQ(domain.ranks(), 1);
   EXPECT_EQ(domain.rank(), 0);
   EXPECT_EQ(domain.local_box().lo[1], -2.0);
@@ -134,8 +134,11 @@ TEST(SerialDomain, OwnsEverythingAndReducesToTheLocalValue) {
   HostParticles owned_only(4);
   EXPECT_NO_THROW(domain.exchange_halo(owned_only));
   HostParticles with_ghosts(4);
-  with_ghosts.n_owned = 3;  // one ghost row nobody can refresh here
+  with_ghosts.n_owned = 3;  // one ghost row the domain did not make
   EXPECT_THROW(domain.exchange_halo(with_ghosts), std::logic_error);
+  // An axis the run does not have cannot wrap.
+  EXPECT_THROW((SerialDomain<Kokkos::DefaultHostExecutionSpace, 2>(box, Periodicity().along(2, 0.0, 1.0))),
+               std::invalid_argument);
 }
 
 }  // namespace
