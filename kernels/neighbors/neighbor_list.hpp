@@ -1,13 +1,17 @@
 #pragma once
 // Neighbour search on the device: cell bins (counting sort), a CSR full neighbour list
 // built with parallel_scan, a Verlet skin, and cuts no pair may cross (physics.md 2.1).
-// Pairs are kept if |x_ab| < kappa h_ab + skin with h_ab = (h_a + h_b)/2. The list is
-// deterministic: within a cell particles are ordered by index, cells are visited in a
-// fixed order, so sums over neighbours do not depend on the thread count or backend.
+// Pairs are kept if |x_ab| < kappa h_ab + skin with h_ab = (h_a + h_b)/2. The order of a
+// particle's neighbours depends on global quantities only, so sums over neighbours do not
+// depend on the thread count, the backend, the row order or (later) the rank count: the
+// cell grid comes from global reductions through the domain, cells are visited in a fixed
+// stencil order, and within a cell particles are ordered by their global id (a periodic
+// image shares its particle's id and is told apart by its image shift, also global).
 #include <stdexcept>
 #include <string>
 
 #include "core/particles.hpp"
+#include "domain/serial_domain.hpp"
 #include "neighbors/cuts.hpp"
 
 namespace sphfrac {
@@ -47,18 +51,15 @@ class NeighborBuilder {
     if (Dim != 2 && cuts.extent(0) > 0)
       throw std::invalid_argument("neighbour search: cuts are 2-D segments, a " + std::to_string(Dim) +
                                   "-D run cannot use them (a 3-D flaw needs a cut surface)");
-    list_.offsets = Kokkos::View<int*, memory_space>("neighbors::offsets", n_particles + 1);
-    x_at_build_ = Kokkos::View<double* [Dim], memory_space>("neighbors::x_at_build", n_particles);
-    cell_of_ = Kokkos::View<int*, memory_space>("neighbors::cell_of", n_particles);
-    cell_sorted_ = Kokkos::View<int*, memory_space>("neighbors::cell_sorted", n_particles);
-    counts_ = Kokkos::View<int*, memory_space>("neighbors::counts", n_particles);
+    allocate_rows(n_particles);
   }
 
   const NeighborList<memory_space>& list() const { return list_; }
   double skin() const { return skin_; }
   int builds() const { return builds_; }
   const Kokkos::View<double* [Dim], memory_space>& positions_at_build() const { return x_at_build_; }
-  // Particle indices in cell order after the last build (for locality reordering).
+  // Row indices (owned and ghost) in cell order after the last build (for locality
+  // reordering, done before there are ghosts).
   const Kokkos::View<int*, memory_space>& cell_order() const { return cell_sorted_; }
 
   // Squared largest displacement allowed before the list must be rebuilt.
@@ -66,12 +67,30 @@ class NeighborBuilder {
 
   // Lists every owned particle against owned and ghost particles (rows of the list are
   // the owned particles; ghosts are binned and listed as neighbours, but have no row).
-  void build(const ParticlesT& p) {
-    compute_grid(p);
-    bin_particles(p);
+  // The domain supplies the global reductions the cell grid is computed with.
+  template <class Domain>
+  void build(const ParticlesT& p, const Domain& domain) {
+    fit_capacity(p);
+    compute_grid(p, domain);
+    bin_particles(p, domain.image_codes());
     count_and_fill(p);
     Kokkos::deep_copy(ExecSpace(), x_at_build_, p.x);
     ++builds_;
+  }
+  // One process, no periodic images.
+  void build(const ParticlesT& p) { build(p, SerialDomain<ExecSpace, Dim>()); }
+
+  // The cell size kappa h_max + skin: the farthest two particles can be and still be
+  // listed, hence also how far from a periodic face particles need images. Ghosts copy
+  // their owners' h, so the owned rows of every process give h_max.
+  template <class Domain>
+  double cell_size(const ParticlesT& p, const Domain& domain) const {
+    const auto h = p.h;
+    double h_max = 0.0;
+    Kokkos::parallel_reduce(
+        "sphfrac::neighbors::max_h", Kokkos::RangePolicy<ExecSpace>(0, p.n_owned),
+        KOKKOS_LAMBDA(int i, double& m) { m = h(i) > m ? h(i) : m; }, Kokkos::Max<double>(h_max));
+    return kappa_ * domain.global_max(h_max) + skin_;
   }
 
   // The steps of build() below are public only because nvcc rejects extended
@@ -83,15 +102,24 @@ class NeighborBuilder {
     int cells;
   };
 
-  void compute_grid(const ParticlesT& p) {
+  // The per-particle scratch follows the particles' capacity (it grows at rebuilds only).
+  void fit_capacity(const ParticlesT& p) {
+    if (static_cast<int>(x_at_build_.extent(0)) != p.capacity()) allocate_rows(p.capacity());
+  }
+  void allocate_rows(int rows) {
+    list_.offsets = Kokkos::View<int*, memory_space>("neighbors::offsets", rows + 1);
+    x_at_build_ = Kokkos::View<double* [Dim], memory_space>("neighbors::x_at_build", rows);
+    cell_of_ = Kokkos::View<int*, memory_space>("neighbors::cell_of", rows);
+    cell_sorted_ = Kokkos::View<int*, memory_space>("neighbors::cell_sorted", rows);
+    counts_ = Kokkos::View<int*, memory_space>("neighbors::counts", rows);
+  }
+
+  // Cell size kappa h_max + skin and origin half a cell below the lowest particle, both
+  // from global reductions: every rank computes the same cells.
+  template <class Domain>
+  void compute_grid(const ParticlesT& p, const Domain& domain) {
     const auto x = p.x;
-    const auto h = p.h;
-    double h_max = 0.0;
-    Kokkos::parallel_reduce(
-        "sphfrac::neighbors::max_h", Kokkos::RangePolicy<ExecSpace>(0, p.n_total),
-        KOKKOS_LAMBDA(int i, double& m) { m = h(i) > m ? h(i) : m; },
-        Kokkos::Max<double>(h_max));
-    grid_.cell_size = kappa_ * h_max + skin_;
+    grid_.cell_size = cell_size(p, domain);
     grid_.cells = 1;
     for (int d = 0; d < Dim; ++d) {
       Kokkos::MinMaxScalar<double> bounds;
@@ -102,7 +130,7 @@ class NeighborBuilder {
             b.max_val = x(i, d) > b.max_val ? x(i, d) : b.max_val;
           },
           Kokkos::MinMax<double>(bounds));
-      const double lo = bounds.min_val, hi = bounds.max_val;
+      const double lo = domain.global_min(bounds.min_val), hi = domain.global_max(bounds.max_val);
       grid_.origin[d] = lo - 0.5 * grid_.cell_size;
       grid_.dims[d] = static_cast<int>((hi - grid_.origin[d]) / grid_.cell_size) + 2;
       grid_.cells *= grid_.dims[d];
@@ -118,13 +146,15 @@ class NeighborBuilder {
     return c < 0 ? 0 : (c >= g.dims[d] ? g.dims[d] - 1 : c);
   }
 
-  void bin_particles(const ParticlesT& p) {
+  template <class Images>
+  void bin_particles(const ParticlesT& p, const Images& image) {
     const Grid g = grid_;
     const auto x = p.x;
     const auto cell_of = cell_of_;
     const auto start = cell_start_;
     const auto cursor = cell_cursor_;
     const auto sorted = cell_sorted_;
+    const auto id = p.id;
     const int n = p.n_total;
     Kokkos::deep_copy(ExecSpace(), Kokkos::subview(start, Kokkos::make_pair(0, g.cells + 1)), 0);
     Kokkos::parallel_for(
@@ -147,14 +177,19 @@ class NeighborBuilder {
     Kokkos::parallel_for(
         "sphfrac::neighbors::fill_cells", Kokkos::RangePolicy<ExecSpace>(0, n),
         KOKKOS_LAMBDA(int i) { sorted(Kokkos::atomic_fetch_add(&cursor(cell_of(i)), 1)) = i; });
-    // Atomic fills leave an arbitrary order inside a cell; sort it for determinism.
+    // Atomic fills leave an arbitrary order inside a cell; sort it by global id, then image
+    // shift (the row index only breaks ties a valid particle set does not have).
     Kokkos::parallel_for(
         "sphfrac::neighbors::sort_within_cells", Kokkos::RangePolicy<ExecSpace>(0, g.cells),
         KOKKOS_LAMBDA(int c) {
+          auto before = [&](int a, int b) {
+            if (id(a) != id(b)) return id(a) < id(b);
+            return image(a) != image(b) ? image(a) < image(b) : a < b;
+          };
           for (int k = start(c) + 1; k < start(c + 1); ++k) {
             const int value = sorted(k);
             int j = k - 1;
-            while (j >= start(c) && sorted(j) > value) {
+            while (j >= start(c) && before(value, sorted(j))) {
               sorted(j + 1) = sorted(j);
               --j;
             }
