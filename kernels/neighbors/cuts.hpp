@@ -1,6 +1,7 @@
 #pragma once
 // Cuts: line segments across which no particle pair may interact (open flaws whose
-// aperture is smaller than the kernel support, physics.md 2.13).
+// aperture is smaller than the kernel support, physics.md 2.13). In 3-D a segment stands
+// for the plane through it along z: a flaw through the whole thickness.
 #include <vector>
 
 #include "core/tensor.hpp"

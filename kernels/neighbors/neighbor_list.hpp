@@ -47,10 +47,10 @@ class NeighborBuilder {
   NeighborBuilder(int n_particles, double support_radius_factor, double skin_m,
                   Kokkos::View<Segment*, memory_space> cuts, CutFrame frame = CutFrame::reference)
       : kappa_(support_radius_factor), skin_(skin_m), cuts_(cuts), cut_frame_(frame) {
-    // Cuts are segments in the x-y plane; in 3-D they would block nothing, silently.
-    if (Dim != 2 && cuts.extent(0) > 0)
-      throw std::invalid_argument("neighbour search: cuts are 2-D segments, a " + std::to_string(Dim) +
-                                  "-D run cannot use them (a 3-D flaw needs a cut surface)");
+    // A cut is a segment in the x-y plane; in 3-D it stands for the plane through it along z
+    // (a through-thickness flaw), so the pair's x-y projection is tested. 1-D has no such cut.
+    if (Dim < 2 && cuts.extent(0) > 0)
+      throw std::invalid_argument("neighbour search: cuts are x-y segments, a 1-D run cannot use them");
     allocate_rows(n_particles);
   }
 
@@ -233,7 +233,7 @@ class NeighborBuilder {
         const double reach = kappa * 0.5 * (p.h(i) + p.h(j)) + skin;
         if (r2 >= reach * reach) continue;
         bool blocked = false;
-        if constexpr (Dim == 2) {
+        if constexpr (Dim >= 2) {
           const auto& x = frame == CutFrame::reference ? p.x_initial : p.x;
           for (int q = 0; q < n_cuts && !blocked; ++q)
             blocked = segment_crosses(x(i, 0), x(i, 1), x(j, 0), x(j, 1), cuts(q));

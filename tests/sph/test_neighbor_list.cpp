@@ -188,9 +188,10 @@ TYPED_TEST(NeighborListTest, NeighbourOrderFollowsIdsNotRows) {
   EXPECT_EQ(in_order, shuffled);
 }
 
-// 3-D: a jittered cubic block against brute force; cuts (2-D segments) are refused rather
-// than silently ignored.
-TYPED_TEST(NeighborListTest, ThreeDimensionalListMatchesBruteForceAndRefusesCuts) {
+// 3-D: a jittered cubic block against brute force, without and with a through-thickness
+// cut (a segment in x-y standing for the plane through it along z: no pair whose x-y
+// projection crosses it); a 1-D builder refuses cuts rather than ignoring them.
+TYPED_TEST(NeighborListTest, ThreeDimensionalListMatchesBruteForceWithAThroughThicknessCut) {
   const int side = 7;
   const double dp = 1.0;
   Particles<Kokkos::HostSpace, 3> host(side * side * side);
@@ -201,32 +202,45 @@ TYPED_TEST(NeighborListTest, ThreeDimensionalListMatchesBruteForceAndRefusesCuts
   };
   for (int k = 0; k < host.n_owned; ++k) {
     const int c[3] = {k % side, (k / side) % side, k / (side * side)};
-    for (int d = 0; d < 3; ++d) host.x(k, d) = c[d] * dp + jitter();
+    for (int d = 0; d < 3; ++d) host.x(k, d) = host.x_initial(k, d) = c[d] * dp + jitter();
     host.h(k) = 1.3 * dp;
   }
   const double skin = 0.2 * dp;
-  PairSet expected;
-  for (int i = 0; i < host.n_owned; ++i)
-    for (int j = 0; j < host.n_owned; ++j) {
-      double r2 = 0.0;
-      for (int d = 0; d < 3; ++d) r2 += (host.x(i, d) - host.x(j, d)) * (host.x(i, d) - host.x(j, d));
-      const double reach = kappa * 1.3 * dp + skin;
-      if (i != j && r2 < reach * reach) expected.insert({i, j});
-    }
+  const Segment flaw{1.2 * dp, 2.1 * dp, 4.9 * dp, 3.7 * dp};
+  auto brute_force = [&](bool with_cut) {
+    PairSet pairs;
+    for (int i = 0; i < host.n_owned; ++i)
+      for (int j = 0; j < host.n_owned; ++j) {
+        double r2 = 0.0;
+        for (int d = 0; d < 3; ++d) r2 += (host.x(i, d) - host.x(j, d)) * (host.x(i, d) - host.x(j, d));
+        const double reach = kappa * 1.3 * dp + skin;
+        if (i == j || r2 >= reach * reach) continue;
+        if (with_cut && segment_crosses(host.x(i, 0), host.x(i, 1), host.x(j, 0), host.x(j, 1), flaw)) continue;
+        pairs.insert({i, j});
+      }
+    return pairs;
+  };
   auto p = create_device_copy<typename TestFixture::Mem>(host);
-  NeighborBuilder<TypeParam, 3> builder(p.n_owned, kappa, skin, Kokkos::View<Segment*, typename TestFixture::Mem>());
-  builder.build(p);
-  const auto& list = builder.list();
-  auto offsets = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.offsets);
-  auto neighbors = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.neighbors);
-  PairSet got;
-  for (int i = 0; i < host.n_owned; ++i)
-    for (int k = offsets(i); k < offsets(i + 1); ++k) got.insert({i, neighbors(k)});
-  EXPECT_EQ(got, expected);
-  EXPECT_GT(expected.size(), size_t(host.n_owned) * 40);
+  for (const bool with_cut : {false, true}) {
+    const std::vector<Segment> cuts = with_cut ? std::vector<Segment>{flaw} : std::vector<Segment>{};
+    NeighborBuilder<TypeParam, 3> builder(p.n_owned, kappa, skin, this->to_device(cuts));
+    builder.build(p);
+    const auto& list = builder.list();
+    auto offsets = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.offsets);
+    auto neighbors = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.neighbors);
+    PairSet got;
+    for (int i = 0; i < host.n_owned; ++i)
+      for (int k = offsets(i); k < offsets(i + 1); ++k) got.insert({i, neighbors(k)});
+    EXPECT_EQ(got, brute_force(with_cut)) << (with_cut ? "with the cut" : "without cuts");
+  }
+  EXPECT_GT(brute_force(false).size(), size_t(host.n_owned) * 40);
+  // The cut must remove pairs at every height, or it would not be a through-thickness cut.
+  EXPECT_GT(brute_force(false).size(), brute_force(true).size() + 7 * side);
 
-  Kokkos::View<Segment*, typename TestFixture::Mem> one_cut("cut", 1);
-  EXPECT_THROW((NeighborBuilder<TypeParam, 3>(p.n_owned, kappa, skin, one_cut)), std::invalid_argument);
+  Particles<Kokkos::HostSpace, 1> line(4);
+  auto line_on_device = create_device_copy<typename TestFixture::Mem>(line);
+  EXPECT_THROW((NeighborBuilder<TypeParam, 1>(line_on_device.n_owned, kappa, skin, this->to_device({flaw}))),
+               std::invalid_argument);
 }
 
 }  // namespace
