@@ -3,21 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <string>
 
 #include "model_setup.hpp"
+#include "shipped_case.hpp"
 
 namespace sphfrac {
 namespace {
 
-CaseConfig shipped_case(const std::string& name, std::vector<std::string> overrides) {
-  std::ifstream in(std::string(SPHFRAC_CASES_DIR) + "/" + name + ".toml");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_case(text.str(), overrides, name);
-}
+using testing::shipped_case;
 
 TEST(ModelSetup, DimensionRootDamageUsesTheCaseDimension) {
   for (int dimension : {2, 3}) {

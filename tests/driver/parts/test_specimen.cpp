@@ -3,22 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 
 #include "specimen.hpp"
+#include "shipped_case.hpp"
 
 namespace sphfrac {
 namespace {
 
-CaseConfig shipped_case(const std::string& name, std::vector<std::string> overrides) {
-  std::ifstream in(std::string(SPHFRAC_CASES_DIR) + "/" + name + ".toml");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_case(text.str(), overrides, name);
-}
+using testing::shipped_case;
 
 // Largest distance from any particle's point image (-x, -y) to the nearest particle of
 // the same kind; the search is over a hash of rounded coordinates.
