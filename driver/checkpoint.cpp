@@ -72,6 +72,10 @@ std::vector<std::string> read_strings(const Hdf5Reader& in, const std::string& g
   return strings;
 }
 
+CaseSource read_source(const Hdf5Reader& in) {
+  return {read_string(in, "case/name"), read_string(in, "case/text"), read_strings(in, "case/overrides")};
+}
+
 void write_record(hid_t file, const RunRecord& r) {
   const hsize_t rows = r.history.size();
   write_scalar<std::int64_t>(file, "history/rows", static_cast<std::int64_t>(rows));
@@ -181,7 +185,7 @@ CaseSource read_checkpoint_case(const std::string& path) {
   if (!readable_format<2>(format) && !readable_format<3>(format))
     throw Hdf5Error(path + " is not a sphfrac checkpoint (expected format \"" + format_tag<2>() + "\" or \"" +
                     format_tag<3>() + "\")");
-  return {read_string(in, "case/name"), read_string(in, "case/text"), read_strings(in, "case/overrides")};
+  return read_source(in);
 }
 
 template <int Dim>
@@ -192,7 +196,7 @@ Checkpoint<Dim> read_checkpoint(const std::string& path) {
     throw Hdf5Error(path + " is not a " + std::to_string(Dim) + "-D sphfrac checkpoint (expected format \"" +
                     format_tag<Dim>() + "\", found \"" + format + "\")");
   Checkpoint<Dim> c;
-  c.source = read_checkpoint_case(path);
+  c.source = read_source(in);
   c.flaws = read_scalar<std::int64_t>(in, "case/flaws");
   c.solver.particles = read_particles<Dim>(in, "solver/particles");
   const int n = c.solver.particles.n_owned;
