@@ -21,4 +21,9 @@ constexpr double kernel_support_over_h(KernelKind kind) {
   return 0.0;
 }
 
+// The loading (platen) axis: y in 2-D and in 3-D, where the specimen's face is the x-y
+// plane and its thickness runs along z (flaws are through-thickness along z); x in 1-D.
+template <int Dim>
+inline constexpr int loading_axis = Dim == 1 ? 0 : 1;
+
 }  // namespace sphfrac

@@ -22,7 +22,7 @@ void update_platen_particles(const ExecSpace& exec,
                              const NeighborList<typename ExecSpace::memory_space>& nl,
                              const MaterialModel& model, double p_wave_modulus_Pa, Contact contact,
                              double speed_scale) {
-  constexpr int normal = Dim - 1;  // loading axis: y in 2-D, z in 3-D
+  constexpr int normal = loading_axis<Dim>;
   const bool frictionless = contact == Contact::frictionless;
   Kokkos::parallel_for(
       "sphfrac::boundary::platens", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.n_owned),
@@ -46,8 +46,10 @@ void update_platen_particles(const ExecSpace& exec,
         if (nearest >= 0) {
           s = damaged_stress(model, load_material_state<Dim>(p, nearest));  // (R37), as its particle pass had it
           if (frictionless) {
-            s.xy = s.xz = s.yz = 0.0;
-            for (int d = 0; d < normal; ++d) p.v(i, d) = p.v(nearest, d);
+            // No traction along the platen's face (normal y): sigma_xy = sigma_zy = 0.
+            s.xy = s.yz = 0.0;
+            for (int d = 0; d < Dim; ++d)
+              if (d != normal) p.v(i, d) = p.v(nearest, d);
           }
         }
         store_pair_terms<Dim>(p, i, s, Sym3{}, p_wave_modulus_Pa);

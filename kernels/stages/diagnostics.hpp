@@ -3,6 +3,7 @@
 #include <initializer_list>
 
 #include "core/particles.hpp"
+#include "core/vocabulary.hpp"
 
 namespace sphfrac {
 
@@ -45,7 +46,7 @@ struct DiagnosticsReduction : JoinByMerge<DiagnosticsReduction<ExecSpace, Dim>, 
     dst.gauge_yu += src.gauge_yu;
   }
   KOKKOS_INLINE_FUNCTION void operator()(int i, value_type& v) const {
-    constexpr int normal = Dim - 1;
+    constexpr int normal = loading_axis<Dim>;
     if (p.kind(i) == kind_boundary) {
       // The solid pushes on the platen: loading-axis force m a (platen-internal pairs cancel).
       const double f = p.mass(i) * p.a(i, normal);
