@@ -372,7 +372,15 @@ SpecimenConfig read_specimen(const toml::table& table, const CaseContext& contex
                         specimen.particle_spacing_m;
   const double along = (is_rectangle ? specimen.height_m : specimen.diameter_m) /
                        specimen.particle_spacing_m;
-  const double particle_count = (is_rectangle ? 1.0 : 0.25 * kPi) * across * along;
+  // A 3-D specimen is the plane one extruded through its thickness, one layer per spacing.
+  const double layers = specimen.thickness_m / specimen.particle_spacing_m;
+  if (specimen.dimension == 3 && layers < 1.0) {
+    reader.fail("thickness_m", "specimen.thickness_m = " + format_number(specimen.thickness_m) +
+                                   " is outside the allowed range [" + format_number(specimen.particle_spacing_m) +
+                                   ", inf) in 3-D (at least one particle layer of particle_spacing_m)");
+  }
+  const double particle_count =
+      (is_rectangle ? 1.0 : 0.25 * kPi) * across * along * (specimen.dimension == 3 ? layers : 1.0);
   if (particle_count > kMaxParticleCount) {
     reader.fail("particle_spacing_m",
                 "specimen.particle_spacing_m = " + format_number(specimen.particle_spacing_m) +

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "core/vocabulary.hpp"
+
 namespace sphfrac {
 namespace {
 
@@ -46,12 +48,19 @@ double unit_noise(std::uint64_t seed, std::uint64_t index) {
   return 2.0 * static_cast<double>(z >> 11) * 0x1.0p-53 - 1.0;
 }
 
-// A lattice centred on the specimen centre: columns i in [0, nx), rows j; both counts
-// and offsets are point-symmetric, so site (i, j) and (nx-1-i, ny-1-j) are mirror images.
+struct Site {
+  double x, y, z;
+};
+
+// A lattice centred on the specimen centre: columns i in [0, nx), rows j in [0, ny) and,
+// in 3-D, layers k in [0, nz) (the plane lattice extruded along z at spacing dp). Counts
+// and offsets are point-symmetric: site (i, j, k) and (nx-1-i, ny-1-j, nz-1-k) are mirror
+// images.
+template <int Dim>
 struct Lattice {
   SpecimenConfig::Lattice kind;
   double dp, row_spacing;
-  int nx, ny;
+  int nx, ny, nz = 1;
   double jitter;  // largest jitter offset per axis, m
   std::uint64_t seed;
 
@@ -63,98 +72,117 @@ struct Lattice {
     ny = static_cast<int>(std::lround(height / row_spacing));
     // Alternate rows shift by +-dp/4; an even row count keeps the rows point-symmetric.
     if (hex && ny % 2 == 1) ny += (height / row_spacing > ny) ? 1 : -1;
+    // The reader guarantees thickness >= dp in 3-D: at least one layer.
+    if constexpr (Dim == 3) nz = static_cast<int>(std::lround(s.thickness_m / dp));
     jitter = kind == SpecimenConfig::Lattice::jittered ? s.lattice_jitter_fraction * dp : 0.0;
   }
-  // Site (i, j); rows outside [0, ny) are the platens' (never jittered).
-  Point site(int i, int j) const {
+  // Site (i, j, k); rows outside [0, ny) are the platens' (never jittered).
+  Site site(int i, int j, int k) const {
     double shift = 0.0;
     if (kind == SpecimenConfig::Lattice::hexagonal) shift = (((j % 2) + 2) % 2 == 0 ? 0.25 : -0.25) * dp;
-    Point q{(i - 0.5 * (nx - 1)) * dp + shift, (j - 0.5 * (ny - 1)) * row_spacing};
+    Site q{(i - 0.5 * (nx - 1)) * dp + shift, (j - 0.5 * (ny - 1)) * row_spacing,
+           Dim == 3 ? (k - 0.5 * (nz - 1)) * dp : 0.0};
     if (jitter > 0.0 && j >= 0 && j < ny) {
       // A site and its mirror image move by opposite offsets: the set stays point-symmetric.
-      const long k = static_cast<long>(j) * nx + i, mirror = static_cast<long>(nx) * ny - 1 - k;
-      const double sign = k <= mirror ? 1.0 : -1.0;
-      const std::uint64_t key = static_cast<std::uint64_t>(std::min(k, mirror));
-      q.x += sign * jitter * unit_noise(seed, 2 * key);
-      q.y += sign * jitter * unit_noise(seed, 2 * key + 1);
+      const long key = (static_cast<long>(k) * ny + j) * nx + i, mirror = static_cast<long>(nx) * ny * nz - 1 - key;
+      const double sign = key <= mirror ? 1.0 : -1.0;
+      const std::uint64_t index = Dim * static_cast<std::uint64_t>(std::min(key, mirror));
+      q.x += sign * jitter * unit_noise(seed, index);
+      q.y += sign * jitter * unit_noise(seed, index + 1);
+      if constexpr (Dim == 3) q.z += sign * jitter * unit_noise(seed, index + 2);
     }
     return q;
   }
-  double area_per_particle() const { return dp * row_spacing; }
+  // What one particle stands for: its cell's area in 2-D, its volume in 3-D.
+  double measure_per_particle() const { return Dim == 3 ? dp * row_spacing * dp : dp * row_spacing; }
 };
 
-Specimen<2> build_plane_specimen(const CaseConfig& config) {
+// Prisms and cylinders in 3-D are the plane specimen extruded through specimen.thickness_m
+// (nz layers): a disc becomes a cylinder along z, a flaw a through-thickness slot.
+template <int Dim>
+Specimen<Dim> build_lattice_specimen(const CaseConfig& config) {
   const auto& s = config.specimen;
   const double dp = s.particle_spacing_m;
   const bool disc = s.shape == SpecimenConfig::Shape::disc;
   const double width = disc ? s.diameter_m : s.width_m;
   const double height = disc ? s.diameter_m : s.height_m;
-  const Lattice lattice(s, width, height, config.material.seed);
+  const Lattice<Dim> lattice(s, width, height, config.material.seed);
   const double radius = 0.5 * s.diameter_m;
 
-  std::vector<Point> solid;
+  std::vector<Site> solid;
   std::vector<int> removed_by_flaw(config.flaws.size(), 0);
   int top_index = -1;  // highest lattice row holding a solid particle
-  for (int j = 0; j < lattice.ny; ++j)
-    for (int i = 0; i < lattice.nx; ++i) {
-      const Point q = lattice.site(i, j);
-      if (disc && q.x * q.x + q.y * q.y > radius * radius) continue;
-      bool in_flaw = false;
-      for (size_t f = 0; f < config.flaws.size(); ++f)
-        if (inside_flaw(config.flaws[f], q.x, q.y, dp)) {
-          in_flaw = true;
-          ++removed_by_flaw[f];
-        }
-      if (in_flaw) continue;
-      solid.push_back(q);
-      top_index = std::max(top_index, j);
-    }
+  for (int k = 0; k < lattice.nz; ++k)
+    for (int j = 0; j < lattice.ny; ++j)
+      for (int i = 0; i < lattice.nx; ++i) {
+        const Site q = lattice.site(i, j, k);
+        if (disc && q.x * q.x + q.y * q.y > radius * radius) continue;
+        bool in_flaw = false;
+        for (size_t f = 0; f < config.flaws.size(); ++f)
+          if (inside_flaw(config.flaws[f], q.x, q.y, dp)) {
+            in_flaw = true;
+            ++removed_by_flaw[f];
+          }
+        if (in_flaw) continue;
+        solid.push_back(q);
+        top_index = std::max(top_index, j);
+      }
 
   // Platens: rows of boundary particles continuing the lattice one row spacing beyond the
-  // highest and lowest solid rows (the same gap at both), a little wider than the
-  // specimen so lateral expansion stays under them, or loading strips of a given width.
+  // highest and lowest solid rows (the same gap at both), a little wider (and in 3-D
+  // thicker) than the specimen so lateral expansion stays under them, or loading strips of
+  // a given width.
   const int rows = config.loading.platen_rows;
   const int margin = rows;
+  const int layer_margin = Dim == 3 ? margin : 0;
   const int bottom_index = lattice.ny - 1 - top_index;
-  std::vector<Point> platen;
+  std::vector<Site> platen;
   std::vector<double> platen_speed;
   for (int side = 0; side < 2; ++side)
     for (int r = 0; r < rows; ++r)
-      for (int i = -margin; i < lattice.nx + margin; ++i) {
-        const int j = side == 0 ? top_index + 1 + r : bottom_index - 1 - r;
-        const Point q = lattice.site(i, j);
-        if (config.loading.platen_width_m && std::abs(q.x) > 0.5 * *config.loading.platen_width_m) continue;
-        platen.push_back(q);
-        platen_speed.push_back(side == 0 ? -config.loading.platen_speed_m_s : config.loading.platen_speed_m_s);
-      }
+      for (int k = -layer_margin; k < lattice.nz + layer_margin; ++k)
+        for (int i = -margin; i < lattice.nx + margin; ++i) {
+          const int j = side == 0 ? top_index + 1 + r : bottom_index - 1 - r;
+          const Site q = lattice.site(i, j, k);
+          if (config.loading.platen_width_m && std::abs(q.x) > 0.5 * *config.loading.platen_width_m) continue;
+          platen.push_back(q);
+          platen_speed.push_back(side == 0 ? -config.loading.platen_speed_m_s : config.loading.platen_speed_m_s);
+        }
 
-  Specimen<2> out;
+  Specimen<Dim> out;
   out.solids = static_cast<int>(solid.size());
   // What the platens load: the lattice's own extent (each particle stands for one cell).
   out.loaded_width_m = disc ? s.diameter_m : lattice.nx * dp;
   out.loaded_height_m = (top_index - bottom_index + 1) * lattice.row_spacing;
+  if constexpr (Dim == 3) {
+    out.loaded_depth_m = lattice.nz * dp;
+    out.specimen_totals_per_solver_total = 1.0;
+  } else {
+    out.specimen_totals_per_solver_total = s.thickness_m;
+  }
   out.spacing_m = dp;
   out.removed_by_flaw = removed_by_flaw;
-  out.particle_measure = lattice.area_per_particle();
+  out.particle_measure = lattice.measure_per_particle();
   const int n = out.solids + static_cast<int>(platen.size());
-  out.particles = Particles<Kokkos::HostSpace, 2>(n);
+  out.particles = Particles<Kokkos::HostSpace, Dim>(n);
   auto& p = out.particles;
   const double rho = config.material.density_kg_m3;
   for (int k = 0; k < n; ++k) {
     const bool is_solid = k < out.solids;
-    const Point q = is_solid ? solid[k] : platen[k - out.solids];
+    const Site q = is_solid ? solid[k] : platen[k - out.solids];
     p.id(k) = k;
     p.kind(k) = is_solid ? kind_solid : kind_boundary;
-    p.x(k, 0) = p.x_initial(k, 0) = q.x;
-    p.x(k, 1) = p.x_initial(k, 1) = q.y;
+    const double position[3] = {q.x, q.y, q.z};
+    for (int d = 0; d < Dim; ++d) p.x(k, d) = p.x_initial(k, d) = position[d];
     p.rho(k) = rho;
-    p.mass(k) = rho * out.particle_measure;  // per unit thickness
+    p.mass(k) = rho * out.particle_measure;  // 2-D: per unit thickness
     p.h(k) = config.sph.h_over_dp * dp;
     if (!is_solid) {
       p.v_prescribed(k) = platen_speed[k - out.solids];
-      p.v(k, 1) = p.v_prescribed(k);
+      p.v(k, loading_axis<Dim>) = p.v_prescribed(k);
     }
   }
+  // A cut is the flaw's centre line, tip to tip; in 3-D the plane through it along z.
   for (const auto& f : config.flaws) {
     const double angle = f.angle_deg * M_PI / 180.0;
     const double hx = 0.5 * f.length_m * std::cos(angle), hy = 0.5 * f.length_m * std::sin(angle);
@@ -168,12 +196,7 @@ Specimen<2> build_plane_specimen(const CaseConfig& config) {
 
 template <int Dim>
 Specimen<Dim> build_specimen(const CaseConfig& config) {
-  if constexpr (Dim == 2)
-    return build_plane_specimen(config);
-  else
-    throw CaseError("specimen.dimension = " + std::to_string(config.specimen.dimension) +
-                    ": 3-D specimens (prisms, cylinders, planar flaws) have no builder yet; the allowed "
-                    "value today is 2");
+  return build_lattice_specimen<Dim>(config);
 }
 
 template Specimen<2> build_specimen<2>(const CaseConfig&);

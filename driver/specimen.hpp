@@ -1,7 +1,9 @@
 #pragma once
 // Builds the particle set of a case: the specimen on a lattice centred on the specimen
 // centre (point-symmetric), open flaws (particles removed, centre line as a cut) and the
-// rigid loading platens. 2-D (plane strain); the 3-D builder is not written yet.
+// rigid loading platens. 2-D (plane strain) or 3-D: the plane specimen extruded through
+// specimen.thickness_m (prisms; a disc becomes a cylinder along z; flaws through-thickness
+// slots whose cuts are planes along z).
 #include <vector>
 
 #include "case_config.hpp"
@@ -21,6 +23,12 @@ struct SpecimenLayout {
   double particle_measure = 0.0;
   double loaded_width_m = 0.0;     // lattice width (or disc diameter) under the platens
   double loaded_height_m = 0.0;    // initial platen gap less one row spacing: the lattice height
+  // The lattice thickness under the platens in 3-D; 1 m in 2-D, whose forces are per metre
+  // of thickness. Axial stress = platen force / (loaded_width_m loaded_depth_m).
+  double loaded_depth_m = 1.0;
+  // Multiplies the solver's forces and energies into the specimen's: specimen.thickness_m
+  // in 2-D, 1 in 3-D (the solver's sums are then the whole specimen's).
+  double specimen_totals_per_solver_total = 1.0;
   std::vector<int> removed_by_flaw;  // lattice sites each flaw removed
 };
 
@@ -30,7 +38,7 @@ struct Specimen : SpecimenLayout {
 };
 
 // Solids are numbered first, in lattice order; that numbering is the particle identity
-// that keys the random flaws. Throws CaseError for a dimension without a builder.
+// that keys the random flaws (in 3-D layer by layer, from the back face z < 0).
 template <int Dim>
 Specimen<Dim> build_specimen(const CaseConfig& config);
 

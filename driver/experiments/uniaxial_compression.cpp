@@ -31,7 +31,8 @@ double apparent_modulus(const RunRecord& record, double HistoryRow::*strain) {
 UniaxialCompression::UniaxialCompression(const CaseConfig& config, const SpecimenLayout& specimen)
     : loaded_width_m_(specimen.loaded_width_m),
       loaded_height_m_(specimen.loaded_height_m),
-      thickness_m_(config.specimen.thickness_m),
+      loaded_depth_m_(specimen.loaded_depth_m),
+      specimen_totals_per_solver_total_(specimen.specimen_totals_per_solver_total),
       platen_speed_m_s_(config.loading.platen_speed_m_s),
       target_axial_strain_(config.run.target_axial_strain),
       stop_after_peak_fraction_(config.run.stop_after_peak_fraction) {}
@@ -47,9 +48,9 @@ HistoryRow UniaxialCompression::observe(const Diagnostics& d, const SolverClock&
   row.axial_strain = 2.0 * platen_speed_m_s_ * clock.platen_travel_per_speed_s / loaded_height_m_;
   row.gauge_axial_strain = d.gauge_strain();
   // Compression positive: the solid pushes the top platen up and the bottom one down.
-  row.axial_stress_Pa = 0.5 * (d.top_platen_force - d.bottom_platen_force) / loaded_width_m_;
-  row.platen_force_N = d.top_platen_force * thickness_m_;
-  row.kinetic_energy_J = d.kinetic_energy * thickness_m_;
+  row.axial_stress_Pa = 0.5 * (d.top_platen_force - d.bottom_platen_force) / (loaded_width_m_ * loaded_depth_m_);
+  row.platen_force_N = d.top_platen_force * specimen_totals_per_solver_total_;
+  row.kinetic_energy_J = d.kinetic_energy * specimen_totals_per_solver_total_;
   row.damaged_fraction = d.solids ? double(d.cracked) / d.solids : 0.0;
   row.plastic_fraction = d.solids ? double(d.plastic) / d.solids : 0.0;
   row.dt_s = clock.dt_s;

@@ -25,7 +25,7 @@ class UniaxialCompression : public Experiment {
   std::vector<std::pair<std::string, std::string>> apparent_modulus_fields(const RunRecord& record) const;
 
  private:
-  double loaded_width_m_, loaded_height_m_, thickness_m_, platen_speed_m_s_;
+  double loaded_width_m_, loaded_height_m_, loaded_depth_m_, specimen_totals_per_solver_total_, platen_speed_m_s_;
   std::optional<double> target_axial_strain_, stop_after_peak_fraction_;
 };
 

@@ -50,7 +50,7 @@ const std::vector<std::string> kShippedCases = {"gypsum_intact", "wong_flaw_0", 
                                                 "wong_flaw_90",  "wong_two_flaw_2a_30_30",
                                                 "wong_two_flaw_2a_30_0", "wong_two_flaw_2a_30_90",
                                                 "brazilian_disc_40", "brazilian_disc_54",
-                                                "elastic_block"};
+                                                "elastic_block", "wong_flaw_45_3d", "brazilian_cylinder_40_3d"};
 
 TEST(ShippedCases, EveryCaseParsesAndIsNamedAfterItsFile) {
   for (const std::string& name : kShippedCases) {
@@ -348,6 +348,23 @@ TEST(CaseErrors, DimensionIsTwoOrThree) {
     expect_case_error(minimal_case_with(), {bad}, "specimen.dimension = " + std::string(bad).substr(19) +
                                                       " is outside the allowed range [2, 3]");
   expect_case_error(minimal_case_with(), {"specimen.dimension=2.5"}, "specimen.dimension must be an integer");
+}
+
+// A 3-D specimen has at least one particle layer through its thickness, and its particle
+// count (checked against the limit) counts the layers.
+TEST(CaseErrors, ThreeDimensionalThicknessHoldsALayerAndCountsInTheParticleLimit) {
+  EXPECT_EQ(parse_case(minimal_case_with(), {"specimen.dimension=3", "specimen.thickness_m=1e-3"}, "c").specimen.thickness_m,
+            1e-3);
+  expect_case_error(minimal_case_with(), {"specimen.dimension=3", "specimen.thickness_m=0.9e-3"},
+                    "specimen.thickness_m = 0.0009 is outside the allowed range [0.001, inf) in 3-D");
+  // 2-D: the thickness is only the out-of-plane extent of the plane-strain forces.
+  EXPECT_EQ(parse_case(minimal_case_with(), {"specimen.thickness_m=0.9e-3"}, "c").specimen.thickness_m, 0.9e-3);
+  // 20 x 40 mm at 0.01 mm is 8e6 particles in 2-D; 1 m thick in 3-D it is 8e11.
+  const std::vector<std::string> fine = {"specimen.particle_spacing_m=1e-5", "specimen.thickness_m=1"};
+  EXPECT_NO_THROW(parse_case(minimal_case_with(), fine, "c"));
+  std::vector<std::string> fine_3d = fine;
+  fine_3d.push_back("specimen.dimension=3");
+  expect_case_error(minimal_case_with(), fine_3d, "particles, more than the limit");
 }
 
 TEST(CaseErrors, DruckerPragerConeNeedsAUniaxialLimitToMatchTheUcs) {

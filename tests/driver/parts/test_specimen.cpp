@@ -1,5 +1,7 @@
 // The specimen builder: lattices centred on the specimen (point-symmetric to 1e-12 m with
-// and without a flaw, on every lattice kind), platens at the same gap, flaw shapes.
+// and without a flaw, on every lattice kind), platens at the same gap, flaw shapes; in 3-D
+// the plane specimen extruded layer by layer (prisms, cylinders, through-thickness flaws,
+// slab platens, masses and loaded extents).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,9 +16,10 @@ namespace {
 
 using testing::shipped_case;
 
-// Largest distance from any particle's point image (-x, -y) to the nearest particle of
-// the same kind; the search is over a hash of rounded coordinates.
-double point_symmetry_error(const Specimen<2>& s) {
+// Largest distance from any particle's point image (-x, -y[, -z]) to the nearest particle
+// of the same kind; the search is over a hash of rounded x-y coordinates.
+template <int Dim>
+double point_symmetry_error(const Specimen<Dim>& s) {
   const auto& p = s.particles;
   const double cell = 0.25 * s.spacing_m;
   std::multimap<std::pair<long, long>, int> grid;
@@ -24,15 +27,17 @@ double point_symmetry_error(const Specimen<2>& s) {
   for (int i = 0; i < p.n_owned; ++i) grid.insert({key(p.x(i, 0), p.x(i, 1)), i});
   double worst = 0.0;
   for (int i = 0; i < p.n_owned; ++i) {
-    const double mx = -p.x(i, 0), my = -p.x(i, 1);
+    const auto k = key(-p.x(i, 0), -p.x(i, 1));
     double best = INFINITY;
-    const auto k = key(mx, my);
     for (long dx = -1; dx <= 1; ++dx)
       for (long dy = -1; dy <= 1; ++dy) {
         const auto range = grid.equal_range({k.first + dx, k.second + dy});
         for (auto it = range.first; it != range.second; ++it) {
           const int j = it->second;
-          if (p.kind(j) == p.kind(i)) best = std::min(best, std::hypot(p.x(j, 0) - mx, p.x(j, 1) - my));
+          if (p.kind(j) != p.kind(i)) continue;
+          double d2 = 0.0;
+          for (int d = 0; d < Dim; ++d) d2 += (p.x(j, d) + p.x(i, d)) * (p.x(j, d) + p.x(i, d));
+          best = std::min(best, std::sqrt(d2));
         }
       }
     worst = std::max(worst, best);
@@ -137,6 +142,79 @@ TEST(Specimen, LoadingStripsKeepThePlatensWithinTheirWidth) {
   }
   EXPECT_EQ(top, bottom);
   EXPECT_EQ(top, 3 * 8);  // three rows of the 8 columns at |x| <= 2 mm (0.5 mm lattice, no column at 0)
+}
+
+// A 3-D prism is the plane specimen extruded: every layer holds the 2-D solids at their
+// x-y positions, layers dp apart centred on z = 0, through-thickness flaws remove the same
+// sites from every layer, masses are rho dp^3, and the platens are slabs whose x-z extent
+// exceeds the specimen's by the platen rows on every side.
+TEST(Specimen, PrismIsThePlaneSpecimenExtrudedThroughItsThickness) {
+  const std::vector<std::string> o = {"specimen.particle_spacing_m=2e-3"};
+  const CaseConfig plane_config = shipped_case("wong_flaw_45", o);
+  const CaseConfig solid_config = shipped_case("wong_flaw_45_3d", o);
+  const Specimen<2> plane = build_specimen<2>(plane_config);
+  const Specimen<3> solid = build_specimen<3>(solid_config);
+  const double dp = 2e-3, rho = solid_config.material.density_kg_m3;
+  const int layers = 13;  // 25.4 mm at 2 mm
+  ASSERT_EQ(solid.solids, layers * plane.solids);
+  ASSERT_EQ(solid.removed_by_flaw.size(), 1u);
+  EXPECT_EQ(solid.removed_by_flaw[0], layers * plane.removed_by_flaw[0]);
+  EXPECT_GT(plane.removed_by_flaw[0], 0);
+  for (int k = 0; k < layers; ++k)
+    for (int i = 0; i < plane.solids; ++i) {
+      const int j = k * plane.solids + i;
+      ASSERT_EQ(solid.particles.x(j, 0), plane.particles.x(i, 0)) << "layer " << k << " particle " << i;
+      ASSERT_EQ(solid.particles.x(j, 1), plane.particles.x(i, 1)) << "layer " << k << " particle " << i;
+      ASSERT_NEAR(solid.particles.x(j, 2), (k - 0.5 * (layers - 1)) * dp, 1e-15);
+      ASSERT_EQ(solid.particles.mass(j), rho * dp * dp * dp);
+    }
+  EXPECT_EQ(solid.particle_measure, dp * dp * dp);
+  EXPECT_EQ(particle_volume_m3<3>(solid_config, solid), dp * dp * dp);
+  EXPECT_NEAR(particle_volume_m3<2>(plane_config, plane), dp * dp * 0.0254, 1e-18);
+  EXPECT_EQ(solid.loaded_width_m, plane.loaded_width_m);
+  EXPECT_EQ(solid.loaded_height_m, plane.loaded_height_m);
+  EXPECT_NEAR(solid.loaded_depth_m, layers * dp, 1e-15);
+  EXPECT_EQ(solid.specimen_totals_per_solver_total, 1.0);
+  EXPECT_EQ(plane.loaded_depth_m, 1.0);
+  EXPECT_EQ(plane.specimen_totals_per_solver_total, 0.0254);
+  EXPECT_LT(point_symmetry_error(solid), 1e-12);
+
+  // Platens: rows x (columns + 2 rows) x (layers + 2 rows) at each end, at the plane
+  // platens' heights, moving along y only.
+  const int rows = solid_config.loading.platen_rows, columns = 38;
+  const int plane_platens = plane.particles.n_owned - plane.solids;
+  ASSERT_EQ(solid.particles.n_owned - solid.solids, 2 * rows * (columns + 2 * rows) * (layers + 2 * rows));
+  ASSERT_EQ(plane_platens, 2 * rows * (columns + 2 * rows));
+  double z_lo = INFINITY, z_hi = -INFINITY, plane_top = -INFINITY, solid_top = -INFINITY;
+  for (int i = plane.solids; i < plane.particles.n_owned; ++i) plane_top = std::max(plane_top, plane.particles.x(i, 1));
+  for (int i = solid.solids; i < solid.particles.n_owned; ++i) {
+    z_lo = std::min(z_lo, solid.particles.x(i, 2));
+    z_hi = std::max(z_hi, solid.particles.x(i, 2));
+    solid_top = std::max(solid_top, solid.particles.x(i, 1));
+    EXPECT_EQ(solid.particles.v(i, 0), 0.0);
+    EXPECT_EQ(solid.particles.v(i, 2), 0.0);
+    EXPECT_EQ(std::abs(solid.particles.v(i, 1)), solid_config.loading.platen_speed_m_s);
+  }
+  EXPECT_EQ(solid_top, plane_top);
+  EXPECT_NEAR(z_hi, (0.5 * (layers - 1) + rows) * dp, 1e-15);
+  EXPECT_NEAR(z_lo, -z_hi, 1e-15);
+}
+
+// Point-symmetric in 3-D on every lattice, with the flaw; a disc becomes a cylinder.
+TEST(Specimen, ThreeDimensionalLatticesArePointSymmetricAndDiscsBecomeCylinders) {
+  for (const char* lattice : {"square", "hexagonal", "jittered"}) {
+    const Specimen<3> s = build_specimen<3>(shipped_case(
+        "wong_flaw_45_3d", {"specimen.particle_spacing_m=3e-3", std::string("specimen.lattice=\"") + lattice + "\""}));
+    EXPECT_LT(point_symmetry_error(s), 1e-12) << lattice;
+  }
+  const std::vector<std::string> o = {"specimen.particle_spacing_m=1e-3", "specimen.thickness_m=0.005"};
+  const Specimen<2> disc = build_specimen<2>(shipped_case("brazilian_disc_40", o));
+  const Specimen<3> cylinder = build_specimen<3>(shipped_case("brazilian_cylinder_40_3d", o));
+  EXPECT_EQ(cylinder.solids, 5 * disc.solids);
+  EXPECT_EQ(cylinder.loaded_width_m, 0.04);
+  EXPECT_NEAR(cylinder.loaded_depth_m, 5e-3, 1e-15);
+  for (int i = 0; i < cylinder.solids; ++i)
+    ASSERT_LE(std::hypot(cylinder.particles.x(i, 0), cylinder.particles.x(i, 1)), 0.02);
 }
 
 }  // namespace
