@@ -14,8 +14,11 @@ namespace sphfrac {
 namespace {
 
 constexpr double degree = M_PI / 180.0;
-// Particles closer than this (in dp) are linked: the square lattice's diagonal is 1.41 dp.
-constexpr double link_over_spacing = 1.5;
+// Particles closer than this (in dp) are linked: past the square lattice's diagonal
+// (1.41 dp) and the cubic lattice's (1.73 dp), short of the next shell (2 dp).
+constexpr double link_over_spacing(int dimension) { return dimension == 3 ? 1.8 : 1.5; }
+// A crack particle borders a flaw within this (in dp) of its slot, in the x-y plane.
+constexpr double border_over_spacing = 1.5;
 // Fewest particles a kink is fitted to: two or three lattice sites resolve a direction only
 // to the lattice's 45-degree steps, so a crack that leaves the tip zone sooner adds its
 // next particles (in crack order) up to this count.
@@ -25,8 +28,11 @@ constexpr double coplanar_kink_deg = 20.0;
 constexpr double along_face_kink_deg = 150.0;
 
 using Vec2 = Eigen::Vector2d;
+using Vec3 = Eigen::Vector3d;
 
+// The reference position's x-y trace (flaws are through-thickness) and the 3-D position.
 Vec2 reference(const CrackRecord& r) { return {r.x_ref_m, r.y_ref_m}; }
+Vec3 reference_3d(const CrackRecord& r) { return {r.x_ref_m, r.y_ref_m, r.z_ref_m}; }
 
 struct Axis {
   Vec2 direction{NAN, NAN};
@@ -51,6 +57,33 @@ Axis principal_axis(const std::vector<Vec2>& pts) {
   }
   out.extent = hi - lo;
   return out;
+}
+
+// Sign convention of a normal: its first non-zero component positive.
+Vec3 oriented(Vec3 n) {
+  for (int d = 0; d < 3; ++d)
+    if (std::abs(n[d]) > 1e-12) return n[d] > 0.0 ? n : Vec3(-n);
+  return n;
+}
+
+// The crack plane's unit normal: in 3-D the least principal axis of the points, NaN when
+// they lie on a line (the two lesser variances both below 1e-12 of the largest); in 2-D
+// the in-plane normal of the overall direction.
+Vec3 plane_normal(const std::vector<Vec3>& pts, const Axis& overall, int dimension) {
+  const Vec3 undefined(NAN, NAN, NAN);
+  if (dimension != 3) {
+    if (!overall.direction.allFinite()) return undefined;
+    return oriented(Vec3(-overall.direction.y(), overall.direction.x(), 0.0));
+  }
+  if (pts.size() < 3) return undefined;
+  Vec3 mean = Vec3::Zero();
+  for (const auto& q : pts) mean += q;
+  mean /= static_cast<double>(pts.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& q : pts) cov += (q - mean) * (q - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(cov);
+  if (!(eigen.eigenvalues()[1] > 1e-12 * eigen.eigenvalues()[2])) return undefined;
+  return oriented(eigen.eigenvectors().col(0));
 }
 
 // Acute angle (degrees, 0..90) between a line along `direction` and one along `other`.
@@ -255,11 +288,11 @@ const char* branch_name(double kink_deg) {
 double tip_zone_radius(double spacing_m) { return std::max(3e-3, 3.0 * spacing_m); }
 
 CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawConfig>& flaws, double spacing_m,
-                     const std::function<double(double)>& axial_stress_at_time) {
+                     int dimension, const std::function<double(double)>& axial_stress_at_time) {
   std::sort(records.begin(), records.end(), [](const CrackRecord& a, const CrackRecord& b) {
     return a.time_s < b.time_s || (a.time_s == b.time_s && a.id < b.id);
   });
-  const double link = link_over_spacing * spacing_m;
+  const double link = link_over_spacing(dimension) * spacing_m, border = border_over_spacing * spacing_m;
   Grid grid(link);
   std::vector<int> crack_of(records.size(), -1);
   std::vector<std::vector<const CrackRecord*>> members;
@@ -280,7 +313,7 @@ CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawCon
     int own = -1;
     std::vector<int> touched;
     grid.for_each_near(q, [&](int j) {
-      if ((reference(records[j]) - q).norm() > link) return;
+      if ((reference_3d(records[j]) - reference_3d(r)).norm() > link) return;
       touched.push_back(crack_of[j]);
       // Earlier records have lower indices: the first same-kind one is the earliest.
       if (records[j].kind == r.kind && (own < 0 || j < own)) own = j;
@@ -300,7 +333,7 @@ CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawCon
         bridges.join(other, crack);
       }
     for (size_t f = 0; f < flaws.size(); ++f)
-      if (distance_to_slot(flaws[f], q) <= link) bridges.touch(crack, {static_cast<int>(f), &r});
+      if (distance_to_slot(flaws[f], q) <= border) bridges.touch(crack, {static_cast<int>(f), &r});
     const auto& touches = bridges.touches(crack);
     for (size_t i = 0; i < touches.size(); ++i)
       for (size_t j = i + 1; j < touches.size(); ++j) {
@@ -344,10 +377,16 @@ CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawCon
       }
     describe_near_tip(c, m, flaws, zone);
     std::vector<Vec2> all;
-    for (const CrackRecord* r : m) all.push_back(reference(*r));
+    std::vector<Vec3> all_3d;
+    for (const CrackRecord* r : m) {
+      all.push_back(reference(*r));
+      all_3d.push_back(reference_3d(*r));
+    }
     const Axis overall = principal_axis(all);
     c.overall_angle_from_vertical_deg = acute_angle_deg(overall.direction, Vec2(0.0, 1.0));
     c.length_m = overall.extent;
+    const Vec3 normal = plane_normal(all_3d, overall, dimension);
+    for (int d = 0; d < 3; ++d) c.plane_normal[d] = normal[d];
     out.cracks.push_back(c);
   }
   for (const auto& [key, l] : links) out.links.push_back(l);
@@ -364,7 +403,8 @@ CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawCon
   return out;
 }
 
-std::vector<CrackRecord> crack_records(const Particles<Kokkos::HostSpace, 2>& p) {
+template <int Dim>
+std::vector<CrackRecord> crack_records(const Particles<Kokkos::HostSpace, Dim>& p) {
   std::vector<CrackRecord> out;
   for (int i = 0; i < p.n_owned; ++i) {
     if (p.kind(i) != kind_solid) continue;
@@ -380,11 +420,18 @@ std::vector<CrackRecord> crack_records(const Particles<Kokkos::HostSpace, 2>& p)
     r.y_ref_m = p.x_initial(i, 1);
     r.x_m = p.crack_position(i, 0);
     r.y_m = p.crack_position(i, 1);
+    if constexpr (Dim == 3) {
+      r.z_ref_m = p.x_initial(i, 2);
+      r.z_m = p.crack_position(i, 2);
+    }
     for (int c = 0; c < 3; ++c) r.principal_stress_Pa[c] = p.crack_principal_stress(i, c);
     out.push_back(r);
   }
   return out;
 }
+
+template std::vector<CrackRecord> crack_records<2>(const Particles<Kokkos::HostSpace, 2>&);
+template std::vector<CrackRecord> crack_records<3>(const Particles<Kokkos::HostSpace, 3>&);
 
 std::string crack_json(const Crack& c) {
   const auto& r = c.first;
@@ -395,8 +442,10 @@ std::string crack_json(const Crack& c) {
                       {"axial_stress_Pa", json_number(c.axial_stress_at_initiation_Pa)},
                       {"x_m", json_number(r.x_ref_m)},
                       {"y_m", json_number(r.y_ref_m)},
+                      {"z_m", json_number(r.z_ref_m)},
                       {"x_at_crack_m", json_number(r.x_m)},
                       {"y_at_crack_m", json_number(r.y_m)},
+                      {"z_at_crack_m", json_number(r.z_m)},
                       {"principal_stress_Pa", "[" + json_number(r.principal_stress_Pa[0]) + ", " +
                                                   json_number(r.principal_stress_Pa[1]) + ", " +
                                                   json_number(r.principal_stress_Pa[2]) + "]"},
@@ -409,7 +458,9 @@ std::string crack_json(const Crack& c) {
                       {"angle_from_vertical_deg", json_number(c.initial_angle_from_vertical_deg)},
                       {"angle_from_flaw_deg", json_number(c.initial_angle_from_flaw_deg)},
                       {"angle_overall_from_vertical_deg", json_number(c.overall_angle_from_vertical_deg)},
-                      {"length_m", json_number(c.length_m)}});
+                      {"length_m", json_number(c.length_m)},
+                      {"plane_normal", "[" + json_number(c.plane_normal[0]) + ", " + json_number(c.plane_normal[1]) +
+                                           ", " + json_number(c.plane_normal[2]) + "]"}});
 }
 
 std::string coalescence_json(const Coalescence& c) {

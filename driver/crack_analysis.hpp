@@ -1,17 +1,23 @@
 #pragma once
 // Cracks from the per-particle crack records (host, at the end of a run), measured in the
 // reference (initial) configuration so that the deformation does not enter the angles.
+// In 3-D the particles link in 3-D (a crack is a connected set in the solid); flaws are
+// through-thickness slots, so tips, faces, kinks and angles are of the crack's trace in
+// the x-y plane (its projection), and the crack plane's normal is measured in 3-D.
 //
 // - A crack is a connected set of crack particles of one kind (tensile first, or shear
 //   first), grown in crack-time order: a particle joins the crack of its earliest-cracked
-//   neighbour of the same kind within 1.5 dp, or starts a new crack. Two cracks that touch
+//   neighbour of the same kind within 1.5 dp (1.8 dp in 3-D, past the cube's diagonal
+//   1.73 dp), or starts a new crack. Two cracks that touch
 //   stay two cracks; their first contact is a link (coalescence).
 // - Initiation is the crack's earliest particle.
 // - A crack that starts within the tip zone of a flaw tip (max(3 mm, 3 dp)) gets a kink:
 //   a line fitted to its particles in crack-time order up to the first one outside the
 //   tip zone (at least 4 particles), pointing away from the tip, measured from the flaw plane's extension beyond
 //   the tip. Positive = turned toward the loading axis (sigma_1 of uniaxial compression).
-// - The overall direction and length come from all of the crack's particles.
+// - The overall direction and length come from all of the crack's particles, and so does
+//   the plane normal: in 3-D the least principal axis of their positions; in 2-D (a crack
+//   through the thickness) the x-y normal of the overall direction, with n_z = 0.
 // No Kokkos in here: the records are plain host data, so the analysis can be tested on
 // synthetic cracks with known answers.
 #include <cstdint>
@@ -31,8 +37,8 @@ struct CrackRecord {
   CrackKind kind = CrackKind::tensile;  // which record came first
   double time_s = 0.0;                  // of the first record
   std::int64_t step = 0;
-  double x_ref_m = 0.0, y_ref_m = 0.0;  // reference (initial) position
-  double x_m = 0.0, y_m = 0.0;          // position when it cracked
+  double x_ref_m = 0.0, y_ref_m = 0.0, z_ref_m = 0.0;  // reference (initial) position (z = 0 in 2-D)
+  double x_m = 0.0, y_m = 0.0, z_m = 0.0;              // position when it cracked
   double principal_stress_Pa[3] = {0.0, 0.0, 0.0};  // undamaged sigma_1 >= sigma_2 >= sigma_3 then
   double later_tensile_time_s = 0.0;    // shear-first particle: when it cracked in tension, 0 = never
 };
@@ -60,6 +66,9 @@ struct Crack {
   // The whole crack.
   double overall_angle_from_vertical_deg = 0.0;  // acute, principal axis of all its particles
   double length_m = 0.0;                         // extent along that axis
+  // Unit normal of the crack plane, sign chosen so that its first non-zero component is
+  // positive; NaN when the particles do not span a plane (fewer than 3, or on one line in 3-D).
+  double plane_normal[3] = {NAN, NAN, NAN};
 };
 
 // Two cracks that touch: the first particle of either one linked to the other.
@@ -95,11 +104,13 @@ struct CrackSet {
 // Tip zone radius: a crack starting within it of a tip is a tip crack.
 double tip_zone_radius(double spacing_m);
 
+// dimension: the run's (2 or 3), for the link distance and the plane normal.
 CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawConfig>& flaws, double spacing_m,
-                     const std::function<double(double)>& axial_stress_at_time);
+                     int dimension, const std::function<double(double)>& axial_stress_at_time);
 
 // The crack records of the solid particles that have one.
-std::vector<CrackRecord> crack_records(const Particles<Kokkos::HostSpace, 2>& p);
+template <int Dim>
+std::vector<CrackRecord> crack_records(const Particles<Kokkos::HostSpace, Dim>& p);
 
 // cracks.json: {"cracks": [...], "links": [...], "coalescences": [...]}; crack_json and
 // coalescence_json are one entry's object.

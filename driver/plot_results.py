@@ -3,6 +3,8 @@
 at peak stress and at the end (current positions); and crack maps on the reference
 (initial) positions, coloured by the time each particle cracked and by its crack type.
 Each particle is drawn as a filled cell of the lattice spacing; flaw outlines are drawn.
+A 3-D run is drawn on its mid-thickness slice: the particle layer whose reference z is
+nearest the specimen's mid-plane z = 0.
 Usage: plot_results.py OUTDIR (needs h5py, matplotlib)."""
 import csv
 import glob
@@ -85,9 +87,22 @@ def cell_map(summary, x, y, values, png, label, cmap, vmin=None, vmax=None, tick
     plt.close(fig)
 
 
+def drawn(f, summary):
+    """The solid particles drawn: all in 2-D; in 3-D the layer nearest the mid-plane z = 0
+    (of two equally near, the one at z < 0)."""
+    solid = f["kind"][:] == 0
+    reference = f["reference_position_m"][:]
+    if reference.shape[1] == 3:
+        dp = summary["particle_spacing_m"]
+        z = reference[:, 2]
+        nearest = z[solid][abs(z[solid] + 1e-6 * dp).argmin()]
+        solid &= abs(z - nearest) < 0.5 * dp
+    return solid
+
+
 def snapshot_maps(summary, snapshot, outdir, name):
     with h5py.File(snapshot, "r") as f:
-        solid = f["kind"][:] == 0
+        solid = drawn(f, summary)
         x, y = f["position_m"][solid, 0] * 1e3, f["position_m"][solid, 1] * 1e3
         damage = f["damage"][solid]
         kappa = f["plastic_multiplier"][solid]
@@ -99,7 +114,7 @@ def snapshot_maps(summary, snapshot, outdir, name):
 def crack_maps(summary, snapshot, outdir):
     """On reference positions: crack time (ms, first record) and crack type."""
     with h5py.File(snapshot, "r") as f:
-        solid = f["kind"][:] == 0
+        solid = drawn(f, summary)
         x, y = f["reference_position_m"][solid, 0] * 1e3, f["reference_position_m"][solid, 1] * 1e3
         kind = f["crack_type"][solid]
         tensile, shear = f["tensile_crack_time_s"][solid], f["shear_crack_time_s"][solid]

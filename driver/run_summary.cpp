@@ -1,7 +1,6 @@
 #include "run_summary.hpp"
 
 #include <cmath>
-#include <stdexcept>
 
 #include "atomic_file.hpp"
 #include "crack_analysis.hpp"
@@ -61,22 +60,29 @@ std::vector<std::pair<std::string, std::string>> crack_summary_fields(const Crac
   };
 }
 
-void write_plane_run_summary(const std::string& folder, const CaseConfig& config, const SpecimenLayout& specimen,
-                             const RunTally& tally, const RunRecord& record,
-                             const std::vector<std::pair<std::string, std::string>>& experiment_fields,
-                             const Particles<Kokkos::HostSpace, 2>& final_state) {
-  const CrackSet cracks = find_cracks(crack_records(final_state), config.flaws, specimen.spacing_m,
+}  // namespace
+
+template <int Dim>
+void write_run_summary(const std::string& folder, const CaseConfig& config, const SpecimenLayout& specimen,
+                       const RunTally& tally, const RunRecord& record,
+                       const std::vector<std::pair<std::string, std::string>>& experiment_fields,
+                       const Particles<Kokkos::HostSpace, Dim>& final_state) {
+  const CrackSet cracks = find_cracks(crack_records(final_state), config.flaws, specimen.spacing_m, Dim,
                                       [&](double t) { return stress_at_time(record.history, t); });
   write_text_atomically(folder + "/cracks.json", cracks_json(cracks));
   const long steps_run = tally.steps - tally.first_step;
   std::vector<std::pair<std::string, std::string>> fields = {
       {"case", json_string(config.name)},
+      {"dimension", std::to_string(Dim)},
       {"backend", json_string(tally.backend)},
       {"threads", std::to_string(tally.threads)},
       {"particles", std::to_string(final_state.n_owned)},
       {"solid_particles", std::to_string(specimen.solids)},
       {"flaws", std::to_string(tally.weibull_flaws)},
       {"particle_spacing_m", json_number(specimen.spacing_m)},
+      {"loaded_width_m", json_number(specimen.loaded_width_m)},
+      {"loaded_height_m", json_number(specimen.loaded_height_m)},
+      {"loaded_depth_m", Dim == 3 ? json_number(specimen.loaded_depth_m) : "null"},
       {"open_flaws", open_flaws_json(config.flaws)},
       {"steps", std::to_string(tally.steps)},
       {"wall_s", json_number(tally.wall_s)},
@@ -91,20 +97,6 @@ void write_plane_run_summary(const std::string& folder, const CaseConfig& config
   const auto crack_fields = crack_summary_fields(cracks);
   fields.insert(fields.end(), crack_fields.begin(), crack_fields.end());
   write_text_atomically(folder + "/summary.json", json_object(fields) + "\n");
-}
-
-}  // namespace
-
-template <int Dim>
-void write_run_summary(const std::string& folder, const CaseConfig& config, const SpecimenLayout& specimen,
-                       const RunTally& tally, const RunRecord& record,
-                       const std::vector<std::pair<std::string, std::string>>& experiment_fields,
-                       const Particles<Kokkos::HostSpace, Dim>& final_state) {
-  // The crack analysis (crack_analysis.hpp) measures in the x-y plane: no 3-D form yet.
-  if constexpr (Dim == 2)
-    write_plane_run_summary(folder, config, specimen, tally, record, experiment_fields, final_state);
-  else
-    throw std::logic_error("the crack analysis behind cracks.json and summary.json is 2-D; a 3-D run cannot report");
 }
 
 template void write_run_summary<2>(const std::string&, const CaseConfig&, const SpecimenLayout&, const RunTally&,

@@ -26,7 +26,6 @@ struct RunTally {
 
 // Writes cracks.json and summary.json into folder. final_state: the particles at the end
 // (host copy); experiment_fields: JSON text by key, placed after the peak.
-// 2-D only: the 3-D crack analysis does not exist yet (Dim = 3 throws).
 template <int Dim>
 void write_run_summary(const std::string& folder, const CaseConfig& config, const SpecimenLayout& specimen,
                        const RunTally& tally, const RunRecord& record,

@@ -1,6 +1,7 @@
 // The crack analysis on synthetic crack records with known answers: straight wings at a
 // known kink, a coplanar crack, an anti-wing, two cracks that touch, and a deformed state
-// whose reference positions are given.
+// whose reference positions are given; in 3-D, through-thickness and inclined planar
+// cracks with known normals, and cracks that overlap in x-y but not in z.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,7 +65,7 @@ std::vector<CrackRecord> wings(double kink) {
 
 TEST(CrackAnalysis, StraightWingsAtAKnownKink) {
   for (double kink : {30.0, 45.0, 60.0, 80.0}) {
-    const CrackSet set = find_cracks(wings(kink), {flaw45}, dp, no_stress);
+    const CrackSet set = find_cracks(wings(kink), {flaw45}, dp, 2, no_stress);
     ASSERT_EQ(set.cracks.size(), 2u) << kink;
     EXPECT_TRUE(set.links.empty());
     EXPECT_TRUE(set.coalescences.empty());
@@ -89,7 +90,7 @@ TEST(CrackAnalysis, StraightWingsAtAKnownKink) {
 }
 
 TEST(CrackAnalysis, AntiWingHasANegativeKink) {
-  const CrackSet set = find_cracks(wings(-60.0), {flaw45}, dp, no_stress);
+  const CrackSet set = find_cracks(wings(-60.0), {flaw45}, dp, 2, no_stress);
   ASSERT_EQ(set.cracks.size(), 2u);
   for (const Crack& c : set.cracks) {
     EXPECT_NEAR(c.kink_angle_deg, -60.0, 3.0);
@@ -101,7 +102,7 @@ TEST(CrackAnalysis, CoplanarCrackBeyondTheTip) {
   const V along{std::cos(45 * deg), std::sin(45 * deg)};
   std::vector<CrackRecord> r;
   add_line(r, (0.5 * flaw45.length_m + 0.3e-3) * along, along, 10e-3, 2e-3, 0);
-  const CrackSet set = find_cracks(r, {flaw45}, dp, no_stress);
+  const CrackSet set = find_cracks(r, {flaw45}, dp, 2, no_stress);
   ASSERT_EQ(set.cracks.size(), 1u);
   const Crack& c = set.cracks[0];
   EXPECT_NEAR(c.kink_angle_deg, 0.0, 3.0);
@@ -116,7 +117,7 @@ TEST(CrackAnalysis, TwoCracksThatTouchStayTwoAndLink) {
   std::vector<CrackRecord> r;
   add_line(r, {0.0, 10e-3}, {0.0, 1.0}, 10e-3, 1e-3, 0);
   add_line(r, {10e-3, 15.3e-3}, {-1.0, 0.0}, 9.6e-3, 2e-3, 100);
-  const CrackSet set = find_cracks(r, {}, dp, [](double t) { return 1e9 * t; });
+  const CrackSet set = find_cracks(r, {}, dp, 2, [](double t) { return 1e9 * t; });
   ASSERT_EQ(set.cracks.size(), 2u);
   EXPECT_NEAR(set.cracks[0].overall_angle_from_vertical_deg, 0.0, 3.0);
   EXPECT_NEAR(set.cracks[1].overall_angle_from_vertical_deg, 90.0, 3.0);
@@ -154,7 +155,7 @@ std::vector<FlawConfig> stacked_flaws() {
 TEST(CrackAnalysis, OneCrackBridgingTwoFlawsIsATensileCoalescence) {
   std::vector<CrackRecord> r;
   add_line(r, {0.0, -3.175e-3 + 0.9e-3}, {0.0, 1.0}, 6.35e-3 - 1.8e-3, 1e-3, 0);
-  const CrackSet set = find_cracks(r, stacked_flaws(), dp, [](double t) { return 1e9 * t; });
+  const CrackSet set = find_cracks(r, stacked_flaws(), dp, 2, [](double t) { return 1e9 * t; });
   ASSERT_EQ(set.cracks.size(), 1u);
   ASSERT_EQ(set.coalescences.size(), 1u);
   const Coalescence& c = set.coalescences[0];
@@ -178,7 +179,7 @@ TEST(CrackAnalysis, TwoCracksThatLinkBridgeTheFlawsAtTheLinkTime) {
   add_line(r, {0.0, -3.175e-3 + 0.9e-3}, {0.0, 1.0}, 2.3e-3, 1e-3, 0);
   add_line(r, {0.0, 3.175e-3 - 0.9e-3}, {0.0, -1.0}, 2.0e-3, 1.5e-3, 100, CrackKind::shear);
   add_line(r, {20e-3, 20e-3}, {1.0, 0.0}, 3e-3, 0.5e-3, 200);
-  const CrackSet set = find_cracks(r, stacked_flaws(), dp, no_stress);
+  const CrackSet set = find_cracks(r, stacked_flaws(), dp, 2, no_stress);
   ASSERT_EQ(set.cracks.size(), 3u);
   ASSERT_EQ(set.links.size(), 1u);
   ASSERT_EQ(set.coalescences.size(), 1u);
@@ -199,7 +200,7 @@ TEST(CrackAnalysis, CrackTypeFollowsWhichRecordCameFirst) {
   add_line(r, {20e-3, 0.0}, {0.0, 1.0}, 5e-3, 3e-3, 200, CrackKind::shear);
   for (auto& rec : r)
     if (rec.id >= 200) rec.later_tensile_time_s = 4e-3;
-  const CrackSet set = find_cracks(r, {}, dp, no_stress);
+  const CrackSet set = find_cracks(r, {}, dp, 2, no_stress);
   ASSERT_EQ(set.cracks.size(), 3u);
   EXPECT_EQ(set.cracks[0].type, "tensile");
   EXPECT_EQ(set.cracks[1].type, "shear");
@@ -227,9 +228,82 @@ TEST(CrackAnalysis, DeformedStateMeasuredOnReferencePositions) {
   const auto records = crack_records(p);
   ASSERT_EQ(records.size(), base.size());
   EXPECT_DOUBLE_EQ(records[0].x_m, 1.3 * base[0].x_ref_m + 0.4 * base[0].y_ref_m + 2e-3);
-  const CrackSet set = find_cracks(records, {flaw45}, dp, no_stress);
+  const CrackSet set = find_cracks(records, {flaw45}, dp, 2, no_stress);
   ASSERT_EQ(set.cracks.size(), 2u);
   for (const Crack& c : set.cracks) EXPECT_NEAR(c.kink_angle_deg, 60.0, 3.0);
+}
+
+// A plane of crack particles on a cubic grid: u-v spans it (unit, orthogonal), s steps
+// of dp, cracking in order of distance from the centre.
+std::vector<CrackRecord> planar_crack(const double u[3], const double v[3], int steps, double t0, int id0,
+                                      const double centre[3] = nullptr) {
+  std::vector<CrackRecord> out;
+  for (int a = -steps; a <= steps; ++a)
+    for (int b = -steps; b <= steps; ++b) {
+      CrackRecord r;
+      r.id = id0 + static_cast<int>(out.size());
+      r.time_s = t0 + 1e-6 * (a * a + b * b) + 1e-9 * r.id;
+      r.step = static_cast<std::int64_t>(r.time_s / 1e-8);
+      double q[3];
+      for (int d = 0; d < 3; ++d) q[d] = (centre ? centre[d] : 0.0) + dp * (a * u[d] + b * v[d]);
+      r.x_ref_m = r.x_m = q[0];
+      r.y_ref_m = r.y_m = q[1];
+      r.z_ref_m = r.z_m = q[2];
+      out.push_back(r);
+    }
+  return out;
+}
+
+// In 3-D the plane normal is the least principal axis: a through-thickness crack at 60
+// degrees in x-y (normal in the x-y plane) and a crack inclined through the thickness.
+TEST(CrackAnalysis, ThreeDimensionalPlaneNormals) {
+  const double c = std::cos(60 * deg), s = std::sin(60 * deg);
+  const double along[3] = {c, s, 0.0}, through[3] = {0.0, 0.0, 1.0};
+  const CrackSet vertical = find_cracks(planar_crack(along, through, 6, 1e-3, 0), {}, dp, 3, no_stress);
+  ASSERT_EQ(vertical.cracks.size(), 1u);
+  const Crack& v = vertical.cracks[0];
+  EXPECT_NEAR(v.plane_normal[0], s, 1e-12);  // (-s, c, 0) turned to a positive first component
+  EXPECT_NEAR(v.plane_normal[1], -c, 1e-12);
+  EXPECT_NEAR(v.plane_normal[2], 0.0, 1e-12);
+  EXPECT_NEAR(v.overall_angle_from_vertical_deg, 30.0, 1e-9);  // its x-y trace
+  EXPECT_EQ(v.first.z_ref_m, 0.0);  // it starts at the centre
+
+  // Spanned by x and (0, 0.8, -0.6): normal (0, 0.6, 0.8).
+  const double x[3] = {1.0, 0.0, 0.0}, tilted[3] = {0.0, 0.8, -0.6};
+  const CrackSet inclined = find_cracks(planar_crack(x, tilted, 6, 1e-3, 0), {}, dp, 3, no_stress);
+  ASSERT_EQ(inclined.cracks.size(), 1u);
+  EXPECT_NEAR(inclined.cracks[0].plane_normal[0], 0.0, 1e-12);
+  EXPECT_NEAR(inclined.cracks[0].plane_normal[1], 0.6, 1e-12);
+  EXPECT_NEAR(inclined.cracks[0].plane_normal[2], 0.8, 1e-12);
+
+  // One line of particles spans no plane.
+  std::vector<CrackRecord> line;
+  add_line(line, {0.0, 0.0}, {0.0, 1.0}, 5e-3, 1e-3, 0);
+  EXPECT_TRUE(std::isnan(find_cracks(line, {}, dp, 3, no_stress).cracks[0].plane_normal[0]));
+}
+
+// The 2-D normal is the x-y normal of the crack's trace (a crack through the thickness).
+TEST(CrackAnalysis, PlaneNormalOfATwoDimensionalCrackLiesInThePlane) {
+  std::vector<CrackRecord> r;
+  add_line(r, {0.0, 0.0}, {std::cos(60 * deg), std::sin(60 * deg)}, 8e-3, 1e-3, 0);
+  const CrackSet set = find_cracks(r, {}, dp, 2, no_stress);
+  ASSERT_EQ(set.cracks.size(), 1u);
+  EXPECT_NEAR(set.cracks[0].plane_normal[0], std::sin(60 * deg), 1e-12);
+  EXPECT_NEAR(set.cracks[0].plane_normal[1], -std::cos(60 * deg), 1e-12);
+  EXPECT_EQ(set.cracks[0].plane_normal[2], 0.0);
+}
+
+// Particles link in 3-D: two cracks with the same x-y trace, 3 dp apart through the
+// thickness, stay two cracks; at 1 dp apart (neighbouring layers) they are one.
+TEST(CrackAnalysis, ThreeDimensionalLinksNeedNearnessInZ) {
+  const double along[3] = {1.0, 0.0, 0.0}, up[3] = {0.0, 1.0, 0.0};
+  for (const double gap : {3.0, 1.0}) {
+    const double front[3] = {0.0, 0.0, 0.5 * gap * dp}, back[3] = {0.0, 0.0, -0.5 * gap * dp};
+    auto records = planar_crack(along, up, 4, 1e-3, 0, front);
+    const auto other = planar_crack(along, up, 4, 2e-3, 1000, back);
+    records.insert(records.end(), other.begin(), other.end());
+    EXPECT_EQ(find_cracks(records, {}, dp, 3, no_stress).cracks.size(), gap > 2.0 ? 2u : 1u) << gap << " dp apart";
+  }
 }
 
 TEST(CrackAnalysis, BranchNames) {
