@@ -9,6 +9,7 @@
 #include <cmath>
 #include <iostream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "byte_model.hpp"
@@ -35,6 +36,7 @@ struct TimingPlan {
 
 struct Options {
   std::vector<long> sizes;
+  std::vector<int> dimensions;
   std::vector<std::string> backends;
   std::string case_path;
   std::string json_path;
@@ -71,20 +73,23 @@ const auto nothing_to_prepare = [] {};
 struct RecordContext {
   std::string backend;
   int threads;
+  int dimension;
   long particles;
   double pairs;
 
+  // The byte model counts 2-D fields: 3-D records have no GB/s.
   Measurement record(const std::string& benchmark, double seconds, const ByteModel& bytes,
                      bool pair_loop) const {
     Measurement m;
     m.benchmark = benchmark;
     m.backend = backend;
     m.threads = threads;
+    m.dimension = dimension;
     m.particles = particles;
     m.mean_neighbors = pairs / particles;
     m.seconds = seconds;
     if (pair_loop) m.pair_interactions_per_s = pairs / seconds;
-    m.gb_per_s = bytes.bytes(particles, pairs) / seconds * 1e-9;
+    if (dimension == 2) m.gb_per_s = bytes.bytes(particles, pairs) / seconds * 1e-9;
     return m;
   }
 };
@@ -106,16 +111,16 @@ Measurement measure_stream_triad(const ExecSpace& exec, const std::string& backe
 }
 
 // Probes and stages on the loaded block; the full step last, each repeat from the same state.
-template <class ExecSpace>
+template <class ExecSpace, int Dim>
 std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string& backend,
-                                       const BlockSetup& setup, const TimingPlan& plan) {
+                                       const BlockSetup<Dim>& setup, const TimingPlan& plan) {
   using memory_space = typename ExecSpace::memory_space;
-  Solver<ExecSpace, 2> solver(setup.block.particles, setup.config);
+  Solver<ExecSpace, Dim> solver(setup.block.particles, setup.config);
   const auto p = solver.particles();  // the solver's own (cell-ordered) particles
   const auto nl = solver.neighbors().list();
   const auto saved = snapshot_of(p);
   const auto restore_state = [&] { restore(p, saved); };
-  const RecordContext context{backend, exec.concurrency(), p.n_owned, static_cast<double>(nl.total)};
+  const RecordContext context{backend, exec.concurrency(), Dim, p.n_owned, static_cast<double>(nl.total)};
   const SphNumerics& numerics = setup.config.numerics;
   std::vector<Measurement> out;
 
@@ -125,14 +130,14 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
   out.push_back(context.record("gather_only", gather_s, gather_only_bytes, true));
   const double gather_pairs_per_s = *out.back().pair_interactions_per_s;
 
-  NeighborBuilder<ExecSpace, 2> builder(p.n_owned, kernel_support_over_h(numerics.kernel), setup.config.skin_m,
+  NeighborBuilder<ExecSpace, Dim> builder(p.n_owned, kernel_support_over_h(numerics.kernel), setup.config.skin_m,
                                         Kokkos::View<Segment*, memory_space>("bench::no_cuts", 0));
   const double build_s = median_seconds(plan, nothing_to_prepare, [&] { builder.build(p); });
   out.push_back(context.record("neighbor_build", build_s, neighbor_build_bytes, false));
 
-  with_kernel<2>(numerics.kernel, [&](auto kernel) {
+  with_kernel<Dim>(numerics.kernel, [&](auto kernel) {
     const double s = median_seconds(plan, nothing_to_prepare, [&] {
-      compute_rates<ExecSpace, 2>(exec, p, nl, numerics, kernel);
+      compute_rates<ExecSpace, Dim>(exec, p, nl, numerics, kernel);
     });
     out.push_back(context.record("pair_pass_1", s, pair_pass_1_bytes, true));
   });
@@ -150,19 +155,19 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
       {"particle_pass_dp_gk", dp_gk}};
   for (const auto& [name, model] : particle_passes) {
     const double s = median_seconds(plan, restore_state, [&, &model = model] {
-      update_particles<ExecSpace, 2>(exec, p, model, numerics, setup.config.crack_marks, p_wave_modulus, next_step);
+      update_particles<ExecSpace, Dim>(exec, p, model, numerics, setup.config.crack_marks, p_wave_modulus, next_step);
     });
     out.push_back(context.record(name, s, particle_pass_bytes, false));
   }
-  const PathCoverage coverage = path_coverage<ExecSpace, 2>(p);
-  std::cout << "  [" << backend << ", N=" << p.n_owned << "] after particle_pass_dp_gk: plastic in "
+  const PathCoverage coverage = path_coverage<ExecSpace, Dim>(p);
+  std::cout << "  [" << backend << ", " << Dim << "-D, N=" << p.n_owned << "] after particle_pass_dp_gk: plastic in "
             << 100.0 * coverage.plastic_fraction << " %, active flaws in "
             << 100.0 * coverage.active_flaw_fraction << " % of the particles\n";
 
   restore_state();
-  with_kernel<2>(numerics.kernel, [&](auto kernel) {
+  with_kernel<Dim>(numerics.kernel, [&](auto kernel) {
     const double s = median_seconds(plan, nothing_to_prepare, [&] {
-      compute_accelerations<ExecSpace, 2>(exec, p, nl, numerics, kernel);
+      compute_accelerations<ExecSpace, Dim>(exec, p, nl, numerics, kernel);
     });
     out.push_back(context.record("pair_pass_2", s, pair_pass_2_bytes, true));
   });
@@ -174,7 +179,7 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
     m.share_of_step = m.seconds / step_s;
     if (m.pair_interactions_per_s) m.ratio_to_gather_only = *m.pair_interactions_per_s / gather_pairs_per_s;
   }
-  std::cout << "  [" << backend << ", N=" << p.n_owned << "] memory per particle: "
+  std::cout << "  [" << backend << ", " << Dim << "-D, N=" << p.n_owned << "] memory per particle: "
             << particle_bytes(p) / p.n_owned << " B particle Views + "
             << neighbor_list_bytes(solver.neighbors()) / p.n_owned << " B neighbour list = "
             << (particle_bytes(p) + neighbor_list_bytes(solver.neighbors())) / p.n_owned << " B\n";
@@ -182,20 +187,20 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
 }
 
 // A loading run of the flawed specimen: consecutive steps, platens moving, no resets.
-template <class ExecSpace>
+template <class ExecSpace, int Dim>
 Measurement measure_specimen(const ExecSpace& exec, const std::string& backend,
-                             const SpecimenSetup& setup, const TimingPlan& plan) {
-  Solver<ExecSpace, 2> solver(setup.specimen.particles, setup.config);
+                             const SpecimenSetup<Dim>& setup, const TimingPlan& plan) {
+  Solver<ExecSpace, Dim> solver(setup.specimen.particles, setup.config);
   const int builds_before = solver.neighbors().builds();
   const long steps_before = solver.steps();
   const double seconds = median_seconds(plan, nothing_to_prepare, [&] { solver.step(); });
-  const RecordContext context{backend, exec.concurrency(), solver.particles().n_owned,
+  const RecordContext context{backend, exec.concurrency(), Dim, solver.particles().n_owned,
                               static_cast<double>(solver.neighbors().list().total)};
   // The platens move at least as far as any particle early in the run, so they bound the
   // rebuild rate from below: one rebuild per (skin / 2) of platen travel.
   const double platen_bound =
       1000.0 * setup.platen_speed_m_s * solver.dt() / (0.5 * setup.config.skin_m);
-  std::cout << "  [" << backend << ", N=" << context.particles << "] specimen loading run: "
+  std::cout << "  [" << backend << ", " << Dim << "-D, N=" << context.particles << "] specimen loading run: "
             << solver.neighbors().builds() - builds_before << " neighbour rebuilds in "
             << solver.steps() - steps_before
             << " steps; from the platen speed and skin: " << platen_bound
@@ -213,9 +218,10 @@ int run(const Options& options) {
       print_table_row(std::cout, all.back());
     });
   }
-  for (const long size : options.sizes) {
-    const BlockSetup block = make_loaded_block(options.case_path, size);
-    const SpecimenSetup specimen = make_flawed_specimen(options.case_path, size);
+  const auto measure_size = [&](auto dimension, long size) {
+    constexpr int Dim = decltype(dimension)::value;
+    const BlockSetup<Dim> block = make_loaded_block<Dim>(options.case_path, size);
+    const SpecimenSetup<Dim> specimen = make_flawed_specimen<Dim>(options.case_path, size);
     for (const auto& backend : options.backends) {
       with_backend(backend, [&](auto exec) {
         auto group = measure_block(exec, backend, block, options.plan);
@@ -224,7 +230,12 @@ int run(const Options& options) {
         all.insert(all.end(), group.begin(), group.end());
       });
     }
-  }
+  };
+  for (const int dimension : options.dimensions)
+    for (const long size : options.sizes) {
+      if (dimension == 3) measure_size(std::integral_constant<int, 3>{}, size);
+      else measure_size(std::integral_constant<int, 2>{}, size);
+    }
   if (!options.json_path.empty()) {
     write_json(options.json_path, all);
     std::cout << "wrote " << all.size() << " records to " << options.json_path << "\n";
@@ -245,12 +256,16 @@ int main(int argc, char** argv) {
   sphfrac::bench::Options options;
   std::vector<double> sizes{1e4, 1e5, 1e6, 4e6};
   options.backends = sphfrac::enabled_backends();
+  options.dimensions = {2, 3};
   options.case_path = SPHFRAC_BENCH_DEFAULT_CASE;
   options.stream_elements = 1L << 23;
   bool quick = false;
   app.add_option("--sizes", sizes, "particle counts, e.g. 10000,100000")->delimiter(',');
   app.add_option("--backend", options.backends, "backends, e.g. serial,openmp (default: all in the build)")
       ->delimiter(',');
+  app.add_option("--dimensions", options.dimensions, "2, 3 or 2,3 (default): the block and the case's specimen in each")
+      ->delimiter(',')
+      ->check(CLI::Range(2, 3));
   app.add_option("--json", options.json_path, "write the records to this JSON file");
   app.add_option("--case", options.case_path, "case file with the specimen and material");
   app.add_option("--repeats", options.plan.min_repeats, "timed repeats at least (after warm-up)")

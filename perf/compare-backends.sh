@@ -2,7 +2,8 @@
 # Runs sphfrac-bench on every backend this machine offers (Serial, OpenMP with 1 thread and
 # with all cores, CUDA when build/cuda exists and nvidia-smi sees a GPU) and writes
 # perf/RESULTS.md with side-by-side tables plus PNG plots in perf/plots/.
-#   SIZES=10000,100000,1000000   particle counts (the default)
+#   SIZES=10000,100000,1000000   particle counts of the 2-D block and specimen (the default)
+#   SIZES_3D=10000,100000        particle counts of the 3-D block and prism (the default; empty: none)
 #   BENCH_ARGS="--repeats 7"      extra sphfrac-bench arguments for every run
 #   ROUNDS=3                      rounds of all runs, interleaved; the report keeps each
 #                                 benchmark's fastest round (a shared machine drifts by tens of %)
@@ -12,6 +13,7 @@ set -euo pipefail
 perf_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(dirname "$perf_dir")"
 sizes="${SIZES:-10000,100000,1000000}"
+sizes_3d="${SIZES_3D-10000,100000}"
 cores="$(nproc)"
 results="$perf_dir/results/backends"
 rounds="${ROUNDS:-3}"
@@ -41,8 +43,13 @@ run_bench() {  # label binary backend [kokkos arguments]; uses $round
   shift 3
   name="$label-round$round"
   echo "== $name"
-  "$binary" --backend "$backend" --sizes "$sizes" --json "$results/$name.json" \
+  "$binary" --backend "$backend" --dimensions 2 --sizes "$sizes" --json "$results/$name.json" \
     "${extra_args[@]}" "$@" | tee "$results/$name.log"
+  if [[ -n "$sizes_3d" ]]; then
+    echo "== $name-3d"
+    "$binary" --backend "$backend" --dimensions 3 --sizes "$sizes_3d" --json "$results/$name-3d.json" \
+      "${extra_args[@]}" "$@" | tee "$results/$name-3d.log"
+  fi
 }
 for ((round = 1; round <= rounds; ++round)); do
   run_bench serial build/openmp/bin/sphfrac-bench serial
@@ -66,7 +73,7 @@ fi
 "$python" "$perf_dir/plot_bench.py" --markdown "$perf_dir/RESULTS.md" --plots "$perf_dir/plots" \
   --note "Date: $(date -u '+%Y-%m-%d %H:%M UTC'); git $(git rev-parse --short HEAD 2>/dev/null || echo unknown) (plus uncommitted changes, if any)" \
   --note "CPU: $cpu, $cores cores; GPU: $gpu; OMP_PROC_BIND=$OMP_PROC_BIND" \
-  --note "Sizes: $sizes; $rounds rounds; load average (1, 5, 15 min) before: $load_before, after: $load_after" \
+  --note "Sizes: $sizes (2-D), ${sizes_3d:-none} (3-D); $rounds rounds; load average (1, 5, 15 min) before: $load_before, after: $load_after" \
   --note "$busy_note" \
   --note "Raw data: perf/results/backends/*-round*.json and .log (also the rebuild counts and memory per particle)" \
   "$results"/*.json

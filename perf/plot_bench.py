@@ -31,6 +31,11 @@ def label_of(record):
     return record["backend"]
 
 
+def benchmark_of(record):
+    """The benchmark's name, with "_3d" for a 3-D particle set (older files: 2-D)."""
+    return record["benchmark"] + ("_3d" if record.get("dimension") == 3 else "")
+
+
 def label_order(label):
     backend, _, threads = label.partition("-")
     rank = {"serial": 0, "openmp": 1, "cuda": 2}.get(backend, 3)
@@ -45,7 +50,7 @@ def load(paths):
     for path in paths:
         with open(path) as f:
             for record in json.load(f):
-                rounds[(record["benchmark"], label_of(record), record["particles"])].append(record)
+                rounds[(benchmark_of(record), label_of(record), record["particles"])].append(record)
     runs = defaultdict(list)
     spreads = []
     for (benchmark, label, _), records in rounds.items():
@@ -99,15 +104,29 @@ def write_markdown(path, runs, labels, notes):
               "| stream_triad | " + " | ".join(
                   fmt(runs[("stream_triad", l)][0]["gb_per_s"], "%.1f") if runs.get(("stream_triad", l))
                   else "-" for l in labels) + " |", ""]
-    sizes = max(len(runs.get((s, l), [])) for s in STAGES for l in labels)
+    for suffix, heading in (("", "N = %s (block; the specimen has about as many)"),
+                            ("_3d", "3-D, N = %s (cubic block; the prism has about as many)")):
+        lines += size_tables(runs, labels, pairs, widest, suffix, heading)
+    lines += ["## Plots", "", "![throughput](plots/throughput_vs_n.png)", "",
+              "![bandwidth](plots/bandwidth_vs_n.png)", ""]
+    with open(path, "w") as f:
+        f.write("\n".join(lines))
+
+
+def size_tables(runs, labels, pairs, widest, suffix, heading):
+    """One table per size of the benchmarks named stage + suffix (3-D: "_3d")."""
+    lines = []
+    stages = [s + suffix for s in STAGES]
+    full_step = FULL_STEP + suffix
+    sizes = max(len(runs.get((s, l), [])) for s in stages for l in labels)
     for k in range(sizes):
-        block = [runs[(FULL_STEP, l)][k] for l in labels if len(runs.get((FULL_STEP, l), [])) > k]
+        block = [runs[(full_step, l)][k] for l in labels if len(runs.get((full_step, l), [])) > k]
         n = block[0]["particles"] if block else "?"
-        lines += ["## N = %s (block; the specimen has about as many)" % n, ""]
+        lines += ["## " + heading % n, ""]
         header = ["benchmark"] + labels + ["%s / %s" % p for p in pairs] + \
                  ["share of step (%s)" % widest[0], "pairs/s vs gather-only (%s)" % widest[0]]
         lines += ["| " + " | ".join(header) + " |", "|---|" + "---|" * (len(header) - 1)]
-        for stage in STAGES:
+        for stage in stages:
             row = {l: runs[(stage, l)][k] for l in labels if len(runs.get((stage, l), [])) > k}
             if not row:
                 continue
@@ -118,27 +137,27 @@ def write_markdown(path, runs, labels, notes):
                 cells.append(fmt(row[num]["particle_steps_per_s"] / row[den]["particle_steps_per_s"],
                                  "%.2f") if ok else "-")
             w = row.get(widest[0])
-            step = runs.get((FULL_STEP, widest[0]), [])
-            share = w["seconds"] / step[k]["seconds"] if w and len(step) > k and stage != "full_step_specimen" else None
+            step = runs.get((full_step, widest[0]), [])
+            share = w["seconds"] / step[k]["seconds"] if w and len(step) > k and stage != "full_step_specimen" + suffix \
+                else None
             cells.append(fmt(share, "%.3f"))
             cells.append(fmt(w["ratio_to_gather_only"], "%.3f") if w else "-")
             lines.append("| " + " | ".join(cells) + " |")
         lines.append("")
-    lines += ["## Plots", "", "![throughput](plots/throughput_vs_n.png)", "",
-              "![bandwidth](plots/bandwidth_vs_n.png)", ""]
-    with open(path, "w") as f:
-        f.write("\n".join(lines))
+    return lines
 
 
 def plot(plot_dir, runs, labels):
     os.makedirs(plot_dir, exist_ok=True)
     fig, axes = plt.subplots(3, 3, figsize=(12, 9), sharex=True)
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for ax, stage in zip(axes.flat, STAGES):
-        for label in labels:
-            records = runs.get((stage, label), [])
-            if records:
-                ax.loglog([r["particles"] for r in records],
-                          [r["particle_steps_per_s"] for r in records], "o-", label=label)
+        for colour, label in zip(colours, labels):
+            for suffix, style, name in (("", "o-", label), ("_3d", "s--", label + " 3-D")):
+                records = runs.get((stage + suffix, label), [])
+                if records:
+                    ax.loglog([r["particles"] for r in records],
+                              [r["particle_steps_per_s"] for r in records], style, color=colour, label=name)
         ax.set_title(stage, fontsize=10)
         ax.grid(True, which="both", alpha=0.3)
     for ax in axes[:, 0]:
@@ -146,13 +165,12 @@ def plot(plot_dir, runs, labels):
     for ax in axes[-1, :]:
         ax.set_xlabel("particles N")
     axes.flat[0].legend(fontsize=8)
-    fig.suptitle("sphfrac-bench: throughput vs N per backend (higher is better)")
+    fig.suptitle("sphfrac-bench: throughput vs N per backend, 2-D solid and 3-D dashed (higher is better)")
     fig.tight_layout()
     fig.savefig(os.path.join(plot_dir, "throughput_vs_n.png"), dpi=70)
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(8, 5))
-    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for colour, label in zip(colours, labels):
         for stage, style in [("gather_only", "o-"), ("pair_pass_1", "s--"), ("full_step_block_dp_gk", "^:")]:
             records = runs.get((stage, label), [])

@@ -30,16 +30,17 @@ std::string json_number(const std::optional<double>& value) {
 
 void print_table_header(std::ostream& out) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-23s %-7s %3s %9s %6s %11s %11s %11s %7s %7s %7s\n",
-                "benchmark", "backend", "thr", "particles", "nbrs", "seconds", "Mpart-st/s",
+  std::snprintf(line, sizeof line, "%-23s %-7s %3s %3s %9s %6s %11s %11s %11s %7s %7s %7s\n",
+                "benchmark", "backend", "thr", "dim", "particles", "nbrs", "seconds", "Mpart-st/s",
                 "Mpairs/s", "GB/s", "share", "/gather");
   out << line;
 }
 
 void print_table_row(std::ostream& out, const Measurement& m) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-23s %-7s %3d %9ld %6s %11.4e %11.3f %11s %7s %7s %7s\n",
-                m.benchmark.c_str(), m.backend.c_str(), m.threads, m.particles,
+  std::snprintf(line, sizeof line, "%-23s %-7s %3d %3s %9ld %6s %11.4e %11.3f %11s %7s %7s %7s\n",
+                m.benchmark.c_str(), m.backend.c_str(), m.threads,
+                m.benchmark == "stream_triad" ? "-" : std::to_string(m.dimension).c_str(), m.particles,
                 cell(m.mean_neighbors, "%.1f").c_str(), m.seconds, m.particle_steps_per_s() * 1e-6,
                 cell(m.pair_interactions_per_s, "%.1f", 1e-6).c_str(),
                 cell(m.gb_per_s, "%.2f").c_str(), cell(m.share_of_step, "%.3f").c_str(),
@@ -54,7 +55,9 @@ void write_json(const std::string& path, const std::vector<Measurement>& measure
   for (size_t k = 0; k < measurements.size(); ++k) {
     const Measurement& m = measurements[k];
     out << "  {\"benchmark\": \"" << m.benchmark << "\", \"backend\": \"" << m.backend
-        << "\", \"threads\": " << m.threads << ", \"particles\": " << m.particles
+        << "\", \"threads\": " << m.threads
+        << ", \"dimension\": " << (m.benchmark == "stream_triad" ? "null" : std::to_string(m.dimension))
+        << ", \"particles\": " << m.particles
         << ", \"mean_neighbors\": " << json_number(m.mean_neighbors)
         << ", \"seconds\": " << json_number(m.seconds)
         << ", \"particle_steps_per_s\": " << json_number(m.particle_steps_per_s())

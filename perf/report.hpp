@@ -11,6 +11,7 @@ struct Measurement {
   std::string benchmark;  // stream_triad, gather_only, ..., full_step_specimen
   std::string backend;
   int threads = 1;
+  int dimension = 2;      // of the particle set (stream_triad: 2, unused)
   long particles = 0;     // array elements for stream_triad
   std::optional<double> mean_neighbors;
   double seconds = 0.0;   // median of the repeats, one call each

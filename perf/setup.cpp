@@ -14,38 +14,39 @@ constexpr double flaw_threshold_margin = 0.5;
 
 }  // namespace
 
-BlockSetup make_loaded_block(const std::string& case_path, long target_particles) {
-  CaseConfig config = load_case(case_path, {});
+template <int Dim>
+BlockSetup<Dim> make_loaded_block(const std::string& case_path, long target_particles) {
+  CaseConfig config = load_case(case_path, {"specimen.dimension=" + std::to_string(Dim)});
   if (config.material.plasticity != MaterialConfig::Plasticity::drucker_prager ||
       config.material.damage != MaterialConfig::Damage::grady_kipp)
     throw std::invalid_argument(case_path + ": the benchmark needs Drucker-Prager and Grady-Kipp");
-  const int side = std::max(8, static_cast<int>(std::lround(std::sqrt(static_cast<double>(target_particles)))));
-  const int n = side * side;
+  const int side =
+      std::max(8, static_cast<int>(std::lround(std::pow(static_cast<double>(target_particles), 1.0 / Dim))));
+  int n = 1;
+  for (int d = 0; d < Dim; ++d) n *= side;
   const double dp = config.specimen.particle_spacing_m;
   const double rho = config.material.density_kg_m3;
   const double centre = 0.5 * (side - 1) * dp;
 
-  BlockSetup setup;
-  Specimen<2>& block = setup.block;
+  BlockSetup<Dim> setup;
+  Specimen<Dim>& block = setup.block;
   block.solids = n;
   block.loaded_width_m = block.loaded_height_m = side * dp;
+  if constexpr (Dim == 3) block.loaded_depth_m = side * dp;
   block.spacing_m = dp;
-  block.particle_measure = dp * dp;
-  block.particles = Particles<Kokkos::HostSpace, 2>(n);
+  block.particle_measure = std::pow(dp, Dim);
+  block.particles = Particles<Kokkos::HostSpace, Dim>(n);
   auto& p = block.particles;
-  for (int j = 0; j < side; ++j)
-    for (int i = 0; i < side; ++i) {
-      const int k = j * side + i;
-      p.id(k) = k;
-      p.kind(k) = kind_solid;
-      p.x(k, 0) = i * dp - centre;
-      p.x(k, 1) = j * dp - centre;
-      p.v(k, 0) = axial_strain_rate_per_s * p.x(k, 0);
-      p.v(k, 1) = -axial_strain_rate_per_s * p.x(k, 1);
-      p.rho(k) = rho;
-      p.mass(k) = rho * dp * dp;
-      p.h(k) = config.sph.h_over_dp * dp;
-    }
+  for (int k = 0; k < n; ++k) {
+    p.id(k) = k;
+    p.kind(k) = kind_solid;
+    for (int d = 0, rest = k; d < Dim; ++d, rest /= side) p.x(k, d) = (rest % side) * dp - centre;
+    p.v(k, 0) = axial_strain_rate_per_s * p.x(k, 0);
+    p.v(k, 1) = -axial_strain_rate_per_s * p.x(k, 1);
+    p.rho(k) = rho;
+    p.mass(k) = rho * block.particle_measure;
+    p.h(k) = config.sph.h_over_dp * dp;
+  }
 
   const DruckerPragerParams dp_params = make_solver_config(config, block).material.drucker_prager;
   setup.yield_strength_Pa = dp_params.kc_per_cohesion * dp_params.cohesion_Pa;
@@ -67,21 +68,29 @@ BlockSetup make_loaded_block(const std::string& case_path, long target_particles
   return setup;
 }
 
-SpecimenSetup make_flawed_specimen(const std::string& case_path, long target_particles) {
-  const CaseConfig base = load_case(case_path, {});
+template <int Dim>
+SpecimenSetup<Dim> make_flawed_specimen(const std::string& case_path, long target_particles) {
+  const std::string dimension = "specimen.dimension=" + std::to_string(Dim);
+  const CaseConfig base = load_case(case_path, {dimension});
   const auto& s = base.specimen;
   const double area = s.shape == SpecimenConfig::Shape::disc ? M_PI * 0.25 * s.diameter_m * s.diameter_m
                                                              : s.width_m * s.height_m;
+  const double measure = Dim == 3 ? area * s.thickness_m : area;
   char spacing[96];
   std::snprintf(spacing, sizeof spacing, "specimen.particle_spacing_m=%.9e",
-                std::sqrt(area / static_cast<double>(target_particles)));
-  const CaseConfig config = load_case(case_path, {spacing});
-  SpecimenSetup setup;
-  setup.specimen = build_specimen<2>(config);
+                std::pow(measure / static_cast<double>(target_particles), 1.0 / Dim));
+  const CaseConfig config = load_case(case_path, {dimension, spacing});
+  SpecimenSetup<Dim> setup;
+  setup.specimen = build_specimen<Dim>(config);
   assign_weibull_flaws(config, setup.specimen);
   setup.config = make_solver_config(config, setup.specimen);
   setup.platen_speed_m_s = config.loading.platen_speed_m_s;
   return setup;
 }
+
+template BlockSetup<2> make_loaded_block<2>(const std::string&, long);
+template BlockSetup<3> make_loaded_block<3>(const std::string&, long);
+template SpecimenSetup<2> make_flawed_specimen<2>(const std::string&, long);
+template SpecimenSetup<3> make_flawed_specimen<3>(const std::string&, long);
 
 }  // namespace sphfrac::bench
