@@ -107,13 +107,12 @@ expect(r.returncode == 2 and "flaws[0] removes no particle" in r.stdout,
        f"unresolved flaw: exit {r.returncode}: {r.stdout!r}")
 expect(not os.path.exists(out), "unresolved flaw: output folder was created")
 
-# specimen.dimension = 3 is read, and the 3-D code path stops at the specimen builder,
-# which has no 3-D form yet: exit 2 naming the key, nothing written.
-out = os.path.join(work, "three_d")
-r = run("run", os.path.join(cases, "wong_flaw_45.toml"), "-o", out, "--set", "specimen.dimension=3")
-expect(r.returncode == 2 and "specimen.dimension = 3" in r.stdout and "no builder" in r.stdout,
-       f"3-D specimen: exit {r.returncode}: {r.stdout!r}")
-expect(not os.path.exists(out), "3-D specimen: output folder was created")
+# A 3-D specimen thinner than one particle layer: exit 2 naming the key, nothing written.
+out = os.path.join(work, "three_d_thin")
+r = run("run", os.path.join(cases, "wong_flaw_45_3d.toml"), "-o", out, "--set", "specimen.thickness_m=1e-3")
+expect(r.returncode == 2 and "specimen.thickness_m = 0.001 is outside the allowed range" in r.stdout,
+       f"3-D specimen thinner than a layer: exit {r.returncode}: {r.stdout!r}")
+expect(not os.path.exists(out), "3-D specimen thinner than a layer: output folder was created")
 
 # A short complete run writes every output.
 out = os.path.join(work, "short")
