@@ -91,10 +91,9 @@ def drawn(f, summary):
     """The solid particles drawn: all in 2-D; in 3-D the layer nearest the mid-plane z = 0
     (of two equally near, the one at z < 0)."""
     solid = f["kind"][:] == 0
-    reference = f["reference_position_m"][:]
-    if reference.shape[1] == 3:
+    if summary.get("dimension", 2) == 3:
         dp = summary["particle_spacing_m"]
-        z = reference[:, 2]
+        z = f["reference_position_m"][:, 2]
         nearest = z[solid][abs(z[solid] + 1e-6 * dp).argmin()]
         solid &= abs(z - nearest) < 0.5 * dp
     return solid
