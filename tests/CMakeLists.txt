@@ -105,6 +105,17 @@ add_test(NAME validation.discs_and_two_flaws
 set_tests_properties(validation.discs_and_two_flaws PROPERTIES LABELS validation TIMEOUT 1800
                      ENVIRONMENT "OMP_PROC_BIND=false")
 
+# 3-D (issue 14): the beta = 45 deg prism at 2 mm, 4 layers thick; the criteria asserted here
+# pass, the others are reported (the Brazilian cylinder, group cylinder_3d, is too long for CI:
+# tests/validation/REPORT_3D.md).
+add_test(NAME validation.prism_3d
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/validate.py
+                 --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation_3d
+                 --groups prism_3d
+                 --assert check10a_3d_beta45_tensile_cracks_start_at_both_tips)
+set_tests_properties(validation.prism_3d PROPERTIES LABELS validation TIMEOUT 1800
+                     ENVIRONMENT "OMP_PROC_BIND=false")
+
 # Elastic hoop stress around an open flaw against Kirsch / Inglis (physics.md check 11):
 # the quick resolutions only (circle at 1 and 0.5 mm, the beta = 90 ellipse at 1.3 mm).
 # tests/verification/results/ holds the full run at three spacings, failures included.

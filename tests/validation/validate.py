@@ -6,10 +6,12 @@ Crack positions and angles come from the solver's per-particle crack records, me
 on reference (initial) positions (driver/crack_analysis.hpp).
 
   validate.py --sphfrac BIN --out DIR [--spacing M] [--platen-speed V] [--seeds N] [--betas B ...]
-              [--groups uniaxial brazilian two_flaw] [--reuse] [--assert NAME ...]
+              [--groups uniaxial brazilian two_flaw prism_3d cylinder_3d] [--reuse] [--assert NAME ...]
 
 Groups: uniaxial (checks 2, 9, 10; the default), brazilian (check 12: the shipped discs at
-their own spacing), two_flaw (check 13: the shipped two-flaw cases at --spacing).
+their own spacing), two_flaw (check 13: the shipped two-flaw cases at --spacing), prism_3d
+(3-D: the beta = 45 deg prism's first tensile cracks start at the flaw tips, 4 layers
+thick), cylinder_3d (check 12 on the 3-D Brazilian cylinder, 10 layers long).
 
 Writes DIR/validation.json (every criterion: value, expectation, pass/fail per seed).
 Exits non-zero if a criterion named with --assert fails (CI asserts those; the rest are
@@ -170,18 +172,26 @@ def sigma_t_of_volume(volume):
     return SIGMA_T_PRISM * (PRISM_VOLUME / volume) ** (1.0 / WEIBULL_M)
 
 
+def central_tension_cracks(r, radius):
+    """Reference positions (x, y, z; z = 0 in 2-D) of the solid particles of the final snapshot
+    that cracked in tension (tensile first, or shear then tensile) within the central half
+    of the loaded diameter (|y| <= R/2)."""
+    import h5py
+    import numpy as np
+    last = sorted(glob.glob(os.path.join(r["dir"], "snapshot_*.h5")))[-1]
+    with h5py.File(last, "r") as f:
+        ref = np.asarray(f["reference_position_m"])
+        cracked = np.isin(np.asarray(f["crack_type"]), (1, 3)) & (np.asarray(f["kind"]) == 0)
+    return ref[cracked & (np.abs(ref[:, 1]) <= 0.5 * radius)]
+
+
 def disc_main_crack(r, radius):
     """The main crack of a disc, from its final snapshot: the particles cracked in tension
     (tensile first, or shear then tensile) within the central half of the loaded diameter
     (|y| <= R/2), fitted by a line: (angle from the loading axis in degrees, distance of the
     line from the centre / R), or None for fewer than 3 such particles."""
-    import h5py
     import numpy as np
-    last = sorted(glob.glob(os.path.join(r["dir"], "snapshot_*.h5")))[-1]
-    with h5py.File(last, "r") as f:
-        ref = np.asarray(f["reference_position_m"])[:, :2]
-        cracked = np.isin(np.asarray(f["crack_type"]), (1, 3)) & (np.asarray(f["kind"]) == 0)
-    pts = ref[cracked & (np.abs(ref[:, 1]) <= 0.5 * radius)]
+    pts = central_tension_cracks(r, radius)[:, :2]
     if len(pts) < 3:
         return None
     centroid = pts.mean(axis=0)
@@ -239,6 +249,85 @@ def brazilian_checks(args, check):
     return out
 
 
+def main_crack_plane(r, radius):
+    """The main crack of a 3-D cylinder, from its final snapshot: the particles cracked in
+    tension within the central half of the loaded diameter (|y| <= R/2), fitted by a plane:
+    (angle in degrees between its normal and x, the normal of the loaded diametral plane
+    x = 0; distance of the plane from the axis / R; the unit normal), or None for fewer than
+    4 such particles."""
+    import numpy as np
+    pts = central_tension_cracks(r, radius)
+    if len(pts) < 4:
+        return None
+    centroid = pts.mean(axis=0)
+    _, vectors = np.linalg.eigh(np.cov((pts - centroid).T))
+    normal = vectors[:, 0]
+    angle = math.degrees(math.acos(min(1.0, abs(normal[0]))))
+    # Distance from the cylinder's axis (the z axis) within the plane's x-y trace.
+    distance = abs(centroid[0] * normal[0] + centroid[1] * normal[1])
+    return angle, float(distance / radius), [float(v) for v in normal]
+
+
+def cylinder_3d_checks(args, check):
+    """The 3-D Brazilian cylinder at its case's 1 mm, shortened to 10 layers (15 minutes on
+    2 cores: not in CI)."""
+    out = {}
+    cylinder_thickness = 10e-3
+    r = run(args.sphfrac, "brazilian_cylinder_40_3d", os.path.join(args.out, "brazilian_cylinder_40_3d"),
+            [f"specimen.thickness_m={cylinder_thickness}"])
+    radius = 0.02
+    plane = main_crack_plane(r, radius)
+    first = r["summary"]["first_tensile_crack"]
+    volume = math.pi * radius ** 2 * cylinder_thickness
+    bts = r["summary"]["brazilian_tensile_strength_Pa"]
+    out["brazilian_cylinder"] = {
+        "thickness_m": cylinder_thickness, "bts_Pa": bts, "sigma_t_of_volume_Pa": sigma_t_of_volume(volume),
+        "first_tensile_crack": first, "main_crack_normal_angle_from_x_deg": plane[0] if plane else None,
+        "main_crack_offset_over_R": plane[1] if plane else None, "main_crack_normal": plane[2] if plane else None,
+        "wall_s": r["summary"]["wall_s"], "particle_steps_per_s": r["summary"]["particle_steps_per_s"]}
+    check("check12_3d_brazilian_cylinder_cracks_along_loaded_diametral_plane", [plane[:2] if plane else None],
+          [plane is not None and plane[0] <= 15 and plane[1] <= 0.1],
+          "tensile cracks of the central half fit a plane whose normal is within 15 deg of x (the loaded "
+          "diametral plane x = 0), within 0.1 R of the axis (values: angle deg, offset / R)")
+    r_first = math.hypot(first["x_m"], first["y_m"]) / radius if first else None
+    check("check12_3d_brazilian_cylinder_first_tensile_damage_near_axis", [r_first],
+          [r_first is not None and r_first <= 0.3],
+          "first tensile crack within 0.3 R of the cylinder's axis (values: x-y distance / R)")
+    check("check12_3d_brazilian_cylinder_bts_of_the_order_of_sigma_t", [bts / sigma_t_of_volume(volume)],
+          [0.5 <= bts / sigma_t_of_volume(volume) <= 2.0],
+          "sigma_BTS = 2 F_peak / (pi D t) within [0.5, 2] of sigma_t of the cylinder's volume (values: the ratio)")
+    return out
+
+
+def prism_3d_checks(args, check):
+    """The beta = 45 deg prism in 3-D at --spacing, 4 particle layers thick (CI)."""
+    out = {}
+    prism_thickness = 4 * args.spacing
+    r = run(args.sphfrac, "wong_flaw_45_3d", os.path.join(args.out, "wong_flaw_45_3d"),
+            [f"specimen.particle_spacing_m={args.spacing}", f"specimen.thickness_m={prism_thickness}",
+             f"loading.platen_speed_m_s={args.platen_speed}", "output.history_every_steps=20"])
+    reach = tip_reach(args.spacing)
+    tips = first_tip_cracks(r, reach)
+    kinked = kinked_tip_cracks(r, reach)
+    peak_time = time_at_peak(r)
+    out["prism_beta45"] = {
+        "thickness_m": prism_thickness, "peak_Pa": r["summary"]["peak_axial_stress_Pa"],
+        "tip_cracks": {str(t): {k: c[k] for k in ("time_s", "axial_stress_Pa", "x_m", "y_m", "z_m", "face",
+                                                  "kink_angle_deg", "branch", "particles", "plane_normal")}
+                       for t, c in tips.items()},
+        "first_tensile_crack": r["summary"]["first_tensile_crack"],
+        "wall_s": r["summary"]["wall_s"], "particle_steps_per_s": r["summary"]["particle_steps_per_s"]}
+    check("check10a_3d_beta45_tensile_cracks_start_at_both_tips", [sorted(tips)],
+          [len(tips) == 2 and all(c["time_s"] <= peak_time for c in tips.values())],
+          f"a tensile crack starts within max(2h, w) = {reach * 1e3:.2f} mm of each flaw tip by the peak "
+          "(values: tips with one)")
+    check("check10c_3d_beta45_kink_angle", [{t: (c["kink_angle_deg"], c["face"]) for t, c in kinked.items()}],
+          [kinks_pass(kinked, 45)],
+          "revised check 10c on the x-y trace: each tip's first kinked tensile crack turns toward sigma_1 by "
+          "[(90 - beta) - 25, 90] deg from the flaw's face or tip (values: kink deg, face)")
+    return out
+
+
 def time_at_peak(r):
     return r["history"][peak_row(r)]["time_s"]
 
@@ -279,7 +368,7 @@ def main():
     ap.add_argument("--betas", type=int, nargs="+", default=[0, 30, 45, 60, 90],
                     help="flaw angles to run (the controls need 0, 45 and 90)")
     ap.add_argument("--assert", dest="asserted", action="append", default=[])
-    ap.add_argument("--groups", nargs="+", default=["uniaxial"], choices=["uniaxial", "brazilian", "two_flaw"])
+    ap.add_argument("--groups", nargs="+", default=["uniaxial"], choices=["uniaxial", "brazilian", "two_flaw", "prism_3d", "cylinder_3d"])
     ap.add_argument("--reuse", action="store_true", help="load runs already finished in --out")
     ap.add_argument("--no-intact", action="store_true",
                     help="skip the intact specimens (checks 2 and 9, the strength ratios and the beta = 90 "
@@ -428,6 +517,10 @@ def main():
         result["brazilian"] = brazilian_checks(args, check)
     if "two_flaw" in args.groups:
         result["coalescence"] = two_flaw_checks(args, base, seeds, check)
+    if "prism_3d" in args.groups:
+        result["prism_3d"] = prism_3d_checks(args, check)
+    if "cylinder_3d" in args.groups:
+        result["cylinder_3d"] = cylinder_3d_checks(args, check)
     with open(os.path.join(args.out, "validation.json"), "w") as f:
         json.dump(result, f, indent=1)
     failed = []
