@@ -151,5 +151,11 @@ target_compile_definitions(test_driver_parts PRIVATE SPHFRAC_CASES_DIR="${PROJEC
 # The snapshots through a third-party XDMF reader (meshio) against the HDF5 datasets.
 add_test(NAME driver.xdmf_readers
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_xdmf_readers.py $<TARGET_FILE:sphfrac>
-                 ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/xdmf_readers)
+                 ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/xdmf_readers 2d)
 set_tests_properties(driver.xdmf_readers PROPERTIES LABELS unit TIMEOUT 900 ENVIRONMENT "OMP_PROC_BIND=false")
+# The 3-D prism's snapshots (1200 steps of 11 000 particles: too long for the sanitiser build).
+add_test(NAME driver.xdmf_readers_3d
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_xdmf_readers.py $<TARGET_FILE:sphfrac>
+                 ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/xdmf_readers_3d 3d)
+set_tests_properties(driver.xdmf_readers_3d PROPERTIES LABELS validation TIMEOUT 900
+                     ENVIRONMENT "OMP_PROC_BIND=false")

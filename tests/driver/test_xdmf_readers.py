@@ -5,7 +5,7 @@ case's, to keep them short) write several snapshots; meshio's XDMF time-series r
 every snapshot in order, its time, a Polyvertex topology of one vertex per particle, and
 every field equal to the HDF5 dataset it names; the XDMF must list every per-particle
 dataset a snapshot holds, including the ones a user colours by.
-Usage: test_xdmf_readers.py SPHFRAC CASES_DIR WORK_DIR"""
+Usage: test_xdmf_readers.py SPHFRAC CASES_DIR WORK_DIR [2d|3d|both]"""
 import glob
 import os
 import shutil
@@ -17,6 +17,7 @@ import meshio
 import numpy as np
 
 sphfrac, cases, work = sys.argv[1:4]
+which = sys.argv[4] if len(sys.argv) > 4 else "both"
 shutil.rmtree(work, ignore_errors=True)
 failures = []
 
@@ -87,7 +88,9 @@ def check_run(label, case, overrides, stress, every):
           "particles at the last")
 
 
-check_run("2d", "wong_flaw_45", [], "stress_xx_yy_xy_zz_Pa", 500)
-check_run("3d", "wong_flaw_45_3d", ["specimen.thickness_m=0.006"], "stress_xx_yy_zz_xy_xz_yz_Pa", 300)
+if which in ("2d", "both"):
+    check_run("2d", "wong_flaw_45", [], "stress_xx_yy_xy_zz_Pa", 500)
+if which in ("3d", "both"):
+    check_run("3d", "wong_flaw_45_3d", ["specimen.thickness_m=0.006"], "stress_xx_yy_zz_xy_xz_yz_Pa", 300)
 if failures:
     sys.exit(f"{len(failures)} failure(s)")
