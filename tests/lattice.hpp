@@ -2,6 +2,7 @@
 // Test fixtures: square lattices of particles on the host, copied to a backend.
 #include "core/particles.hpp"
 
+#include <map>
 #include <random>
 
 namespace sphfrac::testing {
@@ -31,6 +32,14 @@ inline void jitter(Particles<Kokkos::HostSpace, 2>& p, double amplitude, unsigne
   std::uniform_real_distribution<double> u(-amplitude, amplitude);
   for (int k = 0; k < p.n_owned; ++k)
     for (int d = 0; d < 2; ++d) p.x(k, d) += u(rng);
+}
+
+// Row of each id among the owned rows (a solver reorders its particles).
+template <int Dim>
+std::map<int, int> rows_by_id(const Particles<Kokkos::HostSpace, Dim>& p) {
+  std::map<int, int> row;
+  for (int i = 0; i < p.n_owned; ++i) row[p.id(i)] = i;
+  return row;
 }
 
 }  // namespace sphfrac::testing

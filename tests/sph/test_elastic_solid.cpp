@@ -5,6 +5,7 @@
 
 #include "backends.hpp"
 #include "lattice.hpp"
+#include "prescribed_motion.hpp"
 #include "solver.hpp"
 
 namespace sphfrac {
@@ -70,31 +71,6 @@ TYPED_TEST(ElasticSolid, PWaveSpeedInUniaxialStrain) {
   EXPECT_NEAR(speed / c_l, 1.0, 0.03);
 }
 
-// Rigid rotation about the origin: v = omega e_z x x, and positions turned by the angle
-// whose cosine and sine are c and s. Free functions, because nvcc allows no KOKKOS_LAMBDA
-// in a test body (a private member function).
-template <class ExecSpace>
-void set_rigid_rotation_velocity(const Particles<typename ExecSpace::memory_space, 2>& p,
-                                 double omega) {
-  Kokkos::parallel_for(
-      "test::rigid_rotation_velocity", Kokkos::RangePolicy<ExecSpace>(0, p.n_owned),
-      KOKKOS_LAMBDA(int i) {
-        p.v(i, 0) = -omega * p.x(i, 1);
-        p.v(i, 1) = omega * p.x(i, 0);
-      });
-}
-template <class ExecSpace>
-void rotate_positions(const Particles<typename ExecSpace::memory_space, 2>& p, double c,
-                      double s) {
-  Kokkos::parallel_for(
-      "test::rigid_rotation_positions", Kokkos::RangePolicy<ExecSpace>(0, p.n_owned),
-      KOKKOS_LAMBDA(int i) {
-        const double x = p.x(i, 0), y = p.x(i, 1);
-        p.x(i, 0) = c * x - s * y;
-        p.x(i, 1) = s * x + c * y;
-      });
-}
-
 // Check 3: a block pre-stressed to sigma_xx = -10 MPa, driven through a 90 degree rigid
 // rotation, ends with sigma_yy = -10 MPa: the Jaumann rate (R22) rotates the stress.
 TYPED_TEST(ElasticSolid, JaumannRateRotatesStressWithTheBody) {
@@ -112,13 +88,15 @@ TYPED_TEST(ElasticSolid, JaumannRateRotatesStressWithTheBody) {
   const int steps = 2000;
   const double dt = 0.5 * M_PI / omega / steps;
   const double c = std::cos(omega * dt), s = std::sin(omega * dt);
+  // Rigid rotation about the origin: v = omega e_z x x, and positions turned by omega dt.
+  const testing::Matrix<2> spin{{{0.0, -omega}, {omega, 0.0}}}, turn{{{c, -s}, {s, c}}};
   const double p_wave_modulus = config.material.elastic.p_wave_modulus();
   for (int n = 0; n < steps; ++n) {
-    set_rigid_rotation_velocity<TypeParam>(p, omega);
+    testing::set_affine_velocity<TypeParam>(p, spin);
     compute_rates(TypeParam(), p, builder.list(), config.numerics, CubicSpline<2>{});
     update_particles<TypeParam, 2>(TypeParam(), p, config.material, config.numerics, config.crack_marks,
                                    p_wave_modulus, {dt, (n + 1) * dt, n + 1});
-    rotate_positions<TypeParam>(p, c, s);
+    testing::map_positions<TypeParam>(p, turn);
   }
   auto stress = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.stress);
   for (int k = 0; k < p.n_owned; ++k) {

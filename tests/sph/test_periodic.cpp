@@ -4,17 +4,16 @@
 // standing P-wave, and by a bit-identical restart.
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <random>
 #include <set>
 #include <string>
 #include <utility>
-#include <vector>
 
 #include "backends.hpp"
 #include "field_values.hpp"
 #include "lattice.hpp"
 #include "solver.hpp"
+#include "standing_wave.hpp"
 
 namespace sphfrac {
 namespace {
@@ -42,13 +41,6 @@ SolverConfig elastic_config(const Periodicity& periodicity) {
   return c;
 }
 
-// Row of each id among the owned rows.
-std::map<int, int> rows_by_id(const HostParticles& p) {
-  std::map<int, int> row;
-  for (int i = 0; i < p.n_owned; ++i) row[p.id(i)] = i;
-  return row;
-}
-
 // Largest magnitude in the owned rows of a field.
 template <class View>
 double max_magnitude(const HostParticles& p, const View& v) {
@@ -62,7 +54,7 @@ double max_magnitude(const HostParticles& p, const View& v) {
 // every column of one field.
 template <class View>
 double relative_difference(const HostParticles& a, const View& va, const HostParticles& b, const View& vb) {
-  const auto row_b = rows_by_id(b);
+  const auto row_b = testing::rows_by_id(b);
   const size_t columns = va.span() / va.extent(0);
   double worst = 0.0;
   for (int i = 0; i < a.n_owned; ++i) {
@@ -110,7 +102,7 @@ TYPED_TEST(Periodic, NeighboursAreTheMinimumImageSet) {
 
     const double period[2] = {nx * dp, ny * dp};
     const bool periodic[2] = {true, y_periodic};
-    const auto owner_row = rows_by_id(wrapped);
+    const auto owner_row = testing::rows_by_id(wrapped);
     int corner_images = 0;
     for (int g = wrapped.n_owned; g < wrapped.n_total; ++g) {
       const int o = owner_row.at(wrapped.id(g));
@@ -198,7 +190,7 @@ TYPED_TEST(Periodic, HaloExchangeCopiesExactlyTheHaloFields) {
   copy_fields(p, before);
   domain.exchange_halo(p);
   const auto after = create_host_copy(p);
-  const auto owner_row = rows_by_id(after);
+  const auto owner_row = testing::rows_by_id(after);
   int checked = 0;
   after.for_each_field_with(before, [&](const FieldInfo& info, auto& now, auto& was) {
     const size_t row = now.span() / now.extent(0);
@@ -346,16 +338,6 @@ TYPED_TEST(Periodic, UniformlyStressedPeriodicLatticeIsInEquilibrium) {
   EXPECT_GT(block, 0.1);
 }
 
-// Mode amplitude q = sum over owned particles of v_axis sin(k x_axis at rest), on the device.
-template <class ExecSpace>
-double mode_amplitude(const Particles<typename ExecSpace::memory_space, 2>& p, int axis, double k) {
-  double q = 0.0;
-  Kokkos::parallel_reduce(
-      "sphfrac::test::mode_amplitude", Kokkos::RangePolicy<ExecSpace>(0, p.n_owned),
-      KOKKOS_LAMBDA(int i, double& sum) { sum += p.v(i, axis) * sin_(k * p.x_initial(i, axis)); }, q);
-  return q;
-}
-
 // (4) A small standing P-wave v_axis = A sin(k x_axis) in a box periodic along x and y
 // oscillates at omega = c_l k, c_l = sqrt((K + 4G/3)/rho), along either axis. Artificial
 // viscosity and Gray's artificial stress are off: the check is on the elastic response
@@ -375,23 +357,11 @@ TYPED_TEST(Periodic, StandingPWaveOscillatesAtClTimesK) {
     const double amplitude = 1e-5 * c_l;  // strain amplitude 1e-5
     for (int i = 0; i < host.n_owned; ++i) host.v(i, axis) = amplitude * std::sin(k * host.x(i, axis));
     Solver<TypeParam, 2> solver(host, config);
-    // q(t) ~ cos(omega t): its zero crossings.
-    auto mode = [&] { return mode_amplitude<TypeParam>(solver.particles(), axis, k); };
-    std::vector<double> crossings;
-    double q_old = mode(), t_old = solver.time();
-    while (solver.time() < 2.4 * 2.0 * M_PI / omega) {
-      solver.step();
-      const double q = mode();
-      if ((q_old > 0.0) != (q > 0.0))
-        crossings.push_back(t_old + (solver.time() - t_old) * q_old / (q_old - q));
-      q_old = q;
-      t_old = solver.time();
-    }
-    ASSERT_GE(crossings.size(), 4u);
-    const double period = 2.0 * (crossings.back() - crossings.front()) / (crossings.size() - 1);
-    const double error = (2.0 * M_PI / period) / omega - 1.0;
+    const testing::StandingWave wave = testing::measure_standing_wave(solver, axis, k, 2.4 * 2.0 * M_PI / omega);
+    ASSERT_GE(wave.crossings, 4);
+    const double error = wave.omega / omega - 1.0;
     std::cout << "standing P-wave along axis " << axis << ": omega / (c_l k) - 1 = " << error << " ("
-              << crossings.size() << " zero crossings, " << solver.steps() << " steps)\n";
+              << wave.crossings << " zero crossings, " << solver.steps() << " steps)\n";
     EXPECT_LT(std::abs(error), 0.01);
   }
 }
@@ -422,7 +392,7 @@ TYPED_TEST(Periodic, RestartAcrossPeriodicFacesIsBitIdentical) {
   const auto a = create_host_copy(uninterrupted.particles());
   const auto b = create_host_copy(continued.particles());
   // Particles must have been wrapped in both legs, or this tests little.
-  const auto start_row = rows_by_id(initial);
+  const auto start_row = testing::rows_by_id(initial);
   int wrapped_first = 0, wrapped_end = 0;
   for (int i = 0; i < a.n_owned; ++i) {
     const int s = start_row.at(a.id(i));
