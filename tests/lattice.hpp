@@ -1,5 +1,5 @@
 #pragma once
-// Test fixtures: square lattices of particles on the host, copied to a backend.
+// Test fixtures: square and cubic lattices of particles on the host, copied to a backend.
 #include "core/particles.hpp"
 
 #include <map>
@@ -23,6 +23,27 @@ inline Particles<Kokkos::HostSpace, 2> square_lattice(int nx, int ny, double dp,
       p.mass(k) = rho0 * dp * dp;
       p.h(k) = h_over_dp * dp;
     }
+  return p;
+}
+
+// nx x ny x nz particles at spacing dp, lowest corner at (x0, y0, z0), density rho0. Layer
+// by layer along z: the id of particle (i, j, l) is l nx ny + (its square_lattice id).
+inline Particles<Kokkos::HostSpace, 3> cubic_lattice(int nx, int ny, int nz, double dp, double h_over_dp, double rho0,
+                                                     double x0 = 0.0, double y0 = 0.0, double z0 = 0.0) {
+  Particles<Kokkos::HostSpace, 3> p(nx * ny * nz);
+  for (int l = 0; l < nz; ++l)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const int k = (l * ny + j) * nx + i;
+        p.id(k) = k;
+        p.kind(k) = kind_solid;
+        p.x(k, 0) = x0 + i * dp;
+        p.x(k, 1) = y0 + j * dp;
+        p.x(k, 2) = z0 + l * dp;
+        p.rho(k) = rho0;
+        p.mass(k) = rho0 * dp * dp * dp;
+        p.h(k) = h_over_dp * dp;
+      }
   return p;
 }
 
