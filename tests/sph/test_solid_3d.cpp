@@ -1,18 +1,20 @@
-// The solid in 3-D: the Jaumann rate (R22) with the full 3-D spin (physics.md 5, check 3, in
-// 3-D).
+// The solid in 3-D: the Jaumann rate (R22) with the full 3-D spin and the P-wave speed in a
+// fully periodic box (physics.md 5, checks 3 and 1, in 3-D).
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <stdexcept>
 
 #include "backends.hpp"
 #include "lattice.hpp"
 #include "prescribed_motion.hpp"
 #include "solver.hpp"
+#include "standing_wave.hpp"
 
 namespace sphfrac {
 namespace {
 
-constexpr double dp = 1e-3, rho0 = 1600.0, young = 5.96e9, poisson = 0.2, h_over_dp = 1.3;
+constexpr double dp = 1e-3, rho0 = 1600.0, young = 5.96e9, poisson = 0.2, h_over_dp = 1.3, skin = 0.13 * dp;
 using HostSpace = Kokkos::HostSpace;
 using Matrix3 = testing::Matrix<3>;
 
@@ -128,6 +130,86 @@ TYPED_TEST(Solid3d, JaumannRateRotatesStressAboutATiltedAxis) {
             << predicted << "; beyond it: " << beyond_first_order << " of it)\n";
   EXPECT_LT(error, 1.1 * predicted);
   EXPECT_LT(beyond_first_order, 0.02);
+}
+
+// Periodic along every axis over [0, cells[d] dp), particles at cell centres.
+Periodicity fully_periodic(const int (&cells)[3]) {
+  Periodicity p;
+  for (int d = 0; d < 3; ++d) p.along(d, 0.0, cells[d] * dp);
+  return p;
+}
+Particles<HostSpace, 3> cell_centred_box(const int (&cells)[3]) {
+  return testing::cubic_lattice(cells[0], cells[1], cells[2], dp, h_over_dp, rho0, 0.5 * dp, 0.5 * dp, 0.5 * dp);
+}
+
+// dW/dr of the 3-D cubic spline (R16 with alpha_3 = 1/(pi h^3)), written out here so that the
+// prediction below does not share the solver's kernel code.
+double cubic_spline_3d_slope(double r, double h) {
+  const double q = r / h, scale = 1.0 / (M_PI * h * h * h * h);
+  if (q < 1.0) return scale * (-3.0 * q + 2.25 * q * q);
+  return q < 2.0 ? -scale * 0.75 * (2.0 - q) * (2.0 - q) : 0.0;
+}
+
+// The frequency of the mode exp(i k x) on the cubic lattice: the rate and momentum passes
+// (R17, R44, uncorrected) both act on it as i S(k), S(k) = -sum_b V_b sin(k x_b) (x_b/r_b)
+// dW/dr over the lattice offsets x_b within reach, so the semi-discrete frequency is c_l S(k),
+// and leapfrog (R45) with step dt turns it into (2/dt) asin(c_l S(k) dt/2).
+double lattice_p_wave_frequency(double k, double c_l, double dt) {
+  double s = 0.0;
+  for (int i = -3; i <= 3; ++i)
+    for (int j = -3; j <= 3; ++j)
+      for (int l = -3; l <= 3; ++l) {
+        const double r = dp * std::sqrt(i * i + j * j + l * l);
+        if (r > 0.0) s -= dp * dp * dp * std::sin(k * i * dp) * (i * dp / r) * cubic_spline_3d_slope(r, h_over_dp * dp);
+      }
+  return 2.0 / dt * std::asin(0.5 * c_l * s * dt);
+}
+
+// Check 1 in 3-D: a small standing P-wave v_axis = A sin(k x_axis), 32 particles per
+// wavelength, in a fully periodic box, along x and along z (the same box turned: the same
+// omega to round-off). Viscosity and artificial stress are off, as in the 2-D test
+// (Periodic.StandingPWaveOscillatesAtClTimesK). omega is 1.6 % below c_l k, c_l =
+// sqrt((K + 4G/3)/rho) (2-D: 2e-5): the 3-D cubic spline's lattice sums at h = 1.3 dp
+// (sum V x dW/dx = 0.9935 against 1.0105 in 2-D, and the sin(k x) terms at 32 particles
+// per wavelength). The frequency the lattice sums predict is met to 1e-5; physics.md's
+// check 1 asks for c_l within 3 %. The cross-section is the narrowest the serial domain takes:
+// a period must be at least twice the neighbour reach kappa h + skin = 2.73 dp (else a
+// particle would meet two images of another), so 6 particles; 5 are refused.
+TYPED_TEST(Solid3d, StandingPWaveOscillatesAtClTimesKAlongXAndZ) {
+  const int wavelength = 32, across = 6;
+  const double k = 2.0 * M_PI / (wavelength * dp);
+  const ElasticModuli moduli = ElasticModuli::from_young_poisson(young, poisson);
+  const double c_l = moduli.p_wave_speed(rho0), omega = c_l * k;
+  auto config = [](const int (&cells)[3]) {
+    SolverConfig c;
+    c.numerics.reference_spacing_m = dp;
+    c.numerics.viscosity_alpha = c.numerics.viscosity_beta = 0.0;
+    c.numerics.art_stress_epsilon = 0.0;
+    c.material = elastic_rock();
+    c.skin_m = skin;
+    c.periodicity = fully_periodic(cells);
+    return c;
+  };
+  double errors[3] = {};
+  for (const int axis : {0, 2}) {
+    int cells[3] = {across, across, across};
+    cells[axis] = wavelength;
+    auto host = cell_centred_box(cells);
+    for (int i = 0; i < host.n_owned; ++i) host.v(i, axis) = 1e-5 * c_l * std::sin(k * host.x(i, axis));  // strain 1e-5
+    Solver<TypeParam, 3> solver(host, config(cells));
+    const testing::StandingWave wave = testing::measure_standing_wave(solver, axis, k, 1.3 * 2.0 * M_PI / omega);
+    ASSERT_GE(wave.crossings, 3);
+    errors[axis] = wave.omega / omega - 1.0;
+    const double predicted = lattice_p_wave_frequency(k, c_l, solver.dt()) / omega - 1.0;
+    std::cout << "3-D standing P-wave along axis " << axis << ": omega / (c_l k) - 1 = " << errors[axis]
+              << " (lattice sums predict " << predicted << "; " << wave.crossings << " zero crossings, "
+              << solver.steps() << " steps, " << host.n_owned << " particles)\n";
+    EXPECT_NEAR(errors[axis], predicted, 1e-5);
+    EXPECT_LT(std::abs(errors[axis]), 0.03);
+  }
+  EXPECT_NEAR(errors[0], errors[2], 1e-9) << "x and z are not equivalent";
+  const int narrow[3] = {wavelength, across - 1, across - 1};
+  EXPECT_THROW((Solver<TypeParam, 3>(cell_centred_box(narrow), config(narrow))), std::invalid_argument);
 }
 }  // namespace
 }  // namespace sphfrac
