@@ -34,8 +34,24 @@ using Vec3 = Eigen::Vector3d;
 Vec2 reference(const CrackRecord& r) { return {r.x_ref_m, r.y_ref_m}; }
 Vec3 reference_3d(const CrackRecord& r) { return {r.x_ref_m, r.y_ref_m, r.z_ref_m}; }
 
+// Mean of points in N dimensions and their scatter matrix, sum of (q - mean)(q - mean)^T.
+template <int N>
+struct Scatter {
+  Eigen::Matrix<double, N, 1> mean;
+  Eigen::Matrix<double, N, N> matrix;
+};
+template <int N>
+Scatter<N> scatter_of(const std::vector<Eigen::Matrix<double, N, 1>>& pts) {
+  Scatter<N> out{Eigen::Matrix<double, N, 1>::Zero(), Eigen::Matrix<double, N, N>::Zero()};
+  for (const auto& q : pts) out.mean += q;
+  out.mean /= static_cast<double>(pts.size());
+  for (const auto& q : pts) out.matrix += (q - out.mean) * (q - out.mean).transpose();
+  return out;
+}
+
 struct Axis {
   Vec2 direction{NAN, NAN};
+  Vec2 mean{NAN, NAN};  // centroid of the points
   double extent = 0.0;
 };
 
@@ -43,15 +59,12 @@ struct Axis {
 Axis principal_axis(const std::vector<Vec2>& pts) {
   Axis out;
   if (pts.size() < 2) return out;
-  Vec2 mean = Vec2::Zero();
-  for (const auto& q : pts) mean += q;
-  mean /= static_cast<double>(pts.size());
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  for (const auto& q : pts) cov += (q - mean) * (q - mean).transpose();
-  out.direction = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvectors().col(1);
+  const Scatter<2> scatter = scatter_of(pts);
+  out.mean = scatter.mean;
+  out.direction = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter.matrix).eigenvectors().col(1);
   double lo = INFINITY, hi = -INFINITY;
   for (const auto& q : pts) {
-    const double s = out.direction.dot(q - mean);
+    const double s = out.direction.dot(q - out.mean);
     lo = std::min(lo, s);
     hi = std::max(hi, s);
   }
@@ -76,12 +89,7 @@ Vec3 plane_normal(const std::vector<Vec3>& pts, const Axis& overall, int dimensi
     return oriented(Vec3(-overall.direction.y(), overall.direction.x(), 0.0));
   }
   if (pts.size() < 3) return undefined;
-  Vec3 mean = Vec3::Zero();
-  for (const auto& q : pts) mean += q;
-  mean /= static_cast<double>(pts.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& q : pts) cov += (q - mean) * (q - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(cov);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter_of(pts).matrix);
   if (!(eigen.eigenvalues()[1] > 1e-12 * eigen.eigenvalues()[2])) return undefined;
   return oriented(eigen.eigenvectors().col(0));
 }
@@ -266,11 +274,8 @@ void describe_near_tip(Crack& c, const std::vector<const CrackRecord*>& members,
   c.face = face_of(f, reference(c.first));
   const Axis axis = principal_axis(early);
   if (!axis.direction.allFinite()) return;
-  Vec2 centroid = Vec2::Zero();
-  for (const auto& q : early) centroid += q;
-  centroid /= static_cast<double>(early.size());
   // Point it away from the tip, along the way the crack grew.
-  const Vec2 d = axis.direction.dot(centroid - tip.point) >= 0.0 ? axis.direction : Vec2(-axis.direction);
+  const Vec2 d = axis.direction.dot(axis.mean - tip.point) >= 0.0 ? axis.direction : Vec2(-axis.direction);
   c.kink_angle_deg = signed_kink_deg(tip.outward, d);
   c.branch = branch_name(c.kink_angle_deg);
   c.initial_angle_from_vertical_deg = acute_angle_deg(d, Vec2(0.0, 1.0));
