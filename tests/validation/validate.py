@@ -185,17 +185,24 @@ def central_tension_cracks(r, radius):
     return ref[cracked & (np.abs(ref[:, 1]) <= 0.5 * radius)]
 
 
+def principal_axes(pts):
+    """The centroid of the points (one per row) and their principal axes as columns, of
+    increasing variance."""
+    import numpy as np
+    centroid = pts.mean(axis=0)
+    _, vectors = np.linalg.eigh(np.cov((pts - centroid).T))
+    return centroid, vectors
+
+
 def disc_main_crack(r, radius):
     """The main crack of a disc, from its final snapshot: the particles cracked in tension
     (tensile first, or shear then tensile) within the central half of the loaded diameter
     (|y| <= R/2), fitted by a line: (angle from the loading axis in degrees, distance of the
     line from the centre / R), or None for fewer than 3 such particles."""
-    import numpy as np
     pts = central_tension_cracks(r, radius)[:, :2]
     if len(pts) < 3:
         return None
-    centroid = pts.mean(axis=0)
-    _, vectors = np.linalg.eigh(np.cov((pts - centroid).T))
+    centroid, vectors = principal_axes(pts)
     d = vectors[:, 1]
     angle = math.degrees(math.acos(min(1.0, abs(d[1]))))
     distance = abs(centroid[0] * d[1] - centroid[1] * d[0])
@@ -255,12 +262,10 @@ def main_crack_plane(r, radius):
     (angle in degrees between its normal and x, the normal of the loaded diametral plane
     x = 0; distance of the plane from the axis / R; the unit normal), or None for fewer than
     4 such particles."""
-    import numpy as np
     pts = central_tension_cracks(r, radius)
     if len(pts) < 4:
         return None
-    centroid = pts.mean(axis=0)
-    _, vectors = np.linalg.eigh(np.cov((pts - centroid).T))
+    centroid, vectors = principal_axes(pts)
     normal = vectors[:, 0]
     angle = math.degrees(math.acos(min(1.0, abs(normal[0]))))
     # Distance from the cylinder's axis (the z axis) within the plane's x-y trace.
