@@ -1,7 +1,10 @@
 #pragma once
-// Whole-specimen reductions for the history file (run on a cadence, not every step).
-#include <initializer_list>
+// Whole-specimen reductions for the history file (run on a cadence, not every step). The
+// sums are fixed-point (core/fixed_point_sum.hpp), so the history does not depend on the
+// thread count, the backend, the row order or the rank count.
+#include <cstdint>
 
+#include "core/fixed_point_sum.hpp"
 #include "core/particles.hpp"
 #include "core/vocabulary.hpp"
 
@@ -25,65 +28,124 @@ struct Diagnostics {
   }
 };
 
-template <class ExecSpace, int Dim>
-struct DiagnosticsReduction : JoinByMerge<DiagnosticsReduction<ExecSpace, Dim>, Diagnostics> {
-  using value_type = Diagnostics;
-  Particles<typename ExecSpace::memory_space, Dim> p;
-  double gauge_half_length;  // m, along the loading axis about 0
+// The summed diagnostics, in the order of a particle's terms below.
+inline constexpr int diagnostics_sums = 8;
+inline constexpr double Diagnostics::*diagnostics_sum_fields[diagnostics_sums] = {
+    &Diagnostics::top_platen_force, &Diagnostics::bottom_platen_force, &Diagnostics::kinetic_energy,
+    &Diagnostics::gauge_n,          &Diagnostics::gauge_y,             &Diagnostics::gauge_yy,
+    &Diagnostics::gauge_u,          &Diagnostics::gauge_yu};
 
-  KOKKOS_INLINE_FUNCTION void init(value_type& v) const { v = Diagnostics{}; }
+// One particle's terms of the sums and its counts.
+struct DiagnosticsTerms {
+  double sum[diagnostics_sums] = {};
+  int solid = 0, cracked = 0, plastic = 0;
+};
+
+template <class MemorySpace, int Dim>
+KOKKOS_INLINE_FUNCTION DiagnosticsTerms diagnostics_terms(const Particles<MemorySpace, Dim>& p, int i,
+                                                          double gauge_half_length) {
+  constexpr int normal = loading_axis<Dim>;
+  DiagnosticsTerms t;
+  if (p.kind(i) == kind_boundary) {
+    // The solid pushes on the platen: loading-axis force m a (platen-internal pairs cancel).
+    t.sum[p.v_prescribed(i) < 0.0 ? 0 : 1] = p.mass(i) * p.a(i, normal);
+    return t;
+  }
+  double speed2 = 0.0;
+  for (int d = 0; d < Dim; ++d) speed2 += p.v(i, d) * p.v(i, d);
+  t.sum[2] = 0.5 * p.mass(i) * speed2;
+  t.solid = 1;
+  t.cracked = p.tensile_crack_time(i) > 0.0 ? 1 : 0;
+  t.plastic = p.plastic_multiplier(i) > 0.0 ? 1 : 0;
+  const double y0 = p.x_initial(i, normal);
+  if (y0 > -gauge_half_length && y0 < gauge_half_length) {
+    const double u = p.x(i, normal) - y0;
+    t.sum[3] = 1.0;
+    t.sum[4] = y0;
+    t.sum[5] = y0 * y0;
+    t.sum[6] = u;
+    t.sum[7] = y0 * u;
+  }
+  return t;
+}
+
+// The larger of two magnitudes; a NaN wins, so that a NaN term makes its sum NaN.
+KOKKOS_INLINE_FUNCTION double max_magnitude(double a, double b) { return a != a ? a : (b != b ? b : max_(a, b)); }
+
+// First pass: the largest |term| of each sum (max is exact, so order-independent) and the counts.
+struct DiagnosticsMagnitudes {
+  double max_abs[diagnostics_sums];
+  int solids, cracked, plastic;
+};
+template <class ExecSpace, int Dim>
+struct DiagnosticsMagnitudesReduction : JoinByMerge<DiagnosticsMagnitudesReduction<ExecSpace, Dim>, DiagnosticsMagnitudes> {
+  using value_type = DiagnosticsMagnitudes;
+  Particles<typename ExecSpace::memory_space, Dim> p;
+  double gauge_half_length;
+
+  KOKKOS_INLINE_FUNCTION void init(value_type& v) const { v = value_type{}; }
   KOKKOS_INLINE_FUNCTION static void merge(value_type& dst, const value_type& src) {
-    dst.top_platen_force += src.top_platen_force;
-    dst.bottom_platen_force += src.bottom_platen_force;
-    dst.kinetic_energy += src.kinetic_energy;
+    for (int s = 0; s < diagnostics_sums; ++s) dst.max_abs[s] = max_magnitude(dst.max_abs[s], src.max_abs[s]);
     dst.solids += src.solids;
     dst.cracked += src.cracked;
     dst.plastic += src.plastic;
-    dst.gauge_n += src.gauge_n;
-    dst.gauge_y += src.gauge_y;
-    dst.gauge_yy += src.gauge_yy;
-    dst.gauge_u += src.gauge_u;
-    dst.gauge_yu += src.gauge_yu;
   }
   KOKKOS_INLINE_FUNCTION void operator()(int i, value_type& v) const {
-    constexpr int normal = loading_axis<Dim>;
-    if (p.kind(i) == kind_boundary) {
-      // The solid pushes on the platen: loading-axis force m a (platen-internal pairs cancel).
-      const double f = p.mass(i) * p.a(i, normal);
-      if (p.v_prescribed(i) < 0.0) v.top_platen_force += f;
-      else v.bottom_platen_force += f;
-      return;
-    }
-    double speed2 = 0.0;
-    for (int d = 0; d < Dim; ++d) speed2 += p.v(i, d) * p.v(i, d);
-    v.kinetic_energy += 0.5 * p.mass(i) * speed2;
-    v.solids += 1;
-    if (p.tensile_crack_time(i) > 0.0) v.cracked += 1;
-    if (p.plastic_multiplier(i) > 0.0) v.plastic += 1;
-    const double y0 = p.x_initial(i, normal);
-    if (y0 > -gauge_half_length && y0 < gauge_half_length) {
-      const double u = p.x(i, normal) - y0;
-      v.gauge_n += 1.0;
-      v.gauge_y += y0;
-      v.gauge_yy += y0 * y0;
-      v.gauge_u += u;
-      v.gauge_yu += y0 * u;
-    }
+    const DiagnosticsTerms t = diagnostics_terms(p, i, gauge_half_length);
+    for (int s = 0; s < diagnostics_sums; ++s) v.max_abs[s] = max_magnitude(v.max_abs[s], fabs_(t.sum[s]));
+    v.solids += t.solid;
+    v.cracked += t.cracked;
+    v.plastic += t.plastic;
   }
 };
 
-// Over the owned rows of every process (ghosts would count their owners twice).
+// Second pass: every term in fixed point with its sum's scale, added as integers.
+struct DiagnosticsFixedSums {
+  std::int64_t total[diagnostics_sums];
+};
+template <class ExecSpace, int Dim>
+struct DiagnosticsFixedSumsReduction : JoinByMerge<DiagnosticsFixedSumsReduction<ExecSpace, Dim>, DiagnosticsFixedSums> {
+  using value_type = DiagnosticsFixedSums;
+  Particles<typename ExecSpace::memory_space, Dim> p;
+  double gauge_half_length;
+  DiagnosticsMagnitudes scales;  // max_abs holds the scale of each sum
+
+  KOKKOS_INLINE_FUNCTION void init(value_type& v) const { v = value_type{}; }
+  KOKKOS_INLINE_FUNCTION static void merge(value_type& dst, const value_type& src) {
+    for (int s = 0; s < diagnostics_sums; ++s) dst.total[s] += src.total[s];
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(int i, value_type& v) const {
+    const DiagnosticsTerms t = diagnostics_terms(p, i, gauge_half_length);
+    for (int s = 0; s < diagnostics_sums; ++s) v.total[s] += to_fixed_point(t.sum[s], scales.max_abs[s]);
+  }
+};
+
+// Over the owned rows of every process (ghosts would count their owners twice): two
+// reductions and the domain's global max and sums between them.
 template <class ExecSpace, int Dim, class Domain>
 Diagnostics compute_diagnostics(const ExecSpace& exec,
                                 const Particles<typename ExecSpace::memory_space, Dim>& p,
                                 const Domain& domain, double gauge_half_length_m) {
+  const Kokkos::RangePolicy<ExecSpace> owned(exec, 0, p.n_owned);
+  DiagnosticsMagnitudes m{};
+  Kokkos::parallel_reduce("sphfrac::diagnostics::magnitudes", owned,
+                          DiagnosticsMagnitudesReduction<ExecSpace, Dim>{{}, p, gauge_half_length_m}, m);
+  const long long terms = domain.global_sum(static_cast<long long>(p.n_owned));
+  DiagnosticsMagnitudes scales = m;
+  for (int s = 0; s < diagnostics_sums; ++s) {
+    m.max_abs[s] = domain.global_max(m.max_abs[s]);
+    scales.max_abs[s] = fixed_point_scale(m.max_abs[s], terms);
+  }
+  DiagnosticsFixedSums fixed{};
+  Kokkos::parallel_reduce("sphfrac::diagnostics::fixed_point_sums", owned,
+                          DiagnosticsFixedSumsReduction<ExecSpace, Dim>{{}, p, gauge_half_length_m, scales}, fixed);
   Diagnostics d;
-  Kokkos::parallel_reduce("sphfrac::diagnostics", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.n_owned),
-                          DiagnosticsReduction<ExecSpace, Dim>{{}, p, gauge_half_length_m}, d);
-  for (double* sum : {&d.top_platen_force, &d.bottom_platen_force, &d.kinetic_energy, &d.gauge_n, &d.gauge_y,
-                      &d.gauge_yy, &d.gauge_u, &d.gauge_yu})
-    *sum = domain.global_sum(*sum);
-  for (int* count : {&d.solids, &d.cracked, &d.plastic}) *count = domain.global_sum(*count);
+  for (int s = 0; s < diagnostics_sums; ++s)
+    d.*diagnostics_sum_fields[s] =
+        fixed_point_total(domain.global_sum(fixed.total[s]), scales.max_abs[s], m.max_abs[s]);
+  d.solids = domain.global_sum(m.solids);
+  d.cracked = domain.global_sum(m.cracked);
+  d.plastic = domain.global_sum(m.plastic);
   return d;
 }
 
