@@ -9,6 +9,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(SPHFRAC_WERROR "Treat warnings in sphfrac's own code as errors" ON)
 option(SPHFRAC_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(SPHFRAC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SPHFRAC_MPI "Build the MPI domain (OpenMPI + Zoltan) and its rank-count tests" OFF)
 set(SPHFRAC_KOKKOS_SOURCE "${PROJECT_SOURCE_DIR}/.deps/kokkos-src" CACHE PATH
     "Kokkos source tree used when no installed Kokkos is found (cmake/fetch-kokkos.sh fills it)")
 

@@ -30,3 +30,18 @@ find_package(CLI11 REQUIRED)
 if(SPHFRAC_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
+
+# The mpi preset (SPHFRAC_MPI): OpenMPI and Zoltan from Debian (libopenmpi-dev,
+# libtrilinos-zoltan-dev). Zoltan's CMake package lists the development links of the Scotch
+# libraries, which Debian does not install with it (and sphfrac does not call Scotch), so
+# the header and the library are looked up directly.
+if(SPHFRAC_MPI)
+  find_package(MPI REQUIRED COMPONENTS C CXX)
+  find_path(SPHFRAC_ZOLTAN_INCLUDE_DIR zoltan.h PATH_SUFFIXES trilinos REQUIRED)
+  find_library(SPHFRAC_ZOLTAN_LIBRARY NAMES trilinos_zoltan zoltan REQUIRED)
+  add_library(sphfrac_mpi INTERFACE)
+  target_include_directories(sphfrac_mpi SYSTEM INTERFACE ${SPHFRAC_ZOLTAN_INCLUDE_DIR})
+  target_link_libraries(sphfrac_mpi INTERFACE MPI::MPI_CXX ${SPHFRAC_ZOLTAN_LIBRARY})
+  target_compile_definitions(sphfrac_mpi INTERFACE SPHFRAC_MPI)
+  message(STATUS "sphfrac: MPI ${MPI_CXX_VERSION} (${MPIEXEC_EXECUTABLE}), Zoltan ${SPHFRAC_ZOLTAN_LIBRARY}")
+endif()

@@ -4,6 +4,7 @@
 // material laws; this class only sequences them.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -57,19 +58,23 @@ struct SolverState {
   explicit SolverState(int n) : particles(n), positions_at_build("positions_at_build", n) {}
 };
 
-template <class ExecSpace, int Dim>
+// Domain: SerialDomain (one process, optional periodic axes) or MpiDomain (the particles
+// of one process of many, already partitioned: MpiDomain::partition).
+template <class ExecSpace, int Dim, class Domain = SerialDomain<ExecSpace, Dim>>
 class Solver {
  public:
   using memory_space = typename ExecSpace::memory_space;
   using ParticlesT = Particles<memory_space, Dim>;
-  using DomainT = SerialDomain<ExecSpace, Dim>;
+  using DomainT = Domain;
 
-  // A new run from the initial particles (any order).
-  Solver(const Particles<Kokkos::HostSpace, Dim>& initial, SolverConfig config)
+  // A new run from the initial particles (any order; this process's share of them).
+  Solver(const Particles<Kokkos::HostSpace, Dim>& initial, SolverConfig config, DomainT domain = DomainT())
       : Solver(initial, std::move(config), Unstarted{}) {
     // The reference configuration (crack records, strain gauge, cuts) is the initial one.
     Kokkos::deep_copy(exec_, particles_.x_initial, particles_.x);
-    domain_ = DomainT(domain_around(initial), config_.periodicity);
+    domain_ = std::move(domain);
+    domain_.reset(domain_around(initial, domain_), config_.periodicity);
+    config_.numerics.uniform_smoothing_length_m = uniform_smoothing_length(initial, domain_);
     // Put particles in cell order once (before there are ghosts), so neighbour loops
     // touch nearby memory.
     builder_.build(particles_, domain_);
@@ -78,20 +83,22 @@ class Solver {
     update_stresses(0.0);
     compute_forces();
     initial_max_neighbors_ = builder_.list().max_count;
-    dt_ = next_dt(step_limits<ExecSpace, Dim>(exec_, particles_, builder_.positions_at_build(),
-                                              config_.numerics.cfl, p_wave_modulus_, domain_.local_box(), 0.0));
+    dt_ = next_dt(global_step_limits(0.0));
     initial_dt_ = dt_;
   }
 
   // Continues the run saved by save_state, with the same config: the same particle order
   // and the ghosts and neighbour list rebuilt from the same positions give the same steps,
   // bit for bit. (The ghost rows' contents are refreshed before anything reads them.)
-  Solver(const SolverState<Dim>& state, SolverConfig config) : Solver(state.particles, std::move(config), Unstarted{}) {
+  Solver(const SolverState<Dim>& state, SolverConfig config, DomainT domain = DomainT())
+      : Solver(state.particles, std::move(config), Unstarted{}) {
     const int n = particles_.n_owned;
     Kokkos::View<double* [Dim], memory_space> x_now("x_now", n);
     Kokkos::deep_copy(exec_, x_now, particles_.x);
     copy_view(particles_.x, state.positions_at_build);
-    domain_ = DomainT(state.bounds, config_.periodicity);
+    domain_ = std::move(domain);
+    domain_.reset(state.bounds, config_.periodicity);
+    config_.numerics.uniform_smoothing_length_m = uniform_smoothing_length(state.particles, domain_);
     rebuild_neighbors();  // wraps nothing: the positions were wrapped before that build
     Kokkos::deep_copy(exec_, leading_rows(particles_.x, n), x_now);
     time_ = state.time_s;
@@ -117,12 +124,7 @@ class Solver {
   // One kick-drift-kick step (R45).
   void step() {
     const double dt = dt_;
-    StepLimits limits = step_limits<ExecSpace, Dim>(exec_, particles_, builder_.positions_at_build(),
-                                                    config_.numerics.cfl, p_wave_modulus_, domain_.local_box(), dt);
-    if (limits.first_fault >= 0) fault(limits.first_fault, "");
-    // Every process takes the same time step and rebuilds its list at the same step.
-    limits.dt_max = domain_.global_min(limits.dt_max);
-    limits.max_displacement2 = domain_.global_max(limits.max_displacement2);
+    const StepLimits limits = global_step_limits(dt);
     kick<ExecSpace, Dim>(exec_, particles_, 0.5 * dt);
     drift<ExecSpace, Dim>(exec_, particles_, dt);
     if (limits.max_displacement2 > builder_.rebuild_threshold_squared()) {
@@ -177,7 +179,6 @@ class Solver {
                  segments_to_device<memory_space>(config_.cuts),
                  config_.cut_frame) {
     p_wave_modulus_ = config_.material.elastic.p_wave_modulus();
-    config_.numerics.uniform_smoothing_length_m = uniform_smoothing_length(particles);
     if (config_.periodicity.any() && !config_.cuts.empty())
       throw std::invalid_argument("solver: cuts are not imaged across periodic faces; a run has cuts or periodic axes");
   }
@@ -188,16 +189,20 @@ class Solver {
     builder_.build(particles_, domain_);
   }
 
-  // Initial bounding box grown by its largest extent on every side.
-  static DomainBounds<Dim> domain_around(const Particles<Kokkos::HostSpace, Dim>& p) {
+  // The bounding box of the initial particles of every process, grown by its largest
+  // extent on every side.
+  static DomainBounds<Dim> domain_around(const Particles<Kokkos::HostSpace, Dim>& p, const DomainT& domain) {
     DomainBounds<Dim> b;
     double extent = 0.0;
     for (int d = 0; d < Dim; ++d) {
-      b.lo[d] = b.hi[d] = p.n_owned ? p.x(0, d) : 0.0;
-      for (int i = 1; i < p.n_owned; ++i) {
-        b.lo[d] = std::min(b.lo[d], p.x(i, d));
-        b.hi[d] = std::max(b.hi[d], p.x(i, d));
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (int i = 0; i < p.n_owned; ++i) {
+        lo = std::min(lo, p.x(i, d));
+        hi = std::max(hi, p.x(i, d));
       }
+      b.lo[d] = domain.global_min(lo);
+      b.hi[d] = domain.global_max(hi);
+      if (!(b.lo[d] <= b.hi[d])) b.lo[d] = b.hi[d] = 0.0;  // no particles at all
       extent = std::max(extent, b.hi[d] - b.lo[d]);
     }
     for (int d = 0; d < Dim; ++d) {
@@ -241,11 +246,27 @@ class Solver {
     throw NumericalFault(msg.str(), steps_, p.id(i));
   }
 
-  // h if every particle has the same smoothing length, else 0.
-  static double uniform_smoothing_length(const Particles<Kokkos::HostSpace, Dim>& p) {
-    for (int i = 1; i < p.n_owned; ++i)
-      if (p.h(i) != p.h(0)) return 0.0;
-    return p.n_owned > 0 ? p.h(0) : 0.0;
+  // The time step bound and the largest displacement since the last build over every
+  // process, so that all take the same step and rebuild their lists at the same step.
+  StepLimits global_step_limits(double dt) const {
+    StepLimits limits = step_limits<ExecSpace, Dim>(exec_, particles_, builder_.positions_at_build(),
+                                                    config_.numerics.cfl, p_wave_modulus_, domain_.local_box(), dt);
+    if (limits.first_fault >= 0) fault(limits.first_fault, "");
+    limits.dt_max = domain_.global_min(limits.dt_max);
+    limits.max_displacement2 = domain_.global_max(limits.max_displacement2);
+    return limits;
+  }
+
+  // h if every particle of every process has the same smoothing length, else 0.
+  static double uniform_smoothing_length(const Particles<Kokkos::HostSpace, Dim>& p, const DomainT& domain) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int i = 0; i < p.n_owned; ++i) {
+      lo = std::min(lo, p.h(i));
+      hi = std::max(hi, p.h(i));
+    }
+    lo = domain.global_min(lo);
+    hi = domain.global_max(hi);
+    return lo == hi ? lo : 0.0;
   }
   // The stresses at the end of the step of length dt (0: refresh the momentum rows only).
   void update_stresses(double dt) {

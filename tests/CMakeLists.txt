@@ -43,6 +43,39 @@ endforeach()
 add_test(NAME determinism.compare COMMAND determinism_probe --compare ${_det_files})
 set_tests_properties(determinism.compare PROPERTIES FIXTURES_REQUIRED determinism LABELS unit)
 
+# MPI builds: the same case on 1, 2 and 4 processes (MpiDomain: Zoltan RCB, ghosts,
+# migration) must give the one-process serial state bit for bit. Four processes share
+# this machine's two cores (oversubscribed, one thread each).
+if(SPHFRAC_MPI)
+  target_link_libraries(determinism_probe PRIVATE sphfrac_mpi)
+  set(_mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+               OMPI_MCA_btl_vader_single_copy_mechanism=none OMP_PROC_BIND=false OMP_NUM_THREADS=1)
+  set(_mpi_files "")
+  # "4;--scrambled": every process starts with particles of all boxes, so that nearly all
+  # migrate at the first neighbour build.
+  foreach(_run IN ITEMS "1" "2" "4" "4;--scrambled")
+    list(GET _run 0 _ranks)
+    list(LENGTH _run _words)
+    set(_mode "")
+    set(_name ranks${_ranks})
+    if(_words GREATER 1)
+      list(GET _run 1 _mode)
+      set(_name ranks${_ranks}.scrambled)
+    endif()
+    set(_file ${CMAKE_CURRENT_BINARY_DIR}/determinism_mpi_${_name}.bin)
+    add_test(NAME determinism.mpi.${_name}
+             COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --bind-to none ${MPIEXEC_NUMPROC_FLAG} ${_ranks}
+                     $<TARGET_FILE:determinism_probe> --mpi serial ${_file} ${_mode} --kokkos-threads=1)
+    set_tests_properties(determinism.mpi.${_name} PROPERTIES FIXTURES_SETUP determinism_mpi LABELS "unit;mpi"
+                         PROCESSORS ${_ranks} RESOURCE_LOCK mpi TIMEOUT 300 ENVIRONMENT "${_mpi_env}")
+    list(APPEND _mpi_files ${_file})
+  endforeach()
+  add_test(NAME determinism.mpi.compare
+           COMMAND determinism_probe --compare --exact ${CMAKE_CURRENT_BINARY_DIR}/determinism_serial_1.bin ${_mpi_files})
+  set_tests_properties(determinism.mpi.compare PROPERTIES FIXTURES_REQUIRED "determinism;determinism_mpi"
+                       LABELS "unit;mpi")
+endif()
+
 # Case-file reader tests: no Kokkos, plain GoogleTest main.
 add_executable(test_driver ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_case_config.cpp
                            ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_case_fuzz_regressions.cpp)

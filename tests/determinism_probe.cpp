@@ -1,6 +1,8 @@
 // Runs a fixed 100-step case on one backend and writes the final state, or compares
 // such states: the same case must give the same state on every backend and thread
-// count, to 1e-12 relative (neighbour sums run in a fixed order, no atomics).
+// count, to 1e-12 relative (neighbour sums run in a fixed order, no atomics). In an MPI
+// build, `--mpi` runs it on every process of mpirun (MpiDomain), and the state gathered
+// by particle identity must equal the one-process state bit for bit (`--compare --exact`).
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -12,12 +14,17 @@
 #include "lattice.hpp"
 #include "material/weibull_flaws.hpp"
 #include "solver.hpp"
+#ifdef SPHFRAC_MPI
+#include "domain/mpi_domain.hpp"
+#endif
 
 namespace {
 
 using namespace sphfrac;
 
-std::vector<double> run_case(const std::string& backend) {
+// The full model on a jittered block: random velocities of a few m/s load particles past
+// yield and past their weakest flaws, so plasticity and damage are part of what must agree.
+Particles<Kokkos::HostSpace, 2> initial_block(SolverConfig& config) {
   const double dp = 1e-3;
   auto host = testing::square_lattice(40, 30, dp, 1.3, 1600.0);
   testing::jitter(host, 0.05 * dp, 17);
@@ -25,9 +32,6 @@ std::vector<double> run_case(const std::string& backend) {
     host.v(k, 0) = 12.0 * std::sin(0.37 * k);
     host.v(k, 1) = 9.0 * std::cos(0.11 * k);
   }
-  // The full model: random velocities of a few m/s load particles past yield and past
-  // their weakest flaws, so plasticity and damage are part of what must agree.
-  SolverConfig config;
   config.numerics.reference_spacing_m = dp;
   config.skin_m = 0.1 * 1.3 * dp;
   auto& m = config.material;
@@ -43,31 +47,71 @@ std::vector<double> run_case(const std::string& backend) {
     host.flaw_eps_max(k) = flaws.per_particle[k].eps_max;
     host.flaw_count(k) = flaws.per_particle[k].n_flaws;
   }
+  return host;
+}
+
+// Rows in particle-identity order, whatever order (or process) the solver kept them in.
+std::vector<double> state_by_id(const Particles<Kokkos::HostSpace, 2>& p) {
+  constexpr size_t width = 10;
+  std::vector<double> state(static_cast<size_t>(p.n_owned) * width, 0.0);
+  int damaged = 0, plastic = 0;
+  for (int k = 0; k < p.n_owned; ++k) {
+    double* row = &state[static_cast<size_t>(p.id(k)) * width];
+    row[0] = p.x(k, 0); row[1] = p.x(k, 1); row[2] = p.v(k, 0); row[3] = p.v(k, 1);
+    row[4] = p.rho(k); row[5] = p.stress(k, 0); row[6] = p.stress(k, 1); row[7] = p.stress(k, 2);
+    row[8] = p.damage_root(k); row[9] = p.plastic_multiplier(k);
+    damaged += p.damage_root(k) > 0.0;
+    plastic += p.plastic_multiplier(k) > 0.0;
+  }
+  std::cout << "determinism_probe: " << damaged << " damaged and " << plastic << " plastic particles\n";
+  return state;
+}
+
+std::vector<double> run_case(const std::string& backend) {
+  SolverConfig config;
+  const auto host = initial_block(config);
   std::vector<double> state;
   with_backend(backend, [&](auto exec) {
     using ExecSpace = decltype(exec);
     Solver<ExecSpace, 2> solver(host, config);
     for (int n = 0; n < 100; ++n) solver.step();
-    auto p = create_host_copy(solver.particles());
-    // Rows in particle-identity order, whatever order the solver keeps them in.
-    constexpr size_t width = 10;
-    state.assign(static_cast<size_t>(p.n_owned) * width, 0.0);
-    int damaged = 0, plastic = 0;
-    for (int k = 0; k < p.n_owned; ++k) {
-      double* row = &state[static_cast<size_t>(p.id(k)) * width];
-      row[0] = p.x(k, 0); row[1] = p.x(k, 1); row[2] = p.v(k, 0); row[3] = p.v(k, 1);
-      row[4] = p.rho(k); row[5] = p.stress(k, 0); row[6] = p.stress(k, 1); row[7] = p.stress(k, 2);
-      row[8] = p.damage_root(k); row[9] = p.plastic_multiplier(k);
-      damaged += p.damage_root(k) > 0.0;
-      plastic += p.plastic_multiplier(k) > 0.0;
-    }
-    std::cout << "determinism_probe: " << damaged << " damaged and " << plastic << " plastic particles\n";
+    state = state_by_id(create_host_copy(solver.particles()));
     std::cout << "determinism_probe: " << backend << " with " << exec.concurrency()
               << " threads, " << solver.steps() << " steps, " << solver.neighbors().builds()
               << " neighbour builds\n";
   });
   return state;
 }
+
+#ifdef SPHFRAC_MPI
+// The same case on every process of the communicator; the state on rank 0, empty elsewhere.
+// `scrambled`: each process starts with every ranks-th particle instead of its RCB box's, so
+// that nearly all of them migrate at the first neighbour build.
+std::vector<double> run_case_mpi(const std::string& backend, bool scrambled) {
+  SolverConfig config;
+  const auto host = initial_block(config);
+  std::vector<double> state;
+  with_backend(backend, [&](auto exec) {
+    using ExecSpace = decltype(exec);
+    MpiDomain<ExecSpace, 2> domain;
+    auto mine = domain.partition(host);
+    if (scrambled) {
+      mine = Particles<Kokkos::HostSpace, 2>((host.n_owned - domain.rank() + domain.ranks() - 1) / domain.ranks());
+      for (int k = 0; k < mine.n_owned; ++k)
+        MpiDomain<ExecSpace, 2>::template copy_row_of<0>(mine, host, k, domain.rank() + k * domain.ranks());
+    }
+    Solver<ExecSpace, 2, MpiDomain<ExecSpace, 2>> solver(mine, config, domain);
+    for (int n = 0; n < 100; ++n) solver.step();
+    const auto all = solver.domain().template gather_by_id<field_persistent>(create_host_copy(solver.particles()));
+    std::cout << "determinism_probe: rank " << domain.rank() << " of " << domain.ranks() << " owned "
+              << solver.particles().n_owned << " particles and " << solver.domain().ghosts() << " ghosts ("
+              << solver.domain().arrivals() << " arrived by migration) after "
+              << solver.steps() << " steps, " << solver.neighbors().builds() << " neighbour builds\n";
+    if (domain.rank() == 0) state = state_by_id(all);
+  });
+  return state;
+}
+#endif
 
 std::vector<double> read_state(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -77,8 +121,9 @@ std::vector<double> read_state(const std::string& path) {
   return s;
 }
 
-// Largest |a - b| / (|a| + |b| + floor) over corresponding entries, per quantity.
-int compare(const std::vector<std::string>& paths) {
+// Largest |a - b| / (|a| + |b| + floor) over corresponding entries; with `exact`, any
+// difference at all fails.
+int compare(const std::vector<std::string>& paths, bool exact) {
   const auto reference = read_state(paths[0]);
   if (reference.empty()) {
     std::cerr << "empty state " << paths[0] << "\n";
@@ -92,29 +137,56 @@ int compare(const std::vector<std::string>& paths) {
       return 1;
     }
     double worst = 0.0;
+    size_t differing = 0;
     for (size_t i = 0; i < reference.size(); ++i) {
       const double scale = std::abs(reference[i]) + std::abs(other[i]) + 1e-300;
       worst = std::max(worst, std::abs(reference[i] - other[i]) / scale);
+      differing += reference[i] != other[i];
     }
-    std::cout << paths[0] << " vs " << paths[f] << ": largest relative difference " << worst << "\n";
-    if (!(worst <= 1e-12)) ++failures;
+    std::cout << paths[0] << " vs " << paths[f] << ": largest relative difference " << worst << ", " << differing
+              << " of " << reference.size() << " values differ\n";
+    if (exact ? differing > 0 : !(worst <= 1e-12)) ++failures;
   }
   return failures == 0 ? 0 : 1;
+}
+
+int write_state(const std::vector<double>& state, const std::string& path) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(state.data()), static_cast<std::streamsize>(state.size() * sizeof(double)));
+  return out ? 0 : 1;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  Kokkos::ScopeGuard kokkos(argc, argv);
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.size() >= 3 && args[0] == "--compare") return compare({args.begin() + 1, args.end()});
+#ifdef SPHFRAC_MPI
+  if (!args.empty() && args[0] == "--mpi") {
+    MPI_Init(&argc, &argv);
+    int status = 0;
+    {
+      Kokkos::ScopeGuard kokkos(argc, argv);
+      args.assign(argv + 1, argv + argc);
+      const auto state = run_case_mpi(args.at(1), args.size() > 3 && args[3] == "--scrambled");
+      int rank = 0;
+      MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+      if (rank == 0) status = write_state(state, args.at(2));
+    }
+    MPI_Finalize();
+    return status;
+  }
+#endif
+  Kokkos::ScopeGuard kokkos(argc, argv);
+  args.assign(argv + 1, argv + argc);
+  const bool exact = args.size() >= 2 && args[1] == "--exact";
+  if (args.size() >= 3 && args[0] == "--compare") return compare({args.begin() + (exact ? 2 : 1), args.end()}, exact);
   if (args.size() != 2) {
-    std::cerr << "usage: determinism_probe BACKEND OUTFILE | --compare REF OTHER...\n";
+    std::cerr << "usage: determinism_probe BACKEND OUTFILE | --compare [--exact] REF OTHER...";
+#ifdef SPHFRAC_MPI
+    std::cerr << " | --mpi BACKEND OUTFILE [--scrambled] (under mpirun)";
+#endif
+    std::cerr << "\n";
     return 2;
   }
-  const auto state = run_case(args[0]);
-  std::ofstream out(args[1], std::ios::binary);
-  out.write(reinterpret_cast<const char*>(state.data()),
-            static_cast<std::streamsize>(state.size() * sizeof(double)));
-  return out ? 0 : 1;
+  return write_state(run_case(args[0]), args[1]);
 }

@@ -151,14 +151,28 @@ struct Particles {
 #undef SPHFRAC_VISIT_FIELD
   }
 
-  // Calls f(view) for every field flagged field_halo; callable in a kernel, so that one
-  // launch refreshes every halo field of a row.
+  // Calls f(view) for every field whose flags include Required; callable in a kernel, so
+  // that one launch copies, packs or unpacks every such field of a row.
+  template <unsigned Required, class F>
+  KOKKOS_INLINE_FUNCTION void for_each_flagged_field(F&& f) const {
+#define SPHFRAC_VISIT_FLAGGED_FIELD(name, type, group, flags, form, snapshot_name, initial, meaning) \
+  if constexpr (((flags) & Required) == Required) f(name);
+    SPHFRAC_PARTICLE_FIELDS(SPHFRAC_VISIT_FLAGGED_FIELD)
+#undef SPHFRAC_VISIT_FLAGGED_FIELD
+  }
+  // Calls f(view, other's view) for every pair of corresponding fields of two particle
+  // sets whose flags include Required; callable in a kernel (row copies between sets).
+  template <unsigned Required, class Other, class F>
+  KOKKOS_INLINE_FUNCTION void for_each_flagged_field_with(const Other& o, F&& f) const {
+#define SPHFRAC_VISIT_FLAGGED_FIELD_PAIR(name, type, group, flags, form, snapshot_name, initial, meaning) \
+  if constexpr (((flags) & Required) == Required) f(name, o.name);
+    SPHFRAC_PARTICLE_FIELDS(SPHFRAC_VISIT_FLAGGED_FIELD_PAIR)
+#undef SPHFRAC_VISIT_FLAGGED_FIELD_PAIR
+  }
+  // The fields a ghost row needs: what neighbours read.
   template <class F>
   KOKKOS_INLINE_FUNCTION void for_each_halo_field(F&& f) const {
-#define SPHFRAC_VISIT_HALO_FIELD(name, type, group, flags, form, snapshot_name, initial, meaning) \
-  if constexpr (((flags) & field_halo) != 0) f(name);
-    SPHFRAC_PARTICLE_FIELDS(SPHFRAC_VISIT_HALO_FIELD)
-#undef SPHFRAC_VISIT_HALO_FIELD
+    for_each_flagged_field<field_halo>(static_cast<F&&>(f));
   }
 
   // Calls f(info, view, other's view) for every pair of corresponding fields of two

@@ -98,6 +98,8 @@ class SerialDomain {
     }
   }
 
+  // The box no particle may leave and the periodic axes (every domain has this setter).
+  void reset(const DomainBounds<Dim>& box, const Periodicity& periodicity) { *this = SerialDomain(box, periodicity); }
   const DomainBounds<Dim>& local_box() const { return box_; }
   int rank() const { return 0; }
   int ranks() const { return 1; }

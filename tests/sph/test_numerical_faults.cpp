@@ -25,8 +25,9 @@ TYPED_TEST(NumericalFaults, NonFiniteVelocityNamesParticleAndField) {
   const double dp = 1e-3;
   auto host = testing::square_lattice(12, 12, dp, 1.3, 1600.0);
   host.v(77, 0) = std::numeric_limits<double>::quiet_NaN();
-  Solver<TypeParam, 2> solver(host, elastic(dp));
   try {
+    // The first time step is computed at construction, which already finds the NaN.
+    Solver<TypeParam, 2> solver(host, elastic(dp));
     solver.step();
     FAIL() << "a NaN velocity did not stop the run";
   } catch (const NumericalFault& fault) {

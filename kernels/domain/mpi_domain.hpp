@@ -1,0 +1,487 @@
+#pragma once
+// The MPI domain (SPHFRAC_MPI builds): the interface of SerialDomain over many processes.
+//  - Partition: Zoltan's recursive coordinate bisection (RCB) of the initial particles
+//    gives every process a box; the boxes tile space (the outer faces are moved to
+//    infinity), half-open [lo, hi), so every point has exactly one owner.
+//  - Migration, at every neighbour rebuild: an owned particle whose position lies in
+//    another box moves there with every field flagged field_migrated.
+//  - Ghosts, at every rebuild: each owned particle within `reach` (the neighbour search's
+//    cell size, support + skin) of another box is sent there; exchange_halo() refreshes
+//    those copies' field_halo fields before each pair pass. Messages are staged through
+//    host memory (Debian's OpenMPI is not CUDA-aware): pack on the device, one copy to the
+//    host, MPI, one copy back, unpack.
+//  - Reductions: MPI_Allreduce (min and max are exact; the history's sums are fixed-point
+//    integers, stages/diagnostics.hpp), so results do not depend on the rank count.
+// The boxes stay those of the start (no re-balancing yet), and periodic axes are refused.
+#include <mpi.h>
+#include <zoltan.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "domain/packed_rows.hpp"
+#include "domain/serial_domain.hpp"
+
+namespace sphfrac {
+
+template <class T>
+MPI_Datatype mpi_datatype();
+template <>
+inline MPI_Datatype mpi_datatype<double>() { return MPI_DOUBLE; }
+template <>
+inline MPI_Datatype mpi_datatype<int>() { return MPI_INT; }
+template <>
+inline MPI_Datatype mpi_datatype<long>() { return MPI_LONG; }
+template <>
+inline MPI_Datatype mpi_datatype<long long>() { return MPI_LONG_LONG; }
+
+// Throws on an MPI or Zoltan error code, naming the call.
+inline void check_mpi(int code, const char* call) {
+  if (code != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + call + " failed with code " + std::to_string(code));
+}
+inline void check_zoltan(int code, const char* call) {
+  if (code != ZOLTAN_OK && code != ZOLTAN_WARN)
+    throw std::runtime_error(std::string("Zoltan: ") + call + " failed with code " + std::to_string(code));
+}
+
+// Rows of one message plan: rows(k) for k in [offset[r], offset[r + 1]) go to rank r.
+struct MessagePlan {
+  std::vector<int> offset;  // ranks + 1
+  int count(int r) const { return offset[r + 1] - offset[r]; }
+  int total() const { return offset.back(); }
+};
+
+template <class ExecSpace, int Dim>
+class MpiDomain {
+ public:
+  using memory_space = typename ExecSpace::memory_space;
+  using ParticlesT = Particles<memory_space, Dim>;
+  using HostParticles = Particles<Kokkos::HostSpace, Dim>;
+  using Boxes = Kokkos::View<double* [2 * Dim], memory_space>;  // per rank lo[Dim], hi[Dim]
+  // Message buffers, one packed row per particle; LayoutRight on every backend so that a
+  // rank's rows are one contiguous block of the host mirror.
+  using Buffer = Kokkos::View<double**, Kokkos::LayoutRight, memory_space>;
+  using HostBuffer = typename Buffer::HostMirror;
+
+  explicit MpiDomain(MPI_Comm comm = MPI_COMM_WORLD) : comm_(comm) {
+    check_mpi(MPI_Comm_rank(comm_, &rank_), "MPI_Comm_rank");
+    check_mpi(MPI_Comm_size(comm_, &ranks_), "MPI_Comm_size");
+  }
+
+  // The box no particle may leave (a blow-up bound, the same on every rank) and the
+  // periodic axes, which this domain does not support yet.
+  void reset(const DomainBounds<Dim>& box, const Periodicity& periodicity) {
+    if (periodicity.any())
+      throw std::invalid_argument("domain: periodic axes are not supported by the MPI domain yet; run them on one process");
+    box_ = box;
+  }
+  const DomainBounds<Dim>& local_box() const { return box_; }
+  int rank() const { return rank_; }
+  int ranks() const { return ranks_; }
+  int ghosts() const { return ghost_recv_.total(); }
+  // Particles that arrived here from other processes since the start.
+  long long arrivals() const { return arrivals_; }
+  // No periodic images: every row is unshifted.
+  ImageCodes<memory_space, Dim> image_codes() const { return {{}, 0, 0}; }
+
+  // Zoltan RCB of n particles at `positions` (n x Dim, host) that every process passes
+  // alike (e.g. the whole specimen), each contributing an equal slice to the bisection;
+  // returns the rows this process owns, in increasing order.
+  template <class Positions>
+  std::vector<int> partition_rows(const Positions& positions, int n) {
+    const int first = static_cast<int>(static_cast<long long>(n) * rank_ / ranks_);
+    const int last = static_cast<int>(static_cast<long long>(n) * (rank_ + 1) / ranks_);
+    std::vector<double> coords;
+    for (int i = first; i < last; ++i)
+      for (int d = 0; d < Dim; ++d) coords.push_back(positions(i, d));
+    rcb_boxes(coords, first, last - first);
+    std::vector<int> mine;
+    for (int i = 0; i < n; ++i) {
+      double x[Dim];
+      for (int d = 0; d < Dim; ++d) x[d] = positions(i, d);
+      if (owner_on_host(x) == rank_) mine.push_back(i);
+    }
+    return mine;
+  }
+
+  // This process's share of `all` (every process passes the same particles), every field.
+  HostParticles partition(const HostParticles& all) {
+    const std::vector<int> rows = partition_rows(all.x, all.n_owned);
+    HostParticles mine(static_cast<int>(rows.size()));
+    for (size_t k = 0; k < rows.size(); ++k) copy_row_of<0>(mine, all, static_cast<int>(k), rows[k]);
+    return mine;
+  }
+
+  // At a neighbour rebuild: drops the ghost rows, moves the owned particles that left this
+  // process's box to their new owners, then sends copies of the owned particles within
+  // `reach` of another box there and fills the ghost rows (every halo field).
+  void update_ghosts(ParticlesT& p, double reach) {
+    if (static_cast<int>(boxes_.extent(0)) != ranks_)
+      throw std::logic_error("MPI domain: partition() must run before the first neighbour build");
+    p.n_total = p.n_owned;
+    migrate(p);
+    make_ghost_plan(p, reach);
+    const int rows = p.n_owned + ghost_recv_.total();
+    if (rows > p.capacity()) p = with_capacity(p, headroom(rows));
+    p.n_total = rows;
+    exchange_halo(p);
+  }
+
+  // Brings every ghost row's halo fields up to date with its owner.
+  void exchange_halo(const ParticlesT& p) const {
+    if (p.n_total - p.n_owned != ghost_recv_.total())
+      throw std::logic_error("MPI domain: the particles have " + std::to_string(p.n_total - p.n_owned) +
+                             " ghost rows, the halo plan " + std::to_string(ghost_recv_.total()));
+    if (ranks_ == 1) return;
+    const auto rows = ghost_rows_;
+    const auto send = halo_send_;
+    Kokkos::parallel_for(
+        "sphfrac::domain::mpi::pack_halo", Kokkos::RangePolicy<ExecSpace>(0, ghost_send_.total()),
+        KOKKOS_LAMBDA(int s) { pack_row<field_halo>(p, rows(s), send, s); });
+    exchange(ghost_send_, ghost_recv_, halo_send_, halo_send_host_, halo_recv_host_, halo_recv_);
+    const auto recv = halo_recv_;
+    const int first = p.n_owned;
+    Kokkos::parallel_for(
+        "sphfrac::domain::mpi::unpack_halo", Kokkos::RangePolicy<ExecSpace>(0, ghost_recv_.total()),
+        KOKKOS_LAMBDA(int g) { unpack_row<field_halo>(p, first + g, recv, g); });
+  }
+
+  template <class T>
+  T global_min(T local) const {
+    return all_reduce(local, MPI_MIN);
+  }
+  template <class T>
+  T global_max(T local) const {
+    return all_reduce(local, MPI_MAX);
+  }
+  template <class T>
+  T global_sum(T local) const {
+    return all_reduce(local, MPI_SUM);
+  }
+
+  // The owned rows of every process on `root`, sorted by id, with the fields whose flags
+  // include Required (the others keep their initial values); other processes get none.
+  template <unsigned Required>
+  HostParticles gather_by_id(const HostParticles& local, int root = 0) const {
+    using HostRows = Kokkos::View<double**, Kokkos::LayoutRight, Kokkos::HostSpace>;
+    const int width = packed_row_width(local, Required);
+    const int n = local.n_owned;
+    HostRows packed("domain::gather_send", n, width);
+    for (int i = 0; i < n; ++i) pack_row<Required>(local, i, packed, i);
+    std::vector<int> counts(ranks_), displacements(ranks_ + 1, 0);
+    const int doubles = n * width;
+    check_mpi(MPI_Gather(&doubles, 1, MPI_INT, counts.data(), 1, MPI_INT, root, comm_), "MPI_Gather");
+    for (int r = 0; r < ranks_; ++r) displacements[r + 1] = displacements[r] + counts[r];
+    const int total_rows = rank_ == root && width > 0 ? displacements[ranks_] / width : 0;
+    HostRows gathered("domain::gathered", total_rows, width);
+    check_mpi(MPI_Gatherv(packed.data(), doubles, MPI_DOUBLE, gathered.data(), counts.data(), displacements.data(),
+                          MPI_DOUBLE, root, comm_),
+              "MPI_Gatherv");
+    HostParticles unsorted(total_rows);
+    for (int i = 0; i < total_rows; ++i) unpack_row<Required>(unsorted, i, gathered, i);
+    std::vector<int> order(total_rows);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return unsorted.id(a) < unsorted.id(b); });
+    HostParticles all(total_rows);
+    for (int i = 0; i < total_rows; ++i) copy_row_of<Required>(all, unsorted, i, order[i]);
+    return all;
+  }
+
+  // The steps below are public only because nvcc rejects extended (KOKKOS_LAMBDA) lambdas
+  // in private or protected member functions; not an interface.
+
+  // Row `from` of src into row `to` of dst, the fields whose flags include Required.
+  template <unsigned Required, class Dst, class Src>
+  KOKKOS_INLINE_FUNCTION static void copy_row_of(const Dst& dst, const Src& src, int to, int from) {
+    dst.template for_each_flagged_field_with<Required>(src, [&](const auto& out, const auto& in) {
+      using View = std::decay_t<decltype(out)>;
+      if constexpr (View::rank == 1) {
+        out(to) = in(from);
+      } else if constexpr (View::rank == 2) {
+        for (int c = 0; c < static_cast<int>(out.extent(1)); ++c) out(to, c) = in(from, c);
+      } else {
+        for (int c = 0; c < static_cast<int>(out.extent(1)); ++c)
+          for (int e = 0; e < static_cast<int>(out.extent(2)); ++e) out(to, c, e) = in(from, c, e);
+      }
+    });
+  }
+
+  // The rank whose box holds x (the half-open boxes tile space: exactly one).
+  KOKKOS_INLINE_FUNCTION static int owner_of(const Boxes& boxes, const double* x) {
+    const int n = static_cast<int>(boxes.extent(0));
+    for (int r = 0; r < n; ++r) {
+      bool inside = true;
+      for (int d = 0; d < Dim; ++d) inside = inside && x[d] >= boxes(r, d) && x[d] < boxes(r, Dim + d);
+      if (inside) return r;
+    }
+    return -1;
+  }
+  // Whether rank r's box comes within `reach` of x along every axis (r then needs x as a ghost).
+  KOKKOS_INLINE_FUNCTION static bool box_near(const Boxes& boxes, int r, const double* x, double reach) {
+    for (int d = 0; d < Dim; ++d)
+      if (x[d] + reach < boxes(r, d) || x[d] - reach >= boxes(r, Dim + d)) return false;
+    return true;
+  }
+
+  // Rows [0, n) for which wanted(row, rank) holds, for every other rank, grouped by rank
+  // (rows increasing within a rank), into `rows`; returns the plan's offsets.
+  template <class Wanted>
+  MessagePlan plan_rows(int n, const Wanted& wanted, Kokkos::View<int*, memory_space>& rows) const {
+    std::vector<int> counts(ranks_, 0);
+    for (int r = 0; r < ranks_; ++r) {
+      if (r == rank_) continue;
+      Kokkos::parallel_reduce(
+          "sphfrac::domain::mpi::count_rows", Kokkos::RangePolicy<ExecSpace>(0, n),
+          KOKKOS_LAMBDA(int i, int& c) { c += wanted(i, r) ? 1 : 0; }, counts[r]);
+    }
+    MessagePlan plan;
+    plan.offset.assign(ranks_ + 1, 0);
+    for (int r = 0; r < ranks_; ++r) plan.offset[r + 1] = plan.offset[r] + counts[r];
+    if (static_cast<int>(rows.extent(0)) < plan.total())
+      rows = Kokkos::View<int*, memory_space>("domain::plan_rows", headroom(plan.total()));
+    const auto out = rows;
+    for (int r = 0; r < ranks_; ++r) {
+      if (counts[r] == 0) continue;
+      const int base = plan.offset[r];
+      Kokkos::parallel_scan(
+          "sphfrac::domain::mpi::list_rows", Kokkos::RangePolicy<ExecSpace>(0, n),
+          KOKKOS_LAMBDA(int i, int& partial, bool final) {
+            if (!wanted(i, r)) return;
+            if (final) out(base + partial) = i;
+            ++partial;
+          });
+    }
+    return plan;
+  }
+
+  // The receive side of a plan: how many rows each rank sends here.
+  MessagePlan receive_plan(const MessagePlan& send) const {
+    std::vector<int> out(ranks_), in(ranks_);
+    for (int r = 0; r < ranks_; ++r) out[r] = send.count(r);
+    check_mpi(MPI_Alltoall(out.data(), 1, MPI_INT, in.data(), 1, MPI_INT, comm_), "MPI_Alltoall");
+    MessagePlan recv;
+    recv.offset.assign(ranks_ + 1, 0);
+    for (int r = 0; r < ranks_; ++r) recv.offset[r + 1] = recv.offset[r] + in[r];
+    return recv;
+  }
+
+  // Sends the packed rows of `send` (device) to their ranks and receives into `recv`
+  // (device), through the host mirrors.
+  void exchange(const MessagePlan& send_plan, const MessagePlan& recv_plan, const Buffer& send,
+                const HostBuffer& send_host, const HostBuffer& recv_host, const Buffer& recv) const {
+    const size_t width = send.extent(1);
+    Kokkos::deep_copy(send_host, send);
+    std::vector<MPI_Request> requests;
+    for (int r = 0; r < ranks_; ++r)
+      if (recv_plan.count(r) > 0) {
+        requests.emplace_back();
+        check_mpi(MPI_Irecv(recv_host.data() + recv_plan.offset[r] * width, static_cast<int>(recv_plan.count(r) * width),
+                            MPI_DOUBLE, r, 0, comm_, &requests.back()),
+                  "MPI_Irecv");
+      }
+    for (int r = 0; r < ranks_; ++r)
+      if (send_plan.count(r) > 0) {
+        requests.emplace_back();
+        check_mpi(MPI_Isend(send_host.data() + send_plan.offset[r] * width, static_cast<int>(send_plan.count(r) * width),
+                            MPI_DOUBLE, r, 0, comm_, &requests.back()),
+                  "MPI_Isend");
+      }
+    check_mpi(MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
+    Kokkos::deep_copy(recv, recv_host);
+  }
+
+  // Owned particles outside this process's box go to the rank whose box holds them, with
+  // every migrated field; the rows are reallocated only when some particle moves.
+  void migrate(ParticlesT& p) {
+    if (ranks_ == 1) return;
+    const Boxes boxes = boxes_;
+    const int me = rank_;
+    const auto x = p.x;
+    const auto destination = KOKKOS_LAMBDA(int i) {
+      double xi[Dim];
+      for (int d = 0; d < Dim; ++d) xi[d] = x(i, d);
+      const int owner = owner_of(boxes, xi);
+      return owner < 0 ? me : owner;
+    };
+    const MessagePlan send_plan =
+        plan_rows(p.n_owned, KOKKOS_LAMBDA(int i, int r) { return destination(i) == r; }, migrate_rows_);
+    const MessagePlan recv_plan = receive_plan(send_plan);
+    if (global_sum(send_plan.total()) == 0) return;
+    const int width = packed_row_width(p, field_migrated);
+    Buffer send("domain::migrate_send", send_plan.total(), width), recv("domain::migrate_recv", recv_plan.total(), width);
+    const auto rows = migrate_rows_;
+    const ParticlesT old = p;
+    Kokkos::parallel_for(
+        "sphfrac::domain::mpi::pack_migrants", Kokkos::RangePolicy<ExecSpace>(0, send_plan.total()),
+        KOKKOS_LAMBDA(int s) { pack_row<field_migrated>(old, rows(s), send, s); });
+    exchange(send_plan, recv_plan, send, Kokkos::create_mirror_view(send), Kokkos::create_mirror_view(recv), recv);
+    // The particles that stay keep their order; the arrivals follow in rank order.
+    const int staying = p.n_owned - send_plan.total(), arriving = recv_plan.total();
+    Kokkos::View<int*, memory_space> kept("domain::kept_rows", staying);
+    Kokkos::parallel_scan(
+        "sphfrac::domain::mpi::kept_rows", Kokkos::RangePolicy<ExecSpace>(0, p.n_owned),
+        KOKKOS_LAMBDA(int i, int& partial, bool final) {
+          if (destination(i) != me) return;
+          if (final) kept(partial) = i;
+          ++partial;
+        });
+    ParticlesT moved(headroom(staying + arriving));
+    moved.n_owned = moved.n_total = staying + arriving;
+    Kokkos::parallel_for(
+        "sphfrac::domain::mpi::keep_rows", Kokkos::RangePolicy<ExecSpace>(0, staying),
+        KOKKOS_LAMBDA(int k) { copy_row_of<field_migrated>(moved, old, k, kept(k)); });
+    Kokkos::parallel_for(
+        "sphfrac::domain::mpi::unpack_migrants", Kokkos::RangePolicy<ExecSpace>(0, arriving),
+        KOKKOS_LAMBDA(int g) { unpack_row<field_migrated>(moved, staying + g, recv, g); });
+    p = moved;
+    arrivals_ += arriving;
+  }
+
+  // The ghost plan: every owned particle within reach of another rank's box goes there.
+  void make_ghost_plan(const ParticlesT& p, double reach) {
+    const Boxes boxes = boxes_;
+    const auto x = p.x;
+    ghost_send_ = plan_rows(
+        p.n_owned,
+        KOKKOS_LAMBDA(int i, int r) {
+          double xi[Dim];
+          for (int d = 0; d < Dim; ++d) xi[d] = x(i, d);
+          return box_near(boxes, r, xi, reach);
+        },
+        ghost_rows_);
+    ghost_recv_ = receive_plan(ghost_send_);
+    const int width = packed_row_width(p, field_halo);
+    if (static_cast<int>(halo_send_.extent(0)) < ghost_send_.total() || static_cast<int>(halo_send_.extent(1)) != width) {
+      halo_send_ = Buffer("domain::halo_send", headroom(ghost_send_.total()), width);
+      halo_send_host_ = Kokkos::create_mirror_view(halo_send_);
+    }
+    if (static_cast<int>(halo_recv_.extent(0)) < ghost_recv_.total() || static_cast<int>(halo_recv_.extent(1)) != width) {
+      halo_recv_ = Buffer("domain::halo_recv", headroom(ghost_recv_.total()), width);
+      halo_recv_host_ = Kokkos::create_mirror_view(halo_recv_);
+    }
+  }
+
+  // This process's slice of the particles, for Zoltan's callbacks.
+  struct RcbInput {
+    const std::vector<double>* coords;  // count x Dim
+    int first_id, count;
+  };
+  static int rcb_count(void* data, int* ierr) {
+    *ierr = ZOLTAN_OK;
+    return static_cast<RcbInput*>(data)->count;
+  }
+  static void rcb_list(void* data, int, int, ZOLTAN_ID_PTR global_ids, ZOLTAN_ID_PTR local_ids, int, float*, int* ierr) {
+    const auto* in = static_cast<RcbInput*>(data);
+    for (int i = 0; i < in->count; ++i) {
+      global_ids[i] = static_cast<ZOLTAN_ID_TYPE>(in->first_id + i);
+      local_ids[i] = static_cast<ZOLTAN_ID_TYPE>(i);
+    }
+    *ierr = ZOLTAN_OK;
+  }
+  static int rcb_dimension(void*, int* ierr) {
+    *ierr = ZOLTAN_OK;
+    return Dim;
+  }
+  static void rcb_coordinates(void* data, int, int, int count, ZOLTAN_ID_PTR, ZOLTAN_ID_PTR local_ids, int dims,
+                              double* coords, int* ierr) {
+    const auto* in = static_cast<RcbInput*>(data);
+    for (int i = 0; i < count; ++i)
+      for (int d = 0; d < dims; ++d) coords[i * dims + d] = (*in->coords)[local_ids[i] * Dim + d];
+    *ierr = ZOLTAN_OK;
+  }
+
+ private:
+  static int headroom(int rows) { return rows + rows / 5 + 16; }
+
+  template <class T>
+  T all_reduce(T local, MPI_Op op) const {
+    T global{};
+    check_mpi(MPI_Allreduce(&local, &global, 1, mpi_datatype<T>(), op, comm_), "MPI_Allreduce");
+    return global;
+  }
+
+  // Zoltan RCB over every process's slice, then each part's box with its outer faces moved
+  // to infinity (so that the boxes tile space), on the host and the device.
+  void rcb_boxes(const std::vector<double>& coords, int first_id, int count) {
+    static bool zoltan_ready = false;
+    if (!zoltan_ready) {
+      float version = 0.0f;
+      check_zoltan(Zoltan_Initialize(0, nullptr, &version), "Zoltan_Initialize");
+      zoltan_ready = true;
+    }
+    std::unique_ptr<Zoltan_Struct, void (*)(Zoltan_Struct*)> zz(Zoltan_Create(comm_),
+                                                                 [](Zoltan_Struct* z) { Zoltan_Destroy(&z); });
+    if (!zz) throw std::runtime_error("Zoltan: Zoltan_Create failed");
+    const std::pair<const char*, const char*> parameters[] = {
+        {"LB_METHOD", "RCB"},      {"KEEP_CUTS", "1"},      {"RETURN_LISTS", "NONE"}, {"NUM_GID_ENTRIES", "1"},
+        {"NUM_LID_ENTRIES", "1"}, {"OBJ_WEIGHT_DIM", "0"}, {"DEBUG_LEVEL", "0"}};
+    for (const auto& [key, value] : parameters) check_zoltan(Zoltan_Set_Param(zz.get(), key, value), key);
+    RcbInput input{&coords, first_id, count};
+    Zoltan_Set_Num_Obj_Fn(zz.get(), rcb_count, &input);
+    Zoltan_Set_Obj_List_Fn(zz.get(), rcb_list, &input);
+    Zoltan_Set_Num_Geom_Fn(zz.get(), rcb_dimension, &input);
+    Zoltan_Set_Geom_Multi_Fn(zz.get(), rcb_coordinates, &input);
+    int changes = 0, gid_entries = 0, lid_entries = 0, imports = 0, exports = 0;
+    ZOLTAN_ID_PTR import_gids = nullptr, import_lids = nullptr, export_gids = nullptr, export_lids = nullptr;
+    int *import_procs = nullptr, *import_parts = nullptr, *export_procs = nullptr, *export_parts = nullptr;
+    check_zoltan(Zoltan_LB_Partition(zz.get(), &changes, &gid_entries, &lid_entries, &imports, &import_gids,
+                                     &import_lids, &import_procs, &import_parts, &exports, &export_gids, &export_lids,
+                                     &export_procs, &export_parts),
+                 "Zoltan_LB_Partition");
+    Zoltan_LB_Free_Part(&import_gids, &import_lids, &import_procs, &import_parts);
+    Zoltan_LB_Free_Part(&export_gids, &export_lids, &export_procs, &export_parts);
+    host_boxes_.assign(ranks_, {});
+    for (int r = 0; r < ranks_; ++r) {
+      int dims = 0;
+      double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+      check_zoltan(Zoltan_RCB_Box(zz.get(), r, &dims, &lo[0], &lo[1], &lo[2], &hi[0], &hi[1], &hi[2]), "Zoltan_RCB_Box");
+      for (int d = 0; d < Dim; ++d) host_boxes_[r][d] = lo[d], host_boxes_[r][Dim + d] = hi[d];
+    }
+    const double inf = std::numeric_limits<double>::infinity();
+    for (int d = 0; d < Dim; ++d) {
+      double outer_lo = inf, outer_hi = -inf;
+      for (const auto& b : host_boxes_) outer_lo = std::min(outer_lo, b[d]), outer_hi = std::max(outer_hi, b[Dim + d]);
+      for (auto& b : host_boxes_) {
+        if (b[d] == outer_lo) b[d] = -inf;
+        if (b[Dim + d] == outer_hi) b[Dim + d] = inf;
+      }
+    }
+    boxes_ = Boxes("domain::boxes", ranks_);
+    const auto boxes_host = Kokkos::create_mirror_view(boxes_);
+    for (int r = 0; r < ranks_; ++r)
+      for (int c = 0; c < 2 * Dim; ++c) boxes_host(r, c) = host_boxes_[r][c];
+    Kokkos::deep_copy(boxes_, boxes_host);
+  }
+
+  int owner_on_host(const double* x) const {
+    for (int r = 0; r < ranks_; ++r) {
+      bool inside = true;
+      for (int d = 0; d < Dim; ++d) inside = inside && x[d] >= host_boxes_[r][d] && x[d] < host_boxes_[r][Dim + d];
+      if (inside) return r;
+    }
+    return -1;
+  }
+
+  MPI_Comm comm_;
+  int rank_ = 0, ranks_ = 1;
+  long long arrivals_ = 0;
+  DomainBounds<Dim> box_{};
+  std::vector<std::array<double, 2 * Dim>> host_boxes_;
+  Boxes boxes_;
+  MessagePlan ghost_send_{{0}}, ghost_recv_{{0}};
+  Kokkos::View<int*, memory_space> ghost_rows_, migrate_rows_;
+  Buffer halo_send_, halo_recv_;
+  HostBuffer halo_send_host_, halo_recv_host_;
+};
+
+}  // namespace sphfrac
