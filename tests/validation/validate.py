@@ -11,7 +11,8 @@ on reference (initial) positions (driver/crack_analysis.hpp).
 Groups: uniaxial (checks 2, 9, 10; the default), brazilian (check 12: the shipped discs at
 their own spacing), two_flaw (check 13: the shipped two-flaw cases at --spacing), prism_3d
 (3-D: the beta = 45 deg prism's first tensile cracks start at the flaw tips, 4 layers
-thick), cylinder_3d (check 12 on the 3-D Brazilian cylinder, 10 layers long).
+thick), cylinder_3d (check 12 on the 3-D Brazilian cylinder, 10 layers long, with the full
+model and without plasticity).
 
 Writes DIR/validation.json (every criterion: value, expectation, pass/fail per seed).
 Exits non-zero if a criterion named with --assert fails (CI asserts those; the rest are
@@ -172,17 +173,31 @@ def sigma_t_of_volume(volume):
     return SIGMA_T_PRISM * (PRISM_VOLUME / volume) ** (1.0 / WEIBULL_M)
 
 
-def central_tension_cracks(r, radius):
+def central_tension_cracks(r, radius, until_s=None):
     """Reference positions (x, y, z; z = 0 in 2-D) of the solid particles of the final snapshot
     that cracked in tension (tensile first, or shear then tensile) within the central half
-    of the loaded diameter (|y| <= R/2)."""
+    of the loaded diameter (|y| <= R/2); with until_s, only those cracked by that time."""
     import h5py
     import numpy as np
     last = sorted(glob.glob(os.path.join(r["dir"], "snapshot_*.h5")))[-1]
     with h5py.File(last, "r") as f:
         ref = np.asarray(f["reference_position_m"])
         cracked = np.isin(np.asarray(f["crack_type"]), (1, 3)) & (np.asarray(f["kind"]) == 0)
+        if until_s is not None:
+            crack_time = np.asarray(f["tensile_crack_time_s"])
+            cracked &= (crack_time > 0) & (crack_time <= until_s)
     return ref[cracked & (np.abs(ref[:, 1]) <= 0.5 * radius)]
+
+
+def load_drop_time(r, fraction=0.9):
+    """When the load first falls below `fraction` of its peak after the peak (the split that
+    ends a Brazilian test), or the last history row's time."""
+    rows = r["history"]
+    peak = max(range(len(rows)), key=lambda i: rows[i]["axial_stress_Pa"])
+    for row in rows[peak + 1:]:
+        if row["axial_stress_Pa"] < fraction * rows[peak]["axial_stress_Pa"]:
+            return row["time_s"]
+    return rows[-1]["time_s"]
 
 
 def principal_axes(pts):
@@ -257,50 +272,64 @@ def brazilian_checks(args, check):
 
 
 def main_crack_plane(r, radius):
-    """The main crack of a 3-D cylinder, from its final snapshot: the particles cracked in
-    tension within the central half of the loaded diameter (|y| <= R/2), fitted by a plane:
-    (angle in degrees between its normal and x, the normal of the loaded diametral plane
-    x = 0; distance of the plane from the axis / R; the unit normal), or None for fewer than
-    4 such particles."""
-    pts = central_tension_cracks(r, radius)
+    """The main crack of a 3-D cylinder: the particles cracked in tension within the central
+    half of the loaded diameter (|y| <= R/2) by the time the load first falls below 90 % of
+    its peak (the split; later cracks are post-failure fragmentation), their x-y trace fitted
+    by a line, the plane through it along the cylinder's axis: (angle in degrees between its
+    normal and x, the normal of the loaded diametral plane x = 0; distance of the plane from
+    the axis / R; the fraction of the particle layers the crack reaches), or None for fewer
+    than 4 such particles. The x-y trace, not a 3-D plane fit: in a cylinder 10 layers long a
+    crack spread over the central half is thinnest along z, so the least principal axis of
+    its particles is not the normal of its plane."""
+    import numpy as np
+    pts = central_tension_cracks(r, radius, until_s=load_drop_time(r))
     if len(pts) < 4:
         return None
-    centroid, vectors = principal_axes(pts)
+    centroid, vectors = principal_axes(pts[:, :2])
     normal = vectors[:, 0]
     angle = math.degrees(math.acos(min(1.0, abs(normal[0]))))
-    # Distance from the cylinder's axis (the z axis) within the plane's x-y trace.
     distance = abs(centroid[0] * normal[0] + centroid[1] * normal[1])
-    return angle, float(distance / radius), [float(v) for v in normal]
+    layers = len(np.unique(np.round(pts[:, 2] / (0.5 * r["summary"]["particle_spacing_m"]))))
+    all_layers = round(r["summary"]["loaded_depth_m"] / r["summary"]["particle_spacing_m"])
+    return angle, float(distance / radius), layers / all_layers
 
 
 def cylinder_3d_checks(args, check):
     """The 3-D Brazilian cylinder at its case's 1 mm, shortened to 10 layers (15 minutes on
-    2 cores: not in CI)."""
+    2 cores each: not in CI): the full DP+GK model (physics.md check 12), and the same
+    cylinder without plasticity (elastic + Grady-Kipp), the control that tells the tensile
+    fracture path in 3-D from the contact crushing that Drucker-Prager adds."""
     out = {}
     cylinder_thickness = 10e-3
-    r = run(args.sphfrac, "brazilian_cylinder_40_3d", os.path.join(args.out, "brazilian_cylinder_40_3d"),
-            [f"specimen.thickness_m={cylinder_thickness}"])
     radius = 0.02
-    plane = main_crack_plane(r, radius)
-    first = r["summary"]["first_tensile_crack"]
     volume = math.pi * radius ** 2 * cylinder_thickness
-    bts = r["summary"]["brazilian_tensile_strength_Pa"]
-    out["brazilian_cylinder"] = {
-        "thickness_m": cylinder_thickness, "bts_Pa": bts, "sigma_t_of_volume_Pa": sigma_t_of_volume(volume),
-        "first_tensile_crack": first, "main_crack_normal_angle_from_x_deg": plane[0] if plane else None,
-        "main_crack_offset_over_R": plane[1] if plane else None, "main_crack_normal": plane[2] if plane else None,
-        "wall_s": r["summary"]["wall_s"], "particle_steps_per_s": r["summary"]["particle_steps_per_s"]}
-    check("check12_3d_brazilian_cylinder_cracks_along_loaded_diametral_plane", [plane[:2] if plane else None],
-          [plane is not None and plane[0] <= 15 and plane[1] <= 0.1],
-          "tensile cracks of the central half fit a plane whose normal is within 15 deg of x (the loaded "
-          "diametral plane x = 0), within 0.1 R of the axis (values: angle deg, offset / R)")
-    r_first = math.hypot(first["x_m"], first["y_m"]) / radius if first else None
-    check("check12_3d_brazilian_cylinder_first_tensile_damage_near_axis", [r_first],
-          [r_first is not None and r_first <= 0.3],
-          "first tensile crack within 0.3 R of the cylinder's axis (values: x-y distance / R)")
-    check("check12_3d_brazilian_cylinder_bts_of_the_order_of_sigma_t", [bts / sigma_t_of_volume(volume)],
-          [0.5 <= bts / sigma_t_of_volume(volume) <= 2.0],
-          "sigma_BTS = 2 F_peak / (pi D t) within [0.5, 2] of sigma_t of the cylinder's volume (values: the ratio)")
+    for variant, overrides, suffix in (("brazilian_cylinder", [], ""),
+                                       ("brazilian_cylinder_elastic_gk", ["material.plasticity=none"], "_elastic_gk")):
+        r = run(args.sphfrac, "brazilian_cylinder_40_3d", os.path.join(args.out, "brazilian_cylinder_40_3d" + suffix),
+                [f"specimen.thickness_m={cylinder_thickness}"] + overrides)
+        plane = main_crack_plane(r, radius)
+        first = r["summary"]["first_tensile_crack"]
+        bts = r["summary"]["brazilian_tensile_strength_Pa"]
+        out[variant] = {
+            "overrides": overrides, "thickness_m": cylinder_thickness, "bts_Pa": bts,
+            "sigma_t_of_volume_Pa": sigma_t_of_volume(volume), "first_tensile_crack": first,
+            "first_shear_crack": r["summary"]["first_shear_crack"], "cracks": r["summary"]["cracks"],
+            "main_crack_normal_angle_from_x_deg": plane[0] if plane else None,
+            "main_crack_offset_over_R": plane[1] if plane else None,
+            "main_crack_layer_fraction": plane[2] if plane else None,
+            "wall_s": r["summary"]["wall_s"], "particle_steps_per_s": r["summary"]["particle_steps_per_s"]}
+        check(f"check12_3d_brazilian_cylinder{suffix}_cracks_along_loaded_diametral_plane", [plane],
+              [plane is not None and plane[0] <= 15 and plane[1] <= 0.1 and plane[2] >= 0.8],
+              "tensile cracks of the central half by the post-peak load drop to 90 % fit a plane whose "
+              "normal is within 15 deg of x (the loaded diametral plane x = 0), within 0.1 R of the axis, "
+              "reaching >= 80 % of the particle layers (values: angle deg, offset / R, layer fraction)")
+        r_first = math.hypot(first["x_m"], first["y_m"]) / radius if first else None
+        check(f"check12_3d_brazilian_cylinder{suffix}_first_tensile_damage_near_axis", [r_first],
+              [r_first is not None and r_first <= 0.3],
+              "first tensile crack within 0.3 R of the cylinder's axis (values: x-y distance / R)")
+        check(f"check12_3d_brazilian_cylinder{suffix}_bts_of_the_order_of_sigma_t", [bts / sigma_t_of_volume(volume)],
+              [0.5 <= bts / sigma_t_of_volume(volume) <= 2.0],
+              "sigma_BTS = 2 F_peak / (pi D t) within [0.5, 2] of sigma_t of the cylinder's volume (values: the ratio)")
     return out
 
 
