@@ -25,3 +25,6 @@ target_link_libraries(sphfrac PRIVATE sphfrac_driver_parts CLI11::CLI11 sphfrac_
 target_compile_definitions(sphfrac PRIVATE
   SPHFRAC_VERSION="${PROJECT_VERSION}"
   SPHFRAC_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_results.py")
+if(SPHFRAC_MPI)
+  target_link_libraries(sphfrac PRIVATE sphfrac_mpi)
+endif()

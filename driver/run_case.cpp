@@ -22,9 +22,69 @@
 #include "run_summary.hpp"
 #include "solver.hpp"
 #include "specimen.hpp"
+#ifdef SPHFRAC_MPI
+#include <mpi.h>
+
+#include "domain/mpi_domain.hpp"
+#endif
 
 namespace sphfrac {
 namespace {
+
+// The domain of this build's runs: MPI processes in the mpi preset (one process is a
+// plain run), one process otherwise.
+#ifdef SPHFRAC_MPI
+template <class ExecSpace, int Dim>
+using RunDomain = MpiDomain<ExecSpace, Dim>;
+#else
+template <class ExecSpace, int Dim>
+using RunDomain = SerialDomain<ExecSpace, Dim>;
+#endif
+
+// Rank 0 of an MPI run, or the one process.
+inline bool is_first_process() {
+#ifdef SPHFRAC_MPI
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  return rank == 0;
+#else
+  return true;
+#endif
+}
+
+// This process's share of particles every process holds alike.
+template <class ExecSpace, int Dim>
+Particles<Kokkos::HostSpace, Dim> share_of(SerialDomain<ExecSpace, Dim>&, const Particles<Kokkos::HostSpace, Dim>& all) {
+  return all;
+}
+// The particles of every process on rank 0 (empty elsewhere): MPI runs write them in id
+// order whatever the number of processes; a serial run writes its own row order.
+template <class ExecSpace, int Dim>
+const Particles<Kokkos::HostSpace, Dim>& whole_state(const SerialDomain<ExecSpace, Dim>&,
+                                                     const Particles<Kokkos::HostSpace, Dim>& local,
+                                                     Particles<Kokkos::HostSpace, Dim>&) {
+  return local;
+}
+#ifdef SPHFRAC_MPI
+template <class ExecSpace, int Dim>
+Particles<Kokkos::HostSpace, Dim> share_of(MpiDomain<ExecSpace, Dim>& domain, const Particles<Kokkos::HostSpace, Dim>& all) {
+  return domain.partition(all);
+}
+template <class ExecSpace, int Dim>
+const Particles<Kokkos::HostSpace, Dim>& whole_state(const MpiDomain<ExecSpace, Dim>& domain,
+                                                     const Particles<Kokkos::HostSpace, Dim>& local,
+                                                     Particles<Kokkos::HostSpace, Dim>& gathered) {
+  gathered = domain.template gather_by_id<0>(local);  // id order on any number of processes
+  return gathered;
+}
+// A fault on one process of many: the others would wait for it, so it ends them all.
+[[noreturn]] inline void abort_all(int code) {
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::abort();
+}
+#else
+[[noreturn]] inline void abort_all(int code) { std::exit(code); }
+#endif
 
 namespace fs = std::filesystem;
 
@@ -79,47 +139,79 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   const long flaws = restart ? restart->flaws : assign_weibull_flaws(config, specimen);
   const SolverConfig solver_config = make_solver_config(config, specimen);
   const auto t_start = std::chrono::steady_clock::now();
-  Solver<ExecSpace, Dim> solver = restart ? Solver<ExecSpace, Dim>(restart->solver, solver_config)
-                                          : Solver<ExecSpace, Dim>(specimen.particles, solver_config);
+  using DomainT = RunDomain<ExecSpace, Dim>;
+  using SolverT = Solver<ExecSpace, Dim, DomainT>;
+  DomainT domain;
+  const bool root = domain.rank() == 0, many = domain.ranks() > 1;
+  if (restart && many)
+    throw CaseError("--restart runs on one process only so far (checkpoints hold the whole state): restart it "
+                    "without mpirun, or with -np 1");
+  // Partitioned before the domain is copied into the solver (one process restarting: its
+  // boxes, every row).
+  const auto share = share_of(domain, restart ? restart->solver.particles : specimen.particles);
+  SolverT solver = restart ? SolverT(restart->solver, solver_config, domain) : SolverT(share, solver_config, domain);
   const long first_step = solver.steps();
   const MaterialModel& model = solver_config.material;
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
-  if (restart) std::cout << "sphfrac: restarting at step " << first_step << " (t = " << solver.time() << " s)\n";
-  std::cout << "sphfrac: case " << config.name << " on " << backend << " (" << ExecSpace().concurrency()
-            << " threads): " << specimen.solids << " solid + "
-            << specimen.particles.n_owned - specimen.solids << " platen particles, " << flaws
-            << " Weibull flaws, dt = " << solver.dt() << " s" << std::endl;
+  std::ostream silent(nullptr);
+  std::ostream& out = root ? std::cout : silent;  // messages from rank 0 only
+  if (restart) out << "sphfrac: restarting at step " << first_step << " (t = " << solver.time() << " s)\n";
+  out << "sphfrac: case " << config.name << " on " << backend << " (" << ExecSpace().concurrency() << " threads"
+      << (many ? " on each of " + std::to_string(domain.ranks()) + " processes" : std::string()) << "): "
+      << specimen.solids << " solid + " << specimen.particles.n_owned - specimen.solids << " platen particles, "
+      << flaws << " Weibull flaws, dt = " << solver.dt() << " s" << std::endl;
+  if (many)
+    out << "sphfrac: checkpoints are not written on more than one process yet (they need the parallel-HDF5 "
+           "writer); snapshots, history and summary are\n";
 
   RunRecord record = restart ? restart->record : RunRecord{};
   auto& history = record.history;
   auto& snapshots = record.snapshots;
-  // Host buffers allocated once: no allocation in the loop.
+  // Host buffers allocated once: no allocation in the loop (on many processes the owned
+  // rows change with migration, and rank 0 gathers the whole state at each output).
   auto host = create_host_copy(solver.particles());
+  Particles<Kokkos::HostSpace, Dim> gathered;
   SolverState<Dim> checkpoint_state(host.n_owned);
   Particles<Kokkos::HostSpace, Dim> peak_host(host.n_owned);
-  // The state at peak stress stays on the device until the end (device-to-device copies).
+  // The state at peak stress stays on the device until the end (device-to-device copies of
+  // this process's owned rows).
   Particles<typename ExecSpace::memory_space, Dim> peak_state(host.n_owned);
   if (restart) copy_fields(peak_state, restart->peak_state);
   const std::string& folder = options.output_dir;
-  auto copy_state = [&](Particles<Kokkos::HostSpace, Dim>& dst) { copy_fields(dst, solver.particles()); };
+  // The whole state on rank 0 (this process's rows on one process).
+  auto whole = [&]() -> const Particles<Kokkos::HostSpace, Dim>& {
+    if (host.capacity() != solver.particles().capacity()) host = Particles<Kokkos::HostSpace, Dim>(solver.particles().capacity());
+    host.n_owned = solver.particles().n_owned;
+    host.n_total = solver.particles().n_total;
+    copy_fields(host, solver.particles());
+    return whole_state(solver.domain(), host, gathered);
+  };
   auto snapshot = [&] {
     if (!snapshots.empty() && snapshots.back().step == solver.steps()) return;  // already written
     const std::string name = snapshot_name(solver.steps());
-    copy_state(host);
-    write_snapshot(folder + "/" + name, host, model, solver.time(), solver.steps());
-    snapshots.push_back({name, solver.time(), solver.steps(), host.n_owned});
+    const auto& state = whole();
+    if (!root) return;
+    write_snapshot(folder + "/" + name, state, model, solver.time(), solver.steps());
+    snapshots.push_back({name, solver.time(), solver.steps(), state.n_owned});
     write_text_atomically(folder + "/particles.xdmf", xdmf_for<Dim>(snapshots));
   };
   long last_checkpoint_step = restart ? first_step : -1;
   auto checkpoint = [&] {
-    if (solver.steps() == last_checkpoint_step) return;
+    if (many || solver.steps() == last_checkpoint_step) return;
     solver.save_state(checkpoint_state);
     copy_fields(peak_host, peak_state);
     write_checkpoint(folder + "/" + checkpoint_name(solver.steps()), options.source, checkpoint_state, peak_host,
                      record, flaws);
     prune_checkpoints(folder, static_cast<int>(config.output.checkpoints_kept));
     last_checkpoint_step = solver.steps();
+  };
+  // The peak state of this process's owned rows (their number changes with migration).
+  auto keep_peak_state = [&] {
+    const auto& p = solver.particles();
+    if (peak_state.capacity() < p.n_owned) peak_state = Particles<typename ExecSpace::memory_space, Dim>(p.capacity());
+    peak_state.n_owned = peak_state.n_total = p.n_owned;
+    copy_leading_rows(peak_state, p, p.n_owned, field_checkpointed);
   };
   ProgressLine progress(t_start, first_step, specimen.particles.n_owned);
 
@@ -138,8 +230,8 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
       const HistoryRow row = experiment.observe(solver.diagnostics(experiment.gauge_half_length_m()), clock);
       history.push_back(row);
       // peak.h5 and the checkpoints read only checkpointed fields: the scratch stays behind.
-      if (experiment.track_peak(row, record)) copy_fields(peak_state, solver.particles(), field_checkpointed);
-      progress.report(row);
+      if (experiment.track_peak(row, record)) keep_peak_state();
+      if (root) progress.report(row);
     }
     if (history_step)  // this step's row is the last one now
       if (const char* reason = experiment.stop_reason(history.back(), record)) stop_reason = reason;
@@ -148,8 +240,9 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
     if (!stop_reason.empty()) break;
     if (snapshot_every > 0 && solver.steps() > 0 && solver.steps() % snapshot_every == 0) snapshot();
     if (checkpoint_every > 0 && solver.steps() > 0 && solver.steps() % checkpoint_every == 0) checkpoint();
-    if (interrupt_signal != 0) {
-      stop_reason = std::string("interrupted by ") + (interrupt_signal == SIGINT ? "SIGINT" : "SIGTERM");
+    // Every process stops at the same step, whichever received the signal first.
+    if (const int signal = solver.domain().global_max(static_cast<int>(interrupt_signal)); signal != 0) {
+      stop_reason = std::string("interrupted by ") + (signal == SIGINT ? "SIGINT" : "SIGTERM");
       exit_code = 4;
       break;
     }
@@ -157,7 +250,11 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
       solver.step();
     } catch (const NumericalFault& fault) {
       std::cerr << "sphfrac: " << fault.what() << "\n";
-      copy_state(host);
+      if (many) {
+        std::cerr << "sphfrac: the processes stop without blowup.h5 (a fault on one of many)\n";
+        abort_all(3);
+      }
+      copy_fields(host, solver.particles());
       write_snapshot(folder + "/blowup.h5", host, model, solver.time(), solver.steps());
       std::cerr << "sphfrac: state at the fault in " << folder << "/blowup.h5; the last checkpoint is before it\n";
       stop_reason = "numerical fault";
@@ -165,20 +262,25 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
       break;
     }
   }
-  progress.finish();
+  if (root) progress.finish();
   const double wall_s = seconds_since(t_start);
-  copy_fields(peak_host, peak_state);
-  write_snapshot(folder + "/peak.h5", peak_host, model, record.peak_time_s, record.peak_step);
+  {
+    Particles<Kokkos::HostSpace, Dim> peak_gathered;
+    const auto peak_local = create_host_copy(peak_state);
+    const auto& peak_whole = whole_state(solver.domain(), peak_local, peak_gathered);
+    if (root) write_snapshot(folder + "/peak.h5", peak_whole, model, record.peak_time_s, record.peak_step);
+  }
   // After a fault, blowup.h5 holds the last state and the last checkpoint stays the one to restart from.
   if (exit_code != 3) {
     snapshot();
     checkpoint();
   }
+  const auto& final_state = whole();
+  if (!root) return exit_code;
   write_text_atomically(folder + "/history.csv", history_csv(experiment, history));
-  copy_state(host);
   const RunTally tally{backend, ExecSpace().concurrency(), flaws, solver.steps(), first_step, restart != nullptr,
                        wall_s, stop_reason};
-  write_run_summary(folder, config, specimen, tally, record, experiment.summary_fields(record), host);
+  write_run_summary(folder, config, specimen, tally, record, experiment.summary_fields(record), final_state);
   std::cout << "sphfrac: " << stop_reason << " after " << solver.steps() << " steps, " << wall_s
             << " s; peak axial stress " << record.peak_stress_Pa / 1e6 << " MPa at strain " << record.strain_at_peak
             << "\nsphfrac: outputs in " << folder << std::endl;  // before the plot script prints
@@ -231,8 +333,9 @@ int run_in_dimension(const CaseConfig& config, const RunOptions& options) {
   std::error_code ec;  // under a regular file, read-only, ...: bad input, before any step
   fs::create_directories(options.output_dir, ec);
   if (ec) throw CaseError("cannot create output folder " + options.output_dir + ": " + ec.message());
-  if (const int removed = remove_stale_staging_files(options.output_dir))
-    std::cout << "sphfrac: removed " << removed << " unfinished file(s) left by an earlier run\n";
+  if (is_first_process())
+    if (const int removed = remove_stale_staging_files(options.output_dir))
+      std::cout << "sphfrac: removed " << removed << " unfinished file(s) left by an earlier run\n";
   const std::unique_ptr<Experiment> experiment = make_experiment(config, specimen);
   int code = 0;
   with_backend(backend, [&](auto exec) {

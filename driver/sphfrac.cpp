@@ -1,7 +1,9 @@
 // sphfrac: command-line driver. `sphfrac info` describes the build; `sphfrac run CASE -o
 // OUTDIR` runs a case; `sphfrac run --restart OUTDIR/checkpoint_NNNNNNNN.h5` continues one.
 // Exit codes: 0 success, 1 I/O error, 2 bad input (nothing written), 3 numerical fault,
-// 4 interrupted (SIGINT/SIGTERM; outputs and a final checkpoint complete).
+// 4 interrupted (SIGINT/SIGTERM; outputs and a final checkpoint complete). In an MPI build
+// (mpi preset) `mpirun -np N sphfrac run CASE -o OUTDIR` runs the case on N processes;
+// messages come from rank 0 only.
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 #include <filesystem>
@@ -11,6 +13,9 @@
 #include "core/backends.hpp"
 #include "kokkos_startup.hpp"
 #include "run_case.hpp"
+#ifdef SPHFRAC_MPI
+#include <mpi.h>
+#endif
 
 #ifndef SPHFRAC_VERSION
 #define SPHFRAC_VERSION "unknown"
@@ -23,7 +28,42 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void print_info() {
+// MPI for the whole program (MPI builds; a plain start is a single process): initialised
+// before Kokkos, finalised after it.
+struct MpiSession {
+#ifdef SPHFRAC_MPI
+  MpiSession(int& argc, char**& argv) { MPI_Init(&argc, &argv); }
+  ~MpiSession() { MPI_Finalize(); }
+  int rank() const {
+    int r = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &r);
+    return r;
+  }
+  int ranks() const {
+    int n = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &n);
+    return n;
+  }
+  // Ends every process with `code` when this one cannot go on (the others would wait on it).
+  void abort_others(int code) const {
+    if (ranks() > 1) MPI_Abort(MPI_COMM_WORLD, code);
+  }
+#else
+  MpiSession(int&, char**&) {}
+  int rank() const { return 0; }
+  int ranks() const { return 1; }
+  void abort_others(int) const {}
+#endif
+};
+
+// Standard error of rank 0 (every process finds the same errors: one message).
+std::ostream& error_stream(const MpiSession& mpi) {
+  static std::ostream silent(nullptr);
+  return mpi.rank() == 0 ? std::cerr : silent;
+}
+
+void print_info(const MpiSession& mpi) {
+  if (mpi.rank() != 0) return;
   std::cout << "sphfrac " << SPHFRAC_VERSION << "\n"
             << "Kokkos " << KOKKOS_VERSION / 10000 << "." << (KOKKOS_VERSION / 100) % 100 << "."
             << KOKKOS_VERSION % 100 << "\n"
@@ -35,6 +75,11 @@ void print_info() {
 #endif
 #ifdef KOKKOS_ENABLE_CUDA
   std::cout << "cuda device concurrency: " << Kokkos::Cuda().concurrency() << "\n";
+#endif
+#ifdef SPHFRAC_MPI
+  std::cout << "mpi processes: " << mpi.ranks() << "\n";
+#else
+  std::cout << "mpi: not in this build (the mpi preset has it)\n";
 #endif
 }
 
@@ -53,6 +98,7 @@ void check_restart_overrides(const std::vector<std::string>& overrides) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const MpiSession mpi(argc, argv);
   sphfrac::SplitArguments args(argc, argv);  // --kokkos-* for Kokkos, the rest for CLI11
   if (args.kokkos_help()) {
     const Kokkos::ScopeGuard kokkos = args.start_kokkos();  // prints Kokkos' options
@@ -80,7 +126,7 @@ int main(int argc, char** argv) {
   }
   const Kokkos::ScopeGuard kokkos = args.start_kokkos();
   if (app.got_subcommand("info")) {
-    print_info();
+    print_info(mpi);
     return 0;
   }
   sphfrac::CaseConfig config;
@@ -106,11 +152,11 @@ int main(int argc, char** argv) {
     }
     if (!backend.empty()) sphfrac::with_backend(backend, [](auto) {});
   } catch (const std::exception& e) {
-    std::cerr << "sphfrac: " << e.what() << "\n";
+    error_stream(mpi) << "sphfrac: " << e.what() << "\n";
     return 2;
   }
   if (non_empty_directory(output_dir) && !force) {
-    std::cerr << "sphfrac: output folder " << output_dir
+    error_stream(mpi) << "sphfrac: output folder " << output_dir
               << " is not empty; choose another or pass --force\n";
     return 2;
   }
@@ -120,10 +166,12 @@ int main(int argc, char** argv) {
   try {
     return sphfrac::run_case(config, options);
   } catch (const sphfrac::CaseError& e) {  // found only once the specimen is built; nothing written yet
-    std::cerr << "sphfrac: " << e.what() << "\n";
+    error_stream(mpi) << "sphfrac: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
+    // An I/O error may hit one process only (rank 0 writes): it stops all of them.
     std::cerr << "sphfrac: " << e.what() << "\n";
+    mpi.abort_others(1);
     return 1;
   }
 }

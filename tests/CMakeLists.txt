@@ -74,6 +74,33 @@ if(SPHFRAC_MPI)
            COMMAND determinism_probe --compare --exact ${CMAKE_CURRENT_BINARY_DIR}/determinism_serial_1.bin ${_mpi_files})
   set_tests_properties(determinism.mpi.compare PROPERTIES FIXTURES_REQUIRED "determinism;determinism_mpi"
                        LABELS "unit;mpi")
+
+  # The driver under mpirun: wong_flaw_45 at 2 mm, the full model to its post-peak stop, on
+  # 1, 2 and 4 processes, must write the same history, cracks, summary and HDF5 states.
+  set(_mpi_runs "")
+  foreach(_ranks IN ITEMS 1 2 4)
+    set(_out ${CMAKE_BINARY_DIR}/mpi_runs/wong_flaw_45_np${_ranks})
+    add_test(NAME driver.mpi.wong_flaw_45.ranks${_ranks}
+             COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --bind-to none ${MPIEXEC_NUMPROC_FLAG} ${_ranks}
+                     $<TARGET_FILE:sphfrac> run ${PROJECT_SOURCE_DIR}/cases/wong_flaw_45.toml -o ${_out} --force
+                     --no-plots --set specimen.particle_spacing_m=2e-3 --kokkos-threads=1)
+    set_tests_properties(driver.mpi.wong_flaw_45.ranks${_ranks} PROPERTIES FIXTURES_SETUP mpi_runs LABELS mpi
+                         PROCESSORS ${_ranks} RESOURCE_LOCK mpi TIMEOUT 600 ENVIRONMENT "${_mpi_env}")
+    list(APPEND _mpi_runs ${_out})
+  endforeach()
+  add_test(NAME driver.mpi.same_outputs
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/same_outputs.py ${_mpi_runs})
+  set_tests_properties(driver.mpi.same_outputs PROPERTIES FIXTURES_REQUIRED mpi_runs LABELS mpi)
+  # Bad input on two processes: exit code 2, one message, no output folder.
+  set(_bad_out ${CMAKE_BINARY_DIR}/mpi_runs/bad_input)
+  add_test(NAME driver.mpi.bad_input
+           COMMAND sh -c "rm -rf '${_bad_out}'; ${MPIEXEC_EXECUTABLE} --oversubscribe --bind-to none ${MPIEXEC_NUMPROC_FLAG} 2 \
+                   '$<TARGET_FILE:sphfrac>' run '${PROJECT_SOURCE_DIR}/cases/wong_flaw_45.toml' -o '${_bad_out}' \
+                   --set specimen.particle_spacing_m=-1 --kokkos-threads=1 > '${_bad_out}.log' 2>&1; code=$?; \
+                   cat '${_bad_out}.log'; test $code -eq 2 && test ! -e '${_bad_out}' && \
+                   test $(grep -c 'specimen.particle_spacing_m = -1' '${_bad_out}.log') -eq 1")
+  set_tests_properties(driver.mpi.bad_input PROPERTIES LABELS mpi PROCESSORS 2 RESOURCE_LOCK mpi TIMEOUT 120
+                       ENVIRONMENT "${_mpi_env}")
 endif()
 
 # Case-file reader tests: no Kokkos, plain GoogleTest main.
