@@ -82,9 +82,31 @@ const Particles<Kokkos::HostSpace, Dim>& whole_state(const MpiDomain<ExecSpace, 
   MPI_Abort(MPI_COMM_WORLD, code);
   std::abort();
 }
+// What the run's processes and halo exchanges were, for summary.json: the largest per
+// process of the ghosts, the bytes sent and the exchange time per step.
+template <class ExecSpace, int Dim>
+std::vector<std::pair<std::string, std::string>> domain_fields(const MpiDomain<ExecSpace, Dim>& d, long steps) {
+  const auto& cost = d.halo_cost();
+  const double per_step = steps > 0 ? 1.0 / steps : 0.0;
+  auto number = [](double v) {
+    std::ostringstream s;
+    s.precision(6);
+    s << v;
+    return s.str();
+  };
+  return {{"processes", std::to_string(d.ranks())},
+          {"halo", "{\"ghosts_max\": " + std::to_string(d.global_max(d.ghosts())) +
+                       ", \"exchanges_per_step\": " + number(cost.exchanges * per_step) +
+                       ", \"bytes_sent_per_step_max\": " + number(d.global_max(cost.bytes_sent) * per_step) +
+                       ", \"seconds_per_step_max\": " + number(d.global_max(cost.seconds) * per_step) + "}"}};
+}
 #else
 [[noreturn]] inline void abort_all(int code) { std::exit(code); }
 #endif
+template <class ExecSpace, int Dim>
+std::vector<std::pair<std::string, std::string>> domain_fields(const SerialDomain<ExecSpace, Dim>&, long) {
+  return {};
+}
 
 namespace fs = std::filesystem;
 
@@ -276,11 +298,13 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
     checkpoint();
   }
   const auto& final_state = whole();
+  auto summary_fields = experiment.summary_fields(record);
+  for (auto& field : domain_fields(solver.domain(), solver.steps() - first_step)) summary_fields.push_back(field);
   if (!root) return exit_code;
   write_text_atomically(folder + "/history.csv", history_csv(experiment, history));
   const RunTally tally{backend, ExecSpace().concurrency(), flaws, solver.steps(), first_step, restart != nullptr,
                        wall_s, stop_reason};
-  write_run_summary(folder, config, specimen, tally, record, experiment.summary_fields(record), final_state);
+  write_run_summary(folder, config, specimen, tally, record, summary_fields, final_state);
   std::cout << "sphfrac: " << stop_reason << " after " << solver.steps() << " steps, " << wall_s
             << " s; peak axial stress " << record.peak_stress_Pa / 1e6 << " MPa at strain " << record.strain_at_peak
             << "\nsphfrac: outputs in " << folder << std::endl;  // before the plot script prints

@@ -91,6 +91,14 @@ class MpiDomain {
   int ghosts() const { return ghost_recv_.total(); }
   // Particles that arrived here from other processes since the start.
   long long arrivals() const { return arrivals_; }
+  // What the halo exchanges of this process cost so far: their number, the bytes it sent,
+  // and the wall time from packing to the ghost rows' data back on the device (the unpack
+  // kernel is queued after it, not waited for).
+  struct HaloCost {
+    long long exchanges = 0;
+    double bytes_sent = 0.0, seconds = 0.0;
+  };
+  const HaloCost& halo_cost() const { return *halo_cost_; }
   // No periodic images: every row is unshifted.
   ImageCodes<memory_space, Dim> image_codes() const { return {{}, 0, 0}; }
 
@@ -143,12 +151,16 @@ class MpiDomain {
       throw std::logic_error("MPI domain: the particles have " + std::to_string(p.n_total - p.n_owned) +
                              " ghost rows, the halo plan " + std::to_string(ghost_recv_.total()));
     if (ranks_ == 1) return;
+    const Kokkos::Timer timer;
     const auto rows = ghost_rows_;
     const auto send = halo_send_;
     Kokkos::parallel_for(
         "sphfrac::domain::mpi::pack_halo", Kokkos::RangePolicy<ExecSpace>(0, ghost_send_.total()),
         KOKKOS_LAMBDA(int s) { pack_row<field_halo>(p, rows(s), send, s); });
     exchange(ghost_send_, ghost_recv_, halo_send_, halo_send_host_, halo_recv_host_, halo_recv_);
+    halo_cost_->exchanges += 1;
+    halo_cost_->bytes_sent += static_cast<double>(ghost_send_.total()) * halo_send_.extent(1) * sizeof(double);
+    halo_cost_->seconds += timer.seconds();
     const auto recv = halo_recv_;
     const int first = p.n_owned;
     Kokkos::parallel_for(
@@ -475,6 +487,7 @@ class MpiDomain {
   MPI_Comm comm_;
   int rank_ = 0, ranks_ = 1;
   long long arrivals_ = 0;
+  std::shared_ptr<HaloCost> halo_cost_ = std::make_shared<HaloCost>();  // counted by the const exchange
   DomainBounds<Dim> box_{};
   std::vector<std::array<double, 2 * Dim>> host_boxes_;
   Boxes boxes_;

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Checks that runs wrote the same outputs bit for bit: history.csv and cracks.json byte for
-byte, summary.json key for key (except the wall time and the throughput), and every
+byte, summary.json key for key (except the wall time, the throughput and the process and halo counts), and every
 dataset of every snapshot and of peak.h5 exactly. Used for the same case on different
 numbers of MPI processes.
 
@@ -15,7 +15,8 @@ import sys
 import h5py
 import numpy as np
 
-TIMING = {"wall_s", "particle_steps_per_s"}
+# What depends on the machine or the number of processes, not on the physics.
+RUN_SPECIFIC = {"wall_s", "particle_steps_per_s", "processes", "halo"}
 
 
 def differences(reference, other):
@@ -26,7 +27,7 @@ def differences(reference, other):
                 found.append(name)
     with open(os.path.join(reference, "summary.json")) as a, open(os.path.join(other, "summary.json")) as b:
         ref, oth = json.load(a), json.load(b)
-    found += [f"summary.json:{k}" for k in sorted(set(ref) | set(oth)) if k not in TIMING and ref.get(k) != oth.get(k)]
+    found += [f"summary.json:{k}" for k in sorted(set(ref) | set(oth)) if k not in RUN_SPECIFIC and ref.get(k) != oth.get(k)]
     files = sorted(os.path.basename(p) for p in glob.glob(os.path.join(reference, "snapshot_*.h5")))
     if not files:
         found.append("no snapshot in " + reference)
