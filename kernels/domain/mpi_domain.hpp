@@ -294,20 +294,20 @@ class MpiDomain {
     const size_t width = send.extent(1);
     Kokkos::deep_copy(send_host, send);
     std::vector<MPI_Request> requests;
-    for (int r = 0; r < ranks_; ++r)
-      if (recv_plan.count(r) > 0) {
+    // One request per rank with rows in the plan: receives first, then sends.
+    auto post = [&](const MessagePlan& plan, double* rows, bool sending) {
+      for (int r = 0; r < ranks_; ++r) {
+        if (plan.count(r) == 0) continue;
         requests.emplace_back();
-        check_mpi(MPI_Irecv(recv_host.data() + recv_plan.offset[r] * width, static_cast<int>(recv_plan.count(r) * width),
-                            MPI_DOUBLE, r, 0, comm_, &requests.back()),
-                  "MPI_Irecv");
+        double* first = rows + plan.offset[r] * width;
+        const int doubles = static_cast<int>(plan.count(r) * width);
+        check_mpi(sending ? MPI_Isend(first, doubles, MPI_DOUBLE, r, 0, comm_, &requests.back())
+                          : MPI_Irecv(first, doubles, MPI_DOUBLE, r, 0, comm_, &requests.back()),
+                  sending ? "MPI_Isend" : "MPI_Irecv");
       }
-    for (int r = 0; r < ranks_; ++r)
-      if (send_plan.count(r) > 0) {
-        requests.emplace_back();
-        check_mpi(MPI_Isend(send_host.data() + send_plan.offset[r] * width, static_cast<int>(send_plan.count(r) * width),
-                            MPI_DOUBLE, r, 0, comm_, &requests.back()),
-                  "MPI_Isend");
-      }
+    };
+    post(recv_plan, recv_host.data(), false);
+    post(send_plan, send_host.data(), true);
     check_mpi(MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
     Kokkos::deep_copy(recv, recv_host);
   }
