@@ -77,6 +77,43 @@ const Particles<Kokkos::HostSpace, Dim>& whole_state(const MpiDomain<ExecSpace, 
   gathered = domain.template gather_by_id<0>(local);  // id order on any number of processes
   return gathered;
 }
+// This process's share of a saved solver state (every process read the same checkpoint):
+// partitioned by the positions of the last neighbour build, so that the rebuild the
+// restarted solver makes from them moves no particle, as in the saved run.
+template <class ExecSpace, int Dim>
+SolverState<Dim> share_of(MpiDomain<ExecSpace, Dim>& domain, const SolverState<Dim>& all) {
+  const std::vector<int> rows = domain.partition_rows(all.positions_at_build, all.particles.n_owned);
+  SolverState<Dim> mine(static_cast<int>(rows.size()));
+  for (size_t k = 0; k < rows.size(); ++k) {
+    MpiDomain<ExecSpace, Dim>::template copy_row_of<0>(mine.particles, all.particles, static_cast<int>(k), rows[k]);
+    for (int d = 0; d < Dim; ++d) mine.positions_at_build(k, d) = all.positions_at_build(rows[k], d);
+  }
+  mine.time_s = all.time_s, mine.dt_s = all.dt_s, mine.initial_dt_s = all.initial_dt_s, mine.steps = all.steps;
+  mine.initial_max_neighbors = all.initial_max_neighbors;
+  mine.bounds = all.bounds;
+  return mine;
+}
+// The whole solver state on rank 0, in id order: the checkpointed fields, and the
+// positions of the last build gathered as the x of a particle set with the same ids.
+template <class ExecSpace, int Dim>
+SolverState<Dim> whole_state(const MpiDomain<ExecSpace, Dim>& domain, const SolverState<Dim>& local) {
+  SolverState<Dim> all;
+  all.particles = domain.template gather_by_id<field_checkpointed>(local.particles);
+  Particles<Kokkos::HostSpace, Dim> positions(local.particles.n_owned);
+  for (int i = 0; i < positions.n_owned; ++i) {
+    positions.id(i) = local.particles.id(i);
+    for (int d = 0; d < Dim; ++d) positions.x(i, d) = local.positions_at_build(i, d);
+  }
+  const auto gathered = domain.template gather_by_id<field_checkpointed>(positions);
+  all.positions_at_build = Kokkos::View<double* [Dim], Kokkos::HostSpace>("positions_at_build", gathered.n_owned);
+  for (int i = 0; i < gathered.n_owned; ++i)
+    for (int d = 0; d < Dim; ++d) all.positions_at_build(i, d) = gathered.x(i, d);
+  all.time_s = local.time_s, all.dt_s = local.dt_s, all.initial_dt_s = local.initial_dt_s, all.steps = local.steps;
+  all.initial_max_neighbors = local.initial_max_neighbors;  // already global
+  all.bounds = local.bounds;
+  return all;
+}
+
 // A fault on one process of many: the others would wait for it, so it ends them all.
 [[noreturn]] inline void abort_all(int code) {
   MPI_Abort(MPI_COMM_WORLD, code);
@@ -106,6 +143,14 @@ std::vector<std::pair<std::string, std::string>> domain_fields(const MpiDomain<E
 template <class ExecSpace, int Dim>
 std::vector<std::pair<std::string, std::string>> domain_fields(const SerialDomain<ExecSpace, Dim>&, long) {
   return {};
+}
+template <class ExecSpace, int Dim>
+SolverState<Dim> share_of(SerialDomain<ExecSpace, Dim>&, const SolverState<Dim>& all) {
+  return all;
+}
+template <class ExecSpace, int Dim>
+SolverState<Dim> whole_state(const SerialDomain<ExecSpace, Dim>&, const SolverState<Dim>& local) {
+  return local;
 }
 
 namespace fs = std::filesystem;
@@ -165,13 +210,16 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   using SolverT = Solver<ExecSpace, Dim, DomainT>;
   DomainT domain;
   const bool root = domain.rank() == 0, many = domain.ranks() > 1;
-  if (restart && many)
-    throw CaseError("--restart runs on one process only so far (checkpoints hold the whole state): restart it "
-                    "without mpirun, or with -np 1");
-  // Partitioned before the domain is copied into the solver (one process restarting: its
-  // boxes, every row).
-  const auto share = share_of(domain, restart ? restart->solver.particles : specimen.particles);
-  SolverT solver = restart ? SolverT(restart->solver, solver_config, domain) : SolverT(share, solver_config, domain);
+  // Partitioned before the domain is copied into the solver. A checkpoint holds the whole
+  // state in id order (rank 0 gathered it), so any number of processes restart from it.
+  std::optional<SolverT> started;
+  if (restart) {
+    const SolverState<Dim> share = share_of(domain, restart->solver);
+    started.emplace(share, solver_config, domain);
+  } else {
+    started.emplace(share_of(domain, specimen.particles), solver_config, domain);
+  }
+  SolverT& solver = *started;
   const long first_step = solver.steps();
   const MaterialModel& model = solver_config.material;
   std::signal(SIGINT, on_interrupt);
@@ -183,9 +231,6 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
       << (many ? " on each of " + std::to_string(domain.ranks()) + " processes" : std::string()) << "): "
       << specimen.solids << " solid + " << specimen.particles.n_owned - specimen.solids << " platen particles, "
       << flaws << " Weibull flaws, dt = " << solver.dt() << " s" << std::endl;
-  if (many)
-    out << "sphfrac: checkpoints are not written on more than one process yet (they need the parallel-HDF5 "
-           "writer); snapshots, history and summary are\n";
 
   RunRecord record = restart ? restart->record : RunRecord{};
   auto& history = record.history;
@@ -199,7 +244,9 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   // The state at peak stress stays on the device until the end (device-to-device copies of
   // this process's owned rows).
   Particles<typename ExecSpace::memory_space, Dim> peak_state(host.n_owned);
-  if (restart) copy_fields(peak_state, restart->peak_state);
+  // A restart's peak state (the whole specimen) stays with rank 0 until a new peak.
+  if (restart && root) peak_state = create_device_copy<typename ExecSpace::memory_space>(restart->peak_state);
+  if (restart && !root) peak_state.n_owned = peak_state.n_total = 0;
   const std::string& folder = options.output_dir;
   // The whole state on rank 0 (this process's rows on one process).
   auto whole = [&]() -> const Particles<Kokkos::HostSpace, Dim>& {
@@ -220,12 +267,23 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   };
   long last_checkpoint_step = restart ? first_step : -1;
   auto checkpoint = [&] {
-    if (many || solver.steps() == last_checkpoint_step) return;
-    solver.save_state(checkpoint_state);
-    copy_fields(peak_host, peak_state);
-    write_checkpoint(folder + "/" + checkpoint_name(solver.steps()), options.source, checkpoint_state, peak_host,
-                     record, flaws);
-    prune_checkpoints(folder, static_cast<int>(config.output.checkpoints_kept));
+    if (solver.steps() == last_checkpoint_step) return;
+    if (many) {  // rank 0 gathers and writes the whole state, in id order
+      SolverState<Dim> local(solver.particles().n_owned);
+      solver.save_state(local);
+      const SolverState<Dim> all = whole_state(solver.domain(), local);
+      Particles<Kokkos::HostSpace, Dim> peak_gathered;
+      const auto peak_local = create_host_copy(peak_state);
+      const auto& peak_all = whole_state(solver.domain(), peak_local, peak_gathered);
+      if (root)
+        write_checkpoint(folder + "/" + checkpoint_name(solver.steps()), options.source, all, peak_all, record, flaws);
+    } else {
+      solver.save_state(checkpoint_state);
+      copy_fields(peak_host, peak_state);
+      write_checkpoint(folder + "/" + checkpoint_name(solver.steps()), options.source, checkpoint_state, peak_host,
+                       record, flaws);
+    }
+    if (root) prune_checkpoints(folder, static_cast<int>(config.output.checkpoints_kept));
     last_checkpoint_step = solver.steps();
   };
   // The peak state of this process's owned rows (their number changes with migration).

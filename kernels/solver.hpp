@@ -82,7 +82,7 @@ class Solver {
     rebuild_neighbors();
     update_stresses(0.0);
     compute_forces();
-    initial_max_neighbors_ = builder_.list().max_count;
+    initial_max_neighbors_ = domain_.global_max(builder_.list().max_count);
     dt_ = next_dt(global_step_limits(0.0));
     initial_dt_ = dt_;
   }

@@ -76,7 +76,8 @@ if(SPHFRAC_MPI)
                        LABELS "unit;mpi")
 
   # The driver under mpirun: wong_flaw_45 at 2 mm, the full model to its post-peak stop, on
-  # 1, 2 and 4 processes, must write the same history, cracks, summary and HDF5 states.
+  # 1, 2 and 4 processes, and restarted across process counts, must write the same history,
+  # cracks, summary and HDF5 states.
   set(_mpi_runs "")
   foreach(_ranks IN ITEMS 1 2 4)
     set(_out ${CMAKE_BINARY_DIR}/mpi_runs/wong_flaw_45_np${_ranks})
@@ -88,6 +89,22 @@ if(SPHFRAC_MPI)
                          PROCESSORS ${_ranks} RESOURCE_LOCK mpi TIMEOUT 600 ENVIRONMENT "${_mpi_env}")
     list(APPEND _mpi_runs ${_out})
   endforeach()
+  # A checkpoint written by 2 processes at step 3000, continued on 4, must end as the
+  # uninterrupted runs do.
+  set(_restarted ${CMAKE_BINARY_DIR}/mpi_runs/wong_flaw_45_np2_then_np4)
+  add_test(NAME driver.mpi.checkpoint_on_2
+           COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --bind-to none ${MPIEXEC_NUMPROC_FLAG} 2
+                   $<TARGET_FILE:sphfrac> run ${PROJECT_SOURCE_DIR}/cases/wong_flaw_45.toml -o ${_restarted} --force
+                   --no-plots --set specimen.particle_spacing_m=2e-3 --set run.max_steps=3000 --kokkos-threads=1)
+  add_test(NAME driver.mpi.restart_on_4
+           COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --bind-to none ${MPIEXEC_NUMPROC_FLAG} 4
+                   $<TARGET_FILE:sphfrac> run --restart ${_restarted}/checkpoint_00003000.h5 --set run.max_steps=100000
+                   --no-plots --kokkos-threads=1)
+  set_tests_properties(driver.mpi.checkpoint_on_2 PROPERTIES FIXTURES_SETUP mpi_checkpoint LABELS mpi PROCESSORS 2
+                       RESOURCE_LOCK mpi TIMEOUT 600 ENVIRONMENT "${_mpi_env}")
+  set_tests_properties(driver.mpi.restart_on_4 PROPERTIES FIXTURES_REQUIRED mpi_checkpoint FIXTURES_SETUP mpi_runs
+                       LABELS mpi PROCESSORS 4 RESOURCE_LOCK mpi TIMEOUT 600 ENVIRONMENT "${_mpi_env}")
+  list(APPEND _mpi_runs ${_restarted})
   add_test(NAME driver.mpi.same_outputs
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/same_outputs.py ${_mpi_runs})
   set_tests_properties(driver.mpi.same_outputs PROPERTIES FIXTURES_REQUIRED mpi_runs LABELS mpi)

@@ -30,7 +30,8 @@ struct Diagnostics {
 
 // The summed diagnostics, in the order of a particle's terms below.
 inline constexpr int diagnostics_sums = 8;
-inline constexpr double Diagnostics::*diagnostics_sum_fields[diagnostics_sums] = {
+using DiagnosticsSum = double Diagnostics::*;  // an alias: nvcc's front end parenthesises the raw declarator
+inline constexpr DiagnosticsSum diagnostics_sum_fields[diagnostics_sums] = {
     &Diagnostics::top_platen_force, &Diagnostics::bottom_platen_force, &Diagnostics::kinetic_energy,
     &Diagnostics::gauge_n,          &Diagnostics::gauge_y,             &Diagnostics::gauge_yy,
     &Diagnostics::gauge_u,          &Diagnostics::gauge_yu};

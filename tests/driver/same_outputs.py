@@ -16,7 +16,7 @@ import h5py
 import numpy as np
 
 # What depends on the machine or the number of processes, not on the physics.
-RUN_SPECIFIC = {"wall_s", "particle_steps_per_s", "processes", "halo"}
+RUN_SPECIFIC = {"wall_s", "particle_steps_per_s", "processes", "halo", "steps_this_run", "restarted_at_step"}
 
 
 def differences(reference, other):
