@@ -260,9 +260,10 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
     if (!snapshots.empty() && snapshots.back().step == solver.steps()) return;  // already written
     const std::string name = snapshot_name(solver.steps());
     const auto& state = whole();
+    // Every process keeps the same record (the already-written test above must agree).
+    snapshots.push_back({name, solver.time(), solver.steps(), specimen.particles.n_owned});
     if (!root) return;
     write_snapshot(folder + "/" + name, state, model, solver.time(), solver.steps());
-    snapshots.push_back({name, solver.time(), solver.steps(), state.n_owned});
     write_text_atomically(folder + "/particles.xdmf", xdmf_for<Dim>(snapshots));
   };
   long last_checkpoint_step = restart ? first_step : -1;
