@@ -206,18 +206,24 @@ set_tests_properties(verification.hole_stress PROPERTIES LABELS validation TIMEO
 add_test(NAME driver.command_line
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_cli.py $<TARGET_FILE:sphfrac>
                  ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/cli $<TARGET_FILE:sphfrac-bench>)
-set_tests_properties(driver.command_line PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "OMP_PROC_BIND=false")
+set_tests_properties(driver.command_line PROPERTIES LABELS unit TIMEOUT 300 COST 200 ENVIRONMENT "OMP_PROC_BIND=false")
 
 # Checkpoint and restart: exact continuation, SIGTERM, SIGKILL at random moments.
 set(_restart_backends serial)
 if(Kokkos_ENABLE_OPENMP)
   list(APPEND _restart_backends openmp)
 endif()
+# Under the sanitizers a step is ~50 times slower: half the steps, to the same load (the
+# script scales the platen speed), about 5 minutes on 2 cores instead of 18.
+set(_restart_length)
+if(SPHFRAC_SANITIZE)
+  set(_restart_length --steps 600)
+endif()
 add_test(NAME driver.restart
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_restart.py $<TARGET_FILE:sphfrac>
-                 ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/restart ${_restart_backends})
-# Under the sanitizers it takes about 8 minutes on 2 cores.
-set_tests_properties(driver.restart PROPERTIES LABELS unit TIMEOUT 1800 ENVIRONMENT "OMP_PROC_BIND=false")
+                 ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/restart ${_restart_length} ${_restart_backends})
+# COST: ctest -j starts the longest tests first, so they do not run alone at the end.
+set_tests_properties(driver.restart PROPERTIES LABELS unit TIMEOUT 1800 COST 1000 ENVIRONMENT "OMP_PROC_BIND=false")
 
 # The driver's specimen builder and crack analysis (host code on Kokkos host particles).
 file(GLOB _driver_parts_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/driver/parts/*.cpp)
@@ -229,7 +235,7 @@ target_compile_definitions(test_driver_parts PRIVATE SPHFRAC_CASES_DIR="${PROJEC
 add_test(NAME driver.xdmf_readers
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_xdmf_readers.py $<TARGET_FILE:sphfrac>
                  ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/xdmf_readers 2d)
-set_tests_properties(driver.xdmf_readers PROPERTIES LABELS unit TIMEOUT 900 ENVIRONMENT "OMP_PROC_BIND=false")
+set_tests_properties(driver.xdmf_readers PROPERTIES LABELS unit TIMEOUT 900 COST 200 ENVIRONMENT "OMP_PROC_BIND=false")
 # The 3-D prism's snapshots (1200 steps of 11 000 particles: too long for the sanitiser build).
 add_test(NAME driver.xdmf_readers_3d
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_xdmf_readers.py $<TARGET_FILE:sphfrac>

@@ -8,7 +8,11 @@
 2. SIGTERM writes a final checkpoint from which the run finishes as if never stopped.
 3. SIGKILL at random moments leaves a folder whose every file opens, and the newest
    checkpoint in it finishes the run as if never killed.
-Usage: test_restart.py SPHFRAC CASES_DIR WORK_DIR [BACKEND ...]"""
+Usage: test_restart.py SPHFRAC CASES_DIR WORK_DIR [--steps N] [BACKEND ...]
+(--steps: the run's length, 1200 by default, checkpoints every quarter of it; the
+sanitiser build passes 600. The platen speed scales as 1/steps^2: a short run lies mostly
+in the loading ramp, where the displacement grows as speed x time^2, so both lengths end
+at a similar load, with damage.)"""
 import json
 import os
 import random
@@ -23,14 +27,18 @@ import h5py
 import numpy as np
 
 sphfrac, cases, work = sys.argv[1:4]
-backends = sys.argv[4:] or ["serial", "openmp"]
+options = sys.argv[4:]
+STEPS = 1200
+if options[:1] == ["--steps"]:
+    STEPS, options = int(options[1]), options[2:]
+EVERY = STEPS // 4
+backends = options or ["serial", "openmp"]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 failures = []
-STEPS, EVERY = 1200, 300
 case = os.path.join(cases, "wong_flaw_45.toml")
-settings = ["--no-plots", "--set", "specimen.particle_spacing_m=0.002", "--set", "loading.platen_speed_m_s=0.5",
-            "--set", f"output.checkpoint_every_steps={EVERY}", "--set", "output.snapshot_every_steps=250",
+settings = ["--no-plots", "--set", "specimen.particle_spacing_m=0.002", "--set", f"loading.platen_speed_m_s={0.5 * (1200 / STEPS) ** 2}",
+            "--set", f"output.checkpoint_every_steps={EVERY}", "--set", f"output.snapshot_every_steps={STEPS // 5}",
             "--set", "output.history_every_steps=20"]
 
 
@@ -157,8 +165,12 @@ if "serial" in backends and "openmp" in backends:
     run("--restart", os.path.join(reference["serial"], f"checkpoint_{STEPS - EVERY:08d}.h5"), "-o", moved,
         "--backend", "openmp", "--no-plots", "--set", f"run.max_steps={STEPS}")
     same_run(reference["serial"], moved, "serial checkpoint continued on openmp", 1e-12)
-    with open(os.path.join(moved, "particles.xdmf")) as f:
-        expect(f"snapshot_{EVERY:08d}" not in f.read(), "XDMF in a new folder lists snapshots it lacks")
+    # The source folder holds snapshots from before the checkpoint; the new folder's XDMF
+    # must list only the ones written there.
+    listed = {item.text.split(":")[0] for item in ET.parse(os.path.join(moved, "particles.xdmf")).iter("DataItem")}
+    earlier = {f"snapshot_{s:08d}.h5" for s in range(STEPS // 5, STEPS - EVERY + 1, STEPS // 5)}
+    expect(earlier <= set(os.listdir(reference["serial"])), f"the uninterrupted run lacks snapshots {sorted(earlier)}")
+    expect(listed and not listed & earlier, f"XDMF in a new folder lists {sorted(listed & earlier)}, written elsewhere")
 
 backend = backends[-1]
 command = [sphfrac, "run", case, "--backend", backend, *settings, "--set", f"run.max_steps={STEPS}"]

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The snapshots read by a third-party XDMF reader: runs of the beta = 45 deg flaw, in 2-D
-and in 3-D (the prism, 4 layers thick), long enough to crack (platens 4x faster than the
-case's, to keep them short) write several snapshots; meshio's XDMF time-series reader (Debian's python3-meshio, which parses the XML itself and opens the HDF5 files with h5py) must find
+at 2 mm and in 3-D (the prism, 4 layers thick), long enough to crack (platens 8x and 4x
+faster than the case's, to keep them short) write several snapshots; meshio's XDMF time-series reader (Debian's python3-meshio, which parses the XML itself and opens the HDF5 files with h5py) must find
 every snapshot in order, its time, a Polyvertex topology of one vertex per particle, and
 every field equal to the HDF5 dataset it names; the XDMF must list every per-particle
 dataset a snapshot holds, including the ones a user colours by.
@@ -32,8 +32,7 @@ def check_run(label, case, overrides, stress, every):
     """Runs case with overrides for 4 x every steps and reads its 4 snapshots back through meshio."""
     out = os.path.join(work, label)
     command = [sphfrac, "run", os.path.join(cases, case + ".toml"), "-o", out, "--no-plots"]
-    for o in overrides + [f"run.max_steps={4 * every}", f"output.snapshot_every_steps={every}",
-                          "loading.platen_speed_m_s=1.0"]:
+    for o in overrides + [f"run.max_steps={4 * every}", f"output.snapshot_every_steps={every}"]:
         command += ["--set", o]
     r = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if r.returncode != 0:
@@ -89,8 +88,8 @@ def check_run(label, case, overrides, stress, every):
 
 
 if which in ("2d", "both"):
-    check_run("2d", "wong_flaw_45", [], "stress_xx_yy_xy_zz_Pa", 500)
+    check_run("2d", "wong_flaw_45", ["specimen.particle_spacing_m=0.002", "loading.platen_speed_m_s=2.0"], "stress_xx_yy_xy_zz_Pa", 250)
 if which in ("3d", "both"):
-    check_run("3d", "wong_flaw_45_3d", ["specimen.thickness_m=0.006"], "stress_xx_yy_zz_xy_xz_yz_Pa", 300)
+    check_run("3d", "wong_flaw_45_3d", ["specimen.thickness_m=0.006", "loading.platen_speed_m_s=1.0"], "stress_xx_yy_zz_xy_xz_yz_Pa", 300)
 if failures:
     sys.exit(f"{len(failures)} failure(s)")
