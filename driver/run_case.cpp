@@ -114,13 +114,9 @@ SolverState<Dim> whole_state(const MpiDomain<ExecSpace, Dim>& domain, const Solv
   return all;
 }
 
-// A fault on one process of many: the others would wait for it, so it ends them all.
-[[noreturn]] inline void abort_all(int code) {
-  MPI_Abort(MPI_COMM_WORLD, code);
-  std::abort();
-}
 // What the run's processes and halo exchanges were, for summary.json: the largest per
-// process of the ghosts, the bytes sent and the exchange time per step.
+// process of the ghosts, the bytes sent and the exchange time per step (in all, and its
+// pack, MPI and unpack parts: MpiDomain::HaloCost).
 template <class ExecSpace, int Dim>
 std::vector<std::pair<std::string, std::string>> domain_fields(const MpiDomain<ExecSpace, Dim>& d, long steps) {
   const auto& cost = d.halo_cost();
@@ -135,10 +131,12 @@ std::vector<std::pair<std::string, std::string>> domain_fields(const MpiDomain<E
           {"halo", "{\"ghosts_max\": " + std::to_string(d.global_max(d.ghosts())) +
                        ", \"exchanges_per_step\": " + number(cost.exchanges * per_step) +
                        ", \"bytes_sent_per_step_max\": " + number(d.global_max(cost.bytes_sent) * per_step) +
-                       ", \"seconds_per_step_max\": " + number(d.global_max(cost.seconds) * per_step) + "}"}};
+                       ", \"seconds_per_step_max\": " + number(d.global_max(cost.seconds()) * per_step) +
+                       ", \"pack_seconds_per_step_max\": " + number(d.global_max(cost.pack_seconds) * per_step) +
+                       ", \"mpi_seconds_per_step_max\": " + number(d.global_max(cost.mpi_seconds) * per_step) +
+                       ", \"unpack_seconds_per_step_max\": " + number(d.global_max(cost.unpack_seconds) * per_step) +
+                       "}"}};
 }
-#else
-[[noreturn]] inline void abort_all(int code) { std::exit(code); }
 #endif
 template <class ExecSpace, int Dim>
 std::vector<std::pair<std::string, std::string>> domain_fields(const SerialDomain<ExecSpace, Dim>&, long) {
@@ -213,11 +211,15 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   // Partitioned before the domain is copied into the solver. A checkpoint holds the whole
   // state in id order (rank 0 gathered it), so any number of processes restart from it.
   std::optional<SolverT> started;
-  if (restart) {
-    const SolverState<Dim> share = share_of(domain, restart->solver);
-    started.emplace(share, solver_config, domain);
-  } else {
-    started.emplace(share_of(domain, specimen.particles), solver_config, domain);
+  try {
+    if (restart) {
+      const SolverState<Dim> share = share_of(domain, restart->solver);
+      started.emplace(share, solver_config, domain);
+    } else {
+      started.emplace(share_of(domain, specimen.particles), solver_config, domain);
+    }
+  } catch (const NumericalFault& fault) {  // the first time step (a checkpoint with non-finite values)
+    throw NumericalFault(domain.first_message(fault.found_here, fault.what()), fault.step, fault.particle_id);
   }
   SolverT& solver = *started;
   const long first_step = solver.steps();
@@ -330,14 +332,15 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
     try {
       solver.step();
     } catch (const NumericalFault& fault) {
-      std::cerr << "sphfrac: " << fault.what() << "\n";
-      if (many) {
-        std::cerr << "sphfrac: the processes stop without blowup.h5 (a fault on one of many)\n";
-        abort_all(3);
+      // Every process stops here at the same step (the solver agrees on faults); the
+      // message is that of the lowest process that found one.
+      const std::string message = solver.domain().first_message(fault.found_here, fault.what());
+      const auto& state = whole();
+      if (root) {
+        std::cerr << "sphfrac: " << message << "\n";
+        write_snapshot(folder + "/blowup.h5", state, model, solver.time(), solver.steps());
+        std::cerr << "sphfrac: state at the fault in " << folder << "/blowup.h5; the last checkpoint is before it\n";
       }
-      copy_fields(host, solver.particles());
-      write_snapshot(folder + "/blowup.h5", host, model, solver.time(), solver.steps());
-      std::cerr << "sphfrac: state at the fault in " << folder << "/blowup.h5; the last checkpoint is before it\n";
       stop_reason = "numerical fault";
       exit_code = 3;
       break;

@@ -11,6 +11,7 @@
 
 #include "case_config.hpp"
 #include "core/backends.hpp"
+#include "core/numerical_fault.hpp"
 #include "kokkos_startup.hpp"
 #include "run_case.hpp"
 #ifdef SPHFRAC_MPI
@@ -168,6 +169,9 @@ int main(int argc, char** argv) {
   } catch (const sphfrac::CaseError& e) {  // found only once the specimen is built; nothing written yet
     error_stream(mpi) << "sphfrac: " << e.what() << "\n";
     return 2;
+  } catch (const sphfrac::NumericalFault& e) {  // before the first step; every process agrees on it
+    error_stream(mpi) << "sphfrac: " << e.what() << "\n";
+    return 3;
   } catch (const std::exception& e) {
     // An I/O error may hit one process only (rank 0 writes): it stops all of them.
     std::cerr << "sphfrac: " << e.what() << "\n";

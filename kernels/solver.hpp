@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/numerical_fault.hpp"
 #include "core/reorder.hpp"
 #include "neighbors/neighbor_list.hpp"
 #include "stages/boundary.hpp"
@@ -34,12 +35,6 @@ struct SolverConfig {
   Periodicity periodicity;      // axes that wrap (ghost images), none by default
 };
 
-// A numerical blow-up: names the step, the particle and the field that went wrong.
-struct NumericalFault : std::runtime_error {
-  long step;
-  int particle_id;
-  NumericalFault(const std::string& what, long step_, int id) : std::runtime_error(what), step(step_), particle_id(id) {}
-};
 
 // Everything a Solver needs to continue a run exactly (host copy, for checkpoints): the
 // owned particles' checkpointed fields in the solver's own order, the positions the
@@ -130,9 +125,13 @@ class Solver {
     if (limits.max_displacement2 > builder_.rebuild_threshold_squared()) {
       rebuild_neighbors();
       // Particles piling up (tensile instability, a collapsed crack face) before a crash.
-      if (builder_.list().max_count > 4 * initial_max_neighbors_)
-        fault(-1, "neighbour count " + std::to_string(builder_.list().max_count) + " beyond 4x the initial " +
-                      std::to_string(initial_max_neighbors_));
+      const int most_neighbors = domain_.global_max(builder_.list().max_count);
+      if (most_neighbors > 4 * initial_max_neighbors_) {
+        if (builder_.list().max_count == most_neighbors)
+          fault(-1, "neighbour count " + std::to_string(most_neighbors) + " beyond 4x the initial " +
+                        std::to_string(initial_max_neighbors_));
+        fault_elsewhere();
+      }
     }
     domain_.exchange_halo(particles_);  // positions and velocities after the drift
     with_kernel<Dim>(config_.numerics.kernel, [&](auto kernel) {
@@ -245,14 +244,23 @@ class Solver {
     msg << ") m: " << field;
     throw NumericalFault(msg.str(), steps_, p.id(i));
   }
+  [[noreturn]] void fault_elsewhere() const {
+    throw NumericalFault("numerical fault on another process at step " + std::to_string(steps_), steps_, -1, false);
+  }
 
   // The time step bound and the largest displacement since the last build over every
   // process, so that all take the same step and rebuild their lists at the same step.
   StepLimits global_step_limits(double dt) const {
     StepLimits limits = step_limits<ExecSpace, Dim>(exec_, particles_, builder_.positions_at_build(),
                                                     config_.numerics.cfl, p_wave_modulus_, domain_.local_box(), dt);
-    if (limits.first_fault >= 0) fault(limits.first_fault, "");
-    limits.dt_max = domain_.global_min(limits.dt_max);
+    // A fault found here stops every process at this step: a negative bound carries it
+    // through the minimum every process takes anyway.
+    const bool found_here = limits.first_fault >= 0;
+    limits.dt_max = domain_.global_min(found_here ? -1.0 : limits.dt_max);
+    if (limits.dt_max < 0.0) {
+      if (found_here) fault(limits.first_fault, "");
+      fault_elsewhere();
+    }
     limits.max_displacement2 = domain_.global_max(limits.max_displacement2);
     return limits;
   }

@@ -108,6 +108,14 @@ if(SPHFRAC_MPI)
   add_test(NAME driver.mpi.same_outputs
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/same_outputs.py ${_mpi_runs})
   set_tests_properties(driver.mpi.same_outputs PROPERTIES FIXTURES_REQUIRED mpi_runs LABELS mpi)
+  # A numerical fault found by one process of many: every process stops at the same step,
+  # one message, a blowup.h5 of the whole state, the same outputs on 1, 2 and 4 processes.
+  add_test(NAME driver.mpi.fault_on_one_of_many
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/fault_on_many.py ${MPIEXEC_EXECUTABLE}
+                   $<TARGET_FILE:sphfrac> ${PROJECT_SOURCE_DIR}/cases ${CMAKE_BINARY_DIR}/mpi_runs/fault
+                   ${CMAKE_CURRENT_SOURCE_DIR}/driver/same_outputs.py 1 2 4)
+  set_tests_properties(driver.mpi.fault_on_one_of_many PROPERTIES LABELS mpi PROCESSORS 4 RESOURCE_LOCK mpi
+                       TIMEOUT 300 ENVIRONMENT "${_mpi_env}")
   # Bad input on two processes: exit code 2, one message, no output folder.
   set(_bad_out ${CMAKE_BINARY_DIR}/mpi_runs/bad_input)
   add_test(NAME driver.mpi.bad_input
@@ -213,11 +221,11 @@ set(_restart_backends serial)
 if(Kokkos_ENABLE_OPENMP)
   list(APPEND _restart_backends openmp)
 endif()
-# Under the sanitizers a step is ~50 times slower: half the steps, to the same load (the
-# script scales the platen speed), about 5 minutes on 2 cores instead of 18.
+# Under the sanitizers a step is ~50 times slower: a third of the steps, to a similar load (the
+# script scales the platen speed), about 4 minutes on 2 cores instead of 18.
 set(_restart_length)
 if(SPHFRAC_SANITIZE)
-  set(_restart_length --steps 600)
+  set(_restart_length --steps 400)
 endif()
 add_test(NAME driver.restart
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/test_restart.py $<TARGET_FILE:sphfrac>

@@ -6,7 +6,8 @@
 //  - Migration, at every neighbour rebuild: an owned particle whose position lies in
 //    another box moves there with every field flagged field_migrated.
 //  - Ghosts, at every rebuild: each owned particle within `reach` (the neighbour search's
-//    cell size, support + skin) of another box is sent there; exchange_halo() refreshes
+//    cell size, support + skin) of another box is sent there (only the boxes within reach
+//    of this one are tested, per particle); exchange_halo() refreshes
 //    those copies' field_halo fields before each pair pass. Messages are staged through
 //    host memory (Debian's OpenMPI is not CUDA-aware): pack on the device, one copy to the
 //    host, MPI, one copy back, unpack.
@@ -92,11 +93,14 @@ class MpiDomain {
   // Particles that arrived here from other processes since the start.
   long long arrivals() const { return arrivals_; }
   // What the halo exchanges of this process cost so far: their number, the bytes it sent,
-  // and the wall time from packing to the ghost rows' data back on the device (the unpack
-  // kernel is queued after it, not waited for).
+  // and their wall time in three parts: packing with the copy to the host (the copy waits
+  // for the pack kernel), MPI (posting to the last completion), and the copy back with the
+  // unpack kernel. Host backends run kernels synchronously, so there the parts are the
+  // work itself; on a GPU the unpack is queued, not waited for, and lands in the next kernel.
   struct HaloCost {
     long long exchanges = 0;
-    double bytes_sent = 0.0, seconds = 0.0;
+    double bytes_sent = 0.0, pack_seconds = 0.0, mpi_seconds = 0.0, unpack_seconds = 0.0;
+    double seconds() const { return pack_seconds + mpi_seconds + unpack_seconds; }
   };
   const HaloCost& halo_cost() const { return *halo_cost_; }
   // No periodic images: every row is unshifted.
@@ -137,6 +141,7 @@ class MpiDomain {
     if (static_cast<int>(boxes_.extent(0)) != ranks_)
       throw std::logic_error("MPI domain: partition() must run before the first neighbour build");
     p.n_total = p.n_owned;
+    near_ranks_ = ranks_near_this_box(reach);
     migrate(p);
     make_ghost_plan(p, reach);
     const int rows = p.n_owned + ghost_recv_.total();
@@ -151,21 +156,27 @@ class MpiDomain {
       throw std::logic_error("MPI domain: the particles have " + std::to_string(p.n_total - p.n_owned) +
                              " ghost rows, the halo plan " + std::to_string(ghost_recv_.total()));
     if (ranks_ == 1) return;
-    const Kokkos::Timer timer;
+    Kokkos::Timer timer;
     const auto rows = ghost_rows_;
     const auto send = halo_send_;
     Kokkos::parallel_for(
         "sphfrac::domain::mpi::pack_halo", Kokkos::RangePolicy<ExecSpace>(0, ghost_send_.total()),
         KOKKOS_LAMBDA(int s) { pack_row<field_halo>(p, rows(s), send, s); });
-    exchange(ghost_send_, ghost_recv_, halo_send_, halo_send_host_, halo_recv_host_, halo_recv_);
-    halo_cost_->exchanges += 1;
-    halo_cost_->bytes_sent += static_cast<double>(ghost_send_.total()) * halo_send_.extent(1) * sizeof(double);
-    halo_cost_->seconds += timer.seconds();
+    Kokkos::deep_copy(halo_send_host_, halo_send_);
+    halo_cost_->pack_seconds += timer.seconds();
+    timer.reset();
+    send_and_receive(ghost_send_, ghost_recv_, halo_send_host_, halo_recv_host_, halo_send_.extent(1));
+    halo_cost_->mpi_seconds += timer.seconds();
+    timer.reset();
+    Kokkos::deep_copy(halo_recv_, halo_recv_host_);
     const auto recv = halo_recv_;
     const int first = p.n_owned;
     Kokkos::parallel_for(
         "sphfrac::domain::mpi::unpack_halo", Kokkos::RangePolicy<ExecSpace>(0, ghost_recv_.total()),
         KOKKOS_LAMBDA(int g) { unpack_row<field_halo>(p, first + g, recv, g); });
+    halo_cost_->unpack_seconds += timer.seconds();
+    halo_cost_->exchanges += 1;
+    halo_cost_->bytes_sent += static_cast<double>(ghost_send_.total()) * halo_send_.extent(1) * sizeof(double);
   }
 
   template <class T>
@@ -179,6 +190,16 @@ class MpiDomain {
   template <class T>
   T global_sum(T local) const {
     return all_reduce(local, MPI_SUM);
+  }
+  // On every process, the message of the lowest rank that has one (`has`); "" if none has.
+  std::string first_message(bool has, const std::string& message) const {
+    const int sender = global_min(has ? rank_ : ranks_);
+    if (sender == ranks_) return "";
+    int length = static_cast<int>(message.size());
+    check_mpi(MPI_Bcast(&length, 1, MPI_INT, sender, comm_), "MPI_Bcast");
+    std::string text = rank_ == sender ? message : std::string(static_cast<size_t>(length), '\0');
+    check_mpi(MPI_Bcast(text.data(), length, MPI_CHAR, sender, comm_), "MPI_Bcast");
+    return text;
   }
 
   // The owned rows of every process on `root`, sorted by id, with the fields whose flags
@@ -245,13 +266,14 @@ class MpiDomain {
     return true;
   }
 
-  // Rows [0, n) for which wanted(row, rank) holds, for every other rank, grouped by rank
-  // (rows increasing within a rank), into `rows`; returns the plan's offsets.
+  // Rows [0, n) for which wanted(row, rank) holds, for each of the `candidates` ranks (the
+  // others get none), grouped by rank (rows increasing within a rank), into `rows`;
+  // returns the plan's offsets.
   template <class Wanted>
-  MessagePlan plan_rows(int n, const Wanted& wanted, Kokkos::View<int*, memory_space>& rows) const {
+  MessagePlan plan_rows(int n, const Wanted& wanted, Kokkos::View<int*, memory_space>& rows,
+                        const std::vector<int>& candidates) const {
     std::vector<int> counts(ranks_, 0);
-    for (int r = 0; r < ranks_; ++r) {
-      if (r == rank_) continue;
+    for (const int r : candidates) {
       Kokkos::parallel_reduce(
           "sphfrac::domain::mpi::count_rows", Kokkos::RangePolicy<ExecSpace>(0, n),
           KOKKOS_LAMBDA(int i, int& c) { c += wanted(i, r) ? 1 : 0; }, counts[r]);
@@ -291,8 +313,13 @@ class MpiDomain {
   // (device), through the host mirrors.
   void exchange(const MessagePlan& send_plan, const MessagePlan& recv_plan, const Buffer& send,
                 const HostBuffer& send_host, const HostBuffer& recv_host, const Buffer& recv) const {
-    const size_t width = send.extent(1);
     Kokkos::deep_copy(send_host, send);
+    send_and_receive(send_plan, recv_plan, send_host, recv_host, send.extent(1));
+    Kokkos::deep_copy(recv, recv_host);
+  }
+  // The MPI part of an exchange: rows of `width` doubles, host to host.
+  void send_and_receive(const MessagePlan& send_plan, const MessagePlan& recv_plan, const HostBuffer& send_host,
+                        const HostBuffer& recv_host, size_t width) const {
     std::vector<MPI_Request> requests;
     // One request per rank with rows in the plan: receives first, then sends.
     auto post = [&](const MessagePlan& plan, double* rows, bool sending) {
@@ -309,7 +336,6 @@ class MpiDomain {
     post(recv_plan, recv_host.data(), false);
     post(send_plan, send_host.data(), true);
     check_mpi(MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
-    Kokkos::deep_copy(recv, recv_host);
   }
 
   // Owned particles outside this process's box go to the rank whose box holds them, with
@@ -325,8 +351,21 @@ class MpiDomain {
       const int owner = owner_of(boxes, xi);
       return owner < 0 ? me : owner;
     };
+    // After the first build a particle moves less than half the skin between two builds,
+    // so it can only enter a box within reach of this one; the first build (a restart, a
+    // share not cut by these boxes) may send anywhere.
+    const std::vector<int> candidates = migrated_before_ ? near_ranks_ : other_ranks();
+    migrated_before_ = true;
     const MessagePlan send_plan =
-        plan_rows(p.n_owned, KOKKOS_LAMBDA(int i, int r) { return destination(i) == r; }, migrate_rows_);
+        plan_rows(p.n_owned, KOKKOS_LAMBDA(int i, int r) { return destination(i) == r; }, migrate_rows_, candidates);
+    int leaving = 0;
+    Kokkos::parallel_reduce(
+        "sphfrac::domain::mpi::count_leaving", Kokkos::RangePolicy<ExecSpace>(0, p.n_owned),
+        KOKKOS_LAMBDA(int i, int& c) { c += destination(i) != me ? 1 : 0; }, leaving);
+    if (leaving != send_plan.total())
+      throw std::logic_error("MPI domain: " + std::to_string(leaving - send_plan.total()) +
+                             " particles moved beyond the boxes next to process " + std::to_string(rank_) +
+                             " between two neighbour builds");
     const MessagePlan recv_plan = receive_plan(send_plan);
     if (global_sum(send_plan.total()) == 0) return;
     const int width = packed_row_width(p, field_migrated);
@@ -370,7 +409,7 @@ class MpiDomain {
           for (int d = 0; d < Dim; ++d) xi[d] = x(i, d);
           return box_near(boxes, r, xi, reach);
         },
-        ghost_rows_);
+        ghost_rows_, near_ranks_);
     ghost_recv_ = receive_plan(ghost_send_);
     const int width = packed_row_width(p, field_halo);
     if (static_cast<int>(halo_send_.extent(0)) < ghost_send_.total() || static_cast<int>(halo_send_.extent(1)) != width) {
@@ -475,6 +514,27 @@ class MpiDomain {
     Kokkos::deep_copy(boxes_, boxes_host);
   }
 
+  // The other ranks whose boxes come within `reach` of this one (on the host, O(ranks)
+  // once per build; the per-particle plans then test only these).
+  std::vector<int> ranks_near_this_box(double reach) const {
+    std::vector<int> near;
+    const auto& mine = host_boxes_[rank_];
+    for (int r = 0; r < ranks_; ++r) {
+      if (r == rank_) continue;
+      bool overlaps = true;
+      for (int d = 0; d < Dim; ++d)
+        overlaps = overlaps && host_boxes_[r][d] <= mine[Dim + d] + reach && host_boxes_[r][Dim + d] >= mine[d] - reach;
+      if (overlaps) near.push_back(r);
+    }
+    return near;
+  }
+  std::vector<int> other_ranks() const {
+    std::vector<int> others;
+    for (int r = 0; r < ranks_; ++r)
+      if (r != rank_) others.push_back(r);
+    return others;
+  }
+
   int owner_on_host(const double* x) const {
     for (int r = 0; r < ranks_; ++r) {
       bool inside = true;
@@ -487,6 +547,8 @@ class MpiDomain {
   MPI_Comm comm_;
   int rank_ = 0, ranks_ = 1;
   long long arrivals_ = 0;
+  bool migrated_before_ = false;
+  std::vector<int> near_ranks_;  // boxes within reach of this one, at the last build
   std::shared_ptr<HaloCost> halo_cost_ = std::make_shared<HaloCost>();  // counted by the const exchange
   DomainBounds<Dim> box_{};
   std::vector<std::array<double, 2 * Dim>> host_boxes_;

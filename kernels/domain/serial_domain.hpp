@@ -170,6 +170,8 @@ class SerialDomain {
   T global_sum(T local) const {
     return local;
   }
+  // The message of the lowest process that has one (here: this one's).
+  std::string first_message(bool, const std::string& message) const { return message; }
 
   // The steps of update_ghosts() below are public only because nvcc rejects extended
   // (KOKKOS_LAMBDA) lambdas in private or protected member functions; not an interface.

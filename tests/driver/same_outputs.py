@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Checks that runs wrote the same outputs bit for bit: history.csv and cracks.json byte for
 byte, summary.json key for key (except the wall time, the throughput and the process and halo counts), and every
-dataset of every snapshot and of peak.h5 exactly. Used for the same case on different
+dataset of every snapshot, of peak.h5 and of blowup.h5 (if the reference has one) exactly. Used for the same case on different
 numbers of MPI processes.
 
   same_outputs.py REFERENCE_DIR OTHER_DIR...
@@ -29,6 +29,8 @@ def differences(reference, other):
         ref, oth = json.load(a), json.load(b)
     found += [f"summary.json:{k}" for k in sorted(set(ref) | set(oth)) if k not in RUN_SPECIFIC and ref.get(k) != oth.get(k)]
     files = sorted(os.path.basename(p) for p in glob.glob(os.path.join(reference, "snapshot_*.h5")))
+    if os.path.exists(os.path.join(reference, "blowup.h5")):  # a run stopped by a numerical fault
+        files.append("blowup.h5")
     if not files:
         found.append("no snapshot in " + reference)
     for name in files + ["peak.h5"]:

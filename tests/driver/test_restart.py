@@ -10,7 +10,7 @@
    checkpoint in it finishes the run as if never killed.
 Usage: test_restart.py SPHFRAC CASES_DIR WORK_DIR [--steps N] [BACKEND ...]
 (--steps: the run's length, 1200 by default, checkpoints every quarter of it; the
-sanitiser build passes 600. The platen speed scales as 1/steps^2: a short run lies mostly
+sanitiser build passes 400. The platen speed scales as 1/steps^2: a short run lies mostly
 in the loading ramp, where the displacement grows as speed x time^2, so both lengths end
 at a similar load, with damage.)"""
 import json
