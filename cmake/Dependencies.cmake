@@ -24,7 +24,19 @@ target_link_libraries(sphfrac_eigen INTERFACE Eigen3::Eigen)
 get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(sphfrac_eigen SYSTEM INTERFACE ${_eigen_inc})
 target_compile_definitions(sphfrac_eigen INTERFACE EIGEN_NO_CUDA)
+# Debian installs the serial and the OpenMPI HDF5 side by side (libhdf5-dev,
+# libhdf5-openmpi-dev), and the second switches the system hdf5.pc to itself: each build
+# names the one it needs, parallel for the mpi preset, serial for every other.
+set(HDF5_PREFER_PARALLEL ${SPHFRAC_MPI})
 find_package(HDF5 REQUIRED COMPONENTS C)
+if(SPHFRAC_MPI AND NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "sphfrac: SPHFRAC_MPI needs the parallel HDF5 (libhdf5-openmpi-dev: cmake/setup-deps.sh mpi); "
+                      "found the serial one in ${HDF5_INCLUDE_DIRS}")
+elseif(NOT SPHFRAC_MPI AND HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "sphfrac: a build without MPI needs the serial HDF5 (libhdf5-dev); found the parallel one in "
+                      "${HDF5_INCLUDE_DIRS}")
+endif()
+message(STATUS "sphfrac: HDF5 ${HDF5_VERSION} from ${HDF5_INCLUDE_DIRS} (parallel: ${HDF5_IS_PARALLEL})")
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 if(SPHFRAC_BUILD_TESTS)

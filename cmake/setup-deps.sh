@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Installs exactly the Debian packages sphfrac needs that are missing, then obtains the
 # Kokkos source (cmake/fetch-kokkos.sh). Safe to run again. `cmake/setup-deps.sh mpi` adds
-# what the mpi preset needs: OpenMPI and Zoltan (Debian's Trilinos build of it).
+# what the mpi preset needs: OpenMPI, Zoltan (Debian's Trilinos build of it) and the
+# OpenMPI build of HDF5 (beside the serial one, which the other presets keep using).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 
 packages=(cmake g++ make patch xz-utils libeigen3-dev libhdf5-dev libgtest-dev
           libtomlplusplus-dev libcli11-dev python3-h5py python3-matplotlib python3-meshio python3-numpy)
 if [ "${1:-}" = mpi ]; then
-  packages+=(libopenmpi-dev openmpi-bin libtrilinos-zoltan-dev)
+  packages+=(libopenmpi-dev openmpi-bin libtrilinos-zoltan-dev libhdf5-openmpi-dev)
 elif [ -n "${1:-}" ]; then
   echo "setup-deps: unknown option '$1' (none, or mpi)" >&2
   exit 2

@@ -19,12 +19,12 @@ add_library(sphfrac_driver_parts STATIC specimen.cpp model_setup.cpp outputs.cpp
 target_include_directories(sphfrac_driver_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sphfrac_driver_parts PUBLIC sphfrac_case sphfrac_kernels_headers HDF5::HDF5
                       PRIVATE sphfrac_eigen sphfrac_warnings)
+if(SPHFRAC_MPI)  # the collective snapshot writer (and parallel HDF5's header includes mpi.h)
+  target_link_libraries(sphfrac_driver_parts PUBLIC sphfrac_mpi)
+endif()
 
 add_executable(sphfrac sphfrac.cpp run_case.cpp)
 target_link_libraries(sphfrac PRIVATE sphfrac_driver_parts CLI11::CLI11 sphfrac_warnings)
 target_compile_definitions(sphfrac PRIVATE
   SPHFRAC_VERSION="${PROJECT_VERSION}"
   SPHFRAC_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_results.py")
-if(SPHFRAC_MPI)
-  target_link_libraries(sphfrac PRIVATE sphfrac_mpi)
-endif()

@@ -55,6 +55,15 @@ void write_bytes_atomically(const std::string& path, const void* data, std::size
   if (std::rename(staged.c_str(), path.c_str()) != 0) fail("rename", staged);
 }
 
+void rename_durably(const std::string& staged, const std::string& path) {
+  const int fd = ::open(staged.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail("open", staged);
+  const bool synced = ::fsync(fd) == 0;
+  ::close(fd);
+  if (!synced) fail("sync", staged);
+  if (std::rename(staged.c_str(), path.c_str()) != 0) fail("rename", staged);
+}
+
 void write_text_atomically(const std::string& path, const std::string& text) {
   write_bytes_atomically(path, text.data(), text.size());
 }

@@ -11,6 +11,9 @@ namespace sphfrac {
 
 void write_bytes_atomically(const std::string& path, const void* data, std::size_t size);
 void write_text_atomically(const std::string& path, const std::string& text);
+// A file written in place under a staging name (by parallel HDF5): synced to disk, then
+// renamed to `path`.
+void rename_durably(const std::string& staged, const std::string& path);
 
 // Removes what an earlier, killed run may have left in folder: "*.partial" files and
 // complete "*.staged" files that were not yet renamed. Returns how many were removed.

@@ -39,13 +39,15 @@ void for_each_particle_field(const HostParticles<Dim>& p, F&& f) {
   });
 }
 
+// p holds `rows` of the whole table (all of it on one process).
 template <int Dim>
-void write_particles(hid_t file, const std::string& group, const HostParticles<Dim>& p) {
+void write_particles(hid_t file, const std::string& group, const HostParticles<Dim>& p, const RowSlab& rows) {
   // Ghosts are rebuilt from their owners; a checkpoint holds owned particles only.
   if (p.n_total != p.n_owned) throw std::logic_error("checkpoint: the particles carry ghost rows");
-  write_scalar<int>(file, group + "/count", p.n_owned);
-  for_each_particle_field(p, [&](const FieldInfo& info, auto& field, const std::vector<hsize_t>& dims) {
-    write_array(file, group + "/" + info.name, field.data(), dims);
+  write_scalar<int>(file, group + "/count", static_cast<int>(rows.total));
+  for_each_particle_field(p, [&](const FieldInfo& info, auto& field, std::vector<hsize_t> dims) {
+    dims[0] = rows.total;
+    write_rows(file, group + "/" + info.name, field.data(), dims, rows);
   });
 }
 
@@ -154,19 +156,19 @@ std::string checkpoint_name(long step) {
   return name;
 }
 
+namespace {
+
+// solver and peak_state hold `rows` of the whole state (all of it on one process).
 template <int Dim>
-void write_checkpoint(const std::string& path, const CaseSource& source, const SolverState<Dim>& solver,
-                      const HostParticles<Dim>& peak_state, const RunRecord& record, long flaws) {
-  Hdf5Image image;
-  const hid_t file = image.file();
+void write_checkpoint_rows(hid_t file, const RowSlab& rows, const CaseSource& source, const SolverState<Dim>& solver,
+                           const HostParticles<Dim>& peak_state, const RunRecord& record, long flaws) {
   write_string(file, "format", format_tag<Dim>());
   write_string(file, "case/name", source.name);
   write_string(file, "case/text", source.text);
   write_strings(file, "case/overrides", source.overrides);
   write_scalar<std::int64_t>(file, "case/flaws", flaws);
-  write_particles(file, "solver/particles", solver.particles);
-  write_array(file, "solver/positions_at_build", solver.positions_at_build.data(),
-              {static_cast<hsize_t>(solver.positions_at_build.extent(0)), Dim});
+  write_particles(file, "solver/particles", solver.particles, rows);
+  write_rows(file, "solver/positions_at_build", solver.positions_at_build.data(), {rows.total, Dim}, rows);
   write_scalar(file, "solver/time_s", solver.time_s);
   write_scalar(file, "solver/dt_s", solver.dt_s);
   write_scalar(file, "solver/initial_dt_s", solver.initial_dt_s);
@@ -174,10 +176,46 @@ void write_checkpoint(const std::string& path, const CaseSource& source, const S
   write_scalar(file, "solver/initial_max_neighbors", solver.initial_max_neighbors);
   write_array(file, "solver/domain_lo_m", solver.bounds.lo, {Dim});
   write_array(file, "solver/domain_hi_m", solver.bounds.hi, {Dim});
-  write_particles(file, "peak/particles", peak_state);
+  write_particles(file, "peak/particles", peak_state, rows);
   write_record(file, record);
+}
+
+}  // namespace
+
+template <int Dim>
+void write_checkpoint(const std::string& path, const CaseSource& source, const SolverState<Dim>& solver,
+                      const HostParticles<Dim>& peak_state, const RunRecord& record, long flaws) {
+  Hdf5Image image;
+  const auto n = static_cast<hsize_t>(solver.particles.n_owned);
+  if (static_cast<hsize_t>(peak_state.n_owned) != n || solver.positions_at_build.extent(0) != n)
+    throw std::logic_error("checkpoint: the solver, its build positions and the peak state differ in size");
+  write_checkpoint_rows(image.file(), {0, n, n}, source, solver, peak_state, record, flaws);
   image.save_atomically(path);
 }
+
+#ifdef SPHFRAC_MPI
+template <int Dim>
+void write_checkpoint_collectively(const std::string& path, MPI_Comm comm, const CaseSource& source,
+                                   const SolverState<Dim>& solver, const HostParticles<Dim>& peak_state,
+                                   long long first, long long total, const RunRecord& record, long flaws) {
+  const int n = solver.particles.n_owned;
+  for (int i = 0; i < n; ++i)
+    if (solver.particles.id(i) != first + i || peak_state.id(i) != first + i)
+      throw std::logic_error("checkpoint: the rows of a process are not the ids " + std::to_string(first) + " .. " +
+                             std::to_string(first + n - 1) + " in order");
+  if (peak_state.n_owned != n || static_cast<int>(solver.positions_at_build.extent(0)) != n)
+    throw std::logic_error("checkpoint: the solver, its build positions and the peak state differ in size");
+  ParallelHdf5File file(path, comm);
+  write_checkpoint_rows(file.file(),
+                        {static_cast<hsize_t>(first), static_cast<hsize_t>(n), static_cast<hsize_t>(total)}, source,
+                        solver, peak_state, record, flaws);
+  file.finish();
+}
+template void write_checkpoint_collectively<2>(const std::string&, MPI_Comm, const CaseSource&, const SolverState<2>&,
+                                               const HostParticles<2>&, long long, long long, const RunRecord&, long);
+template void write_checkpoint_collectively<3>(const std::string&, MPI_Comm, const CaseSource&, const SolverState<3>&,
+                                               const HostParticles<3>&, long long, long long, const RunRecord&, long);
+#endif
 
 CaseSource read_checkpoint_case(const std::string& path) {
   const Hdf5Reader in(path);

@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+#ifdef SPHFRAC_MPI
+#include <mpi.h>
+#endif
+
 #include "run_record.hpp"
 #include "solver.hpp"
 
@@ -35,6 +39,16 @@ std::string checkpoint_name(long step);
 template <int Dim>
 void write_checkpoint(const std::string& path, const CaseSource& source, const SolverState<Dim>& solver,
                       const Particles<Kokkos::HostSpace, Dim>& peak_state, const RunRecord& record, long flaws);
+
+#ifdef SPHFRAC_MPI
+// The same file written collectively by every process of comm (parallel HDF5): each passes
+// its block of the ids first .. first + n - 1 of `total`, in order, for the solver state
+// (build positions included) and the peak state alike; the record and the case are rank 0's.
+template <int Dim>
+void write_checkpoint_collectively(const std::string& path, MPI_Comm comm, const CaseSource& source,
+                                   const SolverState<Dim>& solver, const Particles<Kokkos::HostSpace, Dim>& peak_state,
+                                   long long first, long long total, const RunRecord& record, long flaws);
+#endif
 
 // The case a checkpoint of either dimension was made from (its case decides the Dim to
 // read the rest with). Both throw Hdf5Error naming the file and what is missing or malformed.

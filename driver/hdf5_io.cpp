@@ -2,6 +2,8 @@
 
 #include "atomic_file.hpp"
 
+#include <stdexcept>
+
 namespace sphfrac {
 namespace {
 
@@ -26,12 +28,58 @@ hid_t dataspace(const std::vector<hsize_t>& dims) {
   return dims.empty() ? H5Screate(H5S_SCALAR) : H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
 }
 
-void write_typed(hid_t file, const std::string& name, hid_t type, const void* data,
-                 const std::vector<hsize_t>& dims) {
+// -1 for a file of one process; else this process's rank in the file's communicator
+// (a file written collectively through MPI-IO).
+int collective_rank(hid_t file) {
+#ifdef SPHFRAC_MPI
+  const hid_t access = H5Fget_access_plist(file);
+  int rank = -1;
+  if (H5Pget_driver(access) == H5FD_MPIO) {
+    MPI_Comm comm = MPI_COMM_NULL;
+    MPI_Info info = MPI_INFO_NULL;
+    H5Pget_fapl_mpio(access, &comm, &info);
+    MPI_Comm_rank(comm, &rank);
+    MPI_Comm_free(&comm);
+    if (info != MPI_INFO_NULL) MPI_Info_free(&info);
+  }
+  H5Pclose(access);
+  return rank;
+#else
+  (void)file;
+  return -1;
+#endif
+}
+
+// Creates the dataset `name` of `dims` and writes `rows` of it from data (rows == nullptr:
+// all of it, by rank 0 alone when the file is written collectively).
+void write_typed(hid_t file, const std::string& name, hid_t type, const void* data, const std::vector<hsize_t>& dims,
+                 const RowSlab* rows = nullptr) {
+  const int rank = collective_rank(file);
   const hid_t space = dataspace(dims);
   const hid_t props = link_properties();
   const hid_t set = H5Dcreate2(file, name.c_str(), type, space, props, H5P_DEFAULT, H5P_DEFAULT);
-  const herr_t status = set < 0 ? -1 : H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  hid_t memory = H5S_ALL, selected = H5S_ALL;
+  if (rows) {  // this process's rows of the table
+    std::vector<hsize_t> local = dims, start(dims.size(), 0);
+    local[0] = rows->count;
+    start[0] = rows->first;
+    memory = dataspace(local);
+    selected = H5Scopy(space);
+    H5Sselect_hyperslab(selected, H5S_SELECT_SET, start.data(), nullptr, local.data(), nullptr);
+  } else if (rank > 0) {  // rank 0 writes what every process holds alike
+    memory = dataspace(dims);
+    selected = H5Scopy(space);
+    H5Sselect_none(memory);
+    H5Sselect_none(selected);
+  }
+  const hid_t transfer = H5Pcreate(H5P_DATASET_XFER);
+#ifdef SPHFRAC_MPI
+  if (rank >= 0) H5Pset_dxpl_mpio(transfer, H5FD_MPIO_COLLECTIVE);
+#endif
+  const herr_t status = set < 0 ? -1 : H5Dwrite(set, type, memory, selected, transfer, data);
+  H5Pclose(transfer);
+  if (memory != H5S_ALL) H5Sclose(memory);
+  if (selected != H5S_ALL) H5Sclose(selected);
   if (set >= 0) H5Dclose(set);
   H5Pclose(props);
   H5Sclose(space);
@@ -78,6 +126,32 @@ void Hdf5Image::save_atomically(const std::string& path) {
   write_bytes_atomically(path, bytes.data(), bytes.size());
 }
 
+#ifdef SPHFRAC_MPI
+ParallelHdf5File::ParallelHdf5File(const std::string& path, MPI_Comm comm) : path_(path), comm_(comm) {
+  const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_fapl_mpio(access, comm, MPI_INFO_NULL);
+  H5Pset_all_coll_metadata_ops(access, 1);
+  H5Pset_coll_metadata_write(access, 1);
+  file_ = H5Fcreate((path + ".partial").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
+  H5Pclose(access);
+  if (file_ < 0) throw Hdf5Error("HDF5: cannot create " + path + ".partial on every process");
+}
+
+ParallelHdf5File::~ParallelHdf5File() {
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+void ParallelHdf5File::finish() {
+  const herr_t closed = H5Fclose(file_);
+  file_ = -1;
+  if (closed < 0) throw Hdf5Error("HDF5: cannot close " + path_ + ".partial");
+  int rank = 0;
+  MPI_Comm_rank(comm_, &rank);
+  if (rank == 0) rename_durably(path_ + ".partial", path_);
+  MPI_Barrier(comm_);  // the file is complete under its name on every process's return
+}
+#endif
+
 Hdf5Reader::Hdf5Reader(const std::string& path) : path_(path) {
   H5E_BEGIN_TRY { file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT); }
   H5E_END_TRY;
@@ -103,6 +177,15 @@ bool Hdf5Reader::has(const std::string& name) const {
 template <class T>
 void write_array(hid_t file, const std::string& name, const T* data, const std::vector<hsize_t>& dims) {
   write_typed(file, name, native_type<T>(), data, dims);
+}
+
+template <class T>
+void write_rows(hid_t file, const std::string& name, const T* data, const std::vector<hsize_t>& dims,
+                const RowSlab& rows) {
+  if (dims.empty() || dims[0] != rows.total || rows.first + rows.count > rows.total)
+    throw std::logic_error("HDF5: rows " + std::to_string(rows.first) + " + " + std::to_string(rows.count) +
+                           " of " + std::to_string(rows.total) + " do not fit dataset " + name);
+  write_typed(file, name, native_type<T>(), data, dims, &rows);
 }
 
 void write_string(hid_t file, const std::string& name, const std::string& text) {
@@ -152,6 +235,11 @@ std::string read_string(const Hdf5Reader& in, const std::string& name) {
 template void write_array<double>(hid_t, const std::string&, const double*, const std::vector<hsize_t>&);
 template void write_array<int>(hid_t, const std::string&, const int*, const std::vector<hsize_t>&);
 template void write_array<std::int64_t>(hid_t, const std::string&, const std::int64_t*, const std::vector<hsize_t>&);
+template void write_rows<double>(hid_t, const std::string&, const double*, const std::vector<hsize_t>&,
+                                  const RowSlab&);
+template void write_rows<int>(hid_t, const std::string&, const int*, const std::vector<hsize_t>&, const RowSlab&);
+template void write_rows<std::int64_t>(hid_t, const std::string&, const std::int64_t*, const std::vector<hsize_t>&,
+                                       const RowSlab&);
 template void read_array<double>(const Hdf5Reader&, const std::string&, double*, const std::vector<hsize_t>&);
 template void read_array<int>(const Hdf5Reader&, const std::string&, int*, const std::vector<hsize_t>&);
 template void read_array<std::int64_t>(const Hdf5Reader&, const std::string&, std::int64_t*, const std::vector<hsize_t>&);

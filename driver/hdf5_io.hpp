@@ -1,7 +1,11 @@
 #pragma once
 // Thin HDF5 helpers for snapshots and checkpoints: files are built in memory and written
-// whole through write_bytes_atomically; reads check every dataset's shape and name the
-// dataset when something is missing or wrong.
+// whole through write_bytes_atomically, or (MPI builds) written collectively with parallel
+// HDF5; reads check every dataset's shape and name the dataset when something is missing
+// or wrong.
+#ifdef SPHFRAC_MPI
+#include <mpi.h>
+#endif
 #include <hdf5.h>
 
 #include <cstdint>
@@ -30,6 +34,27 @@ class Hdf5Image {
   hid_t file_ = -1;
 };
 
+#ifdef SPHFRAC_MPI
+// An HDF5 file written collectively by every process of `comm` through MPI-IO (parallel
+// HDF5): every process makes the same calls in the same order. Written to path.partial;
+// finish() closes it and renames it to path, so a killed run leaves only .partial files
+// (removed at the next restart) beside complete ones.
+class ParallelHdf5File {
+ public:
+  ParallelHdf5File(const std::string& path, MPI_Comm comm);
+  ~ParallelHdf5File();
+  ParallelHdf5File(const ParallelHdf5File&) = delete;
+  ParallelHdf5File& operator=(const ParallelHdf5File&) = delete;
+  hid_t file() const { return file_; }
+  void finish();
+
+ private:
+  std::string path_;
+  MPI_Comm comm_;
+  hid_t file_ = -1;
+};
+#endif
+
 // An HDF5 file opened read-only.
 class Hdf5Reader {
  public:
@@ -49,6 +74,17 @@ class Hdf5Reader {
 // Datasets of `dims` (row-major) under a slash-separated name; groups are made as needed.
 template <class T>
 void write_array(hid_t file, const std::string& name, const T* data, const std::vector<hsize_t>& dims);
+// Rows [first, first + count) of a per-particle table of `total` rows: the part of it this
+// process writes (all of it on one process).
+struct RowSlab {
+  hsize_t first = 0, count = 0, total = 0;
+};
+// A table of dims (dims[0] == rows.total) of which data holds rows.count rows. In a file
+// written collectively each process passes its own slab; write_array's data is written
+// by rank 0 alone there.
+template <class T>
+void write_rows(hid_t file, const std::string& name, const T* data, const std::vector<hsize_t>& dims,
+                const RowSlab& rows);
 template <class T>
 void write_scalar(hid_t file, const std::string& name, T value) {
   write_array(file, name, &value, {});

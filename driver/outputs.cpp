@@ -86,17 +86,16 @@ std::vector<SnapshotDataset> snapshot_datasets() {
   return datasets;
 }
 
-}  // namespace
-
+// The snapshot datasets of p, which holds rows [rows.first, rows.first + rows.count) of
+// the whole state.
 template <int Dim>
-void write_snapshot(const std::string& path, const HostParticles<Dim>& p, const MaterialModel& model, double time_s,
-                    long step) {
-  Hdf5Image image;
-  const hsize_t n = static_cast<hsize_t>(p.n_owned);
+void write_snapshot_rows(hid_t file, const HostParticles<Dim>& p, const RowSlab& rows, const MaterialModel& model,
+                         double time_s, long step) {
+  const hsize_t n = static_cast<hsize_t>(p.n_owned), total = rows.total;
   std::vector<double> values;
   auto write = [&](const char* name, int columns) {
-    if (columns == 1) write_array(image.file(), name, values.data(), {n});
-    else write_array(image.file(), name, values.data(), {n, static_cast<hsize_t>(columns)});
+    if (columns == 1) write_rows(file, name, values.data(), {total}, rows);
+    else write_rows(file, name, values.data(), {total, static_cast<hsize_t>(columns)}, rows);
   };
   p.for_each_field([&](const FieldInfo& info, auto& field) {
     if (info.snapshot == SnapshotForm::none) return;
@@ -114,13 +113,44 @@ void write_snapshot(const std::string& path, const HostParticles<Dim>& p, const 
   // The Polyvertex topology's connectivity: particle i is vertex i (XDMF readers such as
   // meshio need it spelled out).
   std::vector<int> vertex_index(n);
-  for (int i = 0; i < p.n_owned; ++i) vertex_index[i] = i;
-  write_array(image.file(), "vertex_index", vertex_index.data(), {n, 1});
+  for (hsize_t i = 0; i < n; ++i) vertex_index[i] = static_cast<int>(rows.first + i);
+  write_rows(file, "vertex_index", vertex_index.data(), {total, 1}, rows);
   const double step_value = static_cast<double>(step);
-  write_array(image.file(), "time_s", &time_s, {1});
-  write_array(image.file(), "step", &step_value, {1});
+  write_array(file, "time_s", &time_s, {1});
+  write_array(file, "step", &step_value, {1});
+}
+
+}  // namespace
+
+template <int Dim>
+void write_snapshot(const std::string& path, const HostParticles<Dim>& p, const MaterialModel& model, double time_s,
+                    long step) {
+  Hdf5Image image;
+  const auto n = static_cast<hsize_t>(p.n_owned);
+  write_snapshot_rows(image.file(), p, {0, n, n}, model, time_s, step);
   image.save_atomically(path);
 }
+
+#ifdef SPHFRAC_MPI
+template <int Dim>
+void write_snapshot_collectively(const std::string& path, MPI_Comm comm, const HostParticles<Dim>& block,
+                                 long long first, long long total, const MaterialModel& model, double time_s,
+                                 long step) {
+  for (int i = 0; i < block.n_owned; ++i)
+    if (block.id(i) != first + i)
+      throw std::logic_error("snapshot: the rows of a process are not the ids " + std::to_string(first) + " .. " +
+                             std::to_string(first + block.n_owned - 1) + " in order");
+  ParallelHdf5File file(path, comm);
+  write_snapshot_rows(file.file(), block,
+                      {static_cast<hsize_t>(first), static_cast<hsize_t>(block.n_owned), static_cast<hsize_t>(total)},
+                      model, time_s, step);
+  file.finish();
+}
+template void write_snapshot_collectively<2>(const std::string&, MPI_Comm, const HostParticles<2>&, long long,
+                                             long long, const MaterialModel&, double, long);
+template void write_snapshot_collectively<3>(const std::string&, MPI_Comm, const HostParticles<3>&, long long,
+                                             long long, const MaterialModel&, double, long);
+#endif
 
 template <int Dim>
 std::string xdmf_for(const std::vector<SnapshotInfo>& snapshots) {

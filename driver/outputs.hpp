@@ -1,10 +1,14 @@
 #pragma once
-// Output files, each written whole through write_bytes_atomically (atomic_file.hpp), so a
-// file in the output folder is never half-written.
+// Output files, each written whole through write_bytes_atomically (atomic_file.hpp), or
+// under a staging name and renamed when complete (parallel HDF5), so a file in the output
+// folder is never half-written.
 #include <string>
 #include <vector>
 
 #include "atomic_file.hpp"
+#ifdef SPHFRAC_MPI
+#include <mpi.h>
+#endif
 #include "core/particles.hpp"
 #include "material/material_model.hpp"
 #include "stages/material_state_io.hpp"
@@ -23,6 +27,15 @@ struct SnapshotInfo {
 template <int Dim>
 void write_snapshot(const std::string& path, const Particles<Kokkos::HostSpace, Dim>& p,
                     const MaterialModel& model, double time_s, long step);
+
+#ifdef SPHFRAC_MPI
+// The same file written collectively by every process of comm (parallel HDF5): each passes
+// its block of the ids first .. first + block.n_owned - 1 of `total`, in order.
+template <int Dim>
+void write_snapshot_collectively(const std::string& path, MPI_Comm comm, const Particles<Kokkos::HostSpace, Dim>& block,
+                                 long long first, long long total, const MaterialModel& model, double time_s,
+                                 long step);
+#endif
 
 // XDMF time series over the complete snapshots, for ParaView.
 template <int Dim>

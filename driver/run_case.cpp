@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <type_traits>
 
 #include "core/backends.hpp"
 #include "checkpoint.hpp"
@@ -57,8 +58,8 @@ template <class ExecSpace, int Dim>
 Particles<Kokkos::HostSpace, Dim> share_of(SerialDomain<ExecSpace, Dim>&, const Particles<Kokkos::HostSpace, Dim>& all) {
   return all;
 }
-// The particles of every process on rank 0 (empty elsewhere): MPI runs write them in id
-// order whatever the number of processes; a serial run writes its own row order.
+// The particles of every process on rank 0 (empty elsewhere), in id order on many
+// processes: what the crack analysis at the end reads.
 template <class ExecSpace, int Dim>
 const Particles<Kokkos::HostSpace, Dim>& whole_state(const SerialDomain<ExecSpace, Dim>&,
                                                      const Particles<Kokkos::HostSpace, Dim>& local,
@@ -93,25 +94,41 @@ SolverState<Dim> share_of(MpiDomain<ExecSpace, Dim>& domain, const SolverState<D
   mine.bounds = all.bounds;
   return mine;
 }
-// The whole solver state on rank 0, in id order: the checkpointed fields, and the
-// positions of the last build gathered as the x of a particle set with the same ids.
+// A snapshot of the whole state from this process's rows, written collectively: each
+// process its block of ids (parallel HDF5), so the file is in id order on any number.
 template <class ExecSpace, int Dim>
-SolverState<Dim> whole_state(const MpiDomain<ExecSpace, Dim>& domain, const SolverState<Dim>& local) {
-  SolverState<Dim> all;
-  all.particles = domain.template gather_by_id<field_checkpointed>(local.particles);
+void write_whole_snapshot(const MpiDomain<ExecSpace, Dim>& domain, const std::string& path,
+                          const Particles<Kokkos::HostSpace, Dim>& local, const MaterialModel& model, double time_s,
+                          long step) {
+  const auto block = domain.template id_block<0>(local);
+  write_snapshot_collectively(path, domain.comm(), block.rows, block.first, block.total, model, time_s, step);
+}
+// A checkpoint of the whole solver state from this process's share, written collectively:
+// each process its block of ids (parallel HDF5) of the checkpointed fields, of the
+// positions of the last build (regrouped as the x of a particle set with the same ids) and
+// of the peak state, so the file is in id order on any number of processes.
+template <class ExecSpace, int Dim>
+void write_whole_checkpoint(const MpiDomain<ExecSpace, Dim>& domain, const std::string& path,
+                            const CaseSource& source, const SolverState<Dim>& local,
+                            const Particles<Kokkos::HostSpace, Dim>& peak_local, const RunRecord& record, long flaws) {
+  auto particles = domain.template id_block<field_checkpointed>(local.particles);
   Particles<Kokkos::HostSpace, Dim> positions(local.particles.n_owned);
   for (int i = 0; i < positions.n_owned; ++i) {
     positions.id(i) = local.particles.id(i);
     for (int d = 0; d < Dim; ++d) positions.x(i, d) = local.positions_at_build(i, d);
   }
-  const auto gathered = domain.template gather_by_id<field_checkpointed>(positions);
-  all.positions_at_build = Kokkos::View<double* [Dim], Kokkos::HostSpace>("positions_at_build", gathered.n_owned);
-  for (int i = 0; i < gathered.n_owned; ++i)
-    for (int d = 0; d < Dim; ++d) all.positions_at_build(i, d) = gathered.x(i, d);
-  all.time_s = local.time_s, all.dt_s = local.dt_s, all.initial_dt_s = local.initial_dt_s, all.steps = local.steps;
-  all.initial_max_neighbors = local.initial_max_neighbors;  // already global
-  all.bounds = local.bounds;
-  return all;
+  const auto built = domain.template id_block<field_checkpointed>(positions);
+  const auto peak = domain.template id_block<field_checkpointed>(peak_local);
+  SolverState<Dim> block;
+  block.particles = std::move(particles.rows);
+  block.positions_at_build = Kokkos::View<double* [Dim], Kokkos::HostSpace>("positions_at_build", built.rows.n_owned);
+  for (int i = 0; i < built.rows.n_owned; ++i)
+    for (int d = 0; d < Dim; ++d) block.positions_at_build(i, d) = built.rows.x(i, d);
+  block.time_s = local.time_s, block.dt_s = local.dt_s, block.initial_dt_s = local.initial_dt_s, block.steps = local.steps;
+  block.initial_max_neighbors = local.initial_max_neighbors;  // already global
+  block.bounds = local.bounds;
+  write_checkpoint_collectively(path, domain.comm(), source, block, peak.rows, particles.first, particles.total, record,
+                                flaws);
 }
 
 // What the run's processes and halo exchanges were, for summary.json: the largest per
@@ -147,8 +164,10 @@ SolverState<Dim> share_of(SerialDomain<ExecSpace, Dim>&, const SolverState<Dim>&
   return all;
 }
 template <class ExecSpace, int Dim>
-SolverState<Dim> whole_state(const SerialDomain<ExecSpace, Dim>&, const SolverState<Dim>& local) {
-  return local;
+void write_whole_snapshot(const SerialDomain<ExecSpace, Dim>&, const std::string& path,
+                          const Particles<Kokkos::HostSpace, Dim>& local, const MaterialModel& model, double time_s,
+                          long step) {
+  write_snapshot(path, local, model, time_s, step);
 }
 
 namespace fs = std::filesystem;
@@ -208,6 +227,9 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   using SolverT = Solver<ExecSpace, Dim, DomainT>;
   DomainT domain;
   const bool root = domain.rank() == 0, many = domain.ranks() > 1;
+  // MPI builds write snapshots and checkpoints collectively (parallel HDF5, id order) on
+  // any number of processes, one included.
+  constexpr bool collective_files = !std::is_same_v<DomainT, SerialDomain<ExecSpace, Dim>>;
   // Partitioned before the domain is copied into the solver. A checkpoint holds the whole
   // state in id order (rank 0 gathered it), so any number of processes restart from it.
   std::optional<SolverT> started;
@@ -237,8 +259,8 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   RunRecord record = restart ? restart->record : RunRecord{};
   auto& history = record.history;
   auto& snapshots = record.snapshots;
-  // Host buffers allocated once: no allocation in the loop (on many processes the owned
-  // rows change with migration, and rank 0 gathers the whole state at each output).
+  // Host buffers allocated once: no allocation in the loop (in MPI builds the owned rows
+  // change with migration, and each output regroups them by id).
   auto host = create_host_copy(solver.particles());
   Particles<Kokkos::HostSpace, Dim> gathered;
   SolverState<Dim> checkpoint_state(host.n_owned);
@@ -250,36 +272,34 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   if (restart && root) peak_state = create_device_copy<typename ExecSpace::memory_space>(restart->peak_state);
   if (restart && !root) peak_state.n_owned = peak_state.n_total = 0;
   const std::string& folder = options.output_dir;
-  // The whole state on rank 0 (this process's rows on one process).
-  auto whole = [&]() -> const Particles<Kokkos::HostSpace, Dim>& {
+  // This process's rows on the host.
+  auto local_rows = [&]() -> const Particles<Kokkos::HostSpace, Dim>& {
     if (host.capacity() != solver.particles().capacity()) host = Particles<Kokkos::HostSpace, Dim>(solver.particles().capacity());
     host.n_owned = solver.particles().n_owned;
     host.n_total = solver.particles().n_total;
     copy_fields(host, solver.particles());
-    return whole_state(solver.domain(), host, gathered);
+    return host;
+  };
+  // The whole state on rank 0 (this process's rows on one process).
+  auto whole = [&]() -> const Particles<Kokkos::HostSpace, Dim>& {
+    return whole_state(solver.domain(), local_rows(), gathered);
   };
   auto snapshot = [&] {
     if (!snapshots.empty() && snapshots.back().step == solver.steps()) return;  // already written
     const std::string name = snapshot_name(solver.steps());
-    const auto& state = whole();
+    write_whole_snapshot(solver.domain(), folder + "/" + name, local_rows(), model, solver.time(), solver.steps());
     // Every process keeps the same record (the already-written test above must agree).
     snapshots.push_back({name, solver.time(), solver.steps(), specimen.particles.n_owned});
-    if (!root) return;
-    write_snapshot(folder + "/" + name, state, model, solver.time(), solver.steps());
-    write_text_atomically(folder + "/particles.xdmf", xdmf_for<Dim>(snapshots));
+    if (root) write_text_atomically(folder + "/particles.xdmf", xdmf_for<Dim>(snapshots));
   };
   long last_checkpoint_step = restart ? first_step : -1;
   auto checkpoint = [&] {
     if (solver.steps() == last_checkpoint_step) return;
-    if (many) {  // rank 0 gathers and writes the whole state, in id order
+    if constexpr (collective_files) {
       SolverState<Dim> local(solver.particles().n_owned);
       solver.save_state(local);
-      const SolverState<Dim> all = whole_state(solver.domain(), local);
-      Particles<Kokkos::HostSpace, Dim> peak_gathered;
-      const auto peak_local = create_host_copy(peak_state);
-      const auto& peak_all = whole_state(solver.domain(), peak_local, peak_gathered);
-      if (root)
-        write_checkpoint(folder + "/" + checkpoint_name(solver.steps()), options.source, all, peak_all, record, flaws);
+      write_whole_checkpoint(solver.domain(), folder + "/" + checkpoint_name(solver.steps()), options.source, local,
+                             create_host_copy(peak_state), record, flaws);
     } else {
       solver.save_state(checkpoint_state);
       copy_fields(peak_host, peak_state);
@@ -335,12 +355,9 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
       // Every process stops here at the same step (the solver agrees on faults); the
       // message is that of the lowest process that found one.
       const std::string message = solver.domain().first_message(fault.found_here, fault.what());
-      const auto& state = whole();
-      if (root) {
-        std::cerr << "sphfrac: " << message << "\n";
-        write_snapshot(folder + "/blowup.h5", state, model, solver.time(), solver.steps());
-        std::cerr << "sphfrac: state at the fault in " << folder << "/blowup.h5; the last checkpoint is before it\n";
-      }
+      if (root) std::cerr << "sphfrac: " << message << "\n";
+      write_whole_snapshot(solver.domain(), folder + "/blowup.h5", local_rows(), model, solver.time(), solver.steps());
+      if (root) std::cerr << "sphfrac: state at the fault in " << folder << "/blowup.h5; the last checkpoint is before it\n";
       stop_reason = "numerical fault";
       exit_code = 3;
       break;
@@ -348,12 +365,8 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   }
   if (root) progress.finish();
   const double wall_s = seconds_since(t_start);
-  {
-    Particles<Kokkos::HostSpace, Dim> peak_gathered;
-    const auto peak_local = create_host_copy(peak_state);
-    const auto& peak_whole = whole_state(solver.domain(), peak_local, peak_gathered);
-    if (root) write_snapshot(folder + "/peak.h5", peak_whole, model, record.peak_time_s, record.peak_step);
-  }
+  write_whole_snapshot(solver.domain(), folder + "/peak.h5", create_host_copy(peak_state), model, record.peak_time_s,
+                       record.peak_step);
   // After a fault, blowup.h5 holds the last state and the last checkpoint stays the one to restart from.
   if (exit_code != 3) {
     snapshot();

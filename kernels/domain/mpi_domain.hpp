@@ -89,6 +89,7 @@ class MpiDomain {
   const DomainBounds<Dim>& local_box() const { return box_; }
   int rank() const { return rank_; }
   int ranks() const { return ranks_; }
+  MPI_Comm comm() const { return comm_; }
   int ghosts() const { return ghost_recv_.total(); }
   // Particles that arrived here from other processes since the start.
   long long arrivals() const { return arrivals_; }
@@ -202,32 +203,71 @@ class MpiDomain {
     return text;
   }
 
-  // The owned rows of every process on `root`, sorted by id, with the fields whose flags
-  // include Required (the others keep their initial values); other processes get none.
-  template <unsigned Required>
-  HostParticles gather_by_id(const HostParticles& local, int root = 0) const {
+  // The owned rows of every process regrouped by id: a row goes to rank destination(id),
+  // which gets its rows sorted by id, with the fields whose flags include Required (the
+  // others keep their initial values).
+  template <unsigned Required, class Destination>
+  HostParticles regroup_by_id(const HostParticles& local, const Destination& destination) const {
     using HostRows = Kokkos::View<double**, Kokkos::LayoutRight, Kokkos::HostSpace>;
     const int width = packed_row_width(local, Required);
     const int n = local.n_owned;
-    HostRows packed("domain::gather_send", n, width);
-    for (int i = 0; i < n; ++i) pack_row<Required>(local, i, packed, i);
-    std::vector<int> counts(ranks_), displacements(ranks_ + 1, 0);
-    const int doubles = n * width;
-    check_mpi(MPI_Gather(&doubles, 1, MPI_INT, counts.data(), 1, MPI_INT, root, comm_), "MPI_Gather");
-    for (int r = 0; r < ranks_; ++r) displacements[r + 1] = displacements[r] + counts[r];
-    const int total_rows = rank_ == root && width > 0 ? displacements[ranks_] / width : 0;
-    HostRows gathered("domain::gathered", total_rows, width);
-    check_mpi(MPI_Gatherv(packed.data(), doubles, MPI_DOUBLE, gathered.data(), counts.data(), displacements.data(),
-                          MPI_DOUBLE, root, comm_),
-              "MPI_Gatherv");
+    std::vector<int> send_rows(ranks_, 0), recv_rows(ranks_);
+    for (int i = 0; i < n; ++i) ++send_rows[destination(local.id(i))];
+    check_mpi(MPI_Alltoall(send_rows.data(), 1, MPI_INT, recv_rows.data(), 1, MPI_INT, comm_), "MPI_Alltoall");
+    std::vector<int> send_counts(ranks_), send_offsets(ranks_ + 1, 0), recv_counts(ranks_), recv_offsets(ranks_ + 1, 0);
+    for (int r = 0; r < ranks_; ++r) {
+      send_counts[r] = send_rows[r] * width, recv_counts[r] = recv_rows[r] * width;
+      send_offsets[r + 1] = send_offsets[r] + send_counts[r], recv_offsets[r + 1] = recv_offsets[r] + recv_counts[r];
+    }
+    HostRows packed("domain::regroup_send", n, width);
+    std::vector<int> next(send_offsets.begin(), send_offsets.end() - 1);
+    for (int i = 0; i < n; ++i) {
+      const int row = next[destination(local.id(i))] / std::max(width, 1);
+      next[destination(local.id(i))] += width;
+      pack_row<Required>(local, i, packed, row);
+    }
+    const int total_rows = width > 0 ? recv_offsets[ranks_] / width : 0;
+    HostRows received("domain::regrouped", total_rows, width);
+    check_mpi(MPI_Alltoallv(packed.data(), send_counts.data(), send_offsets.data(), MPI_DOUBLE, received.data(),
+                            recv_counts.data(), recv_offsets.data(), MPI_DOUBLE, comm_),
+              "MPI_Alltoallv");
     HostParticles unsorted(total_rows);
-    for (int i = 0; i < total_rows; ++i) unpack_row<Required>(unsorted, i, gathered, i);
+    for (int i = 0; i < total_rows; ++i) unpack_row<Required>(unsorted, i, received, i);
     std::vector<int> order(total_rows);
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int b) { return unsorted.id(a) < unsorted.id(b); });
-    HostParticles all(total_rows);
-    for (int i = 0; i < total_rows; ++i) copy_row_of<Required>(all, unsorted, i, order[i]);
-    return all;
+    HostParticles sorted(total_rows);
+    for (int i = 0; i < total_rows; ++i) copy_row_of<Required>(sorted, unsorted, i, order[i]);
+    return sorted;
+  }
+
+  // The owned rows of every process on `root`, sorted by id; other processes get none.
+  template <unsigned Required>
+  HostParticles gather_by_id(const HostParticles& local, int root = 0) const {
+    return regroup_by_id<Required>(local, [root](int) { return root; });
+  }
+
+  // This process's block of the ids 0 .. total - 1 of every process's owned rows, for
+  // collective writes: ids [first, first + rows.n_owned), sorted.
+  struct IdBlock {
+    HostParticles rows;
+    long long first = 0, total = 0;
+  };
+  template <unsigned Required>
+  IdBlock id_block(const HostParticles& local) const {
+    IdBlock block;
+    block.total = global_sum(static_cast<long long>(local.n_owned));
+    const long long total = block.total, ranks = ranks_;
+    for (int i = 0; i < local.n_owned; ++i)
+      if (local.id(i) < 0 || local.id(i) >= total)
+        throw std::logic_error("MPI domain: particle id " + std::to_string(local.id(i)) + " outside 0 .. " +
+                               std::to_string(total - 1) + ": the ids are not one per particle");
+    // Rank r holds ids [total r / ranks, total (r + 1) / ranks).
+    block.rows = regroup_by_id<Required>(local, [total, ranks](int id) {
+      return static_cast<int>(((static_cast<long long>(id) + 1) * ranks - 1) / total);
+    });
+    block.first = total * rank_ / ranks;
+    return block;
   }
 
   // The steps below are public only because nvcc rejects extended (KOKKOS_LAMBDA) lambdas

@@ -19,18 +19,12 @@ import sys
 import h5py
 import numpy as np
 
+from expectations import expect, finish
+
 mpiexec, sphfrac, cases, work, same_outputs = sys.argv[1:6]
 rank_counts = [int(r) for r in sys.argv[6:]] or [1, 2]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
-failures = []
-
-
-def expect(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL:", message)
-    return condition
 
 
 def mpirun(ranks, *args):
@@ -87,5 +81,4 @@ r = subprocess.run([sys.executable, same_outputs, *folders], stdout=subprocess.P
                    text=True)
 print(r.stdout)
 expect(r.returncode == 0, "the fault's outputs differ between process counts")
-print("fault_on_many:", "FAILED" if failures else "all checks passed")
-sys.exit(1 if failures else 0)
+finish("fault_on_many")

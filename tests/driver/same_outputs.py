@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Checks that runs wrote the same outputs bit for bit: history.csv and cracks.json byte for
 byte, summary.json key for key (except the wall time, the throughput and the process and halo counts), and every
-dataset of every snapshot, of peak.h5 and of blowup.h5 (if the reference has one) exactly. Used for the same case on different
+dataset of every snapshot, of peak.h5 and of blowup.h5 (if the reference has one), and the
+solver and peak states and the history of the newest checkpoint exactly. Used for the same case on different
 numbers of MPI processes.
 
   same_outputs.py REFERENCE_DIR OTHER_DIR...
@@ -42,6 +43,26 @@ def differences(reference, other):
             if set(a.keys()) != set(b.keys()):
                 found.append(name + ": datasets differ")
             found += [f"{name}:{k}" for k in a.keys() if k in b and not np.array_equal(a[k][()], b[k][()])]
+    # The newest checkpoint: the solver and peak states and the history (the case's overrides
+    # and the snapshot list differ for a restarted run by design).
+    checkpoints = sorted(glob.glob(os.path.join(reference, "checkpoint_*.h5")))
+    if checkpoints:
+        name = os.path.basename(checkpoints[-1])
+        path = os.path.join(other, name)
+        if not os.path.exists(path):
+            found.append(name + " missing")
+        else:
+            a, b = datasets(checkpoints[-1]), datasets(path)
+            compared = [k for k in a if k.split("/")[0] in ("solver", "peak", "history")]
+            found += [f"{name}:{k}" for k in compared if k not in b or not np.array_equal(a[k], b[k])]
+    return found
+
+
+def datasets(path):
+    """Every dataset of an HDF5 file by its path, groups included."""
+    found = {}
+    with h5py.File(path, "r") as f:
+        f.visititems(lambda name, obj: found.__setitem__(name, obj[()]) if isinstance(obj, h5py.Dataset) else None)
     return found
 
 

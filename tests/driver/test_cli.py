@@ -18,16 +18,11 @@ import time
 import h5py
 import numpy as np
 
+from expectations import expect, finish
+
 sphfrac, cases, work, bench = sys.argv[1:5]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
-failures = []
-
-
-def expect(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL:", message)
 
 
 def run(*args, **kw):
@@ -200,5 +195,4 @@ if checkpoints:
 r = run("run", os.path.join(cases, "elastic_block.toml"), "--restart", os.path.join(out, "x.h5"), "-o", out)
 expect(r.returncode == 2, f"case and --restart together: exit {r.returncode}")
 
-print("test_cli:", "FAILED" if failures else "all checks passed")
-sys.exit(1 if failures else 0)
+finish("test_cli")

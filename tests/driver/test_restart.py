@@ -26,6 +26,8 @@ import xml.etree.ElementTree as ET
 import h5py
 import numpy as np
 
+from expectations import expect, finish
+
 sphfrac, cases, work = sys.argv[1:4]
 options = sys.argv[4:]
 STEPS = 1200
@@ -35,18 +37,10 @@ EVERY = STEPS // 4
 backends = options or ["serial", "openmp"]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
-failures = []
 case = os.path.join(cases, "wong_flaw_45.toml")
 settings = ["--no-plots", "--set", "specimen.particle_spacing_m=0.002", "--set", f"loading.platen_speed_m_s={0.5 * (1200 / STEPS) ** 2}",
             "--set", f"output.checkpoint_every_steps={EVERY}", "--set", f"output.snapshot_every_steps={STEPS // 5}",
             "--set", "output.history_every_steps=20"]
-
-
-def expect(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL:", message)
-    return condition
 
 
 def run(*args):
@@ -209,5 +203,4 @@ for attempt in range(3):
     run("--restart", os.path.join(folder, checkpoints(folder)[-1]), "--no-plots")
     same_run(reference[backend], folder, f"{label} restart", 1e-12)
 
-print("test_restart:", "FAILED" if failures else "all checks passed")
-sys.exit(1 if failures else 0)
+finish("test_restart")

@@ -16,16 +16,11 @@ import h5py
 import meshio
 import numpy as np
 
+from expectations import expect, finish
+
 sphfrac, cases, work = sys.argv[1:4]
 which = sys.argv[4] if len(sys.argv) > 4 else "both"
 shutil.rmtree(work, ignore_errors=True)
-failures = []
-
-
-def expect(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL:", message)
 
 
 def check_run(label, case, overrides, stress, every):
@@ -91,5 +86,4 @@ if which in ("2d", "both"):
     check_run("2d", "wong_flaw_45", ["specimen.particle_spacing_m=0.002", "loading.platen_speed_m_s=2.0"], "stress_xx_yy_xy_zz_Pa", 250)
 if which in ("3d", "both"):
     check_run("3d", "wong_flaw_45_3d", ["specimen.thickness_m=0.006", "loading.platen_speed_m_s=1.0"], "stress_xx_yy_zz_xy_xz_yz_Pa", 300)
-if failures:
-    sys.exit(f"{len(failures)} failure(s)")
+finish("test_xdmf_readers")
