@@ -5,7 +5,8 @@ message and a blowup.h5 of the whole state, the same as on one process.
 A 2-process run of wong_flaw_45 at 2 mm writes a checkpoint at step 200; in a copy, the
 solid particle with the largest x just above mid-height is given 10 km/s along x: it leaves
 the specimen's grown box within a few hundred steps, on the process that owns the upper
-right part (the last one), which finds the fault. The copy is continued on 1 and on 2 processes (and on 4 when given): each must
+right part, which finds the fault (RCB numbers its parts from the low side, so on many
+processes that is not rank 0, which prints the message). The copy is continued on 1 and on 2 processes (and on 4 when given): each must
 exit 3, print the fault (step, particle id) exactly once, and leave a blowup.h5 holding
 every particle; the folders must be identical (same_outputs.py).
 Usage: fault_on_many.py MPIEXEC SPHFRAC CASES_DIR WORK_DIR SAME_OUTPUTS RANKS..."""
@@ -44,8 +45,8 @@ shutil.copy(os.path.join(first, "checkpoint_00000200.h5"), corrupted)
 with h5py.File(corrupted, "r+") as f:
     particles = f["solver/particles"]
     x, kind, ids = particles["x"][()], particles["kind"][()], particles["id"][()]
-    # Just above mid-height (away from the platens), on the right: Zoltan's RCB gives the
-    # upper, right part to the last process, so rank 0 must learn of the fault from it.
+    # Just above mid-height (away from the platens), on the right: in Zoltan's RCB the
+    # upper, right part, away from rank 0, which must learn of the fault from its owner.
     solids = np.flatnonzero((kind == 0) & (x[:, 1] > 0.0) & (x[:, 1] < 0.01))
     runaway = int(solids[np.argmax(x[solids, 0])])
     v = particles["v"][()]
