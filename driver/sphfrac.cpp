@@ -52,7 +52,6 @@ struct MpiSession {
 #else
   MpiSession(int&, char**&) {}
   int rank() const { return 0; }
-  int ranks() const { return 1; }
   void abort_others(int) const {}
 #endif
 };
