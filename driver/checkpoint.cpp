@@ -199,10 +199,6 @@ void write_checkpoint_collectively(const std::string& path, MPI_Comm comm, const
                                    const SolverState<Dim>& solver, const HostParticles<Dim>& peak_state,
                                    long long first, long long total, const RunRecord& record, long flaws) {
   const int n = solver.particles.n_owned;
-  for (int i = 0; i < n; ++i)
-    if (solver.particles.id(i) != first + i || peak_state.id(i) != first + i)
-      throw std::logic_error("checkpoint: the rows of a process are not the ids " + std::to_string(first) + " .. " +
-                             std::to_string(first + n - 1) + " in order");
   if (peak_state.n_owned != n || static_cast<int>(solver.positions_at_build.extent(0)) != n)
     throw std::logic_error("checkpoint: the solver, its build positions and the peak state differ in size");
   ParallelHdf5File file(path, comm);

@@ -42,8 +42,9 @@ void write_checkpoint(const std::string& path, const CaseSource& source, const S
 
 #ifdef SPHFRAC_MPI
 // The same file written collectively by every process of comm (parallel HDF5): each passes
-// its block of the ids first .. first + n - 1 of `total`, in order, for the solver state
-// (build positions included) and the peak state alike; the record and the case are rank 0's.
+// its block of the ids first .. first + n - 1 of `total`, in order (MpiDomain::id_block),
+// for the solver state (build positions included) and the peak state alike; the record and
+// the case are rank 0's.
 template <int Dim>
 void write_checkpoint_collectively(const std::string& path, MPI_Comm comm, const CaseSource& source,
                                    const SolverState<Dim>& solver, const Particles<Kokkos::HostSpace, Dim>& peak_state,

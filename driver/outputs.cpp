@@ -136,10 +136,6 @@ template <int Dim>
 void write_snapshot_collectively(const std::string& path, MPI_Comm comm, const HostParticles<Dim>& block,
                                  long long first, long long total, const MaterialModel& model, double time_s,
                                  long step) {
-  for (int i = 0; i < block.n_owned; ++i)
-    if (block.id(i) != first + i)
-      throw std::logic_error("snapshot: the rows of a process are not the ids " + std::to_string(first) + " .. " +
-                             std::to_string(first + block.n_owned - 1) + " in order");
   ParallelHdf5File file(path, comm);
   write_snapshot_rows(file.file(), block,
                       {static_cast<hsize_t>(first), static_cast<hsize_t>(block.n_owned), static_cast<hsize_t>(total)},

@@ -30,7 +30,8 @@ void write_snapshot(const std::string& path, const Particles<Kokkos::HostSpace, 
 
 #ifdef SPHFRAC_MPI
 // The same file written collectively by every process of comm (parallel HDF5): each passes
-// its block of the ids first .. first + block.n_owned - 1 of `total`, in order.
+// its block of the ids first .. first + block.n_owned - 1 of `total`, in order (what
+// MpiDomain::id_block gives, and checks).
 template <int Dim>
 void write_snapshot_collectively(const std::string& path, MPI_Comm comm, const Particles<Kokkos::HostSpace, Dim>& block,
                                  long long first, long long total, const MaterialModel& model, double time_s,

@@ -35,7 +35,6 @@ struct SolverConfig {
   Periodicity periodicity;      // axes that wrap (ghost images), none by default
 };
 
-
 // Everything a Solver needs to continue a run exactly (host copy, for checkpoints): the
 // owned particles' checkpointed fields in the solver's own order, the positions the
 // neighbour list was last built from, and the stepping scalars. No ghosts: the restarted

@@ -220,12 +220,9 @@ class MpiDomain {
       send_offsets[r + 1] = send_offsets[r] + send_counts[r], recv_offsets[r + 1] = recv_offsets[r] + recv_counts[r];
     }
     HostRows packed("domain::regroup_send", n, width);
-    std::vector<int> next(send_offsets.begin(), send_offsets.end() - 1);
-    for (int i = 0; i < n; ++i) {
-      const int row = next[destination(local.id(i))] / std::max(width, 1);
-      next[destination(local.id(i))] += width;
-      pack_row<Required>(local, i, packed, row);
-    }
+    std::vector<int> next_row(ranks_, 0);  // rank r's rows follow those of the ranks before it
+    for (int r = 1; r < ranks_; ++r) next_row[r] = next_row[r - 1] + send_rows[r - 1];
+    for (int i = 0; i < n; ++i) pack_row<Required>(local, i, packed, next_row[destination(local.id(i))]++);
     const int total_rows = width > 0 ? recv_offsets[ranks_] / width : 0;
     HostRows received("domain::regrouped", total_rows, width);
     check_mpi(MPI_Alltoallv(packed.data(), send_counts.data(), send_offsets.data(), MPI_DOUBLE, received.data(),
@@ -267,6 +264,12 @@ class MpiDomain {
       return static_cast<int>(((static_cast<long long>(id) + 1) * ranks - 1) / total);
     });
     block.first = total * rank_ / ranks;
+    // Each id once over all processes: then the block is exactly first, first + 1, ...
+    for (int i = 0; i < block.rows.n_owned; ++i)
+      if (block.rows.id(i) != block.first + i)
+        throw std::logic_error("MPI domain: process " + std::to_string(rank_) + " got ids that are not " +
+                               std::to_string(block.first) + " .. " +
+                               std::to_string(block.first + block.rows.n_owned - 1) + ": an id occurs twice or not at all");
     return block;
   }
 
