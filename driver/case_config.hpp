@@ -125,6 +125,9 @@ struct RunConfig {
   std::optional<std::int64_t> max_steps;
   std::optional<double> target_axial_strain;
   std::optional<double> stop_after_peak_fraction;  // stop once stress < fraction * peak, after it
+  // Many processes: cut new boxes at a neighbour rebuild once (most particles on one
+  // process) / (mean per process) passes this (results do not depend on it).
+  double rebalance_imbalance = 1.1;
 };
 
 struct OutputConfig {

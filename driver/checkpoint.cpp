@@ -51,13 +51,20 @@ void write_particles(hid_t file, const std::string& group, const HostParticles<D
   });
 }
 
-template <int Dim>
-HostParticles<Dim> read_particles(const Hdf5Reader& in, const std::string& group) {
+// The number of particles a group of the file holds.
+hsize_t particle_count(const Hdf5Reader& in, const std::string& group) {
   const int count = read_scalar<int>(in, group + "/count");
   if (count < 0) throw Hdf5Error(in.path() + ": " + group + "/count is negative");
-  HostParticles<Dim> p(count);
-  for_each_particle_field(p, [&](const FieldInfo& info, auto& field, const std::vector<hsize_t>& dims) {
-    read_array(in, group + "/" + info.name, field.data(), dims);
+  return static_cast<hsize_t>(count);
+}
+
+// Rows [rows.first, rows.first + rows.count) of the group's rows.total particles.
+template <int Dim>
+HostParticles<Dim> read_particles(const Hdf5Reader& in, const std::string& group, const RowSlab& rows) {
+  HostParticles<Dim> p(static_cast<int>(rows.count));
+  for_each_particle_field(p, [&](const FieldInfo& info, auto& field, std::vector<hsize_t> dims) {
+    dims[0] = rows.total;
+    read_rows(in, group + "/" + info.name, field.data(), dims, rows);
   });
   return p;
 }
@@ -223,7 +230,9 @@ CaseSource read_checkpoint_case(const std::string& path) {
 }
 
 template <int Dim>
-Checkpoint<Dim> read_checkpoint(const std::string& path) {
+Checkpoint<Dim> read_checkpoint(const std::string& path, int part, int parts) {
+  if (parts < 1 || part < 0 || part >= parts)
+    throw std::logic_error("checkpoint: part " + std::to_string(part) + " of " + std::to_string(parts));
   const Hdf5Reader in(path);
   const std::string format = format_of(in);
   if (!readable_format<Dim>(format))
@@ -232,10 +241,16 @@ Checkpoint<Dim> read_checkpoint(const std::string& path) {
   Checkpoint<Dim> c;
   c.source = read_source(in);
   c.flaws = read_scalar<std::int64_t>(in, "case/flaws");
-  c.solver.particles = read_particles<Dim>(in, "solver/particles");
+  const hsize_t total = particle_count(in, "solver/particles");
+  if (particle_count(in, "peak/particles") != total)
+    throw Hdf5Error(path + ": peak/particles/count differs from solver/particles/count");
+  const hsize_t first = total * part / parts;
+  const RowSlab rows{first, total * (part + 1) / parts - first, total};
+  c.particles_in_file = static_cast<long long>(total);
+  c.solver.particles = read_particles<Dim>(in, "solver/particles", rows);
   const int n = c.solver.particles.n_owned;
   c.solver.positions_at_build = decltype(c.solver.positions_at_build)("positions_at_build", n);
-  read_array(in, "solver/positions_at_build", c.solver.positions_at_build.data(), {static_cast<hsize_t>(n), Dim});
+  read_rows(in, "solver/positions_at_build", c.solver.positions_at_build.data(), {total, Dim}, rows);
   c.solver.time_s = read_scalar<double>(in, "solver/time_s");
   c.solver.dt_s = read_scalar<double>(in, "solver/dt_s");
   c.solver.initial_dt_s = read_scalar<double>(in, "solver/initial_dt_s");
@@ -243,8 +258,7 @@ Checkpoint<Dim> read_checkpoint(const std::string& path) {
   c.solver.initial_max_neighbors = read_scalar<int>(in, "solver/initial_max_neighbors");
   read_array(in, "solver/domain_lo_m", c.solver.bounds.lo, {Dim});
   read_array(in, "solver/domain_hi_m", c.solver.bounds.hi, {Dim});
-  c.peak_state = read_particles<Dim>(in, "peak/particles");
-  if (c.peak_state.n_owned != n) throw Hdf5Error(path + ": peak/particles/count differs from solver/particles/count");
+  c.peak_state = read_particles<Dim>(in, "peak/particles", rows);
   c.record = read_record(in);
   return c;
 }
@@ -253,8 +267,8 @@ template void write_checkpoint<2>(const std::string&, const CaseSource&, const S
                                   const HostParticles<2>&, const RunRecord&, long);
 template void write_checkpoint<3>(const std::string&, const CaseSource&, const SolverState<3>&,
                                   const HostParticles<3>&, const RunRecord&, long);
-template Checkpoint<2> read_checkpoint<2>(const std::string&);
-template Checkpoint<3> read_checkpoint<3>(const std::string&);
+template Checkpoint<2> read_checkpoint<2>(const std::string&, int, int);
+template Checkpoint<3> read_checkpoint<3>(const std::string&, int, int);
 
 void prune_checkpoints(const std::string& folder, int keep) {
   namespace fs = std::filesystem;

@@ -23,6 +23,8 @@ struct CaseSource {
   std::vector<std::string> overrides;
 };
 
+// The solver and peak states hold the part of the file's rows that was read (all of them,
+// or one process's block).
 template <int Dim>
 struct Checkpoint {
   CaseSource source;
@@ -30,6 +32,7 @@ struct Checkpoint {
   Particles<Kokkos::HostSpace, Dim> peak_state;
   RunRecord record;
   long flaws = 0;
+  long long particles_in_file = 0;
 };
 
 // checkpoint_00001234.h5 for step 1234.
@@ -53,9 +56,12 @@ void write_checkpoint_collectively(const std::string& path, MPI_Comm comm, const
 
 // The case a checkpoint of either dimension was made from (its case decides the Dim to
 // read the rest with). Both throw Hdf5Error naming the file and what is missing or malformed.
+// read_checkpoint reads the per-particle rows [total part / parts, total (part + 1) / parts)
+// of the solver and peak states (all of them by default; on many processes, each reads
+// its part, and the parts together hold every particle once).
 CaseSource read_checkpoint_case(const std::string& path);
 template <int Dim>
-Checkpoint<Dim> read_checkpoint(const std::string& path);
+Checkpoint<Dim> read_checkpoint(const std::string& path, int part = 0, int parts = 1);
 
 // Deletes all but the newest `keep` checkpoint_*.h5 files in folder (by step).
 void prune_checkpoints(const std::string& folder, int keep);

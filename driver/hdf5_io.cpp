@@ -86,6 +86,13 @@ void write_typed(hid_t file, const std::string& name, hid_t type, const void* da
   if (status < 0) throw Hdf5Error("HDF5: cannot write dataset " + name);
 }
 
+// A slab of rows must lie inside its table.
+void check_fits(const std::string& name, const std::vector<hsize_t>& dims, const RowSlab& rows) {
+  if (dims.empty() || dims[0] != rows.total || rows.first + rows.count > rows.total)
+    throw std::logic_error("HDF5: rows " + std::to_string(rows.first) + " + " + std::to_string(rows.count) +
+                           " of " + std::to_string(rows.total) + " do not fit dataset " + name);
+}
+
 // Opens a dataset of in, or throws naming it.
 hid_t open_dataset(const Hdf5Reader& in, const std::string& name) {
   if (!in.has(name)) throw Hdf5Error(in.path() + ": no dataset " + name);
@@ -182,9 +189,7 @@ void write_array(hid_t file, const std::string& name, const T* data, const std::
 template <class T>
 void write_rows(hid_t file, const std::string& name, const T* data, const std::vector<hsize_t>& dims,
                 const RowSlab& rows) {
-  if (dims.empty() || dims[0] != rows.total || rows.first + rows.count > rows.total)
-    throw std::logic_error("HDF5: rows " + std::to_string(rows.first) + " + " + std::to_string(rows.count) +
-                           " of " + std::to_string(rows.total) + " do not fit dataset " + name);
+  check_fits(name, dims, rows);
   write_typed(file, name, native_type<T>(), data, dims, &rows);
 }
 
@@ -207,16 +212,45 @@ std::vector<hsize_t> dataset_dims(const Hdf5Reader& in, const std::string& name)
   return dims;
 }
 
+namespace {
+
+// The whole dataset, or (rows) only rows [first, first + count) of its first axis.
 template <class T>
-void read_array(const Hdf5Reader& in, const std::string& name, T* data, const std::vector<hsize_t>& dims) {
+void read_typed(const Hdf5Reader& in, const std::string& name, T* data, const std::vector<hsize_t>& dims,
+                const RowSlab* rows) {
   const auto stored = dataset_dims(in, name);
   if (stored != dims)
     throw Hdf5Error(in.path() + ": dataset " + name + " has shape " + dims_text(stored) + ", expected " +
                     dims_text(dims));
   const hid_t set = open_dataset(in, name);
-  const herr_t status = H5Dread(set, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  hid_t memory = H5S_ALL, selected = H5S_ALL;
+  if (rows) {
+    std::vector<hsize_t> local = dims, start(dims.size(), 0);
+    local[0] = rows->count;
+    start[0] = rows->first;
+    memory = dataspace(local);
+    selected = H5Dget_space(set);
+    H5Sselect_hyperslab(selected, H5S_SELECT_SET, start.data(), nullptr, local.data(), nullptr);
+  }
+  const herr_t status = H5Dread(set, native_type<T>(), memory, selected, H5P_DEFAULT, data);
+  if (memory != H5S_ALL) H5Sclose(memory);
+  if (selected != H5S_ALL) H5Sclose(selected);
   H5Dclose(set);
   if (status < 0) throw Hdf5Error(in.path() + ": cannot read dataset " + name);
+}
+
+}  // namespace
+
+template <class T>
+void read_array(const Hdf5Reader& in, const std::string& name, T* data, const std::vector<hsize_t>& dims) {
+  read_typed(in, name, data, dims, nullptr);
+}
+
+template <class T>
+void read_rows(const Hdf5Reader& in, const std::string& name, T* data, const std::vector<hsize_t>& dims,
+               const RowSlab& rows) {
+  check_fits(name, dims, rows);
+  read_typed(in, name, data, dims, &rows);
 }
 
 std::string read_string(const Hdf5Reader& in, const std::string& name) {
@@ -243,5 +277,10 @@ template void write_rows<std::int64_t>(hid_t, const std::string&, const std::int
 template void read_array<double>(const Hdf5Reader&, const std::string&, double*, const std::vector<hsize_t>&);
 template void read_array<int>(const Hdf5Reader&, const std::string&, int*, const std::vector<hsize_t>&);
 template void read_array<std::int64_t>(const Hdf5Reader&, const std::string&, std::int64_t*, const std::vector<hsize_t>&);
+template void read_rows<double>(const Hdf5Reader&, const std::string&, double*, const std::vector<hsize_t>&,
+                                 const RowSlab&);
+template void read_rows<int>(const Hdf5Reader&, const std::string&, int*, const std::vector<hsize_t>&, const RowSlab&);
+template void read_rows<std::int64_t>(const Hdf5Reader&, const std::string&, std::int64_t*, const std::vector<hsize_t>&,
+                                      const RowSlab&);
 
 }  // namespace sphfrac

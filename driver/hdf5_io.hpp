@@ -100,6 +100,11 @@ T read_scalar(const Hdf5Reader& in, const std::string& name) {
   read_array(in, name, &value, {});
   return value;
 }
+// Rows [rows.first, rows.first + rows.count) of a dataset that must have exactly `dims`
+// (dims[0] == rows.total) into data (rows.count rows).
+template <class T>
+void read_rows(const Hdf5Reader& in, const std::string& name, T* data, const std::vector<hsize_t>& dims,
+               const RowSlab& rows);
 std::string read_string(const Hdf5Reader& in, const std::string& name);
 // The dimensions of a dataset (for tables whose length is stored by their shape).
 std::vector<hsize_t> dataset_dims(const Hdf5Reader& in, const std::string& name);

@@ -42,15 +42,17 @@ template <class ExecSpace, int Dim>
 using RunDomain = SerialDomain<ExecSpace, Dim>;
 #endif
 
-// Rank 0 of an MPI run, or the one process.
-inline bool is_first_process() {
+// This process and how many run (MPI_COMM_WORLD; one process without MPI).
+struct ProcessShare {
+  int rank = 0, ranks = 1;
+};
+inline ProcessShare process_share() {
+  ProcessShare share;
 #ifdef SPHFRAC_MPI
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  return rank == 0;
-#else
-  return true;
+  MPI_Comm_rank(MPI_COMM_WORLD, &share.rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &share.ranks);
 #endif
+  return share;
 }
 
 // This process's share of particles every process holds alike.
@@ -78,21 +80,45 @@ const Particles<Kokkos::HostSpace, Dim>& whole_state(const MpiDomain<ExecSpace, 
   gathered = domain.template gather_by_id<0>(local);  // id order on any number of processes
   return gathered;
 }
-// This process's share of a saved solver state (every process read the same checkpoint):
-// partitioned by the positions of the last neighbour build, so that the rebuild the
-// restarted solver makes from them moves no particle, as in the saved run.
+// Build positions (n x Dim) as columns that travel with their particles, and back.
 template <class ExecSpace, int Dim>
-SolverState<Dim> share_of(MpiDomain<ExecSpace, Dim>& domain, const SolverState<Dim>& all) {
-  const std::vector<int> rows = domain.partition_rows(all.positions_at_build, all.particles.n_owned);
-  SolverState<Dim> mine(static_cast<int>(rows.size()));
-  for (size_t k = 0; k < rows.size(); ++k) {
-    MpiDomain<ExecSpace, Dim>::template copy_row_of<0>(mine.particles, all.particles, static_cast<int>(k), rows[k]);
-    for (int d = 0; d < Dim; ++d) mine.positions_at_build(k, d) = all.positions_at_build(rows[k], d);
-  }
-  mine.time_s = all.time_s, mine.dt_s = all.dt_s, mine.initial_dt_s = all.initial_dt_s, mine.steps = all.steps;
-  mine.initial_max_neighbors = all.initial_max_neighbors;
-  mine.bounds = all.bounds;
-  return mine;
+typename MpiDomain<ExecSpace, Dim>::HostTable as_columns(const Kokkos::View<double* [Dim], Kokkos::HostSpace>& x) {
+  return typename MpiDomain<ExecSpace, Dim>::HostTable(x.data(), x.extent(0), Dim);  // the same memory
+}
+template <int Dim, class Table>
+Kokkos::View<double* [Dim], Kokkos::HostSpace> positions_of(const Table& columns, int n) {
+  Kokkos::View<double* [Dim], Kokkos::HostSpace> x("positions_at_build", n);
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < Dim; ++d) x(i, d) = columns(i, d);
+  return x;
+}
+// The solver's scalars (time, steps, bounds...) of `from` in `to`.
+template <int Dim>
+void copy_solver_scalars(SolverState<Dim>& to, const SolverState<Dim>& from) {
+  to.time_s = from.time_s, to.dt_s = from.dt_s, to.initial_dt_s = from.initial_dt_s, to.steps = from.steps;
+  to.initial_max_neighbors = from.initial_max_neighbors;  // already global
+  to.bounds = from.bounds;
+}
+// This process's share of a saved solver state, from the block of rows of the checkpoint
+// it read (every process a different one): Zoltan cuts the boxes from all blocks' positions
+// of the last neighbour build, and each row goes to the owner of that position with it,
+// so the rebuild the restarted solver makes from them moves no particle, as in the saved run.
+template <class ExecSpace, int Dim>
+SolverState<Dim> share_of(MpiDomain<ExecSpace, Dim>& domain, const SolverState<Dim>& block) {
+  const int n = block.particles.n_owned;
+  const auto& built = block.positions_at_build;
+  domain.partition_distributed(built, std::vector<int>(block.particles.id.data(), block.particles.id.data() + n));
+  auto mine = domain.template regroup_rows<field_checkpointed>(block.particles, as_columns<ExecSpace, Dim>(built),
+                                                                [&](int i) {
+                                                                  double x[Dim];
+                                                                  for (int d = 0; d < Dim; ++d) x[d] = built(i, d);
+                                                                  return domain.owner(x);
+                                                                });
+  SolverState<Dim> share;
+  share.particles = std::move(mine.rows);
+  share.positions_at_build = positions_of<Dim>(mine.extra, share.particles.n_owned);
+  copy_solver_scalars(share, block);
+  return share;
 }
 // A snapshot of the whole state from this process's rows, written collectively: each
 // process its block of ids (parallel HDF5), so the file is in id order on any number.
@@ -105,28 +131,19 @@ void write_whole_snapshot(const MpiDomain<ExecSpace, Dim>& domain, const std::st
 }
 // A checkpoint of the whole solver state from this process's share, written collectively:
 // each process its block of ids (parallel HDF5) of the checkpointed fields, of the
-// positions of the last build (regrouped as the x of a particle set with the same ids) and
-// of the peak state, so the file is in id order on any number of processes.
+// positions of the last build (travelling with their particles) and of the peak state, so
+// the file is in id order on any number of processes.
 template <class ExecSpace, int Dim>
 void write_whole_checkpoint(const MpiDomain<ExecSpace, Dim>& domain, const std::string& path,
                             const CaseSource& source, const SolverState<Dim>& local,
                             const Particles<Kokkos::HostSpace, Dim>& peak_local, const RunRecord& record, long flaws) {
-  auto particles = domain.template id_block<field_checkpointed>(local.particles);
-  Particles<Kokkos::HostSpace, Dim> positions(local.particles.n_owned);
-  for (int i = 0; i < positions.n_owned; ++i) {
-    positions.id(i) = local.particles.id(i);
-    for (int d = 0; d < Dim; ++d) positions.x(i, d) = local.positions_at_build(i, d);
-  }
-  const auto built = domain.template id_block<field_checkpointed>(positions);
+  auto particles =
+      domain.template id_block<field_checkpointed>(local.particles, as_columns<ExecSpace, Dim>(local.positions_at_build));
   const auto peak = domain.template id_block<field_checkpointed>(peak_local);
   SolverState<Dim> block;
   block.particles = std::move(particles.rows);
-  block.positions_at_build = Kokkos::View<double* [Dim], Kokkos::HostSpace>("positions_at_build", built.rows.n_owned);
-  for (int i = 0; i < built.rows.n_owned; ++i)
-    for (int d = 0; d < Dim; ++d) block.positions_at_build(i, d) = built.rows.x(i, d);
-  block.time_s = local.time_s, block.dt_s = local.dt_s, block.initial_dt_s = local.initial_dt_s, block.steps = local.steps;
-  block.initial_max_neighbors = local.initial_max_neighbors;  // already global
-  block.bounds = local.bounds;
+  block.positions_at_build = positions_of<Dim>(particles.extra, block.particles.n_owned);
+  copy_solver_scalars(block, local);
   write_checkpoint_collectively(path, domain.comm(), source, block, peak.rows, particles.first, particles.total, record,
                                 flaws);
 }
@@ -145,6 +162,7 @@ std::vector<std::pair<std::string, std::string>> domain_fields(const MpiDomain<E
     return s.str();
   };
   return {{"processes", std::to_string(d.ranks())},
+          {"rebalances", std::to_string(d.rebalances())},
           {"halo", "{\"ghosts_max\": " + std::to_string(d.global_max(d.ghosts())) +
                        ", \"exchanges_per_step\": " + number(cost.exchanges * per_step) +
                        ", \"bytes_sent_per_step_max\": " + number(d.global_max(cost.bytes_sent) * per_step) +
@@ -230,8 +248,9 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   // MPI builds write snapshots and checkpoints collectively (parallel HDF5, id order) on
   // any number of processes, one included.
   constexpr bool collective_files = !std::is_same_v<DomainT, SerialDomain<ExecSpace, Dim>>;
-  // Partitioned before the domain is copied into the solver. A checkpoint holds the whole
-  // state in id order (rank 0 gathered it), so any number of processes restart from it.
+  // Partitioned before the domain is copied into the solver. Each process read a block of
+  // a checkpoint's rows; any number of processes restart from it.
+  if constexpr (collective_files) domain.set_rebalance_imbalance(config.run.rebalance_imbalance);
   std::optional<SolverT> started;
   try {
     if (restart) {
@@ -268,9 +287,8 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   // The state at peak stress stays on the device until the end (device-to-device copies of
   // this process's owned rows).
   Particles<typename ExecSpace::memory_space, Dim> peak_state(host.n_owned);
-  // A restart's peak state (the whole specimen) stays with rank 0 until a new peak.
-  if (restart && root) peak_state = create_device_copy<typename ExecSpace::memory_space>(restart->peak_state);
-  if (restart && !root) peak_state.n_owned = peak_state.n_total = 0;
+  // A restart's peak state (the block of rows this process read) stays until a new peak.
+  if (restart) peak_state = create_device_copy<typename ExecSpace::memory_space>(restart->peak_state);
   const std::string& folder = options.output_dir;
   // This process's rows on the host.
   auto local_rows = [&]() -> const Particles<Kokkos::HostSpace, Dim>& {
@@ -399,7 +417,8 @@ std::optional<Checkpoint<Dim>> restart_checkpoint(const RunOptions& options) {
   if (options.restart_path.empty()) return std::nullopt;
   std::optional<Checkpoint<Dim>> restart;
   try {
-    restart = read_checkpoint<Dim>(options.restart_path);
+    const ProcessShare share = process_share();  // each process reads one block of rows
+    restart = read_checkpoint<Dim>(options.restart_path, share.rank, share.ranks);
   } catch (const Hdf5Error& e) {
     throw CaseError(e.what());
   }
@@ -426,13 +445,13 @@ int run_in_dimension(const CaseConfig& config, const RunOptions& options) {
                       spacing.str() + ": it lies between lattice sites; refine the spacing or widen its aperture_m");
     }
   const std::optional<Checkpoint<Dim>> restart = restart_checkpoint<Dim>(options);
-  if (restart && restart->solver.particles.n_owned != specimen.particles.n_owned)
-    throw CaseError("the checkpoint holds " + std::to_string(restart->solver.particles.n_owned) +
+  if (restart && restart->particles_in_file != specimen.particles.n_owned)
+    throw CaseError("the checkpoint holds " + std::to_string(restart->particles_in_file) +
                     " particles but its case (specimen.*, flaws) builds " + std::to_string(specimen.particles.n_owned));
   std::error_code ec;  // under a regular file, read-only, ...: bad input, before any step
   fs::create_directories(options.output_dir, ec);
   if (ec) throw CaseError("cannot create output folder " + options.output_dir + ": " + ec.message());
-  if (is_first_process())
+  if (process_share().rank == 0)
     if (const int removed = remove_stale_staging_files(options.output_dir))
       std::cout << "sphfrac: removed " << removed << " unfinished file(s) left by an earlier run\n";
   const std::unique_ptr<Experiment> experiment = make_experiment(config, specimen);

@@ -52,15 +52,18 @@ if(SPHFRAC_MPI)
                OMPI_MCA_btl_vader_single_copy_mechanism=none OMP_PROC_BIND=false OMP_NUM_THREADS=1)
   set(_mpi_files "")
   # "4;--scrambled": every process starts with particles of all boxes, so that nearly all
-  # migrate at the first neighbour build.
-  foreach(_run IN ITEMS "1" "2" "4" "4;--scrambled")
+  # migrate at the first neighbour build. "3;--lopsided": the boxes are cut from the
+  # lower-left quarter only, so that the domain re-balances at the first build (the probe
+  # fails if not).
+  foreach(_run IN ITEMS "1" "2" "4" "4;--scrambled" "3;--lopsided")
     list(GET _run 0 _ranks)
     list(LENGTH _run _words)
     set(_mode "")
     set(_name ranks${_ranks})
     if(_words GREATER 1)
       list(GET _run 1 _mode)
-      set(_name ranks${_ranks}.scrambled)
+      string(SUBSTRING ${_mode} 2 -1 _start)
+      set(_name ranks${_ranks}.${_start})
     endif()
     set(_file ${CMAKE_CURRENT_BINARY_DIR}/determinism_mpi_${_name}.bin)
     add_test(NAME determinism.mpi.${_name}
@@ -89,6 +92,18 @@ if(SPHFRAC_MPI)
                          PROCESSORS ${_ranks} RESOURCE_LOCK mpi TIMEOUT 600 ENVIRONMENT "${_mpi_env}")
     list(APPEND _mpi_runs ${_out})
   endforeach()
+  # Three processes re-balancing at every neighbour rebuild where one owns more than the
+  # mean (3 148 particles do not split evenly in three): the same outputs, and at least
+  # one re-balancing in summary.json.
+  set(_out ${CMAKE_BINARY_DIR}/mpi_runs/wong_flaw_45_np3_rebalanced)
+  add_test(NAME driver.mpi.wong_flaw_45.ranks3_rebalanced
+           COMMAND sh -c "${MPIEXEC_EXECUTABLE} --oversubscribe --bind-to none ${MPIEXEC_NUMPROC_FLAG} 3 \
+                   '$<TARGET_FILE:sphfrac>' run '${PROJECT_SOURCE_DIR}/cases/wong_flaw_45.toml' -o '${_out}' --force \
+                   --no-plots --set specimen.particle_spacing_m=2e-3 --set run.rebalance_imbalance=1.0 \
+                   --kokkos-threads=1 && grep -E '\"rebalances\": [1-9]' '${_out}/summary.json'")
+  set_tests_properties(driver.mpi.wong_flaw_45.ranks3_rebalanced PROPERTIES FIXTURES_SETUP mpi_runs LABELS mpi
+                       PROCESSORS 3 RESOURCE_LOCK mpi TIMEOUT 600 ENVIRONMENT "${_mpi_env}")
+  list(APPEND _mpi_runs ${_out})
   # A checkpoint written by 2 processes at step 3000, continued on 4, must end as the
   # uninterrupted runs do.
   set(_restarted ${CMAKE_BINARY_DIR}/mpi_runs/wong_flaw_45_np2_then_np4)

@@ -84,30 +84,57 @@ std::vector<double> run_case(const std::string& backend) {
 }
 
 #ifdef SPHFRAC_MPI
+// How the processes start.
+enum class MpiStart {
+  boxes,      // each with the particles of its RCB box
+  scrambled,  // each with every ranks-th particle, so that nearly all migrate at the first build
+  lopsided,   // boxes cut from the lower-left quarter of the block only, so that the
+              // outer boxes get the rest at the first build and the domain must re-balance
+};
+
 // The same case on every process of the communicator; the state on rank 0, empty elsewhere.
-// `scrambled`: each process starts with every ranks-th particle instead of its RCB box's, so
-// that nearly all of them migrate at the first neighbour build.
-std::vector<double> run_case_mpi(const std::string& backend, bool scrambled) {
+// Fails (empty state) if a lopsided start did not re-balance.
+std::vector<double> run_case_mpi(const std::string& backend, MpiStart start) {
   SolverConfig config;
   const auto host = initial_block(config);
   std::vector<double> state;
   with_backend(backend, [&](auto exec) {
     using ExecSpace = decltype(exec);
-    MpiDomain<ExecSpace, 2> domain;
+    using Domain = MpiDomain<ExecSpace, 2>;
+    Domain domain;
     auto mine = domain.partition(host);
-    if (scrambled) {
+    if (start != MpiStart::boxes) {
       mine = Particles<Kokkos::HostSpace, 2>((host.n_owned - domain.rank() + domain.ranks() - 1) / domain.ranks());
       for (int k = 0; k < mine.n_owned; ++k)
-        MpiDomain<ExecSpace, 2>::template copy_row_of<0>(mine, host, k, domain.rank() + k * domain.ranks());
+        Domain::template copy_row_of<0>(mine, host, k, domain.rank() + k * domain.ranks());
     }
-    Solver<ExecSpace, 2, MpiDomain<ExecSpace, 2>> solver(mine, config, domain);
+    if (start == MpiStart::lopsided) {
+      double middle[2] = {0.0, 0.0};
+      for (int i = 0; i < host.n_owned; ++i)
+        for (int d = 0; d < 2; ++d) middle[d] += host.x(i, d) / host.n_owned;
+      Kokkos::View<double* [2], Kokkos::HostSpace> corner("corner", mine.n_owned);
+      std::vector<int> ids;
+      for (int k = 0; k < mine.n_owned; ++k)
+        if (mine.x(k, 0) < middle[0] && mine.x(k, 1) < middle[1]) {
+          for (int d = 0; d < 2; ++d) corner(ids.size(), d) = mine.x(k, d);
+          ids.push_back(mine.id(k));
+        }
+      domain.partition_distributed(corner, ids);
+      domain.set_rebalance_imbalance(1.1);
+    }
+    Solver<ExecSpace, 2, Domain> solver(mine, config, domain);
     for (int n = 0; n < 100; ++n) solver.step();
     const auto all = solver.domain().template gather_by_id<field_persistent>(create_host_copy(solver.particles()));
     std::cout << "determinism_probe: rank " << domain.rank() << " of " << domain.ranks() << " owned "
               << solver.particles().n_owned << " particles and " << solver.domain().ghosts() << " ghosts ("
-              << solver.domain().arrivals() << " arrived by migration) after "
-              << solver.steps() << " steps, " << solver.neighbors().builds() << " neighbour builds\n";
+              << solver.domain().arrivals() << " arrived by migration, " << solver.domain().rebalances()
+              << " re-balancings) after " << solver.steps() << " steps, " << solver.neighbors().builds()
+              << " neighbour builds\n";
     if (domain.rank() == 0) state = state_by_id(all);
+    if (start == MpiStart::lopsided && solver.domain().rebalances() == 0) {
+      std::cerr << "determinism_probe: the lopsided start did not re-balance\n";
+      state.clear();
+    }
   });
   return state;
 }
@@ -167,10 +194,14 @@ int main(int argc, char** argv) {
     {
       Kokkos::ScopeGuard kokkos(argc, argv);
       args.assign(argv + 1, argv + argc);
-      const auto state = run_case_mpi(args.at(1), args.size() > 3 && args[3] == "--scrambled");
+      const std::string mode = args.size() > 3 ? args[3] : "";
+      const MpiStart start = mode == "--scrambled" ? MpiStart::scrambled
+                             : mode == "--lopsided" ? MpiStart::lopsided
+                                                    : MpiStart::boxes;
+      const auto state = run_case_mpi(args.at(1), start);
       int rank = 0;
       MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-      if (rank == 0) status = write_state(state, args.at(2));
+      if (rank == 0) status = state.empty() ? 1 : write_state(state, args.at(2));
     }
     MPI_Finalize();
     return status;
@@ -183,7 +214,7 @@ int main(int argc, char** argv) {
   if (args.size() != 2) {
     std::cerr << "usage: determinism_probe BACKEND OUTFILE | --compare [--exact] REF OTHER...";
 #ifdef SPHFRAC_MPI
-    std::cerr << " | --mpi BACKEND OUTFILE [--scrambled] (under mpirun)";
+    std::cerr << " | --mpi BACKEND OUTFILE [--scrambled | --lopsided] (under mpirun)";
 #endif
     std::cerr << "\n";
     return 2;

@@ -13,7 +13,10 @@
 //    host, MPI, one copy back, unpack.
 //  - Reductions: MPI_Allreduce (min and max are exact; the history's sums are fixed-point
 //    integers, stages/diagnostics.hpp), so results do not depend on the rank count.
-// The boxes stay those of the start (no re-balancing yet), and periodic axes are refused.
+//  - Re-balancing: at a neighbour rebuild, when the most particles one process owns over
+//    the mean passes a threshold (set_rebalance_imbalance), Zoltan cuts new boxes from the
+//    particles where they are now, and they migrate to them.
+// Periodic axes are refused.
 #include <mpi.h>
 #include <zoltan.h>
 
@@ -73,6 +76,8 @@ class MpiDomain {
   // rank's rows are one contiguous block of the host mirror.
   using Buffer = Kokkos::View<double**, Kokkos::LayoutRight, memory_space>;
   using HostBuffer = typename Buffer::HostMirror;
+  // Per-particle columns on the host that travel beside a particle's fields (row i with row i).
+  using HostTable = Kokkos::View<double**, Kokkos::LayoutRight, Kokkos::HostSpace>;
 
   explicit MpiDomain(MPI_Comm comm = MPI_COMM_WORLD) : comm_(comm) {
     check_mpi(MPI_Comm_rank(comm_, &rank_), "MPI_Comm_rank");
@@ -93,6 +98,14 @@ class MpiDomain {
   int ghosts() const { return ghost_recv_.total(); }
   // Particles that arrived here from other processes since the start.
   long long arrivals() const { return arrivals_; }
+  // Re-partition at a neighbour rebuild when (most owned by one process) / (mean owned)
+  // exceeds `ratio` (>= 1; infinity: never). The results do not depend on it, the speed does.
+  void set_rebalance_imbalance(double ratio) {
+    if (!(ratio >= 1.0)) throw std::invalid_argument("domain: the re-balancing imbalance must be >= 1");
+    rebalance_imbalance_ = ratio;
+  }
+  // How often the boxes were cut again since the start.
+  int rebalances() const { return rebalances_; }
   // What the halo exchanges of this process cost so far: their number, the bytes it sent,
   // and their wall time in three parts: packing with the copy to the host (the copy waits
   // for the pack kernel), MPI (posting to the last completion), and the copy back with the
@@ -115,16 +128,40 @@ class MpiDomain {
     const int first = static_cast<int>(static_cast<long long>(n) * rank_ / ranks_);
     const int last = static_cast<int>(static_cast<long long>(n) * (rank_ + 1) / ranks_);
     std::vector<double> coords;
-    for (int i = first; i < last; ++i)
+    std::vector<int> ids;
+    for (int i = first; i < last; ++i) {
+      ids.push_back(i);
       for (int d = 0; d < Dim; ++d) coords.push_back(positions(i, d));
-    rcb_boxes(coords, first, last - first);
+    }
+    rcb_boxes(coords, ids);
     std::vector<int> mine;
     for (int i = 0; i < n; ++i) {
       double x[Dim];
       for (int d = 0; d < Dim; ++d) x[d] = positions(i, d);
-      if (owner_on_host(x) == rank_) mine.push_back(i);
+      if (owner(x) == rank_) mine.push_back(i);
     }
     return mine;
+  }
+
+  // Zoltan RCB of the particles every process holds a different part of: rows [0, n) of
+  // `positions` (n x Dim, host) with their distinct `ids`. Rows then go to owner(x).
+  template <class Positions>
+  void partition_distributed(const Positions& positions, const std::vector<int>& ids) {
+    std::vector<double> coords;
+    for (size_t i = 0; i < ids.size(); ++i)
+      for (int d = 0; d < Dim; ++d) coords.push_back(positions(i, d));
+    rcb_boxes(coords, ids);
+    migrated_before_ = false;  // the next migration may send anywhere
+  }
+
+  // The rank whose box holds x (after a partition; the boxes tile space).
+  int owner(const double* x) const {
+    for (int r = 0; r < ranks_; ++r) {
+      bool inside = true;
+      for (int d = 0; d < Dim; ++d) inside = inside && x[d] >= host_boxes_[r][d] && x[d] < host_boxes_[r][Dim + d];
+      if (inside) return r;
+    }
+    return -1;
   }
 
   // This process's share of `all` (every process passes the same particles), every field.
@@ -144,6 +181,11 @@ class MpiDomain {
     p.n_total = p.n_owned;
     near_ranks_ = ranks_near_this_box(reach);
     migrate(p);
+    if (std::isfinite(rebalance_imbalance_) && imbalance(p.n_owned) > rebalance_imbalance_) {
+      rebalance(p);
+      near_ranks_ = ranks_near_this_box(reach);
+      migrate(p);
+    }
     make_ghost_plan(p, reach);
     const int rows = p.n_owned + ghost_recv_.total();
     if (rows > p.capacity()) p = with_capacity(p, headroom(rows));
@@ -203,28 +245,41 @@ class MpiDomain {
     return text;
   }
 
-  // The owned rows of every process regrouped by id: a row goes to rank destination(id),
-  // which gets its rows sorted by id, with the fields whose flags include Required (the
-  // others keep their initial values).
+  // The owned rows of every process regrouped: row i goes to rank destination(i), which
+  // gets its rows sorted by id, with the fields whose flags include Required (the others
+  // keep their initial values) and their rows of `extra` (columns that travel beside them;
+  // none if it has no rows).
+  struct Regrouped {
+    HostParticles rows;
+    HostTable extra;
+  };
   template <unsigned Required, class Destination>
-  HostParticles regroup_by_id(const HostParticles& local, const Destination& destination) const {
-    using HostRows = Kokkos::View<double**, Kokkos::LayoutRight, Kokkos::HostSpace>;
-    const int width = packed_row_width(local, Required);
+  Regrouped regroup_rows(const HostParticles& local, const HostTable& extra, const Destination& destination) const {
+    const int fields = packed_row_width(local, Required);
+    const int columns = extra.extent(0) > 0 ? static_cast<int>(extra.extent(1)) : 0;
+    const int width = fields + columns;
     const int n = local.n_owned;
-    std::vector<int> send_rows(ranks_, 0), recv_rows(ranks_);
-    for (int i = 0; i < n; ++i) ++send_rows[destination(local.id(i))];
+    if (columns > 0 && static_cast<int>(extra.extent(0)) != n)
+      throw std::logic_error("MPI domain: the extra columns have " + std::to_string(extra.extent(0)) +
+                             " rows for " + std::to_string(n) + " particles");
+    std::vector<int> destination_of(n), send_rows(ranks_, 0), recv_rows(ranks_);
+    for (int i = 0; i < n; ++i) ++send_rows[destination_of[i] = destination(i)];
     check_mpi(MPI_Alltoall(send_rows.data(), 1, MPI_INT, recv_rows.data(), 1, MPI_INT, comm_), "MPI_Alltoall");
     std::vector<int> send_counts(ranks_), send_offsets(ranks_ + 1, 0), recv_counts(ranks_), recv_offsets(ranks_ + 1, 0);
     for (int r = 0; r < ranks_; ++r) {
       send_counts[r] = send_rows[r] * width, recv_counts[r] = recv_rows[r] * width;
       send_offsets[r + 1] = send_offsets[r] + send_counts[r], recv_offsets[r + 1] = recv_offsets[r] + recv_counts[r];
     }
-    HostRows packed("domain::regroup_send", n, width);
+    HostTable packed("domain::regroup_send", n, width);
     std::vector<int> next_row(ranks_, 0);  // rank r's rows follow those of the ranks before it
     for (int r = 1; r < ranks_; ++r) next_row[r] = next_row[r - 1] + send_rows[r - 1];
-    for (int i = 0; i < n; ++i) pack_row<Required>(local, i, packed, next_row[destination(local.id(i))]++);
-    const int total_rows = width > 0 ? recv_offsets[ranks_] / width : 0;
-    HostRows received("domain::regrouped", total_rows, width);
+    for (int i = 0; i < n; ++i) {
+      const int row = next_row[destination_of[i]]++;
+      pack_row<Required>(local, i, packed, row);
+      for (int c = 0; c < columns; ++c) packed(row, fields + c) = extra(i, c);
+    }
+    const int total_rows = std::accumulate(recv_rows.begin(), recv_rows.end(), 0);
+    HostTable received("domain::regrouped", total_rows, width);
     check_mpi(MPI_Alltoallv(packed.data(), send_counts.data(), send_offsets.data(), MPI_DOUBLE, received.data(),
                             recv_counts.data(), recv_offsets.data(), MPI_DOUBLE, comm_),
               "MPI_Alltoallv");
@@ -233,9 +288,17 @@ class MpiDomain {
     std::vector<int> order(total_rows);
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int b) { return unsorted.id(a) < unsorted.id(b); });
-    HostParticles sorted(total_rows);
-    for (int i = 0; i < total_rows; ++i) copy_row_of<Required>(sorted, unsorted, i, order[i]);
-    return sorted;
+    Regrouped out{HostParticles(total_rows), HostTable("domain::regrouped_extra", columns > 0 ? total_rows : 0, columns)};
+    for (int i = 0; i < total_rows; ++i) {
+      copy_row_of<Required>(out.rows, unsorted, i, order[i]);
+      for (int c = 0; c < columns; ++c) out.extra(i, c) = received(order[i], fields + c);
+    }
+    return out;
+  }
+  // The same without extra columns, by the destination of each row's id.
+  template <unsigned Required, class Destination>
+  HostParticles regroup_by_id(const HostParticles& local, const Destination& destination_of_id) const {
+    return regroup_rows<Required>(local, HostTable(), [&](int i) { return destination_of_id(local.id(i)); }).rows;
   }
 
   // The owned rows of every process on `root`, sorted by id; other processes get none.
@@ -246,12 +309,14 @@ class MpiDomain {
 
   // This process's block of the ids 0 .. total - 1 of every process's owned rows, for
   // collective writes: ids [first, first + rows.n_owned), sorted.
+  // `extra` travels beside the rows (Regrouped).
   struct IdBlock {
     HostParticles rows;
+    HostTable extra;
     long long first = 0, total = 0;
   };
   template <unsigned Required>
-  IdBlock id_block(const HostParticles& local) const {
+  IdBlock id_block(const HostParticles& local, const HostTable& extra = HostTable()) const {
     IdBlock block;
     block.total = global_sum(static_cast<long long>(local.n_owned));
     const long long total = block.total, ranks = ranks_;
@@ -260,9 +325,11 @@ class MpiDomain {
         throw std::logic_error("MPI domain: particle id " + std::to_string(local.id(i)) + " outside 0 .. " +
                                std::to_string(total - 1) + ": the ids are not one per particle");
     // Rank r holds ids [total r / ranks, total (r + 1) / ranks).
-    block.rows = regroup_by_id<Required>(local, [total, ranks](int id) {
-      return static_cast<int>(((static_cast<long long>(id) + 1) * ranks - 1) / total);
+    Regrouped regrouped = regroup_rows<Required>(local, extra, [&](int i) {
+      return static_cast<int>(((static_cast<long long>(local.id(i)) + 1) * ranks - 1) / total);
     });
+    block.rows = std::move(regrouped.rows);
+    block.extra = std::move(regrouped.extra);
     block.first = total * rank_ / ranks;
     // Each id once over all processes: then the block is exactly first, first + 1, ...
     for (int i = 0; i < block.rows.n_owned; ++i)
@@ -467,17 +534,17 @@ class MpiDomain {
 
   // This process's slice of the particles, for Zoltan's callbacks.
   struct RcbInput {
-    const std::vector<double>* coords;  // count x Dim
-    int first_id, count;
+    const std::vector<double>* coords;  // ids->size() x Dim
+    const std::vector<int>* ids;
   };
   static int rcb_count(void* data, int* ierr) {
     *ierr = ZOLTAN_OK;
-    return static_cast<RcbInput*>(data)->count;
+    return static_cast<int>(static_cast<RcbInput*>(data)->ids->size());
   }
   static void rcb_list(void* data, int, int, ZOLTAN_ID_PTR global_ids, ZOLTAN_ID_PTR local_ids, int, float*, int* ierr) {
     const auto* in = static_cast<RcbInput*>(data);
-    for (int i = 0; i < in->count; ++i) {
-      global_ids[i] = static_cast<ZOLTAN_ID_TYPE>(in->first_id + i);
+    for (size_t i = 0; i < in->ids->size(); ++i) {
+      global_ids[i] = static_cast<ZOLTAN_ID_TYPE>((*in->ids)[i]);
       local_ids[i] = static_cast<ZOLTAN_ID_TYPE>(i);
     }
     *ierr = ZOLTAN_OK;
@@ -506,7 +573,7 @@ class MpiDomain {
 
   // Zoltan RCB over every process's slice, then each part's box with its outer faces moved
   // to infinity (so that the boxes tile space), on the host and the device.
-  void rcb_boxes(const std::vector<double>& coords, int first_id, int count) {
+  void rcb_boxes(const std::vector<double>& coords, const std::vector<int>& ids) {
     static bool zoltan_ready = false;
     if (!zoltan_ready) {
       float version = 0.0f;
@@ -517,10 +584,10 @@ class MpiDomain {
                                                                  [](Zoltan_Struct* z) { Zoltan_Destroy(&z); });
     if (!zz) throw std::runtime_error("Zoltan: Zoltan_Create failed");
     const std::pair<const char*, const char*> parameters[] = {
-        {"LB_METHOD", "RCB"},      {"KEEP_CUTS", "1"},      {"RETURN_LISTS", "NONE"}, {"NUM_GID_ENTRIES", "1"},
-        {"NUM_LID_ENTRIES", "1"}, {"OBJ_WEIGHT_DIM", "0"}, {"DEBUG_LEVEL", "0"}};
+        {"DEBUG_LEVEL", "0"},     {"LB_METHOD", "RCB"},    {"KEEP_CUTS", "1"}, {"RETURN_LISTS", "NONE"},
+        {"NUM_GID_ENTRIES", "1"}, {"NUM_LID_ENTRIES", "1"}, {"OBJ_WEIGHT_DIM", "0"}};
     for (const auto& [key, value] : parameters) check_zoltan(Zoltan_Set_Param(zz.get(), key, value), key);
-    RcbInput input{&coords, first_id, count};
+    RcbInput input{&coords, &ids};
     Zoltan_Set_Num_Obj_Fn(zz.get(), rcb_count, &input);
     Zoltan_Set_Obj_List_Fn(zz.get(), rcb_list, &input);
     Zoltan_Set_Num_Geom_Fn(zz.get(), rcb_dimension, &input);
@@ -578,18 +645,29 @@ class MpiDomain {
     return others;
   }
 
-  int owner_on_host(const double* x) const {
-    for (int r = 0; r < ranks_; ++r) {
-      bool inside = true;
-      for (int d = 0; d < Dim; ++d) inside = inside && x[d] >= host_boxes_[r][d] && x[d] < host_boxes_[r][Dim + d];
-      if (inside) return r;
-    }
-    return -1;
+  // (most owned particles on one process) / (mean owned), the same on every process.
+  double imbalance(int owned) const {
+    if (ranks_ == 1) return 1.0;
+    const long long most = global_max(static_cast<long long>(owned)), total = global_sum(static_cast<long long>(owned));
+    return total > 0 ? static_cast<double>(most) * ranks_ / static_cast<double>(total) : 1.0;
+  }
+
+  // New boxes from the owned particles where they are now (a host copy of their positions
+  // and ids: rare, so its allocation is tolerated); the next migration may send anywhere.
+  void rebalance(const ParticlesT& p) {
+    const int n = p.n_owned;
+    const auto x = Kokkos::create_mirror_view_and_copy(
+        Kokkos::HostSpace(), Kokkos::subview(p.x, std::make_pair(0, n), Kokkos::ALL));
+    const auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(p.id, std::make_pair(0, n)));
+    partition_distributed(x, std::vector<int>(id.data(), id.data() + n));
+    ++rebalances_;
   }
 
   MPI_Comm comm_;
   int rank_ = 0, ranks_ = 1;
   long long arrivals_ = 0;
+  double rebalance_imbalance_ = std::numeric_limits<double>::infinity();
+  int rebalances_ = 0;
   bool migrated_before_ = false;
   std::vector<int> near_ranks_;  // boxes within reach of this one, at the last build
   std::shared_ptr<HaloCost> halo_cost_ = std::make_shared<HaloCost>();  // counted by the const exchange

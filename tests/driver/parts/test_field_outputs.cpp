@@ -72,6 +72,47 @@ TYPED_TEST(FieldOutputs, CheckpointRestoresExactlyTheCheckpointedFields) {
   }
 }
 
+// What each of many processes reads at a restart: its block of rows, the blocks together
+// every row once, equal to the same rows of the whole read.
+TYPED_TEST(FieldOutputs, CheckpointReadInPartsGivesEachRowOnce) {
+  constexpr int Dim = TestFixture::dimension;
+  using HostParticles = Particles<Kokkos::HostSpace, Dim>;
+  SolverState<Dim> state(n);
+  fill_every_field(state.particles);
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < Dim; ++d) state.positions_at_build(i, d) = 0.5 * i + 0.125 * d;
+  HostParticles peak(n);
+  fill_every_field(peak);
+  for (int i = 0; i < n; ++i) peak.rho(i) = -1.0 - i;  // differs from the solver state
+  const std::string path = scratch_path("checkpoint_parts.h5");
+  write_checkpoint(path, CaseSource{"parts", "text", {}}, state, peak, RunRecord{}, 0);
+  const Checkpoint<Dim> whole = read_checkpoint<Dim>(path);
+  constexpr int parts = 4;  // 6 rows: 1, 2, 1, 2
+  int next_row = 0;
+  for (int part = 0; part < parts; ++part) {
+    const Checkpoint<Dim> block = read_checkpoint<Dim>(path, part, parts);
+    EXPECT_EQ(block.particles_in_file, n);
+    const int rows = block.solver.particles.n_owned;
+    EXPECT_EQ(rows, n * (part + 1) / parts - n * part / parts);
+    ASSERT_EQ(block.peak_state.n_owned, rows);
+    for (int k = 0; k < rows; ++k) {
+      const int i = next_row + k;
+      EXPECT_EQ(block.solver.particles.id(k), whole.solver.particles.id(i));
+      EXPECT_EQ(block.peak_state.rho(k), -1.0 - i);
+      for (int d = 0; d < Dim; ++d) {
+        EXPECT_EQ(block.solver.particles.x(k, d), whole.solver.particles.x(i, d));
+        EXPECT_EQ(block.solver.positions_at_build(k, d), 0.5 * i + 0.125 * d);
+      }
+      for (int c = 0; c < stress_components<Dim>; ++c)
+        EXPECT_EQ(block.solver.particles.stress(k, c), whole.solver.particles.stress(i, c));
+    }
+    next_row += rows;
+  }
+  EXPECT_EQ(next_row, n);
+  EXPECT_THROW(read_checkpoint<Dim>(path, parts, parts), std::logic_error);
+  std::filesystem::remove(path);
+}
+
 TYPED_TEST(FieldOutputs, SnapshotHoldsEverySnapshotFieldAndTheXdmfListsEachDataset) {
   constexpr int Dim = TestFixture::dimension;
   using HostParticles = Particles<Kokkos::HostSpace, Dim>;
