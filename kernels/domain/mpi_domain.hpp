@@ -6,8 +6,10 @@
 //  - Migration, at every neighbour rebuild: an owned particle whose position lies in
 //    another box moves there with every field flagged field_migrated.
 //  - Ghosts, at every rebuild: each owned particle within `reach` (the neighbour search's
-//    cell size, support + skin) of another box is sent there (only the boxes within reach
-//    of this one are tested, per particle); exchange_halo() refreshes
+//    cell size, support + skin) of the bounding box of another process's owned particles
+//    is sent there (tighter than its RCB box, which reaches to the cut or to infinity;
+//    only the processes whose bounds lie within reach of this one's are tested, per
+//    particle); exchange_halo() refreshes
 //    those copies' field_halo fields before each pair pass. Messages are staged through
 //    host memory (Debian's OpenMPI is not CUDA-aware): pack on the device, one copy to the
 //    host, MPI, one copy back, unpack.
@@ -173,19 +175,22 @@ class MpiDomain {
   }
 
   // At a neighbour rebuild: drops the ghost rows, moves the owned particles that left this
-  // process's box to their new owners, then sends copies of the owned particles within
-  // `reach` of another box there and fills the ghost rows (every halo field).
+  // process's box to their new owners (after new boxes, if the load drifted), then sends
+  // copies of the owned particles within `reach` of another process's owned particles'
+  // bounds there and fills the ghost rows (every halo field).
   void update_ghosts(ParticlesT& p, double reach) {
     if (static_cast<int>(boxes_.extent(0)) != ranks_)
       throw std::logic_error("MPI domain: partition() must run before the first neighbour build");
     p.n_total = p.n_owned;
-    near_ranks_ = ranks_near_this_box(reach);
+    near_ranks_ = ranks_near(host_boxes_, reach);
     migrate(p);
     if (std::isfinite(rebalance_imbalance_) && imbalance(p.n_owned) > rebalance_imbalance_) {
       rebalance(p);
-      near_ranks_ = ranks_near_this_box(reach);
+      near_ranks_ = ranks_near(host_boxes_, reach);
       migrate(p);
     }
+    gather_owned_bounds(p);
+    ghost_ranks_ = ranks_near(host_owned_bounds_, reach);
     make_ghost_plan(p, reach);
     const int rows = p.n_owned + ghost_recv_.total();
     if (rows > p.capacity()) p = with_capacity(p, headroom(rows));
@@ -369,10 +374,10 @@ class MpiDomain {
     }
     return -1;
   }
-  // Whether rank r's box comes within `reach` of x along every axis (r then needs x as a ghost).
-  KOKKOS_INLINE_FUNCTION static bool box_near(const Boxes& boxes, int r, const double* x, double reach) {
+  // Whether the closed box r of `bounds` comes within `reach` of x along every axis.
+  KOKKOS_INLINE_FUNCTION static bool near_bounds(const Boxes& bounds, int r, const double* x, double reach) {
     for (int d = 0; d < Dim; ++d)
-      if (x[d] + reach < boxes(r, d) || x[d] - reach >= boxes(r, Dim + d)) return false;
+      if (x[d] + reach < bounds(r, d) || x[d] - reach > bounds(r, Dim + d)) return false;
     return true;
   }
 
@@ -508,18 +513,19 @@ class MpiDomain {
     arrivals_ += arriving;
   }
 
-  // The ghost plan: every owned particle within reach of another rank's box goes there.
+  // The ghost plan: every owned particle within reach of another process's owned bounds
+  // goes there (a particle within reach of one of its particles is).
   void make_ghost_plan(const ParticlesT& p, double reach) {
-    const Boxes boxes = boxes_;
+    const Boxes bounds = owned_bounds_;
     const auto x = p.x;
     ghost_send_ = plan_rows(
         p.n_owned,
         KOKKOS_LAMBDA(int i, int r) {
           double xi[Dim];
           for (int d = 0; d < Dim; ++d) xi[d] = x(i, d);
-          return box_near(boxes, r, xi, reach);
+          return near_bounds(bounds, r, xi, reach);
         },
-        ghost_rows_, near_ranks_);
+        ghost_rows_, ghost_ranks_);
     ghost_recv_ = receive_plan(ghost_send_);
     const int width = packed_row_width(p, field_halo);
     if (static_cast<int>(halo_send_.extent(0)) < ghost_send_.total() || static_cast<int>(halo_send_.extent(1)) != width) {
@@ -624,19 +630,46 @@ class MpiDomain {
     Kokkos::deep_copy(boxes_, boxes_host);
   }
 
-  // The other ranks whose boxes come within `reach` of this one (on the host, O(ranks)
-  // once per build; the per-particle plans then test only these).
-  std::vector<int> ranks_near_this_box(double reach) const {
+  // The other ranks whose box of `boxes` (the RCB boxes, or the owned particles' bounds)
+  // comes within `reach` of this rank's (on the host, O(ranks) once per build; the
+  // per-particle plans then test only these).
+  std::vector<int> ranks_near(const std::vector<std::array<double, 2 * Dim>>& boxes, double reach) const {
     std::vector<int> near;
-    const auto& mine = host_boxes_[rank_];
+    const auto& mine = boxes[rank_];
     for (int r = 0; r < ranks_; ++r) {
       if (r == rank_) continue;
       bool overlaps = true;
       for (int d = 0; d < Dim; ++d)
-        overlaps = overlaps && host_boxes_[r][d] <= mine[Dim + d] + reach && host_boxes_[r][Dim + d] >= mine[d] - reach;
+        overlaps = overlaps && boxes[r][d] <= mine[Dim + d] + reach && boxes[r][Dim + d] >= mine[d] - reach;
       if (overlaps) near.push_back(r);
     }
     return near;
+  }
+
+  // Every process's owned particles' bounding box (none: lo > hi), on the host and the
+  // device, for the ghost plan.
+  void gather_owned_bounds(const ParticlesT& p) {
+    const auto x = p.x;
+    double mine[2 * Dim];
+    for (int d = 0; d < Dim; ++d) {
+      Kokkos::MinMaxScalar<double> extent;
+      Kokkos::parallel_reduce(
+          "sphfrac::domain::mpi::owned_bounds", Kokkos::RangePolicy<ExecSpace>(0, p.n_owned),
+          KOKKOS_LAMBDA(int i, Kokkos::MinMaxScalar<double>& m) {
+            m.min_val = x(i, d) < m.min_val ? x(i, d) : m.min_val;
+            m.max_val = x(i, d) > m.max_val ? x(i, d) : m.max_val;
+          },
+          Kokkos::MinMax<double>(extent));
+      mine[d] = extent.min_val, mine[Dim + d] = extent.max_val;
+    }
+    std::vector<double> all(static_cast<size_t>(ranks_) * 2 * Dim);
+    check_mpi(MPI_Allgather(mine, 2 * Dim, MPI_DOUBLE, all.data(), 2 * Dim, MPI_DOUBLE, comm_), "MPI_Allgather");
+    host_owned_bounds_.assign(ranks_, {});
+    if (static_cast<int>(owned_bounds_.extent(0)) != ranks_) owned_bounds_ = Boxes("domain::owned_bounds", ranks_);
+    const auto bounds_host = Kokkos::create_mirror_view(owned_bounds_);
+    for (int r = 0; r < ranks_; ++r)
+      for (int c = 0; c < 2 * Dim; ++c) bounds_host(r, c) = host_owned_bounds_[r][c] = all[r * 2 * Dim + c];
+    Kokkos::deep_copy(owned_bounds_, bounds_host);
   }
   std::vector<int> other_ranks() const {
     std::vector<int> others;
@@ -669,11 +702,12 @@ class MpiDomain {
   double rebalance_imbalance_ = std::numeric_limits<double>::infinity();
   int rebalances_ = 0;
   bool migrated_before_ = false;
-  std::vector<int> near_ranks_;  // boxes within reach of this one, at the last build
+  std::vector<int> near_ranks_;   // boxes within reach of this one, at the last build
+  std::vector<int> ghost_ranks_;  // owned bounds within reach of this one's, at the last build
   std::shared_ptr<HaloCost> halo_cost_ = std::make_shared<HaloCost>();  // counted by the const exchange
   DomainBounds<Dim> box_{};
-  std::vector<std::array<double, 2 * Dim>> host_boxes_;
-  Boxes boxes_;
+  std::vector<std::array<double, 2 * Dim>> host_boxes_, host_owned_bounds_;
+  Boxes boxes_, owned_bounds_;
   MessagePlan ghost_send_{{0}}, ghost_recv_{{0}};
   Kokkos::View<int*, memory_space> ghost_rows_, migrate_rows_;
   Buffer halo_send_, halo_recv_;
