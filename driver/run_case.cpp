@@ -19,13 +19,12 @@
 #include "experiments/experiment.hpp"
 #include "hdf5_io.hpp"
 #include "model_setup.hpp"
+#include "mpi_session.hpp"
 #include "outputs.hpp"
 #include "run_summary.hpp"
 #include "solver.hpp"
 #include "specimen.hpp"
 #ifdef SPHFRAC_MPI
-#include <mpi.h>
-
 #include "domain/mpi_domain.hpp"
 #endif
 
@@ -42,24 +41,7 @@ template <class ExecSpace, int Dim>
 using RunDomain = SerialDomain<ExecSpace, Dim>;
 #endif
 
-// This process and how many run (MPI_COMM_WORLD; one process without MPI).
-struct ProcessShare {
-  int rank = 0, ranks = 1;
-};
-inline ProcessShare process_share() {
-  ProcessShare share;
-#ifdef SPHFRAC_MPI
-  MPI_Comm_rank(MPI_COMM_WORLD, &share.rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &share.ranks);
-#endif
-  return share;
-}
 
-// This process's share of particles every process holds alike.
-template <class ExecSpace, int Dim>
-Particles<Kokkos::HostSpace, Dim> share_of(SerialDomain<ExecSpace, Dim>&, const Particles<Kokkos::HostSpace, Dim>& all) {
-  return all;
-}
 // The particles of every process on rank 0 (empty elsewhere), in id order on many
 // processes: what the crack analysis at the end reads.
 template <class ExecSpace, int Dim>
@@ -69,10 +51,6 @@ const Particles<Kokkos::HostSpace, Dim>& whole_state(const SerialDomain<ExecSpac
   return local;
 }
 #ifdef SPHFRAC_MPI
-template <class ExecSpace, int Dim>
-Particles<Kokkos::HostSpace, Dim> share_of(MpiDomain<ExecSpace, Dim>& domain, const Particles<Kokkos::HostSpace, Dim>& all) {
-  return domain.partition(all);
-}
 template <class ExecSpace, int Dim>
 const Particles<Kokkos::HostSpace, Dim>& whole_state(const MpiDomain<ExecSpace, Dim>& domain,
                                                      const Particles<Kokkos::HostSpace, Dim>& local,
@@ -257,7 +235,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
       const SolverState<Dim> share = share_of(domain, restart->solver);
       started.emplace(share, solver_config, domain);
     } else {
-      started.emplace(share_of(domain, specimen.particles), solver_config, domain);
+      started.emplace(domain.partition(specimen.particles), solver_config, domain);
     }
   } catch (const NumericalFault& fault) {  // the first time step (a checkpoint with non-finite values)
     throw NumericalFault(domain.first_message(fault.found_here, fault.what()), fault.step, fault.particle_id);
@@ -417,8 +395,8 @@ std::optional<Checkpoint<Dim>> restart_checkpoint(const RunOptions& options) {
   if (options.restart_path.empty()) return std::nullopt;
   std::optional<Checkpoint<Dim>> restart;
   try {
-    const ProcessShare share = process_share();  // each process reads one block of rows
-    restart = read_checkpoint<Dim>(options.restart_path, share.rank, share.ranks);
+    // Each process reads one block of rows.
+    restart = read_checkpoint<Dim>(options.restart_path, world_rank(), world_ranks());
   } catch (const Hdf5Error& e) {
     throw CaseError(e.what());
   }
@@ -451,7 +429,7 @@ int run_in_dimension(const CaseConfig& config, const RunOptions& options) {
   std::error_code ec;  // under a regular file, read-only, ...: bad input, before any step
   fs::create_directories(options.output_dir, ec);
   if (ec) throw CaseError("cannot create output folder " + options.output_dir + ": " + ec.message());
-  if (process_share().rank == 0)
+  if (world_rank() == 0)
     if (const int removed = remove_stale_staging_files(options.output_dir))
       std::cout << "sphfrac: removed " << removed << " unfinished file(s) left by an earlier run\n";
   const std::unique_ptr<Experiment> experiment = make_experiment(config, specimen);

@@ -13,10 +13,8 @@
 #include "core/backends.hpp"
 #include "core/numerical_fault.hpp"
 #include "kokkos_startup.hpp"
+#include "mpi_session.hpp"
 #include "run_case.hpp"
-#ifdef SPHFRAC_MPI
-#include <mpi.h>
-#endif
 
 #ifndef SPHFRAC_VERSION
 #define SPHFRAC_VERSION "unknown"
@@ -29,40 +27,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// MPI for the whole program (MPI builds; a plain start is a single process): initialised
-// before Kokkos, finalised after it.
-struct MpiSession {
-#ifdef SPHFRAC_MPI
-  MpiSession(int& argc, char**& argv) { MPI_Init(&argc, &argv); }
-  ~MpiSession() { MPI_Finalize(); }
-  int rank() const {
-    int r = 0;
-    MPI_Comm_rank(MPI_COMM_WORLD, &r);
-    return r;
-  }
-  int ranks() const {
-    int n = 1;
-    MPI_Comm_size(MPI_COMM_WORLD, &n);
-    return n;
-  }
-  // Ends every process with `code` when this one cannot go on (the others would wait on it).
-  void abort_others(int code) const {
-    if (ranks() > 1) MPI_Abort(MPI_COMM_WORLD, code);
-  }
-#else
-  MpiSession(int&, char**&) {}
-  int rank() const { return 0; }
-  void abort_others(int) const {}
-#endif
-};
-
 // Standard error of rank 0 (every process finds the same errors: one message).
-std::ostream& error_stream(const MpiSession& mpi) {
+std::ostream& error_stream(const sphfrac::MpiSession& mpi) {
   static std::ostream silent(nullptr);
   return mpi.rank() == 0 ? std::cerr : silent;
 }
 
-void print_info(const MpiSession& mpi) {
+void print_info(const sphfrac::MpiSession& mpi) {
   if (mpi.rank() != 0) return;
   std::cout << "sphfrac " << SPHFRAC_VERSION << "\n"
             << "Kokkos " << KOKKOS_VERSION / 10000 << "." << (KOKKOS_VERSION / 100) % 100 << "."
@@ -98,7 +69,7 @@ void check_restart_overrides(const std::vector<std::string>& overrides) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const MpiSession mpi(argc, argv);
+  const sphfrac::MpiSession mpi(argc, argv);
   sphfrac::SplitArguments args(argc, argv);  // --kokkos-* for Kokkos, the rest for CLI11
   if (args.kokkos_help()) {
     const Kokkos::ScopeGuard kokkos = args.start_kokkos();  // prints Kokkos' options

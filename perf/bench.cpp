@@ -1,7 +1,10 @@
 // sphfrac-bench: the performance suite of issue 5. Probes (STREAM triad, gather-only
 // neighbour loop) and every stage of a step, alone and together, per backend and size,
 // measured in one run so the ratios between them are meaningful. perf/README.md explains
-// every number.
+// every number. In an MPI build under `mpirun -np P`, every process measures its share
+// (the MPI domain's partition of the same particles) at the same time; a record holds
+// the particles and pairs of all processes and the slowest process's time, so its rate is
+// the total and rate / P the rate per process.
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 #include <algorithm>
@@ -15,17 +18,30 @@
 #include "byte_model.hpp"
 #include "core/backends.hpp"
 #include "kokkos_startup.hpp"
+#include "mpi_session.hpp"
 #include "probes.hpp"
 #include "report.hpp"
 #include "setup.hpp"
 #include "solver.hpp"
 #include "state_tools.hpp"
+#ifdef SPHFRAC_MPI
+#include "domain/mpi_domain.hpp"
+#endif
 
 #ifndef SPHFRAC_BENCH_DEFAULT_CASE
 #define SPHFRAC_BENCH_DEFAULT_CASE "cases/wong_flaw_45.toml"
 #endif
 
 namespace sphfrac::bench {
+
+// The processes of this run: the MPI domain in MPI builds (one process is a plain run).
+#ifdef SPHFRAC_MPI
+template <class ExecSpace, int Dim>
+using BenchDomain = MpiDomain<ExecSpace, Dim>;
+#else
+template <class ExecSpace, int Dim>
+using BenchDomain = SerialDomain<ExecSpace, Dim>;
+#endif
 
 struct TimingPlan {
   int warmup = 2;
@@ -69,21 +85,35 @@ double median_seconds(const TimingPlan& plan, Prepare&& prepare, Body&& body) {
 
 const auto nothing_to_prepare = [] {};
 
-// Fills the fields every record of a particle set shares.
+// Fills the fields every record of a particle set shares: the particles and pairs of all
+// processes; a record's time is the slowest process's.
+template <class Domain>
 struct RecordContext {
   std::string backend;
   int threads;
   int dimension;
   long particles;
   double pairs;
+  const Domain& processes;
+
+  RecordContext(std::string backend_name, int thread_count, int dim, long local_particles, double local_pairs,
+                const Domain& domain)
+      : backend(std::move(backend_name)),
+        threads(thread_count),
+        dimension(dim),
+        particles(domain.global_sum(local_particles)),
+        pairs(domain.global_sum(local_pairs)),
+        processes(domain) {}
 
   // The byte model counts 2-D fields: 3-D records have no GB/s.
-  Measurement record(const std::string& benchmark, double seconds, const ByteModel& bytes,
+  Measurement record(const std::string& benchmark, double local_seconds, const ByteModel& bytes,
                      bool pair_loop) const {
+    const double seconds = processes.global_max(local_seconds);
     Measurement m;
     m.benchmark = benchmark;
     m.backend = backend;
     m.threads = threads;
+    m.ranks = processes.ranks();
     m.dimension = dimension;
     m.particles = particles;
     m.mean_neighbors = pairs / particles;
@@ -94,33 +124,43 @@ struct RecordContext {
   }
 };
 
+// Every process runs the triad on its own arrays: the elements of all, the slowest time.
 template <class ExecSpace>
 Measurement measure_stream_triad(const ExecSpace& exec, const std::string& backend,
                                  const Options& options) {
   const auto arrays = make_triad_arrays<typename ExecSpace::memory_space>(static_cast<int>(options.stream_elements));
   const double seconds = median_seconds(options.plan, nothing_to_prepare,
                                         [&] { stream_triad(exec, arrays, 3.0); });
+  const BenchDomain<ExecSpace, 2> processes;
   Measurement m;
   m.benchmark = "stream_triad";
   m.backend = backend;
   m.threads = exec.concurrency();
-  m.particles = options.stream_elements;
-  m.seconds = seconds;
-  m.gb_per_s = stream_triad_bytes.bytes(options.stream_elements, 0.0) / seconds * 1e-9;
+  m.ranks = processes.ranks();
+  m.particles = options.stream_elements * m.ranks;
+  m.seconds = processes.global_max(seconds);
+  m.gb_per_s = stream_triad_bytes.bytes(m.particles, 0.0) / m.seconds * 1e-9;
   return m;
 }
 
 // Probes and stages on the loaded block; the full step last, each repeat from the same state.
 template <class ExecSpace, int Dim>
 std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string& backend,
-                                       const BlockSetup<Dim>& setup, const TimingPlan& plan) {
+                                       const BlockSetup<Dim>& setup, const TimingPlan& plan, std::ostream& log) {
   using memory_space = typename ExecSpace::memory_space;
-  Solver<ExecSpace, Dim> solver(setup.block.particles, setup.config);
-  const auto p = solver.particles();  // the solver's own (cell-ordered) particles
+  using Domain = BenchDomain<ExecSpace, Dim>;
+  Domain domain;
+  const auto& share = domain.partition(setup.block.particles);  // before the solver copies the domain
+  Solver<ExecSpace, Dim, Domain> solver(share, setup.config, domain);
+  // The solver's own (cell-ordered) particles: a step from the restored state rebuilds no
+  // neighbour list, so no particle migrates and these rows stay the solver's.
+  const auto p = solver.particles();
   const auto nl = solver.neighbors().list();
   const auto saved = snapshot_of(p);
   const auto restore_state = [&] { restore(p, saved); };
-  const RecordContext context{backend, exec.concurrency(), Dim, p.n_owned, static_cast<double>(nl.total)};
+  const RecordContext<Domain> context(backend, exec.concurrency(), Dim, p.n_owned, static_cast<double>(nl.total),
+                                      solver.domain());
+  const std::string rank0 = domain.ranks() > 1 ? ", rank 0" : "";
   const SphNumerics& numerics = setup.config.numerics;
   std::vector<Measurement> out;
 
@@ -160,7 +200,7 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
     out.push_back(context.record(name, s, particle_pass_bytes, false));
   }
   const PathCoverage coverage = path_coverage<ExecSpace, Dim>(p);
-  std::cout << "  [" << backend << ", " << Dim << "-D, N=" << p.n_owned << "] after particle_pass_dp_gk: plastic in "
+  log << "  [" << backend << ", " << Dim << "-D, N=" << p.n_owned << rank0 << "] after particle_pass_dp_gk: plastic in "
             << 100.0 * coverage.plastic_fraction << " %, active flaws in "
             << 100.0 * coverage.active_flaw_fraction << " % of the particles\n";
 
@@ -179,7 +219,7 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
     m.share_of_step = m.seconds / step_s;
     if (m.pair_interactions_per_s) m.ratio_to_gather_only = *m.pair_interactions_per_s / gather_pairs_per_s;
   }
-  std::cout << "  [" << backend << ", " << Dim << "-D, N=" << p.n_owned << "] memory per particle: "
+  log << "  [" << backend << ", " << Dim << "-D, N=" << p.n_owned << rank0 << "] memory per particle: "
             << particle_bytes(p) / p.n_owned << " B particle Views + "
             << neighbor_list_bytes(solver.neighbors()) / p.n_owned << " B neighbour list = "
             << (particle_bytes(p) + neighbor_list_bytes(solver.neighbors())) / p.n_owned << " B\n";
@@ -189,18 +229,21 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
 // A loading run of the flawed specimen: consecutive steps, platens moving, no resets.
 template <class ExecSpace, int Dim>
 Measurement measure_specimen(const ExecSpace& exec, const std::string& backend,
-                             const SpecimenSetup<Dim>& setup, const TimingPlan& plan) {
-  Solver<ExecSpace, Dim> solver(setup.specimen.particles, setup.config);
+                             const SpecimenSetup<Dim>& setup, const TimingPlan& plan, std::ostream& log) {
+  using Domain = BenchDomain<ExecSpace, Dim>;
+  Domain domain;
+  const auto& share = domain.partition(setup.specimen.particles);  // before the solver copies the domain
+  Solver<ExecSpace, Dim, Domain> solver(share, setup.config, domain);
   const int builds_before = solver.neighbors().builds();
   const long steps_before = solver.steps();
   const double seconds = median_seconds(plan, nothing_to_prepare, [&] { solver.step(); });
-  const RecordContext context{backend, exec.concurrency(), Dim, solver.particles().n_owned,
-                              static_cast<double>(solver.neighbors().list().total)};
+  const RecordContext<Domain> context(backend, exec.concurrency(), Dim, solver.particles().n_owned,
+                                      static_cast<double>(solver.neighbors().list().total), solver.domain());
   // The platens move at least as far as any particle early in the run, so they bound the
   // rebuild rate from below: one rebuild per (skin / 2) of platen travel.
   const double platen_bound =
       1000.0 * setup.platen_speed_m_s * solver.dt() / (0.5 * setup.config.skin_m);
-  std::cout << "  [" << backend << ", " << Dim << "-D, N=" << context.particles << "] specimen loading run: "
+  log << "  [" << backend << ", " << Dim << "-D, N=" << context.particles << "] specimen loading run: "
             << solver.neighbors().builds() - builds_before << " neighbour rebuilds in "
             << solver.steps() - steps_before
             << " steps; from the platen speed and skin: " << platen_bound
@@ -208,14 +251,19 @@ Measurement measure_specimen(const ExecSpace& exec, const std::string& backend,
   return context.record("full_step_specimen", seconds, full_step_bytes, false);
 }
 
+// Every process measures; rank 0 prints and writes the JSON.
 int run(const Options& options) {
-  std::cout << "sphfrac-bench: Kokkos " << KOKKOS_VERSION << ", case " << options.case_path << "\n";
+  std::ostream silent(nullptr);
+  std::ostream& out = world_rank() == 0 ? std::cout : silent;
+  out << "sphfrac-bench: Kokkos " << KOKKOS_VERSION << ", case " << options.case_path;
+  if (world_ranks() > 1) out << ", " << world_ranks() << " MPI processes (rates: all of them; per process: / ranks)";
+  out << "\n";
   std::vector<Measurement> all;
-  print_table_header(std::cout);
+  print_table_header(out);
   for (const auto& backend : options.backends) {
     with_backend(backend, [&](auto exec) {
       all.push_back(measure_stream_triad(exec, backend, options));
-      print_table_row(std::cout, all.back());
+      print_table_row(out, all.back());
     });
   }
   const auto measure_size = [&](auto dimension, long size) {
@@ -224,9 +272,9 @@ int run(const Options& options) {
     const SpecimenSetup<Dim> specimen = make_flawed_specimen<Dim>(options.case_path, size);
     for (const auto& backend : options.backends) {
       with_backend(backend, [&](auto exec) {
-        auto group = measure_block(exec, backend, block, options.plan);
-        group.push_back(measure_specimen(exec, backend, specimen, options.plan));
-        for (const auto& m : group) print_table_row(std::cout, m);
+        auto group = measure_block(exec, backend, block, options.plan, out);
+        group.push_back(measure_specimen(exec, backend, specimen, options.plan, out));
+        for (const auto& m : group) print_table_row(out, m);
         all.insert(all.end(), group.begin(), group.end());
       });
     }
@@ -236,9 +284,9 @@ int run(const Options& options) {
       if (dimension == 3) measure_size(std::integral_constant<int, 3>{}, size);
       else measure_size(std::integral_constant<int, 2>{}, size);
     }
-  if (!options.json_path.empty()) {
+  if (!options.json_path.empty() && world_rank() == 0) {
     write_json(options.json_path, all);
-    std::cout << "wrote " << all.size() << " records to " << options.json_path << "\n";
+    out << "wrote " << all.size() << " records to " << options.json_path << "\n";
   }
   return 0;
 }
@@ -246,6 +294,7 @@ int run(const Options& options) {
 }  // namespace sphfrac::bench
 
 int main(int argc, char** argv) {
+  const sphfrac::MpiSession mpi(argc, argv);
   sphfrac::SplitArguments args(argc, argv);  // --kokkos-threads=N and the other --kokkos-* for Kokkos
   if (args.kokkos_help()) {
     const Kokkos::ScopeGuard kokkos = args.start_kokkos();  // prints Kokkos' options

@@ -30,16 +30,16 @@ std::string json_number(const std::optional<double>& value) {
 
 void print_table_header(std::ostream& out) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-23s %-7s %3s %3s %9s %6s %11s %11s %11s %7s %7s %7s\n",
-                "benchmark", "backend", "thr", "dim", "particles", "nbrs", "seconds", "Mpart-st/s",
+  std::snprintf(line, sizeof line, "%-23s %-7s %3s %3s %3s %9s %6s %11s %11s %11s %7s %7s %7s\n",
+                "benchmark", "backend", "thr", "rk", "dim", "particles", "nbrs", "seconds", "Mpart-st/s",
                 "Mpairs/s", "GB/s", "share", "/gather");
   out << line;
 }
 
 void print_table_row(std::ostream& out, const Measurement& m) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-23s %-7s %3d %3s %9ld %6s %11.4e %11.3f %11s %7s %7s %7s\n",
-                m.benchmark.c_str(), m.backend.c_str(), m.threads,
+  std::snprintf(line, sizeof line, "%-23s %-7s %3d %3d %3s %9ld %6s %11.4e %11.3f %11s %7s %7s %7s\n",
+                m.benchmark.c_str(), m.backend.c_str(), m.threads, m.ranks,
                 m.benchmark == "stream_triad" ? "-" : std::to_string(m.dimension).c_str(), m.particles,
                 cell(m.mean_neighbors, "%.1f").c_str(), m.seconds, m.particle_steps_per_s() * 1e-6,
                 cell(m.pair_interactions_per_s, "%.1f", 1e-6).c_str(),
@@ -55,12 +55,13 @@ void write_json(const std::string& path, const std::vector<Measurement>& measure
   for (size_t k = 0; k < measurements.size(); ++k) {
     const Measurement& m = measurements[k];
     out << "  {\"benchmark\": \"" << m.benchmark << "\", \"backend\": \"" << m.backend
-        << "\", \"threads\": " << m.threads
+        << "\", \"threads\": " << m.threads << ", \"ranks\": " << m.ranks
         << ", \"dimension\": " << (m.benchmark == "stream_triad" ? "null" : std::to_string(m.dimension))
         << ", \"particles\": " << m.particles
         << ", \"mean_neighbors\": " << json_number(m.mean_neighbors)
         << ", \"seconds\": " << json_number(m.seconds)
         << ", \"particle_steps_per_s\": " << json_number(m.particle_steps_per_s())
+        << ", \"particle_steps_per_s_per_rank\": " << json_number(m.particle_steps_per_s_per_rank())
         << ", \"pair_interactions_per_s\": " << json_number(m.pair_interactions_per_s)
         << ", \"gb_per_s\": " << json_number(m.gb_per_s)
         << ", \"ratio_to_gather_only\": " << json_number(m.ratio_to_gather_only) << "}"

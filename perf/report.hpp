@@ -10,17 +10,19 @@ namespace sphfrac::bench {
 struct Measurement {
   std::string benchmark;  // stream_triad, gather_only, ..., full_step_specimen
   std::string backend;
-  int threads = 1;
+  int threads = 1;        // per process
+  int ranks = 1;          // MPI processes that measured it together
   int dimension = 2;      // of the particle set (stream_triad: 2, unused)
-  long particles = 0;     // array elements for stream_triad
+  long particles = 0;     // of all processes (array elements for stream_triad)
   std::optional<double> mean_neighbors;
-  double seconds = 0.0;   // median of the repeats, one call each
+  double seconds = 0.0;   // median of the repeats, one call each (the slowest process's)
   std::optional<double> pair_interactions_per_s;
   std::optional<double> gb_per_s;
   std::optional<double> share_of_step;  // seconds / full_step_block_dp_gk seconds (terminal only)
   std::optional<double> ratio_to_gather_only;
 
   double particle_steps_per_s() const { return particles / seconds; }
+  double particle_steps_per_s_per_rank() const { return particle_steps_per_s() / ranks; }
 };
 
 void print_table_header(std::ostream& out);

@@ -8,9 +8,12 @@
 
 namespace sphfrac::bench {
 
+// Every row, ghosts (MPI, periodic images) and spare capacity included.
 template <class MemorySpace, int Dim>
 Particles<MemorySpace, Dim> snapshot_of(const Particles<MemorySpace, Dim>& live) {
-  Particles<MemorySpace, Dim> saved(live.n_owned);
+  Particles<MemorySpace, Dim> saved(live.capacity());
+  saved.n_owned = live.n_owned;
+  saved.n_total = live.n_total;
   copy_fields(saved, live);
   return saved;
 }

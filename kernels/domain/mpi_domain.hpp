@@ -2,7 +2,9 @@
 // The MPI domain (SPHFRAC_MPI builds): the interface of SerialDomain over many processes.
 //  - Partition: Zoltan's recursive coordinate bisection (RCB) of the initial particles
 //    gives every process a box; the boxes tile space (the outer faces are moved to
-//    infinity), half-open [lo, hi), so every point has exactly one owner.
+//    infinity), half-open [lo, hi), so every point has exactly one owner. RCB, not HSFC
+//    (2-7x the ghosts in 3-D) or RIB (as good, but its parts are not axis-aligned boxes):
+//    sphfrac-partition, perf/RESULTS_MPI.md.
 //  - Migration, at every neighbour rebuild: an owned particle whose position lies in
 //    another box moves there with every field flagged field_migrated.
 //  - Ghosts, at every rebuild: each owned particle within `reach` (the neighbour search's

@@ -103,6 +103,11 @@ class SerialDomain {
   const DomainBounds<Dim>& local_box() const { return box_; }
   int rank() const { return 0; }
   int ranks() const { return 1; }
+  // This process's share of particles every process holds alike: all of them.
+  template <class HostParticles>
+  const HostParticles& partition(const HostParticles& all) const {
+    return all;
+  }
   int ghosts() const { return n_ghosts_; }
   // The image code of every row, for the neighbour order (valid until the next update).
   ImageCodes<memory_space, Dim> image_codes() const { return {ghost_image_, first_ghost_, n_ghosts_}; }
