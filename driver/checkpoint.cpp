@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "core/row_block.hpp"
 #include "hdf5_io.hpp"
 
 namespace sphfrac {
@@ -231,8 +232,6 @@ CaseSource read_checkpoint_case(const std::string& path) {
 
 template <int Dim>
 Checkpoint<Dim> read_checkpoint(const std::string& path, int part, int parts) {
-  if (parts < 1 || part < 0 || part >= parts)
-    throw std::logic_error("checkpoint: part " + std::to_string(part) + " of " + std::to_string(parts));
   const Hdf5Reader in(path);
   const std::string format = format_of(in);
   if (!readable_format<Dim>(format))
@@ -244,8 +243,8 @@ Checkpoint<Dim> read_checkpoint(const std::string& path, int part, int parts) {
   const hsize_t total = particle_count(in, "solver/particles");
   if (particle_count(in, "peak/particles") != total)
     throw Hdf5Error(path + ": peak/particles/count differs from solver/particles/count");
-  const hsize_t first = total * part / parts;
-  const RowSlab rows{first, total * (part + 1) / parts - first, total};
+  const RowBlock block = row_block(static_cast<long long>(total), part, parts);
+  const RowSlab rows{static_cast<hsize_t>(block.first), static_cast<hsize_t>(block.count), total};
   c.particles_in_file = static_cast<long long>(total);
   c.solver.particles = read_particles<Dim>(in, "solver/particles", rows);
   const int n = c.solver.particles.n_owned;

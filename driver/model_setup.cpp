@@ -79,7 +79,8 @@ long assign_weibull_flaws(const CaseConfig& config, Specimen<Dim>& specimen) {
                        : weibull_k_from_strength(*m.tensile_strength_Pa, m.young_modulus_Pa,
                                                  m.weibull_m, total_volume);
   const FlawAssignment flaws = assign_flaws(volume_by_id, m.weibull_m, k, m.seed);
-  for (int i = 0; i < specimen.solids; ++i) {
+  for (int i = 0; i < p.n_owned; ++i) {  // the solids among the rows built here (ids below solids)
+    if (p.id(i) >= specimen.solids) continue;
     const FlawTriple& t = flaws.per_particle[p.id(i)];
     p.flaw_eps_min(i) = t.eps_min;
     p.flaw_eps_max(i) = t.eps_max;

@@ -8,8 +8,10 @@ namespace sphfrac {
 
 SolverConfig make_solver_config(const CaseConfig& config, const SpecimenLayout& specimen);
 
-// (R31-R32) Benz-Asphaug flaws for the solid particles, keyed by seed and particle id.
-// Returns the total flaw count; does nothing (returns 0) when damage is off.
+// (R31-R32) Benz-Asphaug flaws for the solid particles, keyed by seed and particle id
+// (the specimen's rows may be one block of its ids: the same flaws as built whole).
+// Returns the total flaw count of the whole specimen; does nothing (returns 0) when
+// damage is off.
 template <int Dim>
 long assign_weibull_flaws(const CaseConfig& config, Specimen<Dim>& specimen);
 

@@ -226,8 +226,8 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   // MPI builds write snapshots and checkpoints collectively (parallel HDF5, id order) on
   // any number of processes, one included.
   constexpr bool collective_files = !std::is_same_v<DomainT, SerialDomain<ExecSpace, Dim>>;
-  // Partitioned before the domain is copied into the solver. Each process read a block of
-  // a checkpoint's rows; any number of processes restart from it.
+  // Partitioned before the domain is copied into the solver: each process built a block of
+  // the specimen's ids, or read a block of a checkpoint's rows (of any number of processes).
   if constexpr (collective_files) domain.set_rebalance_imbalance(config.run.rebalance_imbalance);
   std::optional<SolverT> started;
   try {
@@ -250,7 +250,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   if (restart) out << "sphfrac: restarting at step " << first_step << " (t = " << solver.time() << " s)\n";
   out << "sphfrac: case " << config.name << " on " << backend << " (" << ExecSpace().concurrency() << " threads"
       << (many ? " on each of " + std::to_string(domain.ranks()) + " processes" : std::string()) << "): "
-      << specimen.solids << " solid + " << specimen.particles.n_owned - specimen.solids << " platen particles, "
+      << specimen.solids << " solid + " << specimen.particles_total - specimen.solids << " platen particles, "
       << flaws << " Weibull flaws, dt = " << solver.dt() << " s" << std::endl;
 
   RunRecord record = restart ? restart->record : RunRecord{};
@@ -285,7 +285,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
     const std::string name = snapshot_name(solver.steps());
     write_whole_snapshot(solver.domain(), folder + "/" + name, local_rows(), model, solver.time(), solver.steps());
     // Every process keeps the same record (the already-written test above must agree).
-    snapshots.push_back({name, solver.time(), solver.steps(), specimen.particles.n_owned});
+    snapshots.push_back({name, solver.time(), solver.steps(), specimen.particles_total});
     if (root) write_text_atomically(folder + "/particles.xdmf", xdmf_for<Dim>(snapshots));
   };
   long last_checkpoint_step = restart ? first_step : -1;
@@ -312,7 +312,10 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
     peak_state.n_owned = peak_state.n_total = p.n_owned;
     copy_leading_rows(peak_state, p, p.n_owned, field_checkpointed);
   };
-  ProgressLine progress(t_start, first_step, specimen.particles.n_owned);
+  // Until a first peak (a history row with positive stress) the record's peak is step 0,
+  // and peak.h5 the initial state.
+  if (!restart) keep_peak_state();
+  ProgressLine progress(t_start, first_step, specimen.particles_total);
 
   const auto& run = config.run;
   const long history_every = config.output.history_every_steps;
@@ -414,7 +417,8 @@ std::optional<Checkpoint<Dim>> restart_checkpoint(const RunOptions& options) {
 template <int Dim>
 int run_in_dimension(const CaseConfig& config, const RunOptions& options) {
   const std::string backend = options.backend.empty() ? default_backend() : options.backend;
-  Specimen<Dim> specimen = build_specimen<Dim>(config);
+  // Each process builds its block of the particle ids only (the layout is the whole's).
+  Specimen<Dim> specimen = build_specimen<Dim>(config, world_rank(), world_ranks());
   for (size_t f = 0; f < specimen.removed_by_flaw.size(); ++f)
     if (specimen.removed_by_flaw[f] == 0 && config.flaws[f].aperture_m > 0.0) {
       std::ostringstream spacing;
@@ -423,9 +427,9 @@ int run_in_dimension(const CaseConfig& config, const RunOptions& options) {
                       spacing.str() + ": it lies between lattice sites; refine the spacing or widen its aperture_m");
     }
   const std::optional<Checkpoint<Dim>> restart = restart_checkpoint<Dim>(options);
-  if (restart && restart->particles_in_file != specimen.particles.n_owned)
+  if (restart && restart->particles_in_file != specimen.particles_total)
     throw CaseError("the checkpoint holds " + std::to_string(restart->particles_in_file) +
-                    " particles but its case (specimen.*, flaws) builds " + std::to_string(specimen.particles.n_owned));
+                    " particles but its case (specimen.*, flaws) builds " + std::to_string(specimen.particles_total));
   std::error_code ec;  // under a regular file, read-only, ...: bad input, before any step
   fs::create_directories(options.output_dir, ec);
   if (ec) throw CaseError("cannot create output folder " + options.output_dir + ": " + ec.message());

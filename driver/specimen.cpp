@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/row_block.hpp"
 #include "core/vocabulary.hpp"
 
 namespace sphfrac {
@@ -100,7 +101,7 @@ struct Lattice {
 // Prisms and cylinders in 3-D are the plane specimen extruded through specimen.thickness_m
 // (nz layers): a disc becomes a cylinder along z, a flaw a through-thickness slot.
 template <int Dim>
-Specimen<Dim> build_lattice_specimen(const CaseConfig& config) {
+Specimen<Dim> build_lattice_specimen(const CaseConfig& config, int part, int parts) {
   const auto& s = config.specimen;
   const double dp = s.particle_spacing_m;
   const bool disc = s.shape == SpecimenConfig::Shape::disc;
@@ -163,23 +164,25 @@ Specimen<Dim> build_lattice_specimen(const CaseConfig& config) {
   out.spacing_m = dp;
   out.removed_by_flaw = removed_by_flaw;
   out.particle_measure = lattice.measure_per_particle();
-  const int n = out.solids + static_cast<int>(platen.size());
-  out.particles = Particles<Kokkos::HostSpace, Dim>(n);
+  out.particles_total = out.solids + static_cast<int>(platen.size());
+  const RowBlock ids = row_block(out.particles_total, part, parts);
+  out.particles = Particles<Kokkos::HostSpace, Dim>(static_cast<int>(ids.count));
   auto& p = out.particles;
   const double rho = config.material.density_kg_m3;
-  for (int k = 0; k < n; ++k) {
-    const bool is_solid = k < out.solids;
-    const Site q = is_solid ? solid[k] : platen[k - out.solids];
-    p.id(k) = k;
-    p.kind(k) = is_solid ? kind_solid : kind_boundary;
+  for (int row = 0; row < p.n_owned; ++row) {
+    const int id = static_cast<int>(ids.first) + row;
+    const bool is_solid = id < out.solids;
+    const Site q = is_solid ? solid[id] : platen[id - out.solids];
+    p.id(row) = id;
+    p.kind(row) = is_solid ? kind_solid : kind_boundary;
     const double position[3] = {q.x, q.y, q.z};
-    for (int d = 0; d < Dim; ++d) p.x(k, d) = p.x_initial(k, d) = position[d];
-    p.rho(k) = rho;
-    p.mass(k) = rho * out.particle_measure;  // 2-D: per unit thickness
-    p.h(k) = config.sph.h_over_dp * dp;
+    for (int d = 0; d < Dim; ++d) p.x(row, d) = p.x_initial(row, d) = position[d];
+    p.rho(row) = rho;
+    p.mass(row) = rho * out.particle_measure;  // 2-D: per unit thickness
+    p.h(row) = config.sph.h_over_dp * dp;
     if (!is_solid) {
-      p.v_prescribed(k) = platen_speed[k - out.solids];
-      p.v(k, loading_axis<Dim>) = p.v_prescribed(k);
+      p.v_prescribed(row) = platen_speed[id - out.solids];
+      p.v(row, loading_axis<Dim>) = p.v_prescribed(row);
     }
   }
   // A cut is the flaw's centre line, tip to tip; in 3-D the plane through it along z.
@@ -195,11 +198,11 @@ Specimen<Dim> build_lattice_specimen(const CaseConfig& config) {
 }  // namespace
 
 template <int Dim>
-Specimen<Dim> build_specimen(const CaseConfig& config) {
-  return build_lattice_specimen<Dim>(config);
+Specimen<Dim> build_specimen(const CaseConfig& config, int part, int parts) {
+  return build_lattice_specimen<Dim>(config, part, parts);
 }
 
-template Specimen<2> build_specimen<2>(const CaseConfig&);
-template Specimen<3> build_specimen<3>(const CaseConfig&);
+template Specimen<2> build_specimen<2>(const CaseConfig&, int, int);
+template Specimen<3> build_specimen<3>(const CaseConfig&, int, int);
 
 }  // namespace sphfrac

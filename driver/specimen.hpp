@@ -16,6 +16,7 @@ namespace sphfrac {
 struct SpecimenLayout {
   std::vector<Segment> cuts;       // one per flaw, tip to tip (none if sph.flaw_cut = none)
   int solids = 0;
+  int particles_total = 0;         // solids and platen particles, ids 0 .. particles_total - 1
   double spacing_m = 0.0;          // lattice spacing dp
   // What each particle stands for, m^Dim: its area in 2-D (dp^2, or dp^2 sqrt(3)/2
   // hexagonal; masses are then per unit thickness, as the plane-strain forces are), its
@@ -34,13 +35,18 @@ struct SpecimenLayout {
 
 template <int Dim>
 struct Specimen : SpecimenLayout {
-  Particles<Kokkos::HostSpace, Dim> particles;  // solids first, then platen particles
+  // The particles built (all, or one process's block of ids), in id order: solids first,
+  // then platen particles.
+  Particles<Kokkos::HostSpace, Dim> particles;
 };
 
 // Solids are numbered first, in lattice order; that numbering is the particle identity
-// that keys the random flaws (in 3-D layer by layer, from the back face z < 0).
+// that keys the random flaws (in 3-D layer by layer, from the back face z < 0). Builds the
+// particles of ids row_block(particles_total, part, parts) only (every one by default),
+// so that each of many processes holds no more than its share; the layout is the whole
+// specimen's on every part.
 template <int Dim>
-Specimen<Dim> build_specimen(const CaseConfig& config);
+Specimen<Dim> build_specimen(const CaseConfig& config, int part = 0, int parts = 1);
 
 // The volume one particle stands for, m^3 (the Weibull flaw volume, physics.md 3.3): in
 // 2-D its area times specimen.thickness_m.

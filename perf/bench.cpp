@@ -150,7 +150,7 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
   using memory_space = typename ExecSpace::memory_space;
   using Domain = BenchDomain<ExecSpace, Dim>;
   Domain domain;
-  const auto& share = domain.partition(setup.block.particles);  // before the solver copies the domain
+  const auto& share = domain.partition_shared(setup.block.particles);  // before the solver copies the domain
   Solver<ExecSpace, Dim, Domain> solver(share, setup.config, domain);
   // The solver's own (cell-ordered) particles: a step from the restored state rebuilds no
   // neighbour list, so no particle migrates and these rows stay the solver's.
@@ -232,7 +232,7 @@ Measurement measure_specimen(const ExecSpace& exec, const std::string& backend,
                              const SpecimenSetup<Dim>& setup, const TimingPlan& plan, std::ostream& log) {
   using Domain = BenchDomain<ExecSpace, Dim>;
   Domain domain;
-  const auto& share = domain.partition(setup.specimen.particles);  // before the solver copies the domain
+  const auto& share = domain.partition_shared(setup.specimen.particles);  // before the solver copies the domain
   Solver<ExecSpace, Dim, Domain> solver(share, setup.config, domain);
   const int builds_before = solver.neighbors().builds();
   const long steps_before = solver.steps();

@@ -131,6 +131,18 @@ if(SPHFRAC_MPI)
                    ${CMAKE_CURRENT_SOURCE_DIR}/driver/same_outputs.py 1 2 4)
   set_tests_properties(driver.mpi.fault_on_one_of_many PROPERTIES LABELS mpi PROCESSORS 4 RESOURCE_LOCK mpi
                        TIMEOUT 300 ENVIRONMENT "${_mpi_env}")
+  # A run that stops before any positive stress (2 steps): peak.h5 is the initial state,
+  # every id once, at step 0.
+  set(_early_out ${CMAKE_BINARY_DIR}/mpi_runs/before_any_peak)
+  add_test(NAME driver.mpi.before_any_peak
+           COMMAND sh -c "${MPIEXEC_EXECUTABLE} --oversubscribe --bind-to none ${MPIEXEC_NUMPROC_FLAG} 2 \
+                   '$<TARGET_FILE:sphfrac>' run '${PROJECT_SOURCE_DIR}/cases/wong_flaw_45.toml' -o '${_early_out}' \
+                   --force --no-plots --set specimen.particle_spacing_m=2e-3 --set run.max_steps=2 \
+                   --kokkos-threads=1 && /usr/bin/python3 -c \"import h5py, numpy; f = h5py.File('${_early_out}/peak.h5'); \
+                   ids = f['id'][:]; assert (numpy.sort(ids) == numpy.arange(len(ids))).all() and len(ids) == 3148, ids; \
+                   assert int(f['step'][()]) == 0; print('peak.h5: ids 0 ..', len(ids) - 1, 'at step 0')\"")
+  set_tests_properties(driver.mpi.before_any_peak PROPERTIES LABELS mpi PROCESSORS 2 RESOURCE_LOCK mpi TIMEOUT 120
+                       ENVIRONMENT "${_mpi_env}")
   # Bad input on two processes: exit code 2, one message, no output folder.
   set(_bad_out ${CMAKE_BINARY_DIR}/mpi_runs/bad_input)
   add_test(NAME driver.mpi.bad_input

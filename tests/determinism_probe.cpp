@@ -102,7 +102,7 @@ std::vector<double> run_case_mpi(const std::string& backend, MpiStart start) {
     using ExecSpace = decltype(exec);
     using Domain = MpiDomain<ExecSpace, 2>;
     Domain domain;
-    auto mine = domain.partition(host);
+    auto mine = domain.partition_shared(host);
     if (start != MpiStart::boxes) {
       mine = Particles<Kokkos::HostSpace, 2>((host.n_owned - domain.rank() + domain.ranks() - 1) / domain.ranks());
       for (int k = 0; k < mine.n_owned; ++k)

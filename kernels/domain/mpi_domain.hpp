@@ -37,6 +37,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/row_block.hpp"
 #include "domain/packed_rows.hpp"
 #include "domain/serial_domain.hpp"
 
@@ -124,29 +125,6 @@ class MpiDomain {
   // No periodic images: every row is unshifted.
   ImageCodes<memory_space, Dim> image_codes() const { return {{}, 0, 0}; }
 
-  // Zoltan RCB of n particles at `positions` (n x Dim, host) that every process passes
-  // alike (e.g. the whole specimen), each contributing an equal slice to the bisection;
-  // returns the rows this process owns, in increasing order.
-  template <class Positions>
-  std::vector<int> partition_rows(const Positions& positions, int n) {
-    const int first = static_cast<int>(static_cast<long long>(n) * rank_ / ranks_);
-    const int last = static_cast<int>(static_cast<long long>(n) * (rank_ + 1) / ranks_);
-    std::vector<double> coords;
-    std::vector<int> ids;
-    for (int i = first; i < last; ++i) {
-      ids.push_back(i);
-      for (int d = 0; d < Dim; ++d) coords.push_back(positions(i, d));
-    }
-    rcb_boxes(coords, ids);
-    std::vector<int> mine;
-    for (int i = 0; i < n; ++i) {
-      double x[Dim];
-      for (int d = 0; d < Dim; ++d) x[d] = positions(i, d);
-      if (owner(x) == rank_) mine.push_back(i);
-    }
-    return mine;
-  }
-
   // Zoltan RCB of the particles every process holds a different part of: rows [0, n) of
   // `positions` (n x Dim, host) with their distinct `ids`. Rows then go to owner(x).
   template <class Positions>
@@ -158,6 +136,26 @@ class MpiDomain {
     migrated_before_ = false;  // the next migration may send anywhere
   }
 
+  // This process's share (in id order) of the particles every process holds a different
+  // part of (e.g. its block of the specimen's ids): Zoltan RCB of all parts, then each
+  // row to the owner of its position, every field.
+  HostParticles partition(const HostParticles& part) {
+    const int n = part.n_owned;
+    partition_distributed(part.x, std::vector<int>(part.id.data(), part.id.data() + n));
+    return regroup_rows<0>(part, HostTable(), [&](int i) {
+             double x[Dim];
+             for (int d = 0; d < Dim; ++d) x[d] = part.x(i, d);
+             return owner(x);
+           }).rows;
+  }
+  // The same for particles every process holds alike: each passes its block of rows.
+  HostParticles partition_shared(const HostParticles& all) {
+    const RowBlock block = row_block(all.n_owned, rank_, ranks_);
+    HostParticles part(static_cast<int>(block.count));
+    for (int k = 0; k < part.n_owned; ++k) copy_row_of<0>(part, all, k, static_cast<int>(block.first) + k);
+    return partition(part);
+  }
+
   // The rank whose box holds x (after a partition; the boxes tile space).
   int owner(const double* x) const {
     for (int r = 0; r < ranks_; ++r) {
@@ -166,14 +164,6 @@ class MpiDomain {
       if (inside) return r;
     }
     return -1;
-  }
-
-  // This process's share of `all` (every process passes the same particles), every field.
-  HostParticles partition(const HostParticles& all) {
-    const std::vector<int> rows = partition_rows(all.x, all.n_owned);
-    HostParticles mine(static_cast<int>(rows.size()));
-    for (size_t k = 0; k < rows.size(); ++k) copy_row_of<0>(mine, all, static_cast<int>(k), rows[k]);
-    return mine;
   }
 
   // At a neighbour rebuild: drops the ghost rows, moves the owned particles that left this
@@ -326,18 +316,16 @@ class MpiDomain {
   IdBlock id_block(const HostParticles& local, const HostTable& extra = HostTable()) const {
     IdBlock block;
     block.total = global_sum(static_cast<long long>(local.n_owned));
-    const long long total = block.total, ranks = ranks_;
+    const long long total = block.total;
     for (int i = 0; i < local.n_owned; ++i)
       if (local.id(i) < 0 || local.id(i) >= total)
         throw std::logic_error("MPI domain: particle id " + std::to_string(local.id(i)) + " outside 0 .. " +
                                std::to_string(total - 1) + ": the ids are not one per particle");
-    // Rank r holds ids [total r / ranks, total (r + 1) / ranks).
-    Regrouped regrouped = regroup_rows<Required>(local, extra, [&](int i) {
-      return static_cast<int>(((static_cast<long long>(local.id(i)) + 1) * ranks - 1) / total);
-    });
+    Regrouped regrouped =
+        regroup_rows<Required>(local, extra, [&](int i) { return part_holding(local.id(i), total, ranks_); });
     block.rows = std::move(regrouped.rows);
     block.extra = std::move(regrouped.extra);
-    block.first = total * rank_ / ranks;
+    block.first = row_block(total, rank_, ranks_).first;
     // Each id once over all processes: then the block is exactly first, first + 1, ...
     for (int i = 0; i < block.rows.n_owned; ++i)
       if (block.rows.id(i) != block.first + i)

@@ -103,9 +103,14 @@ class SerialDomain {
   const DomainBounds<Dim>& local_box() const { return box_; }
   int rank() const { return 0; }
   int ranks() const { return 1; }
-  // This process's share of particles every process holds alike: all of them.
+  // This process's share of the particles: all of them (MpiDomain: of the parts every
+  // process holds, or of particles every process holds alike).
   template <class HostParticles>
   const HostParticles& partition(const HostParticles& all) const {
+    return all;
+  }
+  template <class HostParticles>
+  const HostParticles& partition_shared(const HostParticles& all) const {
     return all;
   }
   int ghosts() const { return n_ghosts_; }

@@ -1,15 +1,18 @@
 // The specimen builder: lattices centred on the specimen (point-symmetric to 1e-12 m with
 // and without a flaw, on every lattice kind), platens at the same gap, flaw shapes; in 3-D
 // the plane specimen extruded layer by layer (prisms, cylinders, through-thickness flaws,
-// slab platens, masses and loaded extents).
+// slab platens, masses and loaded extents); built in blocks of ids (one per process), the
+// same particles and flaws as built whole.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <map>
 #include <string>
 
-#include "specimen.hpp"
+#include "field_values.hpp"
+#include "model_setup.hpp"
 #include "shipped_case.hpp"
+#include "specimen.hpp"
 
 namespace sphfrac {
 namespace {
@@ -215,6 +218,37 @@ TEST(Specimen, ThreeDimensionalLatticesArePointSymmetricAndDiscsBecomeCylinders)
   EXPECT_NEAR(cylinder.loaded_depth_m, 5e-3, 1e-15);
   for (int i = 0; i < cylinder.solids; ++i)
     ASSERT_LE(std::hypot(cylinder.particles.x(i, 0), cylinder.particles.x(i, 1)), 0.02);
+}
+
+// What each of many processes builds: its block of ids. The blocks, in order, are the
+// whole specimen's rows, every field equal (positions, kinds, masses, platen speeds and the
+// Weibull flaws drawn by id), and every block carries the whole layout.
+template <int Dim>
+void expect_blocks_make_the_whole(const CaseConfig& config, int parts) {
+  Specimen<Dim> whole = build_specimen<Dim>(config);
+  const long flaws = assign_weibull_flaws(config, whole);
+  ASSERT_GT(flaws, 0);
+  const auto expected = testing::flattened(whole.particles);
+  std::vector<std::vector<double>> joined(expected.size());
+  for (int part = 0; part < parts; ++part) {
+    Specimen<Dim> block = build_specimen<Dim>(config, part, parts);
+    EXPECT_EQ(assign_weibull_flaws(config, block), flaws);
+    EXPECT_EQ(block.particles_total, whole.particles_total);
+    EXPECT_EQ(block.solids, whole.solids);
+    EXPECT_EQ(block.removed_by_flaw, whole.removed_by_flaw);
+    EXPECT_EQ(block.cuts.size(), whole.cuts.size());
+    const auto fields = testing::flattened(block.particles);
+    for (size_t f = 0; f < fields.size(); ++f) joined[f].insert(joined[f].end(), fields[f].begin(), fields[f].end());
+  }
+  EXPECT_EQ(whole.particles.n_owned, whole.particles_total);
+  for (size_t f = 0; f < expected.size(); ++f)
+    EXPECT_EQ(joined[f], expected[f]) << Particles<Kokkos::HostSpace, Dim>::field_info[f].name;
+}
+
+TEST(Specimen, BuiltInBlocksOfIdsTheBlocksMakeTheWholeSpecimenAndItsFlaws) {
+  expect_blocks_make_the_whole<2>(
+      shipped_case("wong_flaw_45", {"specimen.particle_spacing_m=2e-3", "specimen.lattice=\"jittered\""}), 3);
+  expect_blocks_make_the_whole<3>(shipped_case("wong_flaw_45_3d", {"specimen.particle_spacing_m=4e-3"}), 4);
 }
 
 }  // namespace
