@@ -55,5 +55,11 @@ if(SPHFRAC_MPI)
   target_include_directories(sphfrac_mpi SYSTEM INTERFACE ${SPHFRAC_ZOLTAN_INCLUDE_DIR})
   target_link_libraries(sphfrac_mpi INTERFACE MPI::MPI_CXX ${SPHFRAC_ZOLTAN_LIBRARY})
   target_compile_definitions(sphfrac_mpi INTERFACE SPHFRAC_MPI)
+  # A site whose MPI is CUDA-aware lets MPI read and write the halo and migration buffers
+  # in device memory (no copies through the host). Debian's OpenMPI is not: OFF.
+  option(SPHFRAC_MPI_DEVICE_BUFFERS "MPI on device buffers (a CUDA-aware MPI); OFF stages through host memory" OFF)
+  if(SPHFRAC_MPI_DEVICE_BUFFERS)
+    target_compile_definitions(sphfrac_mpi INTERFACE SPHFRAC_MPI_DEVICE_BUFFERS)
+  endif()
   message(STATUS "sphfrac: MPI ${MPI_CXX_VERSION} (${MPIEXEC_EXECUTABLE}), Zoltan ${SPHFRAC_ZOLTAN_LIBRARY}")
 endif()

@@ -73,6 +73,20 @@ if(SPHFRAC_MPI)
                          PROCESSORS ${_ranks} RESOURCE_LOCK mpi TIMEOUT 300 ENVIRONMENT "${_mpi_env}")
     list(APPEND _mpi_files ${_file})
   endforeach()
+  # The exchanges with MPI on the (here: host) buffers themselves, as a CUDA-aware MPI
+  # runs them (SPHFRAC_MPI_DEVICE_BUFFERS): the same state.
+  if(NOT SPHFRAC_MPI_DEVICE_BUFFERS)
+    add_executable(determinism_probe_device_buffers determinism_probe.cpp)
+    target_link_libraries(determinism_probe_device_buffers PRIVATE sphfrac_test_main_objects sphfrac_mpi)
+    target_compile_definitions(determinism_probe_device_buffers PRIVATE SPHFRAC_MPI_DEVICE_BUFFERS)
+    set(_file ${CMAKE_CURRENT_BINARY_DIR}/determinism_mpi_device_buffers.bin)
+    add_test(NAME determinism.mpi.ranks4.scrambled.device_buffers
+             COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --bind-to none ${MPIEXEC_NUMPROC_FLAG} 4
+                     $<TARGET_FILE:determinism_probe_device_buffers> --mpi serial ${_file} --scrambled --kokkos-threads=1)
+    set_tests_properties(determinism.mpi.ranks4.scrambled.device_buffers PROPERTIES FIXTURES_SETUP determinism_mpi
+                         LABELS "unit;mpi" PROCESSORS 4 RESOURCE_LOCK mpi TIMEOUT 300 ENVIRONMENT "${_mpi_env}")
+    list(APPEND _mpi_files ${_file})
+  endif()
   add_test(NAME determinism.mpi.compare
            COMMAND determinism_probe --compare --exact ${CMAKE_CURRENT_BINARY_DIR}/determinism_serial_1.bin ${_mpi_files})
   set_tests_properties(determinism.mpi.compare PROPERTIES FIXTURES_REQUIRED "determinism;determinism_mpi"

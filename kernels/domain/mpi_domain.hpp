@@ -14,7 +14,8 @@
 //    particle); exchange_halo() refreshes
 //    those copies' field_halo fields before each pair pass. Messages are staged through
 //    host memory (Debian's OpenMPI is not CUDA-aware): pack on the device, one copy to the
-//    host, MPI, one copy back, unpack.
+//    host, MPI, one copy back, unpack; built with SPHFRAC_MPI_DEVICE_BUFFERS (CMake option
+//    of that name, for a CUDA-aware MPI), MPI reads and writes the device buffers.
 //  - Reductions: MPI_Allreduce (min and max are exact; the history's sums are fixed-point
 //    integers, stages/diagnostics.hpp), so results do not depend on the rank count.
 //  - Re-balancing: at a neighbour rebuild, when the most particles one process owns over
@@ -81,6 +82,11 @@ class MpiDomain {
   // rank's rows are one contiguous block of the host mirror.
   using Buffer = Kokkos::View<double**, Kokkos::LayoutRight, memory_space>;
   using HostBuffer = typename Buffer::HostMirror;
+#ifdef SPHFRAC_MPI_DEVICE_BUFFERS
+  static constexpr bool mpi_on_device_buffers = true;
+#else
+  static constexpr bool mpi_on_device_buffers = false;
+#endif
   // Per-particle columns on the host that travel beside a particle's fields (row i with row i).
   using HostTable = Kokkos::View<double**, Kokkos::LayoutRight, Kokkos::HostSpace>;
 
@@ -202,13 +208,9 @@ class MpiDomain {
     Kokkos::parallel_for(
         "sphfrac::domain::mpi::pack_halo", Kokkos::RangePolicy<ExecSpace>(0, ghost_send_.total()),
         KOKKOS_LAMBDA(int s) { pack_row<field_halo>(p, rows(s), send, s); });
-    Kokkos::deep_copy(halo_send_host_, halo_send_);
     halo_cost_->pack_seconds += timer.seconds();
+    exchange(ghost_send_, ghost_recv_, halo_send_, halo_send_host_, halo_recv_host_, halo_recv_, halo_cost_.get());
     timer.reset();
-    send_and_receive(ghost_send_, ghost_recv_, halo_send_host_, halo_recv_host_, halo_send_.extent(1));
-    halo_cost_->mpi_seconds += timer.seconds();
-    timer.reset();
-    Kokkos::deep_copy(halo_recv_, halo_recv_host_);
     const auto recv = halo_recv_;
     const int first = p.n_owned;
     Kokkos::parallel_for(
@@ -415,16 +417,40 @@ class MpiDomain {
   }
 
   // Sends the packed rows of `send` (device) to their ranks and receives into `recv`
-  // (device), through the host mirrors.
+  // (device): through the host mirrors (staging_for), or MPI on the device buffers
+  // themselves (mpi_on_device_buffers). `cost`, if given, gets the copy out (or the wait
+  // for the pack kernel) as packing, MPI, and the copy in as unpacking.
   void exchange(const MessagePlan& send_plan, const MessagePlan& recv_plan, const Buffer& send,
-                const HostBuffer& send_host, const HostBuffer& recv_host, const Buffer& recv) const {
-    Kokkos::deep_copy(send_host, send);
-    send_and_receive(send_plan, recv_plan, send_host, recv_host, send.extent(1));
-    Kokkos::deep_copy(recv, recv_host);
+                const HostBuffer& send_host, const HostBuffer& recv_host, const Buffer& recv,
+                HaloCost* cost = nullptr) const {
+    Kokkos::Timer timer;
+    const auto lap = [&](double HaloCost::*part) {
+      if (cost) cost->*part += timer.seconds();
+      timer.reset();
+    };
+    const size_t width = send.extent(1);
+    if constexpr (mpi_on_device_buffers) {
+      ExecSpace().fence();  // MPI reads the packed rows: the pack kernel must have finished
+      lap(&HaloCost::pack_seconds);
+      send_and_receive(send_plan, recv_plan, send.data(), recv.data(), width);
+      lap(&HaloCost::mpi_seconds);
+    } else {
+      Kokkos::deep_copy(send_host, send);
+      lap(&HaloCost::pack_seconds);
+      send_and_receive(send_plan, recv_plan, send_host.data(), recv_host.data(), width);
+      lap(&HaloCost::mpi_seconds);
+      Kokkos::deep_copy(recv, recv_host);
+      lap(&HaloCost::unpack_seconds);
+    }
   }
-  // The MPI part of an exchange: rows of `width` doubles, host to host.
-  void send_and_receive(const MessagePlan& send_plan, const MessagePlan& recv_plan, const HostBuffer& send_host,
-                        const HostBuffer& recv_host, size_t width) const {
+  // The host mirror an exchange stages `buffer` through (none when MPI reads the device).
+  static HostBuffer staging_for(const Buffer& buffer) {
+    if constexpr (mpi_on_device_buffers) return HostBuffer();
+    else return Kokkos::create_mirror_view(buffer);
+  }
+  // The MPI part of an exchange: rows of `width` doubles from `send` to `recv`.
+  void send_and_receive(const MessagePlan& send_plan, const MessagePlan& recv_plan, double* send, double* recv,
+                        size_t width) const {
     std::vector<MPI_Request> requests;
     // One request per rank with rows in the plan: receives first, then sends.
     auto post = [&](const MessagePlan& plan, double* rows, bool sending) {
@@ -438,8 +464,8 @@ class MpiDomain {
                   sending ? "MPI_Isend" : "MPI_Irecv");
       }
     };
-    post(recv_plan, recv_host.data(), false);
-    post(send_plan, send_host.data(), true);
+    post(recv_plan, recv, false);
+    post(send_plan, send, true);
     check_mpi(MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
   }
 
@@ -480,7 +506,7 @@ class MpiDomain {
     Kokkos::parallel_for(
         "sphfrac::domain::mpi::pack_migrants", Kokkos::RangePolicy<ExecSpace>(0, send_plan.total()),
         KOKKOS_LAMBDA(int s) { pack_row<field_migrated>(old, rows(s), send, s); });
-    exchange(send_plan, recv_plan, send, Kokkos::create_mirror_view(send), Kokkos::create_mirror_view(recv), recv);
+    exchange(send_plan, recv_plan, send, staging_for(send), staging_for(recv), recv);
     // The particles that stay keep their order; the arrivals follow in rank order.
     const int staying = p.n_owned - send_plan.total(), arriving = recv_plan.total();
     Kokkos::View<int*, memory_space> kept("domain::kept_rows", staying);
@@ -520,11 +546,11 @@ class MpiDomain {
     const int width = packed_row_width(p, field_halo);
     if (static_cast<int>(halo_send_.extent(0)) < ghost_send_.total() || static_cast<int>(halo_send_.extent(1)) != width) {
       halo_send_ = Buffer("domain::halo_send", headroom(ghost_send_.total()), width);
-      halo_send_host_ = Kokkos::create_mirror_view(halo_send_);
+      halo_send_host_ = staging_for(halo_send_);
     }
     if (static_cast<int>(halo_recv_.extent(0)) < ghost_recv_.total() || static_cast<int>(halo_recv_.extent(1)) != width) {
       halo_recv_ = Buffer("domain::halo_recv", headroom(ghost_recv_.total()), width);
-      halo_recv_host_ = Kokkos::create_mirror_view(halo_recv_);
+      halo_recv_host_ = staging_for(halo_recv_);
     }
   }
 
