@@ -41,21 +41,27 @@ template <class ExecSpace, int Dim>
 using RunDomain = SerialDomain<ExecSpace, Dim>;
 #endif
 
-
-// The particles of every process on rank 0 (empty elsewhere), in id order on many
-// processes: what the crack analysis at the end reads.
+// What the crack analysis at the end reads: the particles with a crack record of every
+// process on rank 0 (none elsewhere), in id order on many processes; on one process all
+// of them (the analysis picks the cracked ones itself).
 template <class ExecSpace, int Dim>
-const Particles<Kokkos::HostSpace, Dim>& whole_state(const SerialDomain<ExecSpace, Dim>&,
-                                                     const Particles<Kokkos::HostSpace, Dim>& local,
-                                                     Particles<Kokkos::HostSpace, Dim>&) {
+const Particles<Kokkos::HostSpace, Dim>& cracked_particles(const SerialDomain<ExecSpace, Dim>&,
+                                                           const Particles<Kokkos::HostSpace, Dim>& local,
+                                                           Particles<Kokkos::HostSpace, Dim>&) {
   return local;
 }
 #ifdef SPHFRAC_MPI
 template <class ExecSpace, int Dim>
-const Particles<Kokkos::HostSpace, Dim>& whole_state(const MpiDomain<ExecSpace, Dim>& domain,
-                                                     const Particles<Kokkos::HostSpace, Dim>& local,
-                                                     Particles<Kokkos::HostSpace, Dim>& gathered) {
-  gathered = domain.template gather_by_id<0>(local);  // id order on any number of processes
+const Particles<Kokkos::HostSpace, Dim>& cracked_particles(const MpiDomain<ExecSpace, Dim>& domain,
+                                                           const Particles<Kokkos::HostSpace, Dim>& local,
+                                                           Particles<Kokkos::HostSpace, Dim>& gathered) {
+  std::vector<int> rows;
+  for (int i = 0; i < local.n_owned; ++i)
+    if (local.tensile_crack_step(i) >= 0 || local.shear_crack_step(i) >= 0) rows.push_back(i);
+  Particles<Kokkos::HostSpace, Dim> cracked(static_cast<int>(rows.size()));
+  for (size_t k = 0; k < rows.size(); ++k)
+    MpiDomain<ExecSpace, Dim>::template copy_row_of<0>(cracked, local, static_cast<int>(k), rows[k]);
+  gathered = domain.template gather_by_id<0>(cracked);  // id order on any number of processes
   return gathered;
 }
 // Build positions (n x Dim) as columns that travel with their particles, and back.
@@ -276,10 +282,6 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
     copy_fields(host, solver.particles());
     return host;
   };
-  // The whole state on rank 0 (this process's rows on one process).
-  auto whole = [&]() -> const Particles<Kokkos::HostSpace, Dim>& {
-    return whole_state(solver.domain(), local_rows(), gathered);
-  };
   auto snapshot = [&] {
     if (!snapshots.empty() && snapshots.back().step == solver.steps()) return;  // already written
     const std::string name = snapshot_name(solver.steps());
@@ -371,14 +373,14 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
     snapshot();
     checkpoint();
   }
-  const auto& final_state = whole();
+  const auto& cracked = cracked_particles(solver.domain(), local_rows(), gathered);
   auto summary_fields = experiment.summary_fields(record);
   for (auto& field : domain_fields(solver.domain(), solver.steps() - first_step)) summary_fields.push_back(field);
   if (!root) return exit_code;
   write_text_atomically(folder + "/history.csv", history_csv(experiment, history));
   const RunTally tally{backend, ExecSpace().concurrency(), flaws, solver.steps(), first_step, restart != nullptr,
                        wall_s, stop_reason};
-  write_run_summary(folder, config, specimen, tally, record, summary_fields, final_state);
+  write_run_summary(folder, config, specimen, tally, record, summary_fields, cracked);
   std::cout << "sphfrac: " << stop_reason << " after " << solver.steps() << " steps, " << wall_s
             << " s; peak axial stress " << record.peak_stress_Pa / 1e6 << " MPa at strain " << record.strain_at_peak
             << "\nsphfrac: outputs in " << folder << std::endl;  // before the plot script prints

@@ -66,8 +66,8 @@ template <int Dim>
 void write_run_summary(const std::string& folder, const CaseConfig& config, const SpecimenLayout& specimen,
                        const RunTally& tally, const RunRecord& record,
                        const std::vector<std::pair<std::string, std::string>>& experiment_fields,
-                       const Particles<Kokkos::HostSpace, Dim>& final_state) {
-  const CrackSet cracks = find_cracks(crack_records(final_state), config.flaws, specimen.spacing_m, Dim,
+                       const Particles<Kokkos::HostSpace, Dim>& cracked) {
+  const CrackSet cracks = find_cracks(crack_records(cracked), config.flaws, specimen.spacing_m, Dim,
                                       [&](double t) { return stress_at_time(record.history, t); });
   write_text_atomically(folder + "/cracks.json", cracks_json(cracks));
   const long steps_run = tally.steps - tally.first_step;
@@ -76,7 +76,7 @@ void write_run_summary(const std::string& folder, const CaseConfig& config, cons
       {"dimension", std::to_string(Dim)},
       {"backend", json_string(tally.backend)},
       {"threads", std::to_string(tally.threads)},
-      {"particles", std::to_string(final_state.n_owned)},
+      {"particles", std::to_string(specimen.particles_total)},
       {"solid_particles", std::to_string(specimen.solids)},
       {"flaws", std::to_string(tally.weibull_flaws)},
       {"particle_spacing_m", json_number(specimen.spacing_m)},
@@ -88,7 +88,7 @@ void write_run_summary(const std::string& folder, const CaseConfig& config, cons
       {"wall_s", json_number(tally.wall_s)},
       {"steps_this_run", std::to_string(steps_run)},
       {"restarted_at_step", tally.restarted ? std::to_string(tally.first_step) : "null"},
-      {"particle_steps_per_s", json_number(steps_run * double(final_state.n_owned) / tally.wall_s)},
+      {"particle_steps_per_s", json_number(steps_run * double(specimen.particles_total) / tally.wall_s)},
       {"stop_reason", json_string(tally.stop_reason)},
       {"peak_axial_stress_Pa", json_number(record.peak_stress_Pa)},
       {"strain_at_peak", json_number(record.strain_at_peak)},

@@ -24,12 +24,13 @@ struct RunTally {
   std::string stop_reason;
 };
 
-// Writes cracks.json and summary.json into folder. final_state: the particles at the end
-// (host copy); experiment_fields: JSON text by key, placed after the peak.
+// Writes cracks.json and summary.json into folder. cracked: the particles at the end whose
+// crack records the analysis reads (host copy; the others may be left out);
+// experiment_fields: JSON text by key, placed after the peak.
 template <int Dim>
 void write_run_summary(const std::string& folder, const CaseConfig& config, const SpecimenLayout& specimen,
                        const RunTally& tally, const RunRecord& record,
                        const std::vector<std::pair<std::string, std::string>>& experiment_fields,
-                       const Particles<Kokkos::HostSpace, Dim>& final_state);
+                       const Particles<Kokkos::HostSpace, Dim>& cracked);
 
 }  // namespace sphfrac
