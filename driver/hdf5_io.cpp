@@ -28,6 +28,18 @@ hid_t dataspace(const std::vector<hsize_t>& dims) {
   return dims.empty() ? H5Screate(H5S_SCALAR) : H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
 }
 
+// Rows [first, first + count) of a table of `dims` stored in `file_space`: sets `memory` to
+// a dataspace of those rows and `selected` to them in (a copy of) file_space.
+void select_rows(hid_t file_space, const std::vector<hsize_t>& dims, const RowSlab& rows, hid_t& memory,
+                 hid_t& selected) {
+  std::vector<hsize_t> local = dims, start(dims.size(), 0);
+  local[0] = rows.count;
+  start[0] = rows.first;
+  memory = dataspace(local);
+  selected = H5Scopy(file_space);
+  H5Sselect_hyperslab(selected, H5S_SELECT_SET, start.data(), nullptr, local.data(), nullptr);
+}
+
 // -1 for a file of one process; else this process's rank in the file's communicator
 // (a file written collectively through MPI-IO).
 int collective_rank(hid_t file) {
@@ -60,12 +72,7 @@ void write_typed(hid_t file, const std::string& name, hid_t type, const void* da
   const hid_t set = H5Dcreate2(file, name.c_str(), type, space, props, H5P_DEFAULT, H5P_DEFAULT);
   hid_t memory = H5S_ALL, selected = H5S_ALL;
   if (rows) {  // this process's rows of the table
-    std::vector<hsize_t> local = dims, start(dims.size(), 0);
-    local[0] = rows->count;
-    start[0] = rows->first;
-    memory = dataspace(local);
-    selected = H5Scopy(space);
-    H5Sselect_hyperslab(selected, H5S_SELECT_SET, start.data(), nullptr, local.data(), nullptr);
+    select_rows(space, dims, *rows, memory, selected);
   } else if (rank > 0) {  // rank 0 writes what every process holds alike
     memory = dataspace(dims);
     selected = H5Scopy(space);
@@ -225,12 +232,9 @@ void read_typed(const Hdf5Reader& in, const std::string& name, T* data, const st
   const hid_t set = open_dataset(in, name);
   hid_t memory = H5S_ALL, selected = H5S_ALL;
   if (rows) {
-    std::vector<hsize_t> local = dims, start(dims.size(), 0);
-    local[0] = rows->count;
-    start[0] = rows->first;
-    memory = dataspace(local);
-    selected = H5Dget_space(set);
-    H5Sselect_hyperslab(selected, H5S_SELECT_SET, start.data(), nullptr, local.data(), nullptr);
+    const hid_t space = H5Dget_space(set);
+    select_rows(space, dims, *rows, memory, selected);
+    H5Sclose(space);
   }
   const herr_t status = H5Dread(set, native_type<T>(), memory, selected, H5P_DEFAULT, data);
   if (memory != H5S_ALL) H5Sclose(memory);

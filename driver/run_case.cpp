@@ -24,22 +24,11 @@
 #include "run_summary.hpp"
 #include "solver.hpp"
 #include "specimen.hpp"
-#ifdef SPHFRAC_MPI
-#include "domain/mpi_domain.hpp"
-#endif
+#include "domain/process_domain.hpp"
 
 namespace sphfrac {
 namespace {
 
-// The domain of this build's runs: MPI processes in the mpi preset (one process is a
-// plain run), one process otherwise.
-#ifdef SPHFRAC_MPI
-template <class ExecSpace, int Dim>
-using RunDomain = MpiDomain<ExecSpace, Dim>;
-#else
-template <class ExecSpace, int Dim>
-using RunDomain = SerialDomain<ExecSpace, Dim>;
-#endif
 
 // What the crack analysis at the end reads: the particles with a crack record of every
 // process on rank 0 (none elsewhere), in id order on many processes; on one process all
@@ -225,7 +214,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   const long flaws = restart ? restart->flaws : assign_weibull_flaws(config, specimen);
   const SolverConfig solver_config = make_solver_config(config, specimen);
   const auto t_start = std::chrono::steady_clock::now();
-  using DomainT = RunDomain<ExecSpace, Dim>;
+  using DomainT = ProcessDomain<ExecSpace, Dim>;
   using SolverT = Solver<ExecSpace, Dim, DomainT>;
   DomainT domain;
   const bool root = domain.rank() == 0, many = domain.ranks() > 1;

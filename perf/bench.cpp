@@ -24,9 +24,7 @@
 #include "setup.hpp"
 #include "solver.hpp"
 #include "state_tools.hpp"
-#ifdef SPHFRAC_MPI
-#include "domain/mpi_domain.hpp"
-#endif
+#include "domain/process_domain.hpp"
 
 #ifndef SPHFRAC_BENCH_DEFAULT_CASE
 #define SPHFRAC_BENCH_DEFAULT_CASE "cases/wong_flaw_45.toml"
@@ -34,14 +32,6 @@
 
 namespace sphfrac::bench {
 
-// The processes of this run: the MPI domain in MPI builds (one process is a plain run).
-#ifdef SPHFRAC_MPI
-template <class ExecSpace, int Dim>
-using BenchDomain = MpiDomain<ExecSpace, Dim>;
-#else
-template <class ExecSpace, int Dim>
-using BenchDomain = SerialDomain<ExecSpace, Dim>;
-#endif
 
 struct TimingPlan {
   int warmup = 2;
@@ -131,7 +121,7 @@ Measurement measure_stream_triad(const ExecSpace& exec, const std::string& backe
   const auto arrays = make_triad_arrays<typename ExecSpace::memory_space>(static_cast<int>(options.stream_elements));
   const double seconds = median_seconds(options.plan, nothing_to_prepare,
                                         [&] { stream_triad(exec, arrays, 3.0); });
-  const BenchDomain<ExecSpace, 2> processes;
+  const ProcessDomain<ExecSpace, 2> processes;
   Measurement m;
   m.benchmark = "stream_triad";
   m.backend = backend;
@@ -148,7 +138,7 @@ template <class ExecSpace, int Dim>
 std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string& backend,
                                        const BlockSetup<Dim>& setup, const TimingPlan& plan, std::ostream& log) {
   using memory_space = typename ExecSpace::memory_space;
-  using Domain = BenchDomain<ExecSpace, Dim>;
+  using Domain = ProcessDomain<ExecSpace, Dim>;
   Domain domain;
   const auto& share = domain.partition_shared(setup.block.particles);  // before the solver copies the domain
   Solver<ExecSpace, Dim, Domain> solver(share, setup.config, domain);
@@ -230,7 +220,7 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
 template <class ExecSpace, int Dim>
 Measurement measure_specimen(const ExecSpace& exec, const std::string& backend,
                              const SpecimenSetup<Dim>& setup, const TimingPlan& plan, std::ostream& log) {
-  using Domain = BenchDomain<ExecSpace, Dim>;
+  using Domain = ProcessDomain<ExecSpace, Dim>;
   Domain domain;
   const auto& share = domain.partition_shared(setup.specimen.particles);  // before the solver copies the domain
   Solver<ExecSpace, Dim, Domain> solver(share, setup.config, domain);

@@ -38,6 +38,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/axis_extent.hpp"
 #include "core/row_block.hpp"
 #include "domain/packed_rows.hpp"
 #include "domain/serial_domain.hpp"
@@ -665,18 +666,10 @@ class MpiDomain {
   // Every process's owned particles' bounding box (none: lo > hi), on the host and the
   // device, for the ghost plan.
   void gather_owned_bounds(const ParticlesT& p) {
-    const auto x = p.x;
     double mine[2 * Dim];
     for (int d = 0; d < Dim; ++d) {
-      Kokkos::MinMaxScalar<double> extent;
-      Kokkos::parallel_reduce(
-          "sphfrac::domain::mpi::owned_bounds", Kokkos::RangePolicy<ExecSpace>(0, p.n_owned),
-          KOKKOS_LAMBDA(int i, Kokkos::MinMaxScalar<double>& m) {
-            m.min_val = x(i, d) < m.min_val ? x(i, d) : m.min_val;
-            m.max_val = x(i, d) > m.max_val ? x(i, d) : m.max_val;
-          },
-          Kokkos::MinMax<double>(extent));
-      mine[d] = extent.min_val, mine[Dim + d] = extent.max_val;
+      const auto extent = axis_extent("sphfrac::domain::mpi::owned_bounds", ExecSpace(), p.x, d, p.n_owned);
+      mine[d] = extent.lo, mine[Dim + d] = extent.hi;
     }
     std::vector<double> all(static_cast<size_t>(ranks_) * 2 * Dim);
     check_mpi(MPI_Allgather(mine, 2 * Dim, MPI_DOUBLE, all.data(), 2 * Dim, MPI_DOUBLE, comm_), "MPI_Allgather");

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/axis_extent.hpp"
 #include "core/particles.hpp"
 #include "domain/serial_domain.hpp"
 #include "neighbors/cuts.hpp"
@@ -122,15 +123,8 @@ class NeighborBuilder {
     grid_.cell_size = cell_size(p, domain);
     grid_.cells = 1;
     for (int d = 0; d < Dim; ++d) {
-      Kokkos::MinMaxScalar<double> bounds;
-      Kokkos::parallel_reduce(
-          "sphfrac::neighbors::bounds", Kokkos::RangePolicy<ExecSpace>(0, p.n_total),
-          KOKKOS_LAMBDA(int i, Kokkos::MinMaxScalar<double>& b) {
-            b.min_val = x(i, d) < b.min_val ? x(i, d) : b.min_val;
-            b.max_val = x(i, d) > b.max_val ? x(i, d) : b.max_val;
-          },
-          Kokkos::MinMax<double>(bounds));
-      const double lo = domain.global_min(bounds.min_val), hi = domain.global_max(bounds.max_val);
+      const auto bounds = axis_extent("sphfrac::neighbors::bounds", ExecSpace(), x, d, p.n_total);
+      const double lo = domain.global_min(bounds.lo), hi = domain.global_max(bounds.hi);
       grid_.origin[d] = lo - 0.5 * grid_.cell_size;
       grid_.dims[d] = static_cast<int>((hi - grid_.origin[d]) / grid_.cell_size) + 2;
       grid_.cells *= grid_.dims[d];

@@ -37,9 +37,9 @@ std::string scratch_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("sphfrac_" + std::to_string(getpid()) + "_" + name)).string();
 }
 
-TYPED_TEST(FieldOutputs, CheckpointRestoresExactlyTheCheckpointedFields) {
-  constexpr int Dim = TestFixture::dimension;
-  using HostParticles = Particles<Kokkos::HostSpace, Dim>;
+// A solver state with a distinct value in every field, build positions and bounds.
+template <int Dim>
+SolverState<Dim> filled_state() {
   SolverState<Dim> state(n);
   fill_every_field(state.particles);
   for (int i = 0; i < n; ++i)
@@ -48,6 +48,13 @@ TYPED_TEST(FieldOutputs, CheckpointRestoresExactlyTheCheckpointedFields) {
     state.bounds.lo[d] = -1.0 - d;
     state.bounds.hi[d] = 2.0 + d;
   }
+  return state;
+}
+
+TYPED_TEST(FieldOutputs, CheckpointRestoresExactlyTheCheckpointedFields) {
+  constexpr int Dim = TestFixture::dimension;
+  using HostParticles = Particles<Kokkos::HostSpace, Dim>;
+  const SolverState<Dim> state = filled_state<Dim>();
   HostParticles peak(n);
   fill_every_field(peak);
   const std::string path = scratch_path("checkpoint.h5");
@@ -77,10 +84,7 @@ TYPED_TEST(FieldOutputs, CheckpointRestoresExactlyTheCheckpointedFields) {
 TYPED_TEST(FieldOutputs, CheckpointReadInPartsGivesEachRowOnce) {
   constexpr int Dim = TestFixture::dimension;
   using HostParticles = Particles<Kokkos::HostSpace, Dim>;
-  SolverState<Dim> state(n);
-  fill_every_field(state.particles);
-  for (int i = 0; i < n; ++i)
-    for (int d = 0; d < Dim; ++d) state.positions_at_build(i, d) = 0.5 * i + 0.125 * d;
+  const SolverState<Dim> state = filled_state<Dim>();
   HostParticles peak(n);
   fill_every_field(peak);
   for (int i = 0; i < n; ++i) peak.rho(i) = -1.0 - i;  // differs from the solver state
