@@ -1,0 +1,108 @@
+#!/usr/bin/env python3
+"""SIGKILL of one process of an MPI run leaves readable files: wong_flaw_45 at 2 mm on 2
+processes, checkpoints every 500 steps; after the first checkpoint one of the two sphfrac
+processes (the first attempt the older, the second the younger) is killed at a random
+moment, and mpirun ends the other. Every file but the collective writes' unfinished
+NAME.partial must open (HDF5 read through, JSON parsed); the newest checkpoint, continued
+on 2 processes, must remove the .partial files and end with the outputs of the
+uninterrupted run (same_outputs.py).
+Usage: kill_one_rank.py MPIEXEC SPHFRAC CASES_DIR WORK_DIR SAME_OUTPUTS"""
+import json
+import os
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import h5py
+
+from expectations import expect, finish
+
+mpiexec, sphfrac, cases, work, same_outputs = sys.argv[1:6]
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+case_settings = ["--set", "specimen.particle_spacing_m=2e-3", "--set", "output.checkpoint_every_steps=500",
+                 "--set", "output.snapshot_every_steps=1000"]
+
+
+def mpirun_command(*args):
+    return [mpiexec, "--oversubscribe", "--bind-to", "none", "-np", "2", sphfrac, "run", *args, "--no-plots",
+            "--kokkos-threads=1"]
+
+
+def checkpoints(folder):
+    return sorted(f for f in os.listdir(folder) if f.startswith("checkpoint_") and f.endswith(".h5"))
+
+
+def children_named(parent, name):
+    """The pids of the processes called `name` whose parent is `parent`, oldest first."""
+    found = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as f:
+                stat = f.read()
+        except OSError:
+            continue
+        comm = stat[stat.index("(") + 1: stat.rindex(")")]
+        ppid = int(stat[stat.rindex(")") + 2:].split()[1])
+        if ppid == parent and comm == name:
+            found.append(int(entry))
+    return sorted(found)
+
+
+def every_file_opens(folder, label):
+    for name in os.listdir(folder):
+        if name.endswith(".partial"):
+            continue  # a collective write the kill interrupted: never renamed, removed at restart
+        path = os.path.join(folder, name)
+        try:
+            if name.endswith(".h5"):
+                with h5py.File(path) as f:
+                    f.visititems(lambda _, obj: obj[()] if isinstance(obj, h5py.Dataset) else None)
+            elif name.endswith(".json"):
+                with open(path) as f:
+                    json.load(f)
+        except Exception as error:  # noqa: BLE001 - any failure to read is the finding
+            expect(False, f"{label}: {name} does not open: {error}")
+
+
+case = os.path.join(cases, "wong_flaw_45.toml")
+reference = os.path.join(work, "uninterrupted")
+r = subprocess.run(mpirun_command(case, "-o", reference, *case_settings), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+expect(r.returncode == 0, f"uninterrupted run: exit {r.returncode}\n{r.stdout[-2000:]}")
+
+rng = random.Random(20261218)
+for attempt in range(2):
+    folder = os.path.join(work, f"killed_{attempt}")
+    label = f"SIGKILL {attempt}"
+    run = subprocess.Popen(mpirun_command(case, "-o", folder, *case_settings), stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    while not (os.path.isdir(folder) and checkpoints(folder)) and run.poll() is None:
+        time.sleep(0.02)
+    if not expect(run.poll() is None, f"{label}: the run ended before its first checkpoint"):
+        continue
+    time.sleep(rng.uniform(0.0, 1.0))
+    ranks = children_named(run.pid, "sphfrac")
+    if not expect(len(ranks) == 2, f"{label}: found sphfrac processes {ranks} under mpirun {run.pid}"):
+        run.kill()
+        run.wait()
+        continue
+    os.kill(ranks[attempt], signal.SIGKILL)
+    run.wait(timeout=60)
+    expect(run.returncode != 0, f"{label}: mpirun exited 0 after a process was killed")
+    every_file_opens(folder, label)
+    newest = checkpoints(folder)[-1]
+    r = subprocess.run(mpirun_command("--restart", os.path.join(folder, newest), "--set", "run.max_steps=100000"),
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    expect(r.returncode == 0, f"{label}: restart from {newest}: exit {r.returncode}\n{r.stdout[-2000:]}")
+    expect(not [n for n in os.listdir(folder) if n.endswith(".partial")], f"{label}: .partial files left after the restart")
+    print(f"{label}: killed pid {ranks[attempt]}, restarted from {newest}")
+    same = subprocess.run([sys.executable, same_outputs, reference, folder], stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, text=True)
+    print(same.stdout.strip())
+    expect(same.returncode == 0, f"{label}: the restarted run's outputs differ from the uninterrupted run's")
+
+finish("kill_one_rank")
