@@ -146,12 +146,13 @@ if(SPHFRAC_MPI)
   set_tests_properties(driver.mpi.fault_on_one_of_many PROPERTIES LABELS mpi PROCESSORS 4 RESOURCE_LOCK mpi
                        TIMEOUT 300 ENVIRONMENT "${_mpi_env}")
   # SIGKILL of one of two processes: every finished file opens, and the newest checkpoint
-  # continues to the uninterrupted run's outputs.
-  add_test(NAME driver.mpi.kill_one_rank
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/kill_one_rank.py ${MPIEXEC_EXECUTABLE}
-                   $<TARGET_FILE:sphfrac> ${PROJECT_SOURCE_DIR}/cases ${CMAKE_BINARY_DIR}/mpi_runs/kill_one_rank
+  # continues to the uninterrupted run's outputs; SIGTERM to mpirun: both stop at one step
+  # with a checkpoint of it, which continues to the same outputs.
+  add_test(NAME driver.mpi.signals
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/signals_on_many.py ${MPIEXEC_EXECUTABLE}
+                   $<TARGET_FILE:sphfrac> ${PROJECT_SOURCE_DIR}/cases ${CMAKE_BINARY_DIR}/mpi_runs/signals
                    ${CMAKE_CURRENT_SOURCE_DIR}/driver/same_outputs.py)
-  set_tests_properties(driver.mpi.kill_one_rank PROPERTIES LABELS mpi PROCESSORS 2 RESOURCE_LOCK mpi TIMEOUT 300
+  set_tests_properties(driver.mpi.signals PROPERTIES LABELS mpi PROCESSORS 2 RESOURCE_LOCK mpi TIMEOUT 300
                        ENVIRONMENT "${_mpi_env}")
   # A run that stops before any positive stress (2 steps): peak.h5 is the initial state,
   # every id once, at step 0.

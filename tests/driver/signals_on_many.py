@@ -1,12 +1,15 @@
 #!/usr/bin/env python3
-"""SIGKILL of one process of an MPI run leaves readable files: wong_flaw_45 at 2 mm on 2
-processes, checkpoints every 500 steps; after the first checkpoint one of the two sphfrac
-processes (the first attempt the older, the second the younger) is killed at a random
-moment, and mpirun ends the other. Every file but the collective writes' unfinished
-NAME.partial must open (HDF5 read through, JSON parsed); the newest checkpoint, continued
-on 2 processes, must remove the .partial files and end with the outputs of the
-uninterrupted run (same_outputs.py).
-Usage: kill_one_rank.py MPIEXEC SPHFRAC CASES_DIR WORK_DIR SAME_OUTPUTS"""
+"""SIGKILL of one process of an MPI run leaves readable files, and SIGTERM stops every
+process with complete outputs: wong_flaw_45 at 2 mm on 2 processes, checkpoints every 500
+steps. After the first checkpoint one of the two sphfrac processes (the first attempt the
+older, the second the younger) is killed at a random moment, and mpirun ends the other.
+Every file but the collective writes' unfinished NAME.partial must open (HDF5 read
+through, JSON parsed); the newest checkpoint, continued on 2 processes, must remove the
+.partial files and end with the outputs of the uninterrupted run (same_outputs.py). Then
+a SIGTERM to mpirun (which forwards it to both processes): both stop at the same step
+with stop reason "interrupted by SIGTERM" and a checkpoint of that step, from which the
+run continues to the uninterrupted run's outputs.
+Usage: signals_on_many.py MPIEXEC SPHFRAC CASES_DIR WORK_DIR SAME_OUTPUTS"""
 import json
 import os
 import random
@@ -75,14 +78,31 @@ reference = os.path.join(work, "uninterrupted")
 r = subprocess.run(mpirun_command(case, "-o", reference, *case_settings), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 expect(r.returncode == 0, f"uninterrupted run: exit {r.returncode}\n{r.stdout[-2000:]}")
 
+def wait_for_checkpoint(run, folder):
+    while not (os.path.isdir(folder) and checkpoints(folder)) and run.poll() is None:
+        time.sleep(0.02)
+    return run.poll() is None
+
+
+def continue_and_compare(folder, label):
+    newest = checkpoints(folder)[-1]
+    r = subprocess.run(mpirun_command("--restart", os.path.join(folder, newest), "--set", "run.max_steps=100000"),
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    expect(r.returncode == 0, f"{label}: restart from {newest}: exit {r.returncode}\n{r.stdout[-2000:]}")
+    expect(not [n for n in os.listdir(folder) if n.endswith(".partial")], f"{label}: .partial files left after the restart")
+    print(f"{label}: restarted from {newest}")
+    same = subprocess.run([sys.executable, same_outputs, reference, folder], stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, text=True)
+    print(same.stdout.strip())
+    expect(same.returncode == 0, f"{label}: the restarted run's outputs differ from the uninterrupted run's")
+
+
 rng = random.Random(20261218)
 for attempt in range(2):
     folder = os.path.join(work, f"killed_{attempt}")
     label = f"SIGKILL {attempt}"
     run = subprocess.Popen(mpirun_command(case, "-o", folder, *case_settings), stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
-    while not (os.path.isdir(folder) and checkpoints(folder)) and run.poll() is None:
-        time.sleep(0.02)
-    if not expect(run.poll() is None, f"{label}: the run ended before its first checkpoint"):
+    if not expect(wait_for_checkpoint(run, folder), f"{label}: the run ended before its first checkpoint"):
         continue
     time.sleep(rng.uniform(0.0, 1.0))
     ranks = children_named(run.pid, "sphfrac")
@@ -94,15 +114,20 @@ for attempt in range(2):
     run.wait(timeout=60)
     expect(run.returncode != 0, f"{label}: mpirun exited 0 after a process was killed")
     every_file_opens(folder, label)
-    newest = checkpoints(folder)[-1]
-    r = subprocess.run(mpirun_command("--restart", os.path.join(folder, newest), "--set", "run.max_steps=100000"),
-                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    expect(r.returncode == 0, f"{label}: restart from {newest}: exit {r.returncode}\n{r.stdout[-2000:]}")
-    expect(not [n for n in os.listdir(folder) if n.endswith(".partial")], f"{label}: .partial files left after the restart")
-    print(f"{label}: killed pid {ranks[attempt]}, restarted from {newest}")
-    same = subprocess.run([sys.executable, same_outputs, reference, folder], stdout=subprocess.PIPE,
-                          stderr=subprocess.STDOUT, text=True)
-    print(same.stdout.strip())
-    expect(same.returncode == 0, f"{label}: the restarted run's outputs differ from the uninterrupted run's")
+    continue_and_compare(folder, f"{label} (pid {ranks[attempt]})")
 
-finish("kill_one_rank")
+folder = os.path.join(work, "sigterm")
+run = subprocess.Popen(mpirun_command(case, "-o", folder, *case_settings), stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+if expect(wait_for_checkpoint(run, folder), "SIGTERM: the run ended before its first checkpoint"):
+    time.sleep(rng.uniform(0.0, 1.0))
+    run.send_signal(signal.SIGTERM)
+    run.wait(timeout=120)
+    with open(os.path.join(folder, "summary.json")) as f:
+        stopped = json.load(f)
+    expect(stopped["stop_reason"] == "interrupted by SIGTERM", f"SIGTERM: stop reason {stopped['stop_reason']}")
+    newest = checkpoints(folder)[-1]
+    expect(int(newest[11:19]) == stopped["steps"], f"SIGTERM: newest checkpoint {newest}, stopped at {stopped['steps']}")
+    every_file_opens(folder, "SIGTERM")
+    continue_and_compare(folder, f"SIGTERM at step {stopped['steps']}")
+
+finish("signals_on_many")
