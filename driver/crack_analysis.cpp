@@ -412,9 +412,8 @@ template <int Dim>
 std::vector<CrackRecord> crack_records(const Particles<Kokkos::HostSpace, Dim>& p) {
   std::vector<CrackRecord> out;
   for (int i = 0; i < p.n_owned; ++i) {
-    if (p.kind(i) != kind_solid) continue;
+    if (p.kind(i) != kind_solid || !has_crack_record(p, i)) continue;
     const bool tensile = p.tensile_crack_step(i) >= 0, shear = p.shear_crack_step(i) >= 0;
-    if (!tensile && !shear) continue;
     CrackRecord r;
     r.id = p.id(i);
     r.kind = shear ? CrackKind::shear : CrackKind::tensile;  // a tensile crack never gets a shear record

@@ -108,6 +108,12 @@ double tip_zone_radius(double spacing_m);
 CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawConfig>& flaws, double spacing_m,
                      int dimension, const std::function<double(double)>& axial_stress_at_time);
 
+// Whether particle i has a crack record (a tensile or a shear crack step).
+template <int Dim>
+bool has_crack_record(const Particles<Kokkos::HostSpace, Dim>& p, int i) {
+  return p.tensile_crack_step(i) >= 0 || p.shear_crack_step(i) >= 0;
+}
+
 // The crack records of the solid particles that have one.
 template <int Dim>
 std::vector<CrackRecord> crack_records(const Particles<Kokkos::HostSpace, Dim>& p);

@@ -16,6 +16,7 @@
 
 #include "core/backends.hpp"
 #include "checkpoint.hpp"
+#include "crack_analysis.hpp"
 #include "experiments/experiment.hpp"
 #include "hdf5_io.hpp"
 #include "model_setup.hpp"
@@ -28,7 +29,6 @@
 
 namespace sphfrac {
 namespace {
-
 
 // What the crack analysis at the end reads: the particles with a crack record of every
 // process on rank 0 (none elsewhere), in id order on many processes; on one process all
@@ -46,7 +46,7 @@ const Particles<Kokkos::HostSpace, Dim>& cracked_particles(const MpiDomain<ExecS
                                                            Particles<Kokkos::HostSpace, Dim>& gathered) {
   std::vector<int> rows;
   for (int i = 0; i < local.n_owned; ++i)
-    if (local.tensile_crack_step(i) >= 0 || local.shear_crack_step(i) >= 0) rows.push_back(i);
+    if (has_crack_record(local, i)) rows.push_back(i);
   Particles<Kokkos::HostSpace, Dim> cracked(static_cast<int>(rows.size()));
   for (size_t k = 0; k < rows.size(); ++k)
     MpiDomain<ExecSpace, Dim>::template copy_row_of<0>(cracked, local, static_cast<int>(k), rows[k]);
@@ -78,15 +78,9 @@ void copy_solver_scalars(SolverState<Dim>& to, const SolverState<Dim>& from) {
 // so the rebuild the restarted solver makes from them moves no particle, as in the saved run.
 template <class ExecSpace, int Dim>
 SolverState<Dim> share_of(MpiDomain<ExecSpace, Dim>& domain, const SolverState<Dim>& block) {
-  const int n = block.particles.n_owned;
   const auto& built = block.positions_at_build;
-  domain.partition_distributed(built, std::vector<int>(block.particles.id.data(), block.particles.id.data() + n));
-  auto mine = domain.template regroup_rows<field_checkpointed>(block.particles, as_columns<ExecSpace, Dim>(built),
-                                                                [&](int i) {
-                                                                  double x[Dim];
-                                                                  for (int d = 0; d < Dim; ++d) x[d] = built(i, d);
-                                                                  return domain.owner(x);
-                                                                });
+  auto mine =
+      domain.template partition_at<field_checkpointed>(block.particles, built, as_columns<ExecSpace, Dim>(built));
   SolverState<Dim> share;
   share.particles = std::move(mine.rows);
   share.positions_at_build = positions_of<Dim>(mine.extra, share.particles.n_owned);

@@ -10,8 +10,7 @@ struct AxisExtent {
 };
 
 template <class ExecSpace, class Positions>
-AxisExtent axis_extent(const char* label, const ExecSpace& exec, const Positions& x, int axis,
-                                          int n) {
+AxisExtent axis_extent(const char* label, const ExecSpace& exec, const Positions& x, int axis, int n) {
   Kokkos::MinMaxScalar<double> extent;
   Kokkos::parallel_reduce(
       label, Kokkos::RangePolicy<ExecSpace>(exec, 0, n),

@@ -1,7 +1,7 @@
 #pragma once
 // How many processes split a table of rows (particles in id order, a checkpoint's rows):
 // part p of P takes rows [total p / P, total (p + 1) / P), in order, as evenly as integers
-// allow. Plain C++ (the case reader's side uses it too).
+// allow. Plain C++ (the specimen builder and the checkpoint reader use it too).
 #include <stdexcept>
 #include <string>
 
@@ -9,7 +9,6 @@ namespace sphfrac {
 
 struct RowBlock {
   long long first = 0, count = 0;
-  long long end() const { return first + count; }
 };
 
 inline RowBlock row_block(long long total, int part, int parts) {

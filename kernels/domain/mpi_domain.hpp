@@ -90,6 +90,11 @@ class MpiDomain {
 #endif
   // Per-particle columns on the host that travel beside a particle's fields (row i with row i).
   using HostTable = Kokkos::View<double**, Kokkos::LayoutRight, Kokkos::HostSpace>;
+  // Rows regrouped over the processes (regroup_rows), with the columns that travelled beside them.
+  struct Regrouped {
+    HostParticles rows;
+    HostTable extra;
+  };
 
   explicit MpiDomain(MPI_Comm comm = MPI_COMM_WORLD) : comm_(comm) {
     check_mpi(MPI_Comm_rank(comm_, &rank_), "MPI_Comm_rank");
@@ -144,17 +149,21 @@ class MpiDomain {
   }
 
   // This process's share (in id order) of the particles every process holds a different
-  // part of (e.g. its block of the specimen's ids): Zoltan RCB of all parts, then each
-  // row to the owner of its position, every field.
-  HostParticles partition(const HostParticles& part) {
-    const int n = part.n_owned;
-    partition_distributed(part.x, std::vector<int>(part.id.data(), part.id.data() + n));
-    return regroup_rows<0>(part, HostTable(), [&](int i) {
-             double x[Dim];
-             for (int d = 0; d < Dim; ++d) x[d] = part.x(i, d);
-             return owner(x);
-           }).rows;
+  // part of (e.g. its block of the specimen's ids): Zoltan RCB of all parts at `where`
+  // (n x Dim, host: their positions, or a restart's positions of the last build), then
+  // each row to the owner of its point, with the fields flagged Required and its `extra`
+  // columns (Regrouped).
+  template <unsigned Required, class Positions>
+  Regrouped partition_at(const HostParticles& part, const Positions& where, const HostTable& extra) {
+    partition_distributed(where, std::vector<int>(part.id.data(), part.id.data() + part.n_owned));
+    return regroup_rows<Required>(part, extra, [&](int i) {
+      double x[Dim];
+      for (int d = 0; d < Dim; ++d) x[d] = where(i, d);
+      return owner(x);
+    });
   }
+  // The same by the particles' positions, every field.
+  HostParticles partition(const HostParticles& part) { return partition_at<0>(part, part.x, HostTable()).rows; }
   // The same for particles every process holds alike: each passes its block of rows.
   HostParticles partition_shared(const HostParticles& all) {
     const RowBlock block = row_block(all.n_owned, rank_, ranks_);
@@ -249,10 +258,6 @@ class MpiDomain {
   // gets its rows sorted by id, with the fields whose flags include Required (the others
   // keep their initial values) and their rows of `extra` (columns that travel beside them;
   // none if it has no rows).
-  struct Regrouped {
-    HostParticles rows;
-    HostTable extra;
-  };
   template <unsigned Required, class Destination>
   Regrouped regroup_rows(const HostParticles& local, const HostTable& extra, const Destination& destination) const {
     const int fields = packed_row_width(local, Required);

@@ -19,9 +19,8 @@ import subprocess
 import sys
 import time
 
-import h5py
-
 from expectations import expect, finish
+from output_files import checkpoints, every_file_opens, wait_for_checkpoint
 
 mpiexec, sphfrac, cases, work, same_outputs = sys.argv[1:6]
 shutil.rmtree(work, ignore_errors=True)
@@ -33,10 +32,6 @@ case_settings = ["--set", "specimen.particle_spacing_m=2e-3", "--set", "output.c
 def mpirun_command(*args):
     return [mpiexec, "--oversubscribe", "--bind-to", "none", "-np", "2", sphfrac, "run", *args, "--no-plots",
             "--kokkos-threads=1"]
-
-
-def checkpoints(folder):
-    return sorted(f for f in os.listdir(folder) if f.startswith("checkpoint_") and f.endswith(".h5"))
 
 
 def children_named(parent, name):
@@ -57,32 +52,10 @@ def children_named(parent, name):
     return sorted(found)
 
 
-def every_file_opens(folder, label):
-    for name in os.listdir(folder):
-        if name.endswith(".partial"):
-            continue  # a collective write the kill interrupted: never renamed, removed at restart
-        path = os.path.join(folder, name)
-        try:
-            if name.endswith(".h5"):
-                with h5py.File(path) as f:
-                    f.visititems(lambda _, obj: obj[()] if isinstance(obj, h5py.Dataset) else None)
-            elif name.endswith(".json"):
-                with open(path) as f:
-                    json.load(f)
-        except Exception as error:  # noqa: BLE001 - any failure to read is the finding
-            expect(False, f"{label}: {name} does not open: {error}")
-
-
 case = os.path.join(cases, "wong_flaw_45.toml")
 reference = os.path.join(work, "uninterrupted")
 r = subprocess.run(mpirun_command(case, "-o", reference, *case_settings), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 expect(r.returncode == 0, f"uninterrupted run: exit {r.returncode}\n{r.stdout[-2000:]}")
-
-def wait_for_checkpoint(run, folder):
-    while not (os.path.isdir(folder) and checkpoints(folder)) and run.poll() is None:
-        time.sleep(0.02)
-    return run.poll() is None
-
 
 def continue_and_compare(folder, label):
     newest = checkpoints(folder)[-1]
@@ -113,7 +86,7 @@ for attempt in range(2):
     os.kill(ranks[attempt], signal.SIGKILL)
     run.wait(timeout=60)
     expect(run.returncode != 0, f"{label}: mpirun exited 0 after a process was killed")
-    every_file_opens(folder, label)
+    every_file_opens(folder, label, unfinished_allowed=True)
     continue_and_compare(folder, f"{label} (pid {ranks[attempt]})")
 
 folder = os.path.join(work, "sigterm")
@@ -127,7 +100,7 @@ if expect(wait_for_checkpoint(run, folder), "SIGTERM: the run ended before its f
     expect(stopped["stop_reason"] == "interrupted by SIGTERM", f"SIGTERM: stop reason {stopped['stop_reason']}")
     newest = checkpoints(folder)[-1]
     expect(int(newest[11:19]) == stopped["steps"], f"SIGTERM: newest checkpoint {newest}, stopped at {stopped['steps']}")
-    every_file_opens(folder, "SIGTERM")
+    every_file_opens(folder, "SIGTERM", unfinished_allowed=True)
     continue_and_compare(folder, f"SIGTERM at step {stopped['steps']}")
 
 finish("signals_on_many")

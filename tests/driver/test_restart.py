@@ -27,6 +27,7 @@ import h5py
 import numpy as np
 
 from expectations import expect, finish
+from output_files import checkpoints, every_file_opens, wait_for_checkpoint
 
 sphfrac, cases, work = sys.argv[1:4]
 options = sys.argv[4:]
@@ -47,10 +48,6 @@ def run(*args):
     r = subprocess.run([sphfrac, "run", *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     expect(r.returncode == 0, f"{' '.join(args)}: exit {r.returncode}: {r.stdout[-800:]}")
     return r
-
-
-def checkpoints(folder):
-    return sorted(f for f in os.listdir(folder) if f.startswith("checkpoint_") and f.endswith(".h5"))
 
 
 def datasets(f):
@@ -94,38 +91,6 @@ def same_run(reference, folder, label, tolerance):
     with open(os.path.join(folder, "summary.json")) as f:
         summary = json.load(f)
     expect(summary["steps"] == STEPS, f"{label}: {summary['steps']} steps, expected {STEPS}")
-
-
-def every_file_opens(folder, label):
-    """Each file parses as its kind; the XDMF names only files that exist."""
-    names = os.listdir(folder)
-    expect(not [n for n in names if n.endswith(".partial")], f"{label}: half-written .partial files {names}")
-    for name in names:
-        path = os.path.join(folder, name)
-        kind = name[: -len(".staged")] if name.endswith(".staged") else name  # complete, not yet renamed
-        try:
-            if kind.endswith(".h5"):
-                with h5py.File(path) as f:
-                    f.visititems(lambda _, obj: obj[()] if isinstance(obj, h5py.Dataset) else None)
-            elif kind.endswith(".json"):
-                with open(path) as f:
-                    json.load(f)
-            elif kind.endswith(".xdmf"):
-                for item in ET.parse(path).iter("DataItem"):
-                    listed = item.text.split(":")[0]
-                    expect(os.path.exists(os.path.join(folder, listed)), f"{label}: XDMF lists missing {listed}")
-            elif kind.endswith(".csv"):
-                np.loadtxt(path, delimiter=",", skiprows=1)
-        except Exception as error:  # any failure to read is the finding
-            expect(False, f"{label}: {name} does not open: {error}")
-
-
-def wait_for_checkpoint(process, folder):
-    while not (os.path.isdir(folder) and checkpoints(folder)):
-        if process.poll() is not None:
-            return False
-        time.sleep(0.02)
-    return True
 
 
 # 1. Uninterrupted runs, and runs continued from their first periodic checkpoint.
