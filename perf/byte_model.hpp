@@ -18,8 +18,9 @@ inline constexpr ByteModel gather_only_bytes{28.0, 4.0};
 // Bounds and h reductions (40), binning (36), two candidate passes reading x, h, the cell
 // order and writing counts / offsets (72), the copy of x at build (32); writes each index.
 inline constexpr ByteModel neighbor_build_bytes{180.0, 4.0};
-// Reads x, v, h, mass, rho (56) and offsets (4); writes grad_v and drho (40).
-inline constexpr ByteModel pair_pass_1_bytes{100.0, 4.0};
+// The volume pass reads mass, rho and writes volume (24); the pair loop reads x, v, h,
+// volume, rho (56) and offsets (4) and writes grad_v and drho (40).
+inline constexpr ByteModel pair_pass_1_bytes{124.0, 4.0};
 // Reads the material state, kind, rho, drho, h, grad_v (136) and the two crack steps (16);
 // writes the state, rho (64) and the momentum pass's packed row (64). The same for every
 // material model.
@@ -31,6 +32,6 @@ inline constexpr ByteModel pair_pass_2_bytes{108.0 + 28.0, 40.0};
 // Both pair passes, the particle pass, two kicks (104), drift (48), the step-limit
 // reduction (68) and the platen pass's kind test (4). Neighbour rebuilds are left out:
 // they are rare (see the rebuild count) and measured on their own.
-inline constexpr ByteModel full_step_bytes{100.0 + 280.0 + 136.0 + 104.0 + 48.0 + 68.0 + 4.0, 44.0};
+inline constexpr ByteModel full_step_bytes{124.0 + 280.0 + 136.0 + 104.0 + 48.0 + 68.0 + 4.0, 44.0};
 
 }  // namespace sphfrac::bench

@@ -241,14 +241,25 @@ set_tests_properties(validation.discs_and_two_flaws PROPERTIES LABELS validation
                      ENVIRONMENT "OMP_PROC_BIND=false")
 
 # 3-D (issue 14): the beta = 45 deg prism at 2 mm, 4 layers thick; the criteria asserted here
-# pass, the others are reported (the Brazilian cylinder, group cylinder_3d, is too long for CI:
-# tests/validation/REPORT_3D.md).
+# pass, the others are reported (the full-model Brazilian cylinder, 10 layers, is too long for
+# CI: tests/validation/REPORT_3D.md).
 add_test(NAME validation.prism_3d
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/validate.py
                  --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation_3d
                  --groups prism_3d
                  --assert check10a_3d_beta45_tensile_cracks_start_at_both_tips)
 set_tests_properties(validation.prism_3d PROPERTIES LABELS validation TIMEOUT 1800
+                     ENVIRONMENT "OMP_PROC_BIND=false")
+
+# The 3-D tensile path on a Brazilian cylinder (check 12's crack plane): the elastic +
+# Grady-Kipp control at the case's 1 mm, 4 layers long (about 5 minutes on 2 cores). The full
+# DP+GK cylinder crushes under its platens first (REPORT_3D.md), so it is not asserted.
+add_test(NAME validation.cylinder_3d_split
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/validate.py
+                 --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation_cylinder_3d
+                 --groups cylinder_3d --cylinder-thickness 4e-3 --cylinder-variants elastic_gk
+                 --assert check12_3d_brazilian_cylinder_elastic_gk_cracks_along_loaded_diametral_plane)
+set_tests_properties(validation.cylinder_3d_split PROPERTIES LABELS validation TIMEOUT 1800
                      ENVIRONMENT "OMP_PROC_BIND=false")
 
 # Elastic hoop stress around an open flaw against Kirsch / Inglis (physics.md check 11):

@@ -75,6 +75,8 @@ inline constexpr const char* stress_snapshot_name = Dim == 2 ? "stress_xx_yy_xy_
   FIELD(mass, double*, state, field_persistent | field_halo, none, nullptr, 0, "kg (per unit thickness in 2-D: kg/m)") \
   FIELD(rho, double*, state, field_persistent | field_halo, scalar, "density_kg_m3", 0, "density, kg/m^3")            \
   FIELD(drho, double*, scratch, 0, none, nullptr, 0, "density rate (R20), kg/m^3/s")                                  \
+  FIELD(volume, double*, scratch, 0, none, nullptr, 0,                                                                \
+        "m / rho, m^3 (m^2 in 2-D), of every row, ghosts too: pair pass 1 reads it per neighbour")                    \
   FIELD(h, double*, state, field_persistent | field_halo, none, nullptr, 0, "smoothing length, m")                    \
   FIELD(grad_v, double* [Dim][Dim], scratch, 0, none, nullptr, 0, "velocity gradient L (R17), 1/s")                   \
   FIELD(stress, double* [stress_components<Dim>], state, field_persistent | field_halo, columns,                      \

@@ -63,11 +63,14 @@ KOKKOS_INLINE_FUNCTION void update_material(const MaterialModel& model, Material
   }
 }
 
-// (R37) stress seen by the momentum equation, with the chosen coupling.
+// (R37) stress seen by the momentum equation, with the chosen coupling, from the undamaged
+// stress and the damage D = damage_of(model, state) (the particle pass has it already).
+KOKKOS_INLINE_FUNCTION Sym3 damaged_stress(const MaterialModel& model, const Sym3& undamaged_stress, double damage) {
+  return model.coupling == Coupling::benz_asphaug ? benz_asphaug_damage(undamaged_stress, damage)
+                                                  : spectral_split_damage(undamaged_stress, damage);
+}
 KOKKOS_INLINE_FUNCTION Sym3 damaged_stress(const MaterialModel& model, const MaterialState& state) {
-  const double damage = damage_of(model, state);
-  return model.coupling == Coupling::benz_asphaug ? benz_asphaug_damage(state.stress, damage)
-                                                  : spectral_split_damage(state.stress, damage);
+  return damaged_stress(model, state.stress, damage_of(model, state));
 }
 
 }  // namespace sphfrac

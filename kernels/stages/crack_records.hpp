@@ -3,7 +3,7 @@
 // cracks in tension (D crosses the tensile mark) and when it first localises in shear
 // (kappa^p crosses the shear mark while it is not yet a tensile crack), with its position
 // and principal undamaged stresses at the first of the two. Stamped by the particle pass
-// right after the particle's constitutive update.
+// right after the particle's constitutive update, with the damage D of its new state.
 #include <cstdint>
 
 #include "core/particles.hpp"
@@ -20,11 +20,10 @@ struct CrackMarks {
 // A particle that is already a tensile crack gets no shear record, so its type is
 // whichever came first; one that localised in shear may still crack in tension.
 template <int Dim, class P>
-KOKKOS_INLINE_FUNCTION void stamp_crack_records(const P& p, int i, const MaterialState& state,
-                                                const MaterialModel& model, const CrackMarks& marks, double time,
-                                                std::int64_t step) {
+KOKKOS_INLINE_FUNCTION void stamp_crack_records(const P& p, int i, const MaterialState& state, double damage,
+                                                const CrackMarks& marks, double time, std::int64_t step) {
   if (p.tensile_crack_step(i) >= 0) return;
-  const bool tensile = damage_of(model, state) >= marks.tensile_damage;
+  const bool tensile = damage >= marks.tensile_damage;
   const bool shear = p.shear_crack_step(i) < 0 && state.plastic_multiplier >= marks.shear_plastic_multiplier;
   if (!tensile && !shear) return;
   if (p.shear_crack_step(i) < 0) {  // the first record: where and under what stress

@@ -48,6 +48,11 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
                    const SphNumerics& num, Kernel) {
   const bool correct = num.gradient_correction;
   const PairScaleSource<Kernel> scale_of(num.uniform_smoothing_length_m);
+  // V_b = m_b / rho_b once per row instead of once per list entry: the pair loop below is
+  // bound by its divisions and square roots (perf/README.md), and the value is the same.
+  Kokkos::parallel_for(
+      "sphfrac::pair_pass_rates::volumes", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.n_total),
+      KOKKOS_LAMBDA(int i) { p.volume(i) = p.mass(i) / p.rho(i); });
   Kokkos::parallel_for(
       "sphfrac::pair_pass_rates", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.n_owned),
       KOKKOS_LAMBDA(int a) {
@@ -64,7 +69,7 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
           const PairScale scale = scale_of.is_uniform() ? scale_of.uniform : scale_of(p.h(a), p.h(b));
           if (r2 >= scale.support2 || r2 == 0.0) continue;
           const double grad_factor = Kernel::pair(sqrt_(r2), scale.inv_h).grad_factor;
-          const double volume_b = p.mass(b) / p.rho(b);
+          const double volume_b = p.volume(b);
           double grad[Dim];
           for (int d = 0; d < Dim; ++d) grad[d] = xab[d] * grad_factor;
           for (int al = 0; al < Dim; ++al) {

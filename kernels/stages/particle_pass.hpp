@@ -51,9 +51,11 @@ void update_particles(const ExecSpace& exec, const Particles<typename ExecSpace:
           update_material(model, state, strain_rate_from_gradient(L), spin_from_gradient(L), dt,
                           p.rho(i), p.h(i));
           store_material_state<Dim>(p, i, state);
-          stamp_crack_records<Dim>(p, i, state, model, marks, at.time_s, at.step);
         }
-        const Sym3 damaged = damaged_stress(model, state);
+        // D once for the crack records and the damaged stress: each evaluation costs a power (R36).
+        const double damage = damage_of(model, state);
+        if (dt > 0.0) stamp_crack_records<Dim>(p, i, state, damage, marks, at.time_s, at.step);
+        const Sym3 damaged = damaged_stress(model, state.stress, damage);
         store_pair_terms<Dim>(p, i, damaged, gray_artificial_stress<Dim>(damaged, p.rho(i), art_epsilon),
                               p_wave_modulus_Pa);
       });

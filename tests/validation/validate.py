@@ -7,12 +7,13 @@ on reference (initial) positions (driver/crack_analysis.hpp).
 
   validate.py --sphfrac BIN --out DIR [--spacing M] [--platen-speed V] [--seeds N] [--betas B ...]
               [--groups uniaxial brazilian two_flaw prism_3d cylinder_3d] [--reuse] [--assert NAME ...]
+              [--cylinder-thickness M] [--cylinder-variants full elastic_gk]
 
 Groups: uniaxial (checks 2, 9, 10; the default), brazilian (check 12: the shipped discs at
 their own spacing), two_flaw (check 13: the shipped two-flaw cases at --spacing), prism_3d
 (3-D: the beta = 45 deg prism's first tensile cracks start at the flaw tips, 4 layers
-thick), cylinder_3d (check 12 on the 3-D Brazilian cylinder, 10 layers long, with the full
-model and without plasticity).
+thick), cylinder_3d (check 12 on the 3-D Brazilian cylinder, 10 layers long unless
+--cylinder-thickness says otherwise, with the full model and without plasticity).
 
 Writes DIR/validation.json (every criterion: value, expectation, pass/fail per seed).
 Exits non-zero if a criterion named with --assert fails (CI asserts those; the rest are
@@ -294,17 +295,25 @@ def main_crack_plane(r, radius):
     return angle, float(distance / radius), layers / all_layers
 
 
+CYLINDER_VARIANTS = {  # name: (case overrides, check-name suffix)
+    "full": ([], ""),
+    "elastic_gk": (["material.plasticity=none"], "_elastic_gk"),
+}
+
+
 def cylinder_3d_checks(args, check):
-    """The 3-D Brazilian cylinder at its case's 1 mm, shortened to 10 layers (15 minutes on
-    2 cores each: not in CI): the full DP+GK model (physics.md check 12), and the same
-    cylinder without plasticity (elastic + Grady-Kipp), the control that tells the tensile
-    fracture path in 3-D from the contact crushing that Drucker-Prager adds."""
+    """The 3-D Brazilian cylinder at its case's 1 mm, shortened to --cylinder-thickness (10
+    layers by default: 15 minutes on 2 cores each, not in CI; CI runs the control 4 layers
+    long): the full DP+GK model (physics.md check 12), and the same cylinder without
+    plasticity (elastic + Grady-Kipp), the control that tells the tensile fracture path in
+    3-D from the contact crushing that Drucker-Prager adds."""
     out = {}
-    cylinder_thickness = 10e-3
+    cylinder_thickness = args.cylinder_thickness
     radius = 0.02
     volume = math.pi * radius ** 2 * cylinder_thickness
-    for variant, overrides, suffix in (("brazilian_cylinder", [], ""),
-                                       ("brazilian_cylinder_elastic_gk", ["material.plasticity=none"], "_elastic_gk")):
+    for name in args.cylinder_variants:
+        overrides, suffix = CYLINDER_VARIANTS[name]
+        variant = "brazilian_cylinder" + suffix
         r = run(args.sphfrac, "brazilian_cylinder_40_3d", os.path.join(args.out, "brazilian_cylinder_40_3d" + suffix),
                 [f"specimen.thickness_m={cylinder_thickness}"] + overrides)
         plane = main_crack_plane(r, radius)
@@ -403,6 +412,10 @@ def main():
                     help="flaw angles to run (the controls need 0, 45 and 90)")
     ap.add_argument("--assert", dest="asserted", action="append", default=[])
     ap.add_argument("--groups", nargs="+", default=["uniaxial"], choices=["uniaxial", "brazilian", "two_flaw", "prism_3d", "cylinder_3d"])
+    ap.add_argument("--cylinder-thickness", type=float, default=10e-3,
+                    help="cylinder_3d: the cylinder's length along its axis, m (1 mm layers)")
+    ap.add_argument("--cylinder-variants", nargs="+", default=list(CYLINDER_VARIANTS), choices=list(CYLINDER_VARIANTS),
+                    help="cylinder_3d: the full DP+GK model, the elastic + Grady-Kipp control, or both")
     ap.add_argument("--reuse", action="store_true", help="load runs already finished in --out")
     ap.add_argument("--no-intact", action="store_true",
                     help="skip the intact specimens (checks 2 and 9, the strength ratios and the beta = 90 "
