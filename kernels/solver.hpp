@@ -16,6 +16,7 @@
 #include "stages/boundary.hpp"
 #include "stages/diagnostics.hpp"
 #include "stages/integrator.hpp"
+#include "stages/pair_kernels.hpp"
 #include "stages/pair_pass_momentum.hpp"
 #include "stages/pair_pass_rates.hpp"
 #include "stages/particle_pass.hpp"
@@ -75,6 +76,10 @@ class Solver {
     particles_ = reordered<ExecSpace, Dim>(particles_, builder_.cell_order());
     rebuild_neighbors();
     update_stresses(0.0);
+    // Pair pass 2 reads the kernel values pair pass 1 leaves, and no pass 1 ran yet.
+    with_kernel<Dim>(config_.numerics.kernel, [&](auto kernel) {
+      evaluate_pair_kernels<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.numerics, kernel);
+    });
     compute_forces();
     initial_max_neighbors_ = domain_.global_max(builder_.list().max_count);
     dt_ = next_dt(global_step_limits(0.0));

@@ -95,7 +95,6 @@ struct RecordContext {
         pairs(domain.global_sum(local_pairs)),
         processes(domain) {}
 
-  // The byte model counts 2-D fields: 3-D records have no GB/s.
   Measurement record(const std::string& benchmark, double local_seconds, const ByteModel& bytes,
                      bool pair_loop) const {
     const double seconds = processes.global_max(local_seconds);
@@ -109,7 +108,7 @@ struct RecordContext {
     m.mean_neighbors = pairs / particles;
     m.seconds = seconds;
     if (pair_loop) m.pair_interactions_per_s = pairs / seconds;
-    if (dimension == 2) m.gb_per_s = bytes.bytes(particles, pairs) / seconds * 1e-9;
+    m.gb_per_s = bytes.bytes(particles, pairs) / seconds * 1e-9;
     return m;
   }
 };
@@ -157,19 +156,19 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
   Kokkos::View<double*, memory_space> sink("bench::gather_sink", p.n_owned);
   const double gather_s = median_seconds(plan, nothing_to_prepare,
                                          [&] { gather_neighbor_positions(exec, p, nl, sink); });
-  out.push_back(context.record("gather_only", gather_s, gather_only_bytes, true));
+  out.push_back(context.record("gather_only", gather_s, ByteModels<Dim>::gather_only, true));
   const double gather_pairs_per_s = *out.back().pair_interactions_per_s;
 
   NeighborBuilder<ExecSpace, Dim> builder(p.n_owned, kernel_support_over_h(numerics.kernel), setup.config.skin_m,
                                         Kokkos::View<Segment*, memory_space>("bench::no_cuts", 0));
   const double build_s = median_seconds(plan, nothing_to_prepare, [&] { builder.build(p); });
-  out.push_back(context.record("neighbor_build", build_s, neighbor_build_bytes, false));
+  out.push_back(context.record("neighbor_build", build_s, ByteModels<Dim>::neighbor_build, false));
 
   with_kernel<Dim>(numerics.kernel, [&](auto kernel) {
     const double s = median_seconds(plan, nothing_to_prepare, [&] {
       compute_rates<ExecSpace, Dim>(exec, p, nl, numerics, kernel);
     });
-    out.push_back(context.record("pair_pass_1", s, pair_pass_1_bytes, true));
+    out.push_back(context.record("pair_pass_1", s, ByteModels<Dim>::pair_pass_1, true));
   });
 
   MaterialModel elastic = setup.config.material;
@@ -187,7 +186,7 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
     const double s = median_seconds(plan, restore_state, [&, &model = model] {
       update_particles<ExecSpace, Dim>(exec, p, model, numerics, setup.config.crack_marks, p_wave_modulus, next_step);
     });
-    out.push_back(context.record(name, s, particle_pass_bytes, false));
+    out.push_back(context.record(name, s, ByteModels<Dim>::particle_pass, false));
   }
   const PathCoverage coverage = path_coverage<ExecSpace, Dim>(p);
   log << "  [" << backend << ", " << Dim << "-D, N=" << p.n_owned << rank0 << "] after particle_pass_dp_gk: plastic in "
@@ -196,14 +195,16 @@ std::vector<Measurement> measure_block(const ExecSpace& exec, const std::string&
 
   restore_state();
   with_kernel<Dim>(numerics.kernel, [&](auto kernel) {
-    const double s = median_seconds(plan, nothing_to_prepare, [&] {
+    // Each call consumes the kernel values pair pass 1 leaves (it overwrites them).
+    const auto kernel_values = [&] { evaluate_pair_kernels<ExecSpace, Dim>(exec, p, nl, numerics, kernel); };
+    const double s = median_seconds(plan, kernel_values, [&] {
       compute_accelerations<ExecSpace, Dim>(exec, p, nl, numerics, kernel);
     });
-    out.push_back(context.record("pair_pass_2", s, pair_pass_2_bytes, true));
+    out.push_back(context.record("pair_pass_2", s, ByteModels<Dim>::pair_pass_2, true));
   });
 
   const double step_s = median_seconds(plan, restore_state, [&] { solver.step(); });
-  out.push_back(context.record("full_step_block_dp_gk", step_s, full_step_bytes, false));
+  out.push_back(context.record("full_step_block_dp_gk", step_s, ByteModels<Dim>::full_step, false));
 
   for (auto& m : out) {
     m.share_of_step = m.seconds / step_s;
@@ -238,7 +239,7 @@ Measurement measure_specimen(const ExecSpace& exec, const std::string& backend,
             << solver.steps() - steps_before
             << " steps; from the platen speed and skin: " << platen_bound
             << " rebuilds per 1000 steps\n";
-  return context.record("full_step_specimen", seconds, full_step_bytes, false);
+  return context.record("full_step_specimen", seconds, ByteModels<Dim>::full_step, false);
 }
 
 // Every process measures; rank 0 prints and writes the JSON.

@@ -24,8 +24,9 @@ struct NeighborList {
   // For entry k = (a, b): the entry (b, a) in b's list, or -1 if b does not list a (a cut
   // that one of the two orientations sees as crossed). Same capacity as neighbors.
   Kokkos::View<int*, MemorySpace> reverse;
-  // Scratch of one row per entry for pair passes that evaluate each pair once and gather
-  // the results in list order (pair pass 2); Dim columns.
+  // Scratch of one row per entry for values evaluated once per pair: the pair kernel values
+  // (stages/pair_kernels.hpp) that both pair passes read, then pair pass 2's F_ab, which it
+  // gathers in list order; max(Dim, 2) columns.
   Kokkos::View<double**, MemorySpace> pair_values;
   int total = 0;
   int max_count = 0;  // largest neighbour count of one particle
@@ -278,7 +279,7 @@ class NeighborBuilder {
       list_.reverse = Kokkos::View<int*, memory_space>(
           Kokkos::view_alloc(Kokkos::WithoutInitializing, "neighbors::reverse"), capacity);
       list_.pair_values = Kokkos::View<double**, memory_space>(
-          Kokkos::view_alloc(Kokkos::WithoutInitializing, "neighbors::pair_values"), capacity, Dim);
+          Kokkos::view_alloc(Kokkos::WithoutInitializing, "neighbors::pair_values"), capacity, Dim < 2 ? 2 : Dim);
     }
     const auto neighbors = list_.neighbors;
     Kokkos::parallel_for(

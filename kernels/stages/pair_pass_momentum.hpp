@@ -5,13 +5,16 @@
 #include "neighbors/neighbor_list.hpp"
 #include "sph/artificial_terms.hpp"
 #include "sph/numerics.hpp"
+#include "stages/pair_kernels.hpp"
 
 namespace sphfrac {
 
 // Each pair's momentum term F_ab = [sigma_a/rho_a^2 + sigma_b/rho_b^2 - Pi_ab I + f^n (R_a + R_b)]
 // . grad_a W_ab (R44 without the mass) is antisymmetric, F_ba = -F_ab, bit for bit (every
 // factor is symmetric in a and b or changes sign exactly). So it is evaluated once per pair,
-// at the entry nl.evaluates() picks, into nl.pair_values, and a second pass adds
+// at the entry nl.evaluates() picks, from the kernel values pair pass 1 left in that row of
+// nl.pair_values (evaluate_pair_kernels, when pass 1 did not run at these positions), into
+// the same row, and a second pass adds
 // m_b F_ab over each particle's full list in list order: half the kernel maths of a
 // full-list loop, no atomics, and sums that do not depend on the thread count or backend.
 template <class ExecSpace, int Dim, class Kernel>
@@ -45,12 +48,12 @@ void compute_accelerations(const ExecSpace& exec,
             r2 += xab[d] * xab[d];
             v_dot_x += (p.v(a, d) - p.v(b, d)) * xab[d];
           }
-          const PairScale scale = scale_of.is_uniform() ? scale_of.uniform : scale_of(p.h(a), p.h(b));
-          if (r2 >= scale.support2 || r2 == 0.0) {
+          const KernelPair kp{values(k, pair_kernel_w), values(k, pair_kernel_grad)};
+          if (kp.w == pair_kernel_skipped) {
             for (int d = 0; d < Dim; ++d) values(k, d) = 0.0;
             continue;
           }
-          const KernelPair kp = Kernel::pair(sqrt_(r2), scale.inv_h);
+          const PairScale scale = scale_of.is_uniform() ? scale_of.uniform : scale_of(p.h(a), p.h(b));
           const double pi_ab =
               monaghan_viscosity(v_dot_x, r2, scale.h, 0.5 * (own[col_c] + terms(b, col_c)),
                                  0.5 * (own[col_rho] + terms(b, col_rho)), alpha, beta, eta2);
