@@ -4,7 +4,7 @@
 // 1 of nl.pair_values. Pair pass 1 reads them at both entries of a pair and pair pass 2 at
 // the evaluating one, which then overwrites that row with its F_ab: one square root and one
 // kernel per pair and step instead of three, the same values bit for bit (r_ab^2 is the
-// same sum of squares in both orientations).
+// same sum of squares in both orientations). Only where it pays (kernel_values_once).
 #include "core/particles.hpp"
 #include "neighbors/neighbor_list.hpp"
 #include "sph/numerics.hpp"
@@ -16,16 +16,26 @@ namespace sphfrac {
 inline constexpr int pair_kernel_w = 0, pair_kernel_grad = 1;
 inline constexpr double pair_kernel_skipped = -1.0;
 
+// Whether the pair passes read the kernel values of this pass or evaluate the kernel
+// themselves. Measured (perf/README.md): once per pair makes the 2-D block step 7-12 %
+// faster (about 20 neighbours, a pair's two entries near in memory) and the 3-D one 18 %
+// slower (about 70 neighbours: the buffer's traffic and the distant reverse entries cost
+// more than the square roots saved).
+template <int Dim>
+inline constexpr bool kernel_values_once = Dim < 3;
+
 // The row of nl.pair_values that holds the kernel values of entry k of particle a.
 template <class List>
 KOKKOS_INLINE_FUNCTION int pair_kernel_row(const List& nl, int a, int k) {
   return nl.evaluates(a, k) ? k : nl.reverse(k);
 }
 
+// Fills the kernel values the pair passes read (nothing where they evaluate their own).
 template <class ExecSpace, int Dim, class Kernel>
 void evaluate_pair_kernels(const ExecSpace& exec, const Particles<typename ExecSpace::memory_space, Dim>& p,
                            const NeighborList<typename ExecSpace::memory_space>& nl, const SphNumerics& num,
                            Kernel) {
+  if constexpr (!kernel_values_once<Dim>) return;
   const PairScaleSource<Kernel> scale_of(num.uniform_smoothing_length_m);
   const auto values = nl.pair_values;
   Kokkos::parallel_for(

@@ -12,9 +12,9 @@ namespace sphfrac {
 // Each pair's momentum term F_ab = [sigma_a/rho_a^2 + sigma_b/rho_b^2 - Pi_ab I + f^n (R_a + R_b)]
 // . grad_a W_ab (R44 without the mass) is antisymmetric, F_ba = -F_ab, bit for bit (every
 // factor is symmetric in a and b or changes sign exactly). So it is evaluated once per pair,
-// at the entry nl.evaluates() picks, from the kernel values pair pass 1 left in that row of
-// nl.pair_values (evaluate_pair_kernels, when pass 1 did not run at these positions), into
-// the same row, and a second pass adds
+// at the entry nl.evaluates() picks (in 2-D from the kernel values pair pass 1 left in that
+// row of nl.pair_values, or evaluate_pair_kernels when pass 1 did not run at these
+// positions; stages/pair_kernels.hpp), into that row, and a second pass adds
 // m_b F_ab over each particle's full list in list order: half the kernel maths of a
 // full-list loop, no atomics, and sums that do not depend on the thread count or backend.
 template <class ExecSpace, int Dim, class Kernel>
@@ -48,12 +48,16 @@ void compute_accelerations(const ExecSpace& exec,
             r2 += xab[d] * xab[d];
             v_dot_x += (p.v(a, d) - p.v(b, d)) * xab[d];
           }
-          const KernelPair kp{values(k, pair_kernel_w), values(k, pair_kernel_grad)};
-          if (kp.w == pair_kernel_skipped) {
+          const PairScale scale = scale_of.is_uniform() ? scale_of.uniform : scale_of(p.h(a), p.h(b));
+          const bool skipped = kernel_values_once<Dim> ? values(k, pair_kernel_w) == pair_kernel_skipped
+                                                       : r2 >= scale.support2 || r2 == 0.0;
+          if (skipped) {
             for (int d = 0; d < Dim; ++d) values(k, d) = 0.0;
             continue;
           }
-          const PairScale scale = scale_of.is_uniform() ? scale_of.uniform : scale_of(p.h(a), p.h(b));
+          const KernelPair kp = kernel_values_once<Dim>
+                                    ? KernelPair{values(k, pair_kernel_w), values(k, pair_kernel_grad)}
+                                    : Kernel::pair(sqrt_(r2), scale.inv_h);  // (R16)
           const double pi_ab =
               monaghan_viscosity(v_dot_x, r2, scale.h, 0.5 * (own[col_c] + terms(b, col_c)),
                                  0.5 * (own[col_rho] + terms(b, col_rho)), alpha, beta, eta2);

@@ -51,6 +51,7 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
   // The kernel values of this step's positions, which pair pass 2 reads too.
   evaluate_pair_kernels<ExecSpace, Dim>(exec, p, nl, num, Kernel{});
   const auto values = nl.pair_values;
+  const PairScaleSource<Kernel> scale_of(num.uniform_smoothing_length_m);
   // V_b = m_b / rho_b once per row instead of once per list entry: the pair loop below is
   // bound by its divisions and square roots (perf/README.md), and the value is the same.
   Kokkos::parallel_for(
@@ -62,12 +63,23 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
         double G[Dim][Dim] = {};  // sum V_b (v_b - v_a) (x) grad_a W_ab
         double B[Dim][Dim] = {};  // sum V_b (x_b - x_a) (x) grad_a W_ab (correction only)
         for (int k = nl.begin(a); k < nl.end(a); ++k) {
-          const int row = pair_kernel_row(nl, a, k);
-          if (values(row, pair_kernel_w) == pair_kernel_skipped) continue;
-          const double grad_factor = values(row, pair_kernel_grad);
           const int b = nl.neighbor(k);
           double xab[Dim];
-          for (int d = 0; d < Dim; ++d) xab[d] = p.x(a, d) - p.x(b, d);
+          double r2 = 0.0;
+          for (int d = 0; d < Dim; ++d) {
+            xab[d] = p.x(a, d) - p.x(b, d);
+            r2 += xab[d] * xab[d];
+          }
+          double grad_factor;
+          if constexpr (kernel_values_once<Dim>) {
+            const int row = pair_kernel_row(nl, a, k);
+            if (values(row, pair_kernel_w) == pair_kernel_skipped) continue;
+            grad_factor = values(row, pair_kernel_grad);
+          } else {
+            const PairScale scale = scale_of.is_uniform() ? scale_of.uniform : scale_of(p.h(a), p.h(b));
+            if (r2 >= scale.support2 || r2 == 0.0) continue;
+            grad_factor = Kernel::pair(sqrt_(r2), scale.inv_h).grad_factor;  // (R16)
+          }
           const double volume_b = p.volume(b);
           double grad[Dim];
           for (int d = 0; d < Dim; ++d) grad[d] = xab[d] * grad_factor;
