@@ -11,9 +11,10 @@
 
 namespace sphfrac {
 
-// Columns of nl.pair_values while they hold kernel values, and the W that marks a pair the
-// passes skip (outside the support, or coincident particles): no kernel value is negative.
-inline constexpr int pair_kernel_w = 0, pair_kernel_grad = 1;
+// Columns of nl.pair_values while they hold kernel values (enumerators: device code may
+// bind View indices by reference), and the W that marks a pair the passes skip (outside
+// the support, or coincident particles): no kernel value is negative.
+enum PairKernelColumn : int { pair_kernel_w = 0, pair_kernel_grad = 1 };
 inline constexpr double pair_kernel_skipped = -1.0;
 
 // Whether the pair passes read the kernel values of this pass or evaluate the kernel
@@ -35,26 +36,28 @@ template <class ExecSpace, int Dim, class Kernel>
 void evaluate_pair_kernels(const ExecSpace& exec, const Particles<typename ExecSpace::memory_space, Dim>& p,
                            const NeighborList<typename ExecSpace::memory_space>& nl, const SphNumerics& num,
                            Kernel) {
-  if constexpr (!kernel_values_once<Dim>) return;
-  const PairScaleSource<Kernel> scale_of(num.uniform_smoothing_length_m);
-  const auto values = nl.pair_values;
-  Kokkos::parallel_for(
-      "sphfrac::pair_kernels", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.n_owned), KOKKOS_LAMBDA(int a) {
-        for (int k = nl.begin(a); k < nl.end(a); ++k) {
-          if (!nl.evaluates(a, k)) continue;
-          const int b = nl.neighbor(k);
-          double r2 = 0.0;
-          for (int d = 0; d < Dim; ++d) {
-            const double dx = p.x(a, d) - p.x(b, d);
-            r2 += dx * dx;
+  if constexpr (kernel_values_once<Dim>) {
+    const PairScaleSource<Kernel> scale_of(num.uniform_smoothing_length_m);
+    const auto values = nl.pair_values;
+    Kokkos::parallel_for(
+        "sphfrac::pair_kernels", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.n_owned), KOKKOS_LAMBDA(int a) {
+          for (int k = nl.begin(a); k < nl.end(a); ++k) {
+            if (!nl.evaluates(a, k)) continue;
+            const int b = nl.neighbor(k);
+            double r2 = 0.0;
+            for (int d = 0; d < Dim; ++d) {
+              const double dx = p.x(a, d) - p.x(b, d);
+              r2 += dx * dx;
+            }
+            const PairScale scale = scale_of.is_uniform() ? scale_of.uniform : scale_of(p.h(a), p.h(b));
+            // (R16); a NaN distance is evaluated, as the pair passes did, so the fault shows.
+            KernelPair kp{pair_kernel_skipped, 0.0};
+            if (!(r2 >= scale.support2 || r2 == 0.0)) kp = Kernel::pair(sqrt_(r2), scale.inv_h);
+            values(k, pair_kernel_w) = kp.w;
+            values(k, pair_kernel_grad) = kp.grad_factor;
           }
-          const PairScale scale = scale_of.is_uniform() ? scale_of.uniform : scale_of(p.h(a), p.h(b));
-          KernelPair kp{pair_kernel_skipped, 0.0};
-          if (!(r2 >= scale.support2 || r2 == 0.0)) kp = Kernel::pair(sqrt_(r2), scale.inv_h);  // (R16); NaN evaluates
-          values(k, pair_kernel_w) = kp.w;
-          values(k, pair_kernel_grad) = kp.grad_factor;
-        }
-      });
+        });
+  }
 }
 
 }  // namespace sphfrac

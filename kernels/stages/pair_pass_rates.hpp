@@ -48,7 +48,7 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
                    const NeighborList<typename ExecSpace::memory_space>& nl,
                    const SphNumerics& num, Kernel) {
   const bool correct = num.gradient_correction;
-  // The kernel values of this step's positions, which pair pass 2 reads too.
+  // In 2-D the kernel values of this step's positions, which pair pass 2 reads too.
   evaluate_pair_kernels<ExecSpace, Dim>(exec, p, nl, num, Kernel{});
   const auto values = nl.pair_values;
   const PairScaleSource<Kernel> scale_of(num.uniform_smoothing_length_m);
