@@ -71,7 +71,9 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
             r2 += xab[d] * xab[d];
           }
           double grad_factor;
-          if constexpr (kernel_values_once<Dim>) {
+          // A plain if (the condition is a constant): CUDA's extended lambdas cannot first
+          // capture a variable inside if constexpr.
+          if (kernel_values_once<Dim>) {
             const int row = pair_kernel_row(nl, a, k);
             if (values(row, pair_kernel_w) == pair_kernel_skipped) continue;
             grad_factor = values(row, pair_kernel_grad);
