@@ -5,6 +5,7 @@
 // of every pair. Write-allocate traffic is not counted, as in STREAM. The field sizes come
 // from the particle registry's extents, so each model holds in 2-D and 3-D.
 #include "core/particles.hpp"
+#include "stages/pair_kernels.hpp"
 
 namespace sphfrac::bench {
 
@@ -39,13 +40,16 @@ struct ByteModels {
   static constexpr ByteModel neighbor_build{(Dim * F::vector + 8.0) + (F::vector + 20.0) + 2.0 * (F::vector + 20.0) +
                                                 2.0 * F::vector,
                                             4.0};
-  // The pair kernel pass reads x, h and offsets, writes W and (dW/dr)/r once per pair (8
-  // per entry); the volume pass reads mass, rho and writes volume (24); the pair loop reads
-  // x, v, volume, rho and offsets, each entry's kernel values (16) and writes grad_v and
-  // drho. Index and reverse index per entry in both loops (16).
-  static constexpr ByteModel pair_pass_1{(F::vector + 8.0 + 4.0) + 24.0 +
+  // Where the kernel values are evaluated once (kernel_values_once): the pair kernel pass
+  // reads x, h and offsets and writes W and (dW/dr)/r once per pair (8 per entry), and the
+  // pair loop reads each entry's kernel values (16), with index and reverse index per entry
+  // in both loops (16). Elsewhere the pair loop reads h and each entry's index only. Always:
+  // the volume pass reads mass, rho and writes volume (24); the pair loop reads x, v,
+  // volume, rho and offsets and writes grad_v and drho.
+  static constexpr bool once = kernel_values_once<Dim>;
+  static constexpr ByteModel pair_pass_1{(once ? F::vector + 8.0 + 4.0 : 8.0) + 24.0 +
                                              (2.0 * F::vector + 16.0 + 4.0 + F::tensor + 8.0),
-                                         16.0 + 8.0 + 16.0};
+                                         once ? 16.0 + 8.0 + 16.0 : 4.0};
   // Reads the material state (stress + 44), kind, rho, drho, h (28), grad_v and the two
   // crack steps (16); writes the state (stress, kappa, damage root, active flaws), rho and
   // the momentum row. The same for every material model.
@@ -54,9 +58,10 @@ struct ByteModels {
                                            0.0};
   // Pair loop: reads x, v, h, the momentum row and offsets. Gather: reads mass and offsets
   // (12), writes a. Per entry: index and reverse index in both loops (16), the kernel
-  // values read and the pair force written once per pair, the pair force read by the gather.
+  // values read (where once) and the pair force written once per pair, the pair force read
+  // by the gather.
   static constexpr ByteModel pair_pass_2{(2.0 * F::vector + 8.0 + F::momentum_row + 4.0) + (12.0 + F::vector),
-                                         16.0 + 0.5 * (16.0 + F::pair_force) + F::pair_force};
+                                         16.0 + 0.5 * ((once ? 16.0 : 0.0) + F::pair_force) + F::pair_force};
   // Both pair passes, the particle pass, two kicks (kind, a, v read, v written), the drift
   // (x, v read, x written), the step-limit reduction (kind, v, a, x, x at build) and the
   // platen pass's kind test (4). Neighbour rebuilds are left out: they are rare (see the
