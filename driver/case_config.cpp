@@ -27,6 +27,9 @@ constexpr double kMaxSpacingOverSpecimenSize = 0.1;
 // Quasi-static loading: each platen moves at most 1 % of the P-wave speed.
 constexpr double kMaxPlatenSpeedOverWaveSpeed = 0.01;
 constexpr double kDefaultUcs_Pa = 34.5e6;
+// (R47) A crack-band softening modulus must leave the plastic corrector at least a quarter
+// of G (A H <= 0.75 G): nearer G the band snaps back.
+constexpr double kMaxCrackBandSofteningOverShear = 0.75;
 constexpr double kDefaultTensileStrength_Pa = 3.2e6;
 
 const std::array<std::string_view, 6> kSectionNames = {"specimen", "material", "sph",
@@ -495,7 +498,8 @@ std::vector<FlawConfig> read_flaws(const toml::table& root, const SpecimenConfig
   return flaws;
 }
 
-MaterialConfig read_material(const toml::table& table, int dimension, const CaseContext& context) {
+MaterialConfig read_material(const toml::table& table, const SpecimenConfig& specimen, const CaseContext& context) {
+  const int dimension = specimen.dimension;
   TableReader reader(table, "material", context);
   MaterialConfig m;
   m.density_kg_m3 = reader.number("density_kg_m3", m.density_kg_m3, Range::positive());
@@ -513,6 +517,10 @@ MaterialConfig read_material(const toml::table& table, int dimension, const Case
   m.drucker_prager_cone = reader.choice("drucker_prager_cone", m.drucker_prager_cone, kDruckerPragerCones);
   m.softening_modulus_Pa =
       reader.number("softening_modulus_Pa", m.softening_modulus_Pa, Range::non_negative());
+  m.shear_fracture_energy_J_m2 =
+      reader.number("shear_fracture_energy_J_m2", m.shear_fracture_energy_J_m2, Range::non_negative());
+  m.shear_band_width_spacings =
+      reader.number("shear_band_width_spacings", m.shear_band_width_spacings, Range::closed(1.0, 10.0));
   m.softening_onset_plastic_multiplier =
       reader.number("softening_onset_plastic_multiplier", m.softening_onset_plastic_multiplier,
                     Range::closed(0.0, 1.0));
@@ -523,6 +531,7 @@ MaterialConfig read_material(const toml::table& table, int dimension, const Case
   m.weibull_m = reader.number("weibull_m", m.weibull_m, Range::closed(1.0, 50.0));
   m.weibull_k_per_m3 = reader.optional_number("weibull_k_per_m3", Range::positive());
   m.tensile_strength_Pa = reader.optional_number("tensile_strength_Pa", Range::positive());
+  m.flaw_reference_volume_m3 = reader.optional_number("flaw_reference_volume_m3", Range::positive());
   m.crack_speed_factor =
       reader.number("crack_speed_factor", m.crack_speed_factor, Range::open_closed(0.0, 1.0));
   m.damage_exponent = reader.choice("damage_exponent", m.damage_exponent, kDamageExponents);
@@ -578,6 +587,30 @@ MaterialConfig read_material(const toml::table& table, int dimension, const Case
                 "material.softening_modulus_Pa = " + format_number(m.softening_modulus_Pa) +
                     " is outside the allowed range [0, " + format_number(softening_limit_Pa) +
                     ") (G c / k_c of material.drucker_prager_cone)");
+  }
+  if (m.shear_fracture_energy_J_m2 > 0.0 && m.softening_modulus_Pa > 0.0) {
+    reader.fail("shear_fracture_energy_J_m2",
+                "material.shear_fracture_energy_J_m2 and material.softening_modulus_Pa are both given; "
+                "give at most one (the crack band derives the softening modulus per particle size)");
+  }
+  if (m.shear_fracture_energy_J_m2 > 0.0) {
+    const double dp = specimen.particle_spacing_m;
+    const double crack_band_Pa = crack_band_softening_modulus(match, cohesion_Pa, m.residual_cohesion_Pa,
+                                                              m.shear_fracture_energy_J_m2,
+                                                              m.shear_band_width_spacings, dp);
+    const double allowed_Pa = kMaxCrackBandSofteningOverShear * shear_modulus_Pa / match.kc_per_cohesion;
+    if (crack_band_Pa > allowed_Pa) {
+      reader.fail("shear_fracture_energy_J_m2",
+                  "material.shear_fracture_energy_J_m2 = " + format_number(m.shear_fracture_energy_J_m2) +
+                      " with material.shear_band_width_spacings = " + format_number(m.shear_band_width_spacings) +
+                      " gives the crack-band softening modulus H = " + format_number(crack_band_Pa) +
+                      " Pa at specimen.particle_spacing_m = " + format_number(dp) +
+                      ", outside the allowed range (0, " + format_number(allowed_Pa) +
+                      "] (0.75 G c / k_c: nearer G the band snaps back); the coarsest spacing allowed is " +
+                      format_number(dp * allowed_Pa / crack_band_Pa) +
+                      " m, or raise material.shear_fracture_energy_J_m2 to at least " +
+                      format_number(m.shear_fracture_energy_J_m2 * crack_band_Pa / allowed_Pa));
+    }
   }
   if (m.weibull_k_per_m3 && m.tensile_strength_Pa) {
     reader.fail("weibull_k_per_m3",
@@ -769,7 +802,7 @@ CaseConfig read_case(std::string_view toml_text, const std::vector<std::string>&
   CaseConfig config;
   config.specimen = read_specimen(section_table(root, "specimen", context), context);
   config.flaws = read_flaws(root, config.specimen, context);
-  config.material = read_material(section_table(root, "material", context), config.specimen.dimension, context);
+  config.material = read_material(section_table(root, "material", context), config.specimen, context);
   config.sph = read_sph(section_table(root, "sph", context), context);
   config.loading =
       read_loading(section_table(root, "loading", context), config.material, config.sph, context);

@@ -73,7 +73,11 @@ struct MaterialConfig {
   std::optional<double> ucs_Pa;
   DpIntegration dp_integration = DpIntegration::implicit_return;
   DruckerPragerCone drucker_prager_cone = DruckerPragerCone::plane_strain;
-  double softening_modulus_Pa = 0.0;  // 0 = perfect plasticity
+  // Cohesion softening: a modulus H (the same for every particle; 0 = perfect plasticity),
+  // or the crack band (R47), H from a shear fracture energy G_II per particle size.
+  double softening_modulus_Pa = 0.0;
+  double shear_fracture_energy_J_m2 = 0.0;  // G_II; 0 = no crack band
+  double shear_band_width_spacings = 3.0;  // R47's beta, band width / particle spacing
   double softening_onset_plastic_multiplier = 0.0;  // kappa^p where softening starts
   double residual_cohesion_Pa = 0.0;
 
@@ -82,6 +86,8 @@ struct MaterialConfig {
   double weibull_m = 9.0;
   std::optional<double> weibull_k_per_m3;  // exactly one of these two holds a value
   std::optional<double> tensile_strength_Pa;
+  // (R48) each particle draws its flaws as if it held this volume (unset: its own, R32).
+  std::optional<double> flaw_reference_volume_m3;
   double crack_speed_factor = 0.4;
   DamageExponent damage_exponent = DamageExponent::cube_root;
   GrowthLength growth_length = GrowthLength::two_h;

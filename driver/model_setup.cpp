@@ -24,6 +24,12 @@ MaterialModel make_material(const CaseConfig& config) {
     model.drucker_prager =
         DruckerPragerParams::matched(m.drucker_prager_cone, phi, cohesion, m.dilatancy_angle_deg * degree);
     model.drucker_prager.softening_Pa = m.softening_modulus_Pa;
+    if (m.shear_fracture_energy_J_m2 > 0.0) {  // (R47) H per unit particle size, handed over per unit h
+      const double per_spacing_Pa_m = crack_band_softening_modulus(
+          drucker_prager_match(m.drucker_prager_cone, phi), cohesion, m.residual_cohesion_Pa,
+          m.shear_fracture_energy_J_m2, m.shear_band_width_spacings, 1.0);
+      model.drucker_prager.softening_Pa_per_h_m = per_spacing_Pa_m / config.sph.h_over_dp;
+    }
     model.drucker_prager.softening_onset = m.softening_onset_plastic_multiplier;
     model.drucker_prager.residual_cohesion_Pa = m.residual_cohesion_Pa;
     model.drucker_prager.integration = m.dp_integration;
@@ -65,19 +71,24 @@ SolverConfig make_solver_config(const CaseConfig& config, const SpecimenLayout& 
   return c;
 }
 
+double weibull_k_per_m3(const CaseConfig& config, double total_volume_m3) {
+  const auto& m = config.material;
+  return m.weibull_k_per_m3 ? *m.weibull_k_per_m3
+                            : weibull_k_from_strength(*m.tensile_strength_Pa, m.young_modulus_Pa, m.weibull_m,
+                                                      total_volume_m3);
+}
+
 template <int Dim>
 long assign_weibull_flaws(const CaseConfig& config, Specimen<Dim>& specimen) {
   const auto& m = config.material;
   if (m.damage != Damage::grady_kipp) return 0;
-  // Volumes in m^3, so k is per m^3 as in physics.md 3.3.
+  // Volumes in m^3, so k is per m^3 as in physics.md 3.3; k is the specimen's (calibrated on
+  // its volume), the draw gives each particle its own volume (R32) or V_ref (R48).
   const double volume = particle_volume_m3<Dim>(config, specimen);
   auto& p = specimen.particles;
-  std::vector<double> volume_by_id(specimen.solids, volume);
   const double total_volume = specimen.solids * volume;
-  const double k = m.weibull_k_per_m3
-                       ? *m.weibull_k_per_m3
-                       : weibull_k_from_strength(*m.tensile_strength_Pa, m.young_modulus_Pa,
-                                                 m.weibull_m, total_volume);
+  const double k = weibull_k_per_m3(config, total_volume);
+  const std::vector<double> volume_by_id(specimen.solids, m.flaw_reference_volume_m3.value_or(volume));
   const FlawAssignment flaws = assign_flaws(volume_by_id, m.weibull_m, k, m.seed);
   for (int i = 0; i < p.n_owned; ++i) {  // the solids among the rows built here (ids below solids)
     if (p.id(i) >= specimen.solids) continue;

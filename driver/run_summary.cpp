@@ -4,6 +4,8 @@
 
 #include "atomic_file.hpp"
 #include "crack_analysis.hpp"
+#include "material/grady_kipp.hpp"
+#include "model_setup.hpp"
 #include "outputs.hpp"
 
 namespace sphfrac {
@@ -60,6 +62,25 @@ std::vector<std::pair<std::string, std::string>> crack_summary_fields(const Crac
   };
 }
 
+// The loading's mean strain rate (both platens) and the Grady-Kipp transition rate of the
+// specimen (R49: its loaded width, the static threshold of its volume), null without damage.
+template <int Dim>
+std::vector<std::pair<std::string, std::string>> strain_rate_fields(const CaseConfig& config,
+                                                                    const SpecimenLayout& specimen) {
+  const auto& m = config.material;
+  std::string transition = "null";
+  if (m.damage == Damage::grady_kipp) {
+    const double volume = specimen.solids * particle_volume_m3<Dim>(config, specimen);
+    const double static_strain = std::pow(weibull_k_per_m3(config, volume) * volume, -1.0 / m.weibull_m);
+    const double crack_speed = m.crack_speed_factor * ElasticModuli::from_young_poisson(m.young_modulus_Pa, m.poisson_ratio)
+                                                          .p_wave_speed(m.density_kg_m3);
+    transition = json_number(
+        grady_kipp_transition_strain_rate(crack_speed, static_strain, specimen.loaded_width_m, m.weibull_m));
+  }
+  return {{"axial_strain_rate_per_s", json_number(2.0 * config.loading.platen_speed_m_s / specimen.loaded_height_m)},
+          {"grady_kipp_transition_strain_rate_per_s", transition}};
+}
+
 }  // namespace
 
 template <int Dim>
@@ -93,6 +114,8 @@ void write_run_summary(const std::string& folder, const CaseConfig& config, cons
       {"peak_axial_stress_Pa", json_number(record.peak_stress_Pa)},
       {"strain_at_peak", json_number(record.strain_at_peak)},
   };
+  const auto rate_fields = strain_rate_fields<Dim>(config, specimen);
+  fields.insert(fields.end(), rate_fields.begin(), rate_fields.end());
   fields.insert(fields.end(), experiment_fields.begin(), experiment_fields.end());
   const auto crack_fields = crack_summary_fields(cracks);
   fields.insert(fields.end(), crack_fields.begin(), crack_fields.end());

@@ -30,7 +30,17 @@ struct DruckerPragerParams {
   double softening_Pa = 0.0;
   double softening_onset = 0.0;  // kappa_0 (dimensionless)
   double residual_cohesion_Pa = 0.0;
+  // (R47) crack band: when > 0, each particle softens with H = this x its smoothing length
+  // h = (h/dp) dp, i.e. in proportion to its own size, and softening_Pa is not used.
+  double softening_Pa_per_h_m = 0.0;
   DpIntegration integration = DpIntegration::implicit_return;
+
+  // The parameters of a particle of smoothing length h: its crack-band H (R47) if set.
+  KOKKOS_INLINE_FUNCTION DruckerPragerParams at_smoothing_length(double h) const {
+    DruckerPragerParams own = *this;
+    if (softening_Pa_per_h_m > 0.0) own.softening_Pa = softening_Pa_per_h_m * h;
+    return own;
+  }
 
   // kappa^p at which the cohesion reaches c_res (infinite without softening).
   KOKKOS_INLINE_FUNCTION double residual_kappa() const {

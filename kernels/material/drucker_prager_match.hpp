@@ -44,4 +44,16 @@ inline double cohesion_from_ucs(double ucs_Pa, const DruckerPragerMatch& match, 
   return ucs_Pa * uniaxial_limit_denominator(match, dimension) / match.kc_per_cohesion;
 }
 
+// (R47) Crack band (Bazant & Oh 1983): linear cohesion softening from c_0 to c_res over a band
+// band_width_spacings particle sizes wide dissipates band_width dp A (c_0^2 - c_res^2) / (2 H)
+// per unit band area (A = k_c / c of the cone); the softening modulus H that makes it the
+// material's shear fracture energy G_II at particle size dp.
+inline double crack_band_softening_modulus(const DruckerPragerMatch& match, double cohesion_Pa,
+                                           double residual_cohesion_Pa, double fracture_energy_J_m2,
+                                           double band_width_spacings, double particle_size_m) {
+  const double cohesion_drop_Pa2 = cohesion_Pa * cohesion_Pa - residual_cohesion_Pa * residual_cohesion_Pa;
+  return band_width_spacings * particle_size_m * match.kc_per_cohesion * cohesion_drop_Pa2 /
+         (2.0 * fracture_energy_J_m2);
+}
+
 }  // namespace sphfrac

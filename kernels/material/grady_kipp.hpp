@@ -71,4 +71,14 @@ KOKKOS_INLINE_FUNCTION double damage_from_root(double damage_root, double n_acti
   return int_power(damage_root, root_exponent);
 }
 
+// (R49) Grady & Kipp 1980: under a constant strain rate above this one, the cracks growing at
+// crack_speed cannot relieve a body of size `size` whose weakest flaw opens at static_strain
+// before more flaws open, and the strength rises as rate^(3/(m+3)): the rate below which
+// loading is quasi-static for the damage model.
+inline double grady_kipp_transition_strain_rate(double crack_speed_m_s, double static_strain, double size_m,
+                                                double weibull_m) {
+  const double m = weibull_m;
+  return crack_speed_m_s * static_strain / size_m * std::cbrt(8.0 * M_PI / ((m + 1.0) * (m + 2.0) * (m + 3.0)));
+}
+
 }  // namespace sphfrac

@@ -36,15 +36,16 @@ KOKKOS_INLINE_FUNCTION double damage_of(const MaterialModel& model, const Materi
 }
 
 // Elastic trial (R21 + R22) -> Drucker-Prager (R23-R30, if enabled) -> Grady-Kipp
-// (R33-R36 on the new undamaged stress, if enabled). smoothing_length sets R_s.
+// (R33-R36 on the new undamaged stress, if enabled). smoothing_length sets R_s and the
+// crack-band softening modulus (R47).
 KOKKOS_INLINE_FUNCTION void update_material(const MaterialModel& model, MaterialState& state,
                                             const Sym3& strain_rate, const Spin& spin, double dt,
                                             double density, double smoothing_length) {
   if (model.plasticity == Plasticity::drucker_prager) {
     const double cohesion_scale =
         model.degrade_cohesion ? degraded_cohesion_scale(damage_of(model, state)) : 1.0;
-    const PlasticStep step = dp_step(model.drucker_prager, model.elastic, state.stress, strain_rate, spin, dt,
-                                     state.plastic_multiplier, cohesion_scale);
+    const PlasticStep step = dp_step(model.drucker_prager.at_smoothing_length(smoothing_length), model.elastic,
+                                     state.stress, strain_rate, spin, dt, state.plastic_multiplier, cohesion_scale);
     state.stress = step.stress;
     state.plastic_multiplier += step.plastic_increment;
   } else {
