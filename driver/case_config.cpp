@@ -92,7 +92,8 @@ using Coupling = MaterialConfig::Coupling;
 using Kernel = SphConfig::Kernel;
 using Contact = LoadingConfig::Contact;
 
-constexpr Choice<Shape> kShapes[] = {{"rectangle", Shape::rectangle}, {"disc", Shape::disc}};
+constexpr Choice<Shape> kShapes[] = {
+    {"rectangle", Shape::rectangle}, {"disc", Shape::disc}, {"flattened_disc", Shape::flattened_disc}};
 using Lattice = SpecimenConfig::Lattice;
 constexpr Choice<Lattice> kLattices[] = {
     {"square", Lattice::square}, {"hexagonal", Lattice::hexagonal}, {"jittered", Lattice::jittered}};
@@ -341,10 +342,18 @@ SpecimenConfig read_specimen(const toml::table& table, const CaseContext& contex
     specimen.width_m = reader.required_number("width_m", Range::positive());
     specimen.height_m = reader.required_number("height_m", Range::positive());
     reader.forbid("diameter_m", "applies only to shape = \"disc\"");
+    reader.forbid("flat_angle_deg", "applies only to shape = \"flattened_disc\"");
   } else {
     specimen.diameter_m = reader.required_number("diameter_m", Range::positive());
     reader.forbid("width_m", "applies only to shape = \"rectangle\"");
     reader.forbid("height_m", "applies only to shape = \"rectangle\"");
+    if (specimen.shape == Shape::flattened_disc) {
+      // Below 20 deg the flats may not move the first crack to the centre (Wang et al. 2004);
+      // past 45 deg the specimen is more a block than a disc.
+      specimen.flat_angle_deg = reader.required_number("flat_angle_deg", Range::closed(10.0, 45.0));
+    } else {
+      reader.forbid("flat_angle_deg", "applies only to shape = \"flattened_disc\"");
+    }
   }
   specimen.particle_spacing_m =
       reader.number("particle_spacing_m", specimen.particle_spacing_m, Range::positive());
@@ -415,7 +424,8 @@ bool inside_specimen(const Point& p, const SpecimenConfig& specimen) {
     return std::abs(p[0]) < 0.5 * specimen.width_m && std::abs(p[1]) < 0.5 * specimen.height_m;
   }
   const double radius = 0.5 * specimen.diameter_m;
-  return p[0] * p[0] + p[1] * p[1] < radius * radius;
+  const bool below_flats = specimen.shape != Shape::flattened_disc || std::abs(p[1]) < disc_flat_distance_m(specimen);
+  return p[0] * p[0] + p[1] * p[1] < radius * radius && below_flats;
 }
 
 // Separating-axis test for two rotated rectangles; touching counts as overlapping, since

@@ -3,6 +3,7 @@
 // Every key, its unit, default and allowed range is documented in cases/README.md; the
 // defaults below are the single source of those defaults. No Kokkos here: the driver maps
 // these fields onto the kernels' parameter structs.
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -20,7 +21,10 @@ struct CaseError : std::runtime_error {
 };
 
 struct SpecimenConfig {
-  enum class Shape { rectangle, disc };
+  // A disc, or a flattened disc (Wang et al. 2004, physics.md R50): the disc less the caps
+  // beyond two flats, each subtending flat_angle_deg (2 alpha) at the centre, that the
+  // platens load.
+  enum class Shape { rectangle, disc, flattened_disc };
   // Particle arrangement: square rows, hexagonal (rows sqrt(3)/2 dp apart, alternate rows
   // shifted by dp/2), or the square lattice jittered by a seeded random offset.
   enum class Lattice { square, hexagonal, jittered };
@@ -29,11 +33,19 @@ struct SpecimenConfig {
   double lattice_jitter_fraction = 0.1;  // jittered: largest offset per axis / dp
   double width_m = 0.0;     // rectangle only (x extent)
   double height_m = 0.0;    // rectangle only (y extent, the loading axis)
-  double diameter_m = 0.0;  // disc only
+  double diameter_m = 0.0;  // discs only
+  double flat_angle_deg = 0.0;  // flattened_disc only: 2 alpha
   double particle_spacing_m = 1.0e-3;
   double thickness_m = 0.0254;  // out-of-plane: force units and the Weibull volume
   int dimension = 2;  // 2: plane strain; 3: a solid (picks the build's Dim = 2 or 3 code)
 };
+
+inline bool is_disc(SpecimenConfig::Shape shape) { return shape != SpecimenConfig::Shape::rectangle; }
+
+// A flattened disc's flats lie this far from its centre: R cos(alpha).
+inline double disc_flat_distance_m(const SpecimenConfig& s) {
+  return 0.5 * s.diameter_m * std::cos(0.5 * s.flat_angle_deg * M_PI / 180.0);
+}
 
 // An open flaw rotated by angle_deg from the horizontal: a slot (length x aperture, with
 // square ends as sawn, or ends rounded with radius aperture/2 within the length) or an

@@ -77,12 +77,13 @@ struct Lattice {
     if constexpr (Dim == 3) nz = static_cast<int>(std::lround(s.thickness_m / dp));
     jitter = kind == SpecimenConfig::Lattice::jittered ? s.lattice_jitter_fraction * dp : 0.0;
   }
+  // Height of row j before any jitter.
+  double row_y(int j) const { return (j - 0.5 * (ny - 1)) * row_spacing; }
   // Site (i, j, k); rows outside [0, ny) are the platens' (never jittered).
   Site site(int i, int j, int k) const {
     double shift = 0.0;
     if (kind == SpecimenConfig::Lattice::hexagonal) shift = (((j % 2) + 2) % 2 == 0 ? 0.25 : -0.25) * dp;
-    Site q{(i - 0.5 * (nx - 1)) * dp + shift, (j - 0.5 * (ny - 1)) * row_spacing,
-           Dim == 3 ? (k - 0.5 * (nz - 1)) * dp : 0.0};
+    Site q{(i - 0.5 * (nx - 1)) * dp + shift, row_y(j), Dim == 3 ? (k - 0.5 * (nz - 1)) * dp : 0.0};
     if (jitter > 0.0 && j >= 0 && j < ny) {
       // A site and its mirror image move by opposite offsets: the set stays point-symmetric.
       const long key = (static_cast<long>(k) * ny + j) * nx + i, mirror = static_cast<long>(nx) * ny * nz - 1 - key;
@@ -104,7 +105,11 @@ template <int Dim>
 Specimen<Dim> build_lattice_specimen(const CaseConfig& config, int part, int parts) {
   const auto& s = config.specimen;
   const double dp = s.particle_spacing_m;
-  const bool disc = s.shape == SpecimenConfig::Shape::disc;
+  const bool disc = is_disc(s.shape);
+  // A flattened disc keeps the rows (by their unjittered height) inside its flats: each flat
+  // is one lattice row, its face within half a row of R cos(alpha).
+  const bool flattened = s.shape == SpecimenConfig::Shape::flattened_disc;
+  const double flat_distance = flattened ? disc_flat_distance_m(s) : 0.0;
   const double width = disc ? s.diameter_m : s.width_m;
   const double height = disc ? s.diameter_m : s.height_m;
   const Lattice<Dim> lattice(s, width, height, config.material.seed);
@@ -118,6 +123,7 @@ Specimen<Dim> build_lattice_specimen(const CaseConfig& config, int part, int par
       for (int i = 0; i < lattice.nx; ++i) {
         const Site q = lattice.site(i, j, k);
         if (disc && q.x * q.x + q.y * q.y > radius * radius) continue;
+        if (flattened && std::abs(lattice.row_y(j)) > flat_distance) continue;
         bool in_flaw = false;
         for (size_t f = 0; f < config.flaws.size(); ++f)
           if (inside_flaw(config.flaws[f], q.x, q.y, dp)) {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace sphfrac::bench {
 namespace {
@@ -11,12 +13,21 @@ constexpr double axial_strain_rate_per_s = 10.0;
 constexpr double overstress_factor = 1.05;
 // Flaw thresholds at most this fraction of the strain the returned state keeps.
 constexpr double flaw_threshold_margin = 0.5;
+// One softening modulus at every size: a case's crack band (R47) is refused at the coarse
+// spacings of small benchmarks and in 3-D, and costs one multiply per particle either way.
+const std::vector<std::string> kOneSofteningModulus = {"material.shear_fracture_energy_J_m2=0",
+                                                       "material.softening_modulus_Pa=1e9"};
+
+std::vector<std::string> bench_overrides(std::vector<std::string> overrides) {
+  overrides.insert(overrides.end(), kOneSofteningModulus.begin(), kOneSofteningModulus.end());
+  return overrides;
+}
 
 }  // namespace
 
 template <int Dim>
 BlockSetup<Dim> make_loaded_block(const std::string& case_path, long target_particles) {
-  CaseConfig config = load_case(case_path, {"specimen.dimension=" + std::to_string(Dim)});
+  CaseConfig config = load_case(case_path, bench_overrides({"specimen.dimension=" + std::to_string(Dim)}));
   if (config.material.plasticity != MaterialConfig::Plasticity::drucker_prager ||
       config.material.damage != MaterialConfig::Damage::grady_kipp)
     throw std::invalid_argument(case_path + ": the benchmark needs Drucker-Prager and Grady-Kipp");
@@ -71,15 +82,15 @@ BlockSetup<Dim> make_loaded_block(const std::string& case_path, long target_part
 template <int Dim>
 SpecimenSetup<Dim> make_flawed_specimen(const std::string& case_path, long target_particles) {
   const std::string dimension = "specimen.dimension=" + std::to_string(Dim);
-  const CaseConfig base = load_case(case_path, {dimension});
+  const CaseConfig base = load_case(case_path, bench_overrides({dimension}));
   const auto& s = base.specimen;
-  const double area = s.shape == SpecimenConfig::Shape::disc ? M_PI * 0.25 * s.diameter_m * s.diameter_m
+  const double area = is_disc(s.shape) ? M_PI * 0.25 * s.diameter_m * s.diameter_m
                                                              : s.width_m * s.height_m;
   const double measure = Dim == 3 ? area * s.thickness_m : area;
   char spacing[96];
   std::snprintf(spacing, sizeof spacing, "specimen.particle_spacing_m=%.9e",
                 std::pow(measure / static_cast<double>(target_particles), 1.0 / Dim));
-  const CaseConfig config = load_case(case_path, {dimension, spacing});
+  const CaseConfig config = load_case(case_path, bench_overrides({dimension, spacing}));
   SpecimenSetup<Dim> setup;
   setup.specimen = build_specimen<Dim>(config);
   assign_weibull_flaws(config, setup.specimen);

@@ -262,6 +262,18 @@ add_test(NAME validation.cylinder_3d_split
 set_tests_properties(validation.cylinder_3d_split PROPERTIES LABELS validation TIMEOUT 1800
                      ENVIRONMENT "OMP_PROC_BIND=false")
 
+# The flattened Brazilian disc (physics.md R50): an elastic disc's centre stress against the
+# Hondros arc-load value and Wang's k(alpha), within 3 %, at the lattice's 25.7 deg (D = 40 mm)
+# and 31.3 deg (D = 54 mm) flats at 0.5 mm (tests/verification/results/flattened_disc.md).
+add_test(NAME verification.flattened_disc_40
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/flattened_disc.py --angles 30
+                 --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/verification/flattened_disc_40)
+add_test(NAME verification.flattened_disc_54
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/flattened_disc.py --angles 31
+                 --diameter 0.054 --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/verification/flattened_disc_54)
+set_tests_properties(verification.flattened_disc_40 verification.flattened_disc_54 PROPERTIES LABELS validation
+                     TIMEOUT 600 ENVIRONMENT "OMP_PROC_BIND=false")
+
 # Elastic hoop stress around an open flaw against Kirsch / Inglis (physics.md check 11):
 # the quick resolutions only (circle at 1 and 0.5 mm, the beta = 90 ellipse at 1.3 mm).
 # tests/verification/results/ holds the full run at three spacings, failures included.

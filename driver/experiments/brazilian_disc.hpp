@@ -2,20 +2,29 @@
 // The Brazilian test: a disc compressed across a diameter between platens. It is loaded,
 // measured and stopped as the uniaxial test is (its axial stress F / (D t)); it adds the
 // indirect tensile stress 2F / (pi D t) to the history and the Brazilian tensile strength,
-// the one at peak load, to the summary.
+// the one at peak load, to the summary. A flattened disc is loaded on its flats.
 #include "uniaxial_compression.hpp"
 
 namespace sphfrac {
 
+// (R50) Wang et al. 2004: a disc loaded on flats of half-angle alpha (radians) fails in
+// tension at its centre at sigma_t = k(alpha) 2P / (pi D t).
+double flattened_disc_strength_factor(double half_flat_angle_rad);
+
 class BrazilianDisc final : public UniaxialCompression {
  public:
-  using UniaxialCompression::UniaxialCompression;
+  BrazilianDisc(const CaseConfig& config, const SpecimenLayout& specimen);
 
   // The uniaxial columns and brazilian_stress_Pa.
   std::string csv_header() const override;
   std::string csv_row(const HistoryRow& row) const override;
-  // The uniaxial test's apparent modulus fields and brazilian_tensile_strength_Pa.
+  // The uniaxial test's apparent modulus fields and brazilian_tensile_strength_Pa; for a
+  // flattened disc also its flats' angle on the lattice, k(alpha) and k(alpha) 2F/(pi D t).
   std::vector<std::pair<std::string, std::string>> summary_fields(const RunRecord& record) const override;
+
+ private:
+  bool flattened_;
+  double half_flat_angle_rad_;  // of the lattice's flats: cos(alpha) = loaded height / D
 };
 
 }  // namespace sphfrac

@@ -6,7 +6,7 @@
 namespace sphfrac {
 
 std::unique_ptr<Experiment> make_experiment(const CaseConfig& config, const SpecimenLayout& specimen) {
-  if (config.specimen.shape == SpecimenConfig::Shape::disc) return std::make_unique<BrazilianDisc>(config, specimen);
+  if (is_disc(config.specimen.shape)) return std::make_unique<BrazilianDisc>(config, specimen);
   return std::make_unique<UniaxialCompression>(config, specimen);
 }
 

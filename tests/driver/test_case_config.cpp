@@ -49,7 +49,7 @@ const std::vector<std::string> kShippedCases = {"gypsum_intact", "wong_flaw_0", 
                                                 "wong_flaw_45",  "wong_flaw_60", "wong_flaw_75",
                                                 "wong_flaw_90",  "wong_two_flaw_2a_30_30",
                                                 "wong_two_flaw_2a_30_0", "wong_two_flaw_2a_30_90",
-                                                "brazilian_disc_40", "brazilian_disc_54",
+                                                "brazilian_disc_40", "brazilian_disc_54", "brazilian_flattened_40",
                                                 "elastic_block", "wong_flaw_45_3d", "brazilian_cylinder_40_3d"};
 
 TEST(ShippedCases, EveryCaseParsesAndIsNamedAfterItsFile) {
@@ -95,7 +95,9 @@ TEST(ShippedCases, GypsumIntactIsTheCoupledModelWithoutFlaw) {
   EXPECT_EQ(config.run.stop_after_peak_fraction, 0.7);
   EXPECT_EQ(config.run.target_axial_strain, 0.015);
   EXPECT_DOUBLE_EQ(m.softening_onset_plastic_multiplier, 0.01);
-  EXPECT_DOUBLE_EQ(m.softening_modulus_Pa, 1e9);
+  EXPECT_DOUBLE_EQ(m.softening_modulus_Pa, 0.0);
+  EXPECT_DOUBLE_EQ(m.shear_fracture_energy_J_m2, 139.07);  // crack band, 1 GPa per unit kappa^p at 1 mm
+  EXPECT_DOUBLE_EQ(m.shear_band_width_spacings, 3.0);
   EXPECT_DOUBLE_EQ(m.residual_cohesion_Pa, 2.15e6);
 }
 
@@ -121,7 +123,7 @@ TEST(ShippedCases, ReadmesStateTheGypsumCasesLoadingAndStops) {
     if (name == "elastic_block") continue;
     SCOPED_TRACE(name);
     const CaseConfig config = load_case(kCasesDir + "/" + name + ".toml", {});
-    if (config.specimen.shape == SpecimenConfig::Shape::disc) continue;  // loaded slower, stops at half
+    if (is_disc(config.specimen.shape)) continue;  // loaded slower, stops at half
     EXPECT_EQ(config.loading.platen_speed_m_s, reference.loading.platen_speed_m_s);
     EXPECT_EQ(config.run.stop_after_peak_fraction, reference.run.stop_after_peak_fraction);
     EXPECT_EQ(config.run.target_axial_strain, reference.run.target_axial_strain);
@@ -508,6 +510,26 @@ TEST(CaseErrors, ResidualCohesionAboveCohesionFromUcs) {
 TEST(CaseErrors, SofteningFasterThanShearModulus) {
   expect_case_error(minimal_case_with("material.softening_modulus_Pa = 1e10\n"),
                     "material.softening_modulus_Pa");
+}
+
+// (R47) The crack band's H grows with the spacing; near G the band would snap back. The
+// minimal case is 1 mm: G_II = 10 J/m^2 with beta = 3 gives H of about 14 GPa there.
+TEST(CaseErrors, CrackBandTooSteepAtThisSpacingNamesTheCoarsestAllowed) {
+  const std::string text = minimal_case_with(
+      "material.plasticity = \"drucker_prager\"\nmaterial.residual_cohesion_Pa = 2e6\n"
+      "material.shear_fracture_energy_J_m2 = 10\n");
+  expect_case_error(text, "material.shear_fracture_energy_J_m2");
+  expect_case_error(text, "the coarsest spacing allowed is");
+  expect_case_error(text, "specimen.particle_spacing_m = 0.001");
+  // The coarsest spacing it names is accepted, and G_II that makes H stay below the limit.
+  EXPECT_NO_THROW(parse_case(text, {"specimen.particle_spacing_m=1e-4"}, "c"));
+  EXPECT_NO_THROW(parse_case(text, {"material.shear_fracture_energy_J_m2=200"}, "c"));
+}
+
+TEST(CaseErrors, CrackBandAndSofteningModulusBothGiven) {
+  expect_case_error(minimal_case_with("material.shear_fracture_energy_J_m2 = 100\n"
+                                      "material.softening_modulus_Pa = 1e9\n"),
+                    "give at most one");
 }
 
 TEST(CaseErrors, WeibullExponentBelowOne) {

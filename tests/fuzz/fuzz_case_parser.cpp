@@ -27,7 +27,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 double particle_count(const sphfrac::SpecimenConfig& s) {
   const double dp = s.particle_spacing_m;
-  if (s.shape == sphfrac::SpecimenConfig::Shape::disc) {
+  if (sphfrac::is_disc(s.shape)) {
     return 0.25 * kPi * (s.diameter_m / dp) * (s.diameter_m / dp);
   }
   return (s.width_m / dp) * (s.height_m / dp);

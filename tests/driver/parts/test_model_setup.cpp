@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -21,10 +22,11 @@ using testing::shipped_case;
 
 TEST(ModelSetup, DimensionRootDamageUsesTheCaseDimension) {
   for (int dimension : {2, 3}) {
-    const std::string dim = "specimen.dimension=" + std::to_string(dimension);
-    const CaseConfig root = shipped_case("wong_flaw_45", {dim, "material.damage_exponent=\"dimension_root\""});
+    // The 3-D cohesion from the UCS is higher, so is its crack-band modulus: the 3-D gypsum's G_II.
+    const std::string dim = "specimen.dimension=" + std::to_string(dimension), toughness = "material.shear_fracture_energy_J_m2=367.75";
+    const CaseConfig root = shipped_case("wong_flaw_45", {dim, toughness, "material.damage_exponent=\"dimension_root\""});
     EXPECT_EQ(make_solver_config(root, SpecimenLayout{}).material.gk.root_exponent, dimension);
-    const CaseConfig cube = shipped_case("wong_flaw_45", {dim, "material.damage_exponent=\"cube_root\""});
+    const CaseConfig cube = shipped_case("wong_flaw_45", {dim, toughness, "material.damage_exponent=\"cube_root\""});
     EXPECT_EQ(make_solver_config(cube, SpecimenLayout{}).material.gk.root_exponent, 3);
   }
 }
@@ -86,6 +88,66 @@ TEST(ModelSetup, ThreeDimensionalPrismKeepsThePlaneSpecimensFlawPopulation) {
   solid_mean /= solid.solids;
   std::cout << "Weibull flaws at 2 mm: 2-D " << plane_flaws << " (" << plane_mean << " per particle), 3-D "
             << solid_flaws << " (" << solid_mean << " per particle)\n";
+}
+
+// (R47) The shipped gypsum's G_II = 139.07 J/m^2 with a band 3 spacings wide:
+// H = 3 dp A (c0^2 - c_res^2) / (2 G_II) with A = 3/sqrt(13) (phi = 30 deg), c0 = 10.7726 MPa,
+// c_res = 2.15 MPa, i.e. 1 GPa per unit kappa^p at dp = 1 mm and 0.5 GPa at 0.5 mm, each
+// particle by its own smoothing length h = 1.3 dp.
+TEST(ModelSetup, CrackBandSofteningFollowsTheParticleSize) {
+  const DruckerPragerParams dp = make_solver_config(shipped_case("wong_flaw_45", {}), SpecimenLayout{}).material.drucker_prager;
+  EXPECT_EQ(dp.softening_Pa, 0.0);
+  EXPECT_NEAR(dp.at_smoothing_length(1.3e-3).softening_Pa / 1e9, 1.0, 1e-5);
+  EXPECT_NEAR(dp.at_smoothing_length(0.65e-3).softening_Pa / 0.5e9, 1.0, 1e-5);
+  // The unregularised choice: one modulus at every spacing.
+  const DruckerPragerParams plain = make_solver_config(shipped_case("wong_flaw_45", {"material.shear_fracture_energy_J_m2=0",
+                                                                                     "material.softening_modulus_Pa=1e9"}),
+                                                       SpecimenLayout{})
+                                        .material.drucker_prager;
+  EXPECT_EQ(plain.at_smoothing_length(0.65e-3).softening_Pa, 1e9);
+}
+
+// Fraction of the solids whose weakest flaw opens above strain eps.
+template <int Dim>
+double fraction_weakest_above(const Specimen<Dim>& specimen, double eps) {
+  int above = 0;
+  for (int i = 0; i < specimen.solids; ++i) above += specimen.particles.flaw_eps_min(i) > eps;
+  return double(above) / specimen.solids;
+}
+
+// Draws the case's flaws and compares the solids' weakest flaws with exp(-k V eps^m), the
+// probability that a particle drawing for volume V has none below eps.
+template <int Dim>
+void expect_weakest_flaws_drawn_for(const CaseConfig& config, std::optional<double> draw_volume_m3) {
+  Specimen<Dim> specimen = build_specimen<Dim>(config);
+  assign_weibull_flaws(config, specimen);
+  const double volume = particle_volume_m3<Dim>(config, specimen);
+  const double k = weibull_k_per_m3(config, specimen.solids * volume);
+  const double v = draw_volume_m3.value_or(volume);
+  for (const double p_above : {0.8, 0.5, 0.2}) {
+    const double eps = std::pow(-std::log(p_above) / (k * v), 1.0 / config.material.weibull_m);
+    EXPECT_NEAR(fraction_weakest_above(specimen, eps), p_above, 0.03) << "eps = " << eps;
+    if (p_above == 0.5)
+      std::cout << specimen.solids << " particles: median weakest flaw " << config.material.young_modulus_Pa * eps * 1e-6
+                << " MPa\n";
+  }
+}
+
+// (R32 against R48) By default a particle draws the flaws of its own volume, so one 4 times
+// smaller (1 mm against 2 mm) is stronger; with material.flaw_reference_volume_m3 every
+// particle, at any spacing and in 3-D too, draws for V_ref.
+TEST(ModelSetup, FlawsByReferenceVolumeDoNotDependOnTheSpacing) {
+  const double v_ref = 2.54e-8;  // m^3, the 1 mm plane particle's volume (1 mm x 1 mm x 25.4 mm)
+  const std::string by_reference = "material.flaw_reference_volume_m3=2.54e-8";
+  for (const std::string spacing : {"2e-3", "1e-3"}) {
+    SCOPED_TRACE("2-D at " + spacing + " m");
+    const std::string o = "specimen.particle_spacing_m=" + spacing;
+    expect_weakest_flaws_drawn_for<2>(shipped_case("wong_flaw_45", {o}), std::nullopt);
+    expect_weakest_flaws_drawn_for<2>(shipped_case("wong_flaw_45", {o, by_reference}), v_ref);
+  }
+  SCOPED_TRACE("3-D at 2 mm");
+  expect_weakest_flaws_drawn_for<3>(shipped_case("wong_flaw_45_3d", {"specimen.particle_spacing_m=2e-3", by_reference}),
+                                    v_ref);
 }
 
 }  // namespace

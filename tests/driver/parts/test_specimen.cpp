@@ -60,6 +60,41 @@ TEST(Specimen, PointSymmetricOnEveryLatticeWithAndWithoutAFlaw) {
       }
 }
 
+// (R50) A flattened disc: point-symmetric on every lattice, each flat one whole lattice row
+// (to the rim), the flats' face within half a row of R cos(alpha), and it holds exactly the
+// plain disc's sites below the flats.
+TEST(Specimen, FlattenedDiscIsPointSymmetricWithEachFlatOneLatticeRow) {
+  for (const char* lattice : {"square", "hexagonal", "jittered"})
+    for (const char* angle : {"20", "30"}) {
+      const std::vector<std::string> o = {std::string("specimen.lattice=\"") + lattice + "\"",
+                                          std::string("specimen.flat_angle_deg=") + angle};
+      const CaseConfig config = shipped_case("brazilian_flattened_40", o);
+      const Specimen<2> s = build_specimen<2>(config);
+      EXPECT_LT(point_symmetry_error(s), 1e-12) << lattice << " " << angle;
+      const Specimen<2> plain = build_specimen<2>(shipped_case(
+          "brazilian_disc_40", {std::string("specimen.lattice=\"") + lattice + "\""}));
+      const double radius = 0.02, alpha = 0.5 * std::stod(angle) * M_PI / 180.0;
+      const double face = 0.5 * s.loaded_height_m;
+      EXPECT_LE(std::abs(face - radius * std::cos(alpha)), 0.5 * config.specimen.particle_spacing_m) << lattice;
+      double top = -1.0;
+      for (int i = 0; i < s.solids; ++i) top = std::max(top, s.particles.x(i, 1));
+      int on_top = 0, below = 0;
+      double flat_half_width = 0.0;
+      for (int i = 0; i < s.solids; ++i) {
+        if (std::abs(s.particles.x(i, 1) - top) < 0.3 * config.specimen.particle_spacing_m) {
+          ++on_top;
+          flat_half_width = std::max(flat_half_width, std::abs(s.particles.x(i, 0)));
+        }
+      }
+      // The flat is the whole lattice row: it reaches the disc's rim at that row's height.
+      EXPECT_NEAR(flat_half_width, std::sqrt(radius * radius - top * top), config.specimen.particle_spacing_m);
+      for (int i = 0; i < plain.solids; ++i)
+        below += std::abs(plain.particles.x(i, 1)) <= top + 0.5 * config.specimen.particle_spacing_m;
+      EXPECT_EQ(below, s.solids) << lattice << " " << angle;
+      EXPECT_GT(on_top, 10) << lattice << " " << angle;
+    }
+}
+
 TEST(Specimen, LatticeFillsTheSpecimenWithEqualMarginsAndPlatensAtTheSameGap) {
   const Specimen<2> s = build_specimen<2>(shipped_case("gypsum_intact", {"specimen.particle_spacing_m=1e-3"}));
   const auto& p = s.particles;
@@ -203,11 +238,16 @@ TEST(Specimen, PrismIsThePlaneSpecimenExtrudedThroughItsThickness) {
   EXPECT_NEAR(z_lo, -z_hi, 1e-15);
 }
 
+// The 3-D gypsum's crack band is refused (snap-back) above 2.24 mm; these coarse lattices test
+// geometry only, with perfect plasticity.
+const std::string kNoCrackBand = "material.shear_fracture_energy_J_m2=0";
+
 // Point-symmetric in 3-D on every lattice, with the flaw; a disc becomes a cylinder.
 TEST(Specimen, ThreeDimensionalLatticesArePointSymmetricAndDiscsBecomeCylinders) {
   for (const char* lattice : {"square", "hexagonal", "jittered"}) {
     const Specimen<3> s = build_specimen<3>(shipped_case(
-        "wong_flaw_45_3d", {"specimen.particle_spacing_m=3e-3", std::string("specimen.lattice=\"") + lattice + "\""}));
+        "wong_flaw_45_3d", {"specimen.particle_spacing_m=3e-3", kNoCrackBand,
+                            std::string("specimen.lattice=\"") + lattice + "\""}));
     EXPECT_LT(point_symmetry_error(s), 1e-12) << lattice;
   }
   const std::vector<std::string> o = {"specimen.particle_spacing_m=1e-3", "specimen.thickness_m=0.005"};
@@ -248,7 +288,7 @@ void expect_blocks_make_the_whole(const CaseConfig& config, int parts) {
 TEST(Specimen, BuiltInBlocksOfIdsTheBlocksMakeTheWholeSpecimenAndItsFlaws) {
   expect_blocks_make_the_whole<2>(
       shipped_case("wong_flaw_45", {"specimen.particle_spacing_m=2e-3", "specimen.lattice=\"jittered\""}), 3);
-  expect_blocks_make_the_whole<3>(shipped_case("wong_flaw_45_3d", {"specimen.particle_spacing_m=4e-3"}), 4);
+  expect_blocks_make_the_whole<3>(shipped_case("wong_flaw_45_3d", {"specimen.particle_spacing_m=4e-3", kNoCrackBand}), 4);
 }
 
 }  // namespace
