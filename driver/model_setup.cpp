@@ -18,16 +18,14 @@ MaterialModel make_material(const CaseConfig& config) {
   if (m.plasticity == Plasticity::drucker_prager) {
     const double phi = m.friction_angle_deg * degree;
     const int dimension = config.specimen.dimension;
-    const double cohesion =
-        m.cohesion_Pa ? *m.cohesion_Pa
-                      : cohesion_from_ucs(*m.ucs_Pa, drucker_prager_match(m.drucker_prager_cone, phi), dimension);
+    const DruckerPragerMatch match = drucker_prager_match(m.drucker_prager_cone, phi);
+    const double cohesion = m.cohesion_Pa ? *m.cohesion_Pa : cohesion_from_ucs(*m.ucs_Pa, match, dimension);
     model.drucker_prager =
         DruckerPragerParams::matched(m.drucker_prager_cone, phi, cohesion, m.dilatancy_angle_deg * degree);
     model.drucker_prager.softening_Pa = m.softening_modulus_Pa;
     if (m.shear_fracture_energy_J_m2 > 0.0) {  // (R47) H per unit particle size, handed over per unit h
       const double per_spacing_Pa_m = crack_band_softening_modulus(
-          drucker_prager_match(m.drucker_prager_cone, phi), cohesion, m.residual_cohesion_Pa,
-          m.shear_fracture_energy_J_m2, m.shear_band_width_spacings, 1.0);
+          match, cohesion, m.residual_cohesion_Pa, m.shear_fracture_energy_J_m2, m.shear_band_width_spacings, 1.0);
       model.drucker_prager.softening_Pa_per_h_m = per_spacing_Pa_m / config.sph.h_over_dp;
     }
     model.drucker_prager.softening_onset = m.softening_onset_plastic_multiplier;

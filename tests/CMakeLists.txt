@@ -186,6 +186,23 @@ target_include_directories(test_driver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_driver PRIVATE SPHFRAC_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 gtest_discover_tests(test_driver DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# The criteria asserted at 2 mm and at 1 mm alike (each level adds its own).
+set(_gypsum_asserted
+    --assert check2_apparent_modulus
+    --assert check9_intact_peak_between_yield_and_limit
+    --assert check9_half_platen_speed_moves_peak_below_5pct
+    --assert check9_intact_fails_with_a_drop
+    --assert check10a_beta30_first_tensile_crack_at_a_tip
+    --assert check10a_beta45_first_tensile_crack_at_a_tip
+    --assert check10a_beta60_first_tensile_crack_at_a_tip
+    --assert check10b_beta30_both_tips_point_symmetric
+    --assert check10b_beta45_both_tips_point_symmetric
+    --assert check10b_beta60_both_tips_point_symmetric
+    --assert check10c_beta45_kink_angle
+    --assert check10e_beta30_wings_before_shear_and_peak
+    --assert check10e_beta45_wings_before_shear_and_peak
+    --assert check10e_beta60_wings_before_shear_and_peak)
+
 # Validation against the gypsum experiments (physics.md checks 2, 9, 10 revised) at a coarse CI
 # resolution. The criteria asserted here pass; tests/validation/REPORT.md lists all of
 # them, failures included. At the quasi-static 0.25 m/s (issue 25) beta = 30 deg's kinks on
@@ -194,21 +211,8 @@ gtest_discover_tests(test_driver DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 add_test(NAME validation.gypsum_single_flaw
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/validate.py
                  --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation --platen-speed 0.25
-                 --assert check2_apparent_modulus
-                 --assert check9_intact_peak_between_yield_and_limit
-                 --assert check9_half_platen_speed_moves_peak_below_5pct
+                 ${_gypsum_asserted}
                  --assert check9_intact_peak_vs_experiment
-                 --assert check9_intact_fails_with_a_drop
-                 --assert check10a_beta30_first_tensile_crack_at_a_tip
-                 --assert check10a_beta45_first_tensile_crack_at_a_tip
-                 --assert check10a_beta60_first_tensile_crack_at_a_tip
-                 --assert check10b_beta30_both_tips_point_symmetric
-                 --assert check10b_beta45_both_tips_point_symmetric
-                 --assert check10b_beta60_both_tips_point_symmetric
-                 --assert check10c_beta45_kink_angle
-                 --assert check10e_beta30_wings_before_shear_and_peak
-                 --assert check10e_beta45_wings_before_shear_and_peak
-                 --assert check10e_beta60_wings_before_shear_and_peak
                  --betas 30 45 60)
 set_tests_properties(validation.gypsum_single_flaw PROPERTIES LABELS validation TIMEOUT 2700
                      FIXTURES_SETUP gypsum_2mm ENVIRONMENT "OMP_PROC_BIND=false")
@@ -222,21 +226,7 @@ add_test(NAME validation.gypsum_1mm
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/validate.py
                  --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation_1mm
                  --spacing 1e-3 --seeds 1 --platen-speed 0.25 --betas 30 45 60
-                 --assert check2_apparent_modulus
-                 --assert check9_intact_peak_between_yield_and_limit
-                 --assert check9_half_platen_speed_moves_peak_below_5pct
-                 --assert check9_intact_fails_with_a_drop
-                 --assert check10a_beta30_first_tensile_crack_at_a_tip
-                 --assert check10a_beta45_first_tensile_crack_at_a_tip
-                 --assert check10a_beta60_first_tensile_crack_at_a_tip
-                 --assert check10b_beta30_both_tips_point_symmetric
-                 --assert check10b_beta45_both_tips_point_symmetric
-                 --assert check10b_beta60_both_tips_point_symmetric
-                 --assert check10c_beta30_kink_angle
-                 --assert check10c_beta45_kink_angle
-                 --assert check10e_beta30_wings_before_shear_and_peak
-                 --assert check10e_beta45_wings_before_shear_and_peak
-                 --assert check10e_beta60_wings_before_shear_and_peak)
+                 ${_gypsum_asserted} --assert check10c_beta30_kink_angle)
 set_tests_properties(validation.gypsum_1mm PROPERTIES LABELS validation TIMEOUT 2700
                      FIXTURES_SETUP gypsum_1mm ENVIRONMENT "OMP_PROC_BIND=false")
 add_test(NAME validation.convergence_2mm_to_1mm
