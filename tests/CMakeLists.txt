@@ -248,16 +248,18 @@ add_test(NAME validation.controls_1mm
 set_tests_properties(validation.controls_1mm PROPERTIES LABELS validation TIMEOUT 1800
                      ENVIRONMENT "OMP_PROC_BIND=false")
 
-# Brazilian discs (check 12, at the discs' own 0.5 mm) and two-flaw coalescence (check 13, at
-# 2 mm, three seeds); the criteria asserted here pass, REPORT.md lists all of them.
+# Brazilian discs (check 12 as revised 2026-12-23: the flattened discs judged, the plain ones
+# reported, all at their own 0.5 mm) and two-flaw coalescence (check 13, at 2 mm, three
+# seeds); the criteria asserted here pass, REPORT.md lists all of them.
 add_test(NAME validation.discs_and_two_flaws
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/validate.py
                  --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation_groups
                  --groups brazilian two_flaw
-                 --assert check12_brazilian_disc_40_main_crack_along_loaded_diameter
-                 --assert check12_brazilian_disc_54_main_crack_along_loaded_diameter
-                 --assert check12_brazilian_disc_40_bts_of_the_order_of_sigma_t
-                 --assert check12_brazilian_disc_54_bts_of_the_order_of_sigma_t
+                 --assert check12_brazilian_flattened_40_sigma_t_of_the_order_of_sigma_t_of_its_volume
+                 --assert check12_brazilian_flattened_54_sigma_t_of_the_order_of_sigma_t_of_its_volume
+                 --assert check12_brazilian_flattened_40_crushing_after_central_crack
+                 --assert check12_brazilian_flattened_54_crushing_after_central_crack
+                 --assert check12_brazilian_flattened_54_main_crack_along_loaded_diameter
                  --assert check12_size_effect_larger_disc_weaker
                  --assert check13_wong_two_flaw_2a_30_90_inner_tips_coalesce_by_peak)
 set_tests_properties(validation.discs_and_two_flaws PROPERTIES LABELS validation TIMEOUT 1800

@@ -50,6 +50,7 @@ const std::vector<std::string> kShippedCases = {"gypsum_intact", "wong_flaw_0", 
                                                 "wong_flaw_90",  "wong_two_flaw_2a_30_30",
                                                 "wong_two_flaw_2a_30_0", "wong_two_flaw_2a_30_90",
                                                 "brazilian_disc_40", "brazilian_disc_54", "brazilian_flattened_40",
+                                                "brazilian_flattened_54",
                                                 "elastic_block", "wong_flaw_45_3d", "brazilian_cylinder_40_3d"};
 
 TEST(ShippedCases, EveryCaseParsesAndIsNamedAfterItsFile) {

@@ -272,34 +272,39 @@ def disc_outline(diameter):
 
 
 def first_of(d):
-    centre, crush = d["first_central_tensile_s"], d["first_crushing_s"]
+    centre, crush = d["first_central_tension_driven_s"], d["crushing_s"]
     if centre is None:
         return "neither" if crush is None else "crushing"
     return "central crack" if crush is None or centre < crush else "crushing"
 
 
 def disc_row(level, case, d):
-    def marked(text, criterion):
-        return f"{text} ({check_mark(level, f'check12_{case}_{criterion}')})"
+    judged = case in validate.DISCS
 
-    at = d["first_crushing_at_mm"]
-    crushing_at = "" if at is None else f" at ({at[0]:.2f}, {at[1]:.2f})"
-    return [f"{1e3 * d['diameter_m']:g}", f"{d['bts_Pa'] / 1e6:.2f}", f"{d['sigma_t_of_volume_Pa'] / 1e6:.2f}",
-            marked(f"{d['bts_Pa'] / d['sigma_t_of_volume_Pa']:.3f}", "bts_of_the_order_of_sigma_t"),
-            marked("–" if d["first_tensile_r_over_R"] is None else f"{d['first_tensile_r_over_R']:.2f}",
+    def marked(text, criterion):
+        return f"{text} ({check_mark(level, f'check12_{case}_{criterion}')})" if judged else text
+
+    at = d["first_shear_record_near_platen_at_mm"]
+    shear_at = "" if at is None else f" at ({at[0]:.2f}, {at[1]:.2f})"
+    flats = "plain" if d["flat_angle_deg"] is None else f"2α = {d['flat_angle_deg']:.1f}°"
+    return [f"{1e3 * d['diameter_m']:g}, {flats}", f"{d['sigma_t_Pa'] / 1e6:.2f}",
+            f"{d['sigma_t_of_volume_Pa'] / 1e6:.2f}",
+            marked(f"{d['sigma_t_Pa'] / d['sigma_t_of_volume_Pa']:.3f}", "sigma_t_of_the_order_of_sigma_t_of_its_volume"),
+            marked("–" if d["first_tension_driven_r_over_R"] is None else f"{d['first_tension_driven_r_over_R']:.2f}",
                    "first_tensile_damage_near_centre"),
             marked(("–" if d["main_crack_angle_deg"] is None else f"{d['main_crack_angle_deg']:.1f}°") + ", " +
                    ("–" if d["main_crack_offset_over_R"] is None else f"{d['main_crack_offset_over_R']:.3f}"),
                    "main_crack_along_loaded_diameter"),
-            fmt_ms(d["first_central_tensile_s"]), fmt_ms(d["first_crushing_s"]) + crushing_at,
-            marked(first_of(d), "crushing_after_central_crack"), f"{d['wall_s']:.0f}"]
+            fmt_ms(d["first_central_tension_driven_s"]), fmt_ms(d["crushing_s"]),
+            marked(first_of(d), "crushing_after_central_crack"),
+            fmt_ms(d["first_shear_record_near_platen_s"]) + shear_at, f"{d['wall_s']:.0f}"]
 
 
 def size_effect_line(level):
     small, large = (level.val["brazilian"][c] for c in validate.DISCS)
-    return (f"Size effect: measured BTS(54 mm) / BTS(40 mm) = {large['bts_Pa'] / small['bts_Pa']:.3f}; Weibull "
-            f"predicts σ_t(V_54) / σ_t(V_40) = (V_40 / V_54)^(1/9) = "
-            f"{large['sigma_t_of_volume_Pa'] / small['sigma_t_of_volume_Pa']:.3f} "
+    return (f"Size effect (flattened discs): measured σ_t(54 mm) / σ_t(40 mm) = "
+            f"{large['sigma_t_Pa'] / small['sigma_t_Pa']:.3f}; Weibull predicts σ_t(V_54) / σ_t(V_40) = "
+            f"(V_40 / V_54)^(1/9) = {large['sigma_t_of_volume_Pa'] / small['sigma_t_of_volume_Pa']:.3f} "
             f"(`check12_size_effect_larger_disc_weaker`, measured < 1: "
             f"{check_mark(level, 'check12_size_effect_larger_disc_weaker')}).")
 
@@ -322,18 +327,23 @@ def brazilian_section(levels):
                                  for c in discs if c in level.runs}))
     lines += [f"The discs run in the {level.label} level's validate.py pass, so their run folders are "
               f"`WORK_DIR/dp_{level.name}/<case>`, but at the discs' own case-file spacing ({spacings}) and platen "
-              "speed, not at the level's. σ_BTS = 2 F_peak / (π D t); σ_t of its volume = 3.2 MPa "
-              "(V_prism / V_disc)^(1/9), the Weibull mean strength of the disc with the prism's k. First tensile "
-              "crack: the earliest tensile-first crack, its distance from the centre over R (criterion ≤ 0.3). "
-              "Main crack: the line fitted to the particles cracked in tension within |y| ≤ R/2 in the last "
-              "snapshot, its angle from the loaded (vertical) diameter and its distance from the centre over R "
-              "(criterion ≤ 15°, ≤ 0.1). First central tensile crack: the earliest tensile crack starting within "
-              "0.3 R of the centre; first crushing: the earliest shear or mixed crack starting at |y| ≥ R/2 "
-              "(near a platen), criterion: the central crack first. Marks: the check 12 criteria "
-              "(`check12_<case>_*`).", ""]
-    lines += table(["D mm", "σ_BTS MPa", "σ_t of its volume MPa", "σ_BTS / σ_t", "first tensile crack r / R",
-                    "main crack: angle from the loaded diameter, offset / R", "first central tensile crack ms",
-                    "first crushing ms (at x, y mm)", "first", "wall s"],
+              "speed, not at the level's. Check 12 (revised 2026-12-23) judges the flattened discs (R50) and reports "
+              "the plain discs on flat platens (contact-dominated) unmarked. σ_t = k(α) 2 F_peak / (π D t) for a "
+              "flattened disc, 2 F_peak / (π D t) for a plain one; σ_t of its volume = 3.2 MPa (V_prism / "
+              "V_disc)^(1/9), criterion [0.7, 1.5]. A crack record is tension-driven when the particle's largest "
+              "undamaged principal stress at its first record is tensile: a tensile crack, or Drucker–Prager "
+              "yielding under the undamaged stress of a particle already damaging in tension (the disc centre's "
+              "records are of this kind). First tension-driven record: its distance from the centre over R "
+              f"(criterion ≤ {validate.CENTRAL_REACH}). Crushing: compressive shear records (all principal "
+              f"stresses compressive) near a platen (|y| ≥ R/2) linked across {validate.CRUSH_EXTENT} R; the first "
+              "shear record near a platen (a flat's corner yielding) is shown beside it. Main crack: the line "
+              "fitted to the particles cracked in tension within |y| ≤ R/2 in the last snapshot, its angle from "
+              "the loaded (vertical) diameter and its distance from the centre over R (criterion ≤ 10°, ≤ 0.1). "
+              "Marks: the check 12 criteria (`check12_<case>_*`).", ""]
+    lines += table(["D mm, flats", "σ_t MPa", "σ_t of its volume MPa", "σ_t / σ_t(V)",
+                    "first tension-driven record r / R", "main crack: angle from the loaded diameter, offset / R",
+                    "first central tension-driven record ms", "crushing ms", "first",
+                    "first shear record near a platen ms (at x, y mm)", "wall s"],
                    [disc_row(level, c, d) for c, d in discs.items()])
     if all(c in discs for c in validate.DISCS):
         lines += ["", size_effect_line(level)]

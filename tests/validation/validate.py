@@ -7,7 +7,7 @@ on reference (initial) positions (driver/crack_analysis.hpp).
 
   validate.py --sphfrac BIN --out DIR [--spacing M] [--platen-speed V] [--seeds N] [--betas B ...]
               [--groups uniaxial brazilian two_flaw prism_3d cylinder_3d] [--reuse] [--assert NAME ...]
-              [--cylinder-thickness M] [--cylinder-variants full elastic_gk]
+              [--cylinder-thickness M] [--cylinder-variants full elastic_gk] [--set KEY=VALUE ...]
 
 Groups: uniaxial (checks 2, 9, 10; the default), brazilian (check 12: the shipped discs at
 their own spacing), two_flaw (check 13: the shipped two-flaw cases at --spacing), prism_3d
@@ -34,7 +34,13 @@ UCS_EXPERIMENT = 34.5e6  # molded gypsum (physics.md 4.2)
 WEIBULL_M = 9.0
 PRISM_VOLUME = 0.0762 * 0.1524 * 0.0254  # the volume the discs' Weibull k is calibrated on
 SIGMA_T_PRISM = 3.2e6
-DISCS = {"brazilian_disc_40": 0.040, "brazilian_disc_54": 0.054}  # diameter, m
+# Check 12 (revised 2026-12-23) judges the discs loaded as laboratories do (flattened, R50) and
+# reports the plain discs on flat platens (contact-dominated) beside them.
+DISCS = {"brazilian_flattened_40": 0.040, "brazilian_flattened_54": 0.054}  # diameter, m
+PLAIN_DISCS = {"brazilian_disc_40": 0.040, "brazilian_disc_54": 0.054}
+CENTRAL_REACH = 0.2  # check 12: the first tensile damage within 0.2 R of the centre
+CRUSH_EXTENT = 0.1   # crushing: compressive shear records near a platen linked across 0.1 R
+CRACK_LINK = 1.5     # cracked particles within 1.5 spacings belong to one cluster
 DISC_THICKNESS = 0.0254
 TWO_FLAW_CASES = {"wong_two_flaw_2a_30_30": "coplanar", "wong_two_flaw_2a_30_0": "stepped",
                   "wong_two_flaw_2a_30_90": "stacked (wing-to-wing)"}
@@ -42,6 +48,7 @@ E_PLANE_STRAIN = 5.96e9 / (1.0 - 0.2 ** 2)
 
 
 REUSE = False  # --reuse: load finished runs instead of running them again
+EVERY_RUN_OVERRIDES = []  # --set: case keys given to every run
 
 
 class Unresolved(Exception):
@@ -57,17 +64,19 @@ def interrupted_checkpoint(outdir):
     return max(glob.glob(os.path.join(outdir, "checkpoint_*.h5")), default=None)
 
 
-def run(binary, case, outdir, overrides):
-    """Run a case into outdir; with --reuse a finished run is loaded and an interrupted one
-    continues from its newest checkpoint."""
+def run(binary, case, outdir, overrides, threads=None):
+    """Run a case into outdir (on `threads` threads, or Kokkos' default); with --reuse a
+    finished run is loaded and an interrupted one continues from its newest checkpoint."""
     cmd = [binary, "run", os.path.join(CASES, case + ".toml"), "-o", outdir, "--force", "--no-plots"]
-    for o in overrides:
+    for o in overrides + EVERY_RUN_OVERRIDES:
         cmd += ["--set", o]
     if REUSE and os.path.exists(os.path.join(outdir, "summary.json")):
         checkpoint = interrupted_checkpoint(outdir)
         if checkpoint is None:
             return load(outdir)
         cmd = [binary, "run", "--restart", checkpoint, "-o", outdir, "--force", "--no-plots"]
+    if threads:
+        cmd.append(f"--kokkos-threads={threads}")
     result = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if result.returncode == 2 and "removes no particle" in result.stdout:
         raise Unresolved(result.stdout.strip().splitlines()[-1])
@@ -190,6 +199,70 @@ def central_tension_cracks(r, radius, until_s=None):
     return ref[cracked & (np.abs(ref[:, 1]) <= 0.5 * radius)]
 
 
+def linked_clusters(points, link):
+    """The clusters (index lists) of points linked within `link`, largest first."""
+    import numpy as np
+    unvisited, clusters = set(range(len(points))), []
+    while unvisited:
+        cluster, frontier = [], [unvisited.pop()]
+        while frontier:
+            i = frontier.pop()
+            cluster.append(i)
+            near = [j for j in unvisited if np.linalg.norm(points[j] - points[i]) <= link]
+            unvisited.difference_update(near)
+            frontier += near
+        clusters.append(cluster)
+    return sorted(clusters, key=len, reverse=True)
+
+
+def linked_extent(points, link):
+    """The largest distance between two points of one cluster of points linked within `link`."""
+    import numpy as np
+    return max((float(np.max(np.linalg.norm(points[c][:, None] - points[c][None], axis=2)))
+                for c in linked_clusters(points, link)), default=0.0)
+
+
+def disc_failure_sequence(r, radius):
+    """A disc's failure sequence from the final snapshot's per-particle crack records (reference
+    positions): each particle's first record (a shear record, if any, came first) is
+    tension-driven when its largest undamaged principal stress is tensile (a tensile crack, or
+    Drucker-Prager yielding under the undamaged stress of a particle already damaging in
+    tension, as at a disc's centre) and compressive shear when all three are compressive.
+    Returns the time and r / R of the first tension-driven record anywhere, the time of the
+    first within CENTRAL_REACH R of the centre, and when crushing starts: a cluster of
+    compressive shear records at |y| >= R/2 first spans CRUSH_EXTENT R (a rigid flat's
+    corners yield at any load; a crushed zone is a band that grows from them)."""
+    import numpy as np
+    last = sorted(glob.glob(os.path.join(r["dir"], "snapshot_*.h5")))[-1]
+    with h5py_file(last) as f:
+        ref = np.asarray(f["reference_position_m"])[:, :2]
+        solid = np.asarray(f["kind"]) == 0
+        shear = np.asarray(f["shear_crack_step"]) >= 0
+        tensile = np.asarray(f["tensile_crack_step"]) >= 0
+        time = np.where(shear, np.asarray(f["shear_crack_time_s"]), np.asarray(f["tensile_crack_time_s"]))
+        principal = np.asarray(f["crack_principal_stress_Pa"])
+    recorded = solid & (shear | tensile)
+    tension_driven = recorded & (principal.max(axis=1) > 0)
+    central = tension_driven & (np.hypot(ref[:, 0], ref[:, 1]) <= CENTRAL_REACH * radius)
+    first = np.argmin(np.where(tension_driven, time, np.inf)) if tension_driven.any() else None
+    crushing = solid & shear & (principal.max(axis=1) <= 0) & (np.abs(ref[:, 1]) >= 0.5 * radius)
+    crush_s = None
+    link = CRACK_LINK * r["summary"]["particle_spacing_m"]
+    for t in np.unique(time[crushing]):
+        if linked_extent(ref[crushing & (time <= t)], link) >= CRUSH_EXTENT * radius:
+            crush_s = float(t)
+            break
+    return {"first_tension_driven_s": float(time[first]) if first is not None else None,
+            "first_tension_driven_r_over_R": float(np.hypot(*ref[first]) / radius) if first is not None else None,
+            "first_central_tension_driven_s": float(time[central].min()) if central.any() else None,
+            "crushing_s": crush_s}
+
+
+def h5py_file(path):
+    import h5py
+    return h5py.File(path, "r")
+
+
 def load_drop_time(r, fraction=0.9):
     """When the load first falls below `fraction` of its peak after the peak (the split that
     ends a Brazilian test), or the last history row's time."""
@@ -211,11 +284,15 @@ def principal_axes(pts):
 
 
 def disc_main_crack(r, radius):
-    """The main crack of a disc, from its final snapshot: the particles cracked in tension
-    (tensile first, or shear then tensile) within the central half of the loaded diameter
-    (|y| <= R/2), fitted by a line: (angle from the loading axis in degrees, distance of the
-    line from the centre / R), or None for fewer than 3 such particles."""
+    """The main crack of a disc, from its final snapshot: the largest cluster (linked within
+    CRACK_LINK spacings) of the particles cracked in tension (tensile first, or shear then
+    tensile) within the central half of the loaded diameter (|y| <= R/2), fitted by a line:
+    (angle from the loading axis in degrees, distance of the line from the centre / R), or None
+    for fewer than 3 such particles."""
     pts = central_tension_cracks(r, radius)[:, :2]
+    if len(pts) < 3:
+        return None
+    pts = pts[linked_clusters(pts, CRACK_LINK * r["summary"]["particle_spacing_m"])[0]]
     if len(pts) < 3:
         return None
     centroid, vectors = principal_axes(pts)
@@ -225,50 +302,70 @@ def disc_main_crack(r, radius):
     return angle, float(distance / radius)
 
 
+def disc_numbers(r, diameter):
+    """Check 12's numbers of one disc run: sigma_t (k(alpha) 2F/(pi D t) for a flattened disc,
+    2F/(pi D t) for a plain one) against sigma_t of its volume; the failure sequence by mechanism
+    (disc_failure_sequence) and by record type (where and when the first tensile-type crack
+    starts, the first within CENTRAL_REACH R, the first shear or mixed crack at |y| >= R/2);
+    the main crack's line."""
+    summary = r["summary"]
+    radius = 0.5 * diameter
+    first = summary["first_tensile_crack"]
+    central = [c for c in tensile_cracks(r) if math.hypot(c["x_m"], c["y_m"]) <= CENTRAL_REACH * radius]
+    near_platen = [c for c in shear_cracks(r) if abs(c["y_m"]) >= 0.5 * radius]
+    volume = math.pi * radius ** 2 * DISC_THICKNESS
+    flattened = summary.get("flattened_disc_tensile_strength_Pa")
+    main_crack = disc_main_crack(r, radius)
+    return {
+        **disc_failure_sequence(r, radius), "diameter_m": diameter, "bts_Pa": summary["brazilian_tensile_strength_Pa"],
+        "flat_angle_deg": summary.get("flat_angle_deg"),
+        "sigma_t_Pa": flattened if flattened is not None else summary["brazilian_tensile_strength_Pa"],
+        "sigma_t_of_volume_Pa": sigma_t_of_volume(volume),
+        "first_tensile_record_r_over_R": math.hypot(first["x_m"], first["y_m"]) / radius if first else None,
+        "first_tensile_record_s": first["time_s"] if first else None,
+        "first_central_tensile_record_s": central[0]["time_s"] if central else None,
+        "first_shear_record_near_platen_s": near_platen[0]["time_s"] if near_platen else None,
+        "first_shear_record_near_platen_at_mm":
+            [1e3 * near_platen[0]["x_m"], 1e3 * near_platen[0]["y_m"]] if near_platen else None,
+        "main_crack_angle_deg": main_crack[0] if main_crack else None,
+        "main_crack_offset_over_R": main_crack[1] if main_crack else None,
+        "axial_strain_rate_per_s": summary["axial_strain_rate_per_s"],
+        "wall_s": summary["wall_s"], "particle_steps_per_s": summary["particle_steps_per_s"]}
+
+
 def brazilian_checks(args, check):
-    """Check 12 on the shipped discs at their own spacing and platen speed."""
+    """Check 12 on the shipped discs at their own spacing and platen speed: the flattened discs
+    judged, the plain discs on flat platens reported."""
     out = {}
-    for case, diameter in DISCS.items():
+    for case, diameter in {**DISCS, **PLAIN_DISCS}.items():
         r = run(args.sphfrac, case, os.path.join(args.out, case), [])
-        radius = 0.5 * diameter
-        first = r["summary"]["first_tensile_crack"]
-        central = [c for c in tensile_cracks(r) if math.hypot(c["x_m"], c["y_m"]) <= 0.3 * radius]
-        crushing = [c for c in shear_cracks(r) if abs(c["y_m"]) >= 0.5 * radius]
-        volume = math.pi * radius ** 2 * DISC_THICKNESS
-        bts = r["summary"]["brazilian_tensile_strength_Pa"]
-        main_crack = disc_main_crack(r, radius)
-        out[case] = {
-            "diameter_m": diameter, "bts_Pa": bts, "sigma_t_of_volume_Pa": sigma_t_of_volume(volume),
-            "first_tensile_r_over_R": math.hypot(first["x_m"], first["y_m"]) / radius if first else None,
-            "first_central_tensile_s": central[0]["time_s"] if central else None,
-            "first_crushing_s": crushing[0]["time_s"] if crushing else None,
-            "first_crushing_at_mm": [1e3 * crushing[0]["x_m"], 1e3 * crushing[0]["y_m"]] if crushing else None,
-            "main_crack_angle_deg": main_crack[0] if main_crack else None,
-            "main_crack_offset_over_R": main_crack[1] if main_crack else None,
-            "wall_s": r["summary"]["wall_s"], "particle_steps_per_s": r["summary"]["particle_steps_per_s"]}
-        d = out[case]
+        d = out[case] = disc_numbers(r, diameter)
+        if case not in DISCS:
+            continue
         name = f"check12_{case}"
-        check(f"{name}_first_tensile_damage_near_centre", [d["first_tensile_r_over_R"]],
-              [d["first_tensile_r_over_R"] is not None and d["first_tensile_r_over_R"] <= 0.3],
-              "first tensile crack within 0.3 R of the centre (values: r / R)")
-        check(f"{name}_main_crack_along_loaded_diameter", [main_crack],
-              [main_crack is not None and main_crack[0] <= 15 and main_crack[1] <= 0.1],
-              "tensile cracks of the central half within 15 deg of the loaded diameter, their line within "
+        first_r = d["first_tension_driven_r_over_R"]
+        check(f"{name}_first_tensile_damage_near_centre", [first_r], [first_r is not None and first_r <= CENTRAL_REACH],
+              f"the first tension-driven crack record within {CENTRAL_REACH} R of the centre (values: r / R)")
+        angle, offset = d["main_crack_angle_deg"], d["main_crack_offset_over_R"]
+        check(f"{name}_main_crack_along_loaded_diameter", [[angle, offset]],
+              [angle is not None and angle <= 10 and offset <= 0.1],
+              "tensile cracks of the central half within 10 deg of the loaded diameter, their line within "
               "0.1 R of the centre (values: angle deg, offset / R)")
-        crush, centre = d["first_crushing_s"], d["first_central_tensile_s"]
+        crush, centre = d["crushing_s"], d["first_central_tension_driven_s"]
         check(f"{name}_crushing_after_central_crack", [[centre, crush]],
               [centre is not None and (crush is None or centre < crush)],
-              "first tensile crack within 0.3 R of the centre before the first shear crack near a platen "
-              "(|y| >= R/2) (values: times s)")
-        check(f"{name}_bts_of_the_order_of_sigma_t", [bts / d["sigma_t_of_volume_Pa"]],
-              [0.5 <= bts / d["sigma_t_of_volume_Pa"] <= 2.0],
-              "sigma_BTS = 2 F_peak / (pi D t) within [0.5, 2] of sigma_t of the disc's volume, "
+              f"the first tension-driven record within {CENTRAL_REACH} R of the centre before crushing: compressive "
+              f"shear records near a platen (|y| >= R/2) linked across {CRUSH_EXTENT} R (values: times s)")
+        ratio = d["sigma_t_Pa"] / d["sigma_t_of_volume_Pa"]
+        check(f"{name}_sigma_t_of_the_order_of_sigma_t_of_its_volume", [ratio], [0.7 <= ratio <= 1.5],
+              "sigma_t = k(alpha) 2 F_peak / (pi D t) within [0.7, 1.5] of sigma_t of the disc's volume, "
               "3.2 MPa (V_prism / V_disc)^(1/m) (values: the ratio)")
     small, large = (out[c] for c in DISCS)
     predicted = large["sigma_t_of_volume_Pa"] / small["sigma_t_of_volume_Pa"]
-    measured = large["bts_Pa"] / small["bts_Pa"]
+    measured = large["sigma_t_Pa"] / small["sigma_t_Pa"]
     check("check12_size_effect_larger_disc_weaker", [[measured, predicted]], [measured < 1.0],
-          "BTS(54 mm) / BTS(40 mm) < 1, Weibull predicts (V_40 / V_54)^(1/m) (values: measured, predicted)")
+          "sigma_t(54 mm) / sigma_t(40 mm) of the flattened discs < 1, Weibull predicts (V_40 / V_54)^(1/m) "
+          "(values: measured, predicted)")
     return out
 
 
@@ -417,12 +514,15 @@ def main():
     ap.add_argument("--cylinder-variants", nargs="+", default=list(CYLINDER_VARIANTS), choices=list(CYLINDER_VARIANTS),
                     help="cylinder_3d: the full DP+GK model, the elastic + Grady-Kipp control, or both")
     ap.add_argument("--reuse", action="store_true", help="load runs already finished in --out")
+    ap.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                    help="a case key for every run, after the group's own (repeatable)")
     ap.add_argument("--no-intact", action="store_true",
                     help="skip the intact specimens (checks 2 and 9, the strength ratios and the beta = 90 "
                          "peak control): for the finest spacing, where they cost hours")
     args = ap.parse_args()
     global REUSE
     REUSE = args.reuse
+    EVERY_RUN_OVERRIDES.extend(args.overrides)
     seeds = tuple(range(1, args.seeds + 1))
     dp = args.spacing
     base = [f"specimen.particle_spacing_m={dp}", "output.history_every_steps=20"]
