@@ -232,9 +232,10 @@ def disc_failure_sequence(r, radius):
     first within CENTRAL_REACH R of the centre, and when crushing starts: a cluster of
     compressive shear records at |y| >= R/2 first spans CRUSH_EXTENT R (a rigid flat's
     corners yield at any load; a crushed zone is a band that grows from them)."""
+    import h5py
     import numpy as np
     last = sorted(glob.glob(os.path.join(r["dir"], "snapshot_*.h5")))[-1]
-    with h5py_file(last) as f:
+    with h5py.File(last, "r") as f:
         ref = np.asarray(f["reference_position_m"])[:, :2]
         solid = np.asarray(f["kind"]) == 0
         shear = np.asarray(f["shear_crack_step"]) >= 0
@@ -256,11 +257,6 @@ def disc_failure_sequence(r, radius):
             "first_tension_driven_r_over_R": float(np.hypot(*ref[first]) / radius) if first is not None else None,
             "first_central_tension_driven_s": float(time[central].min()) if central.any() else None,
             "crushing_s": crush_s}
-
-
-def h5py_file(path):
-    import h5py
-    return h5py.File(path, "r")
 
 
 def load_drop_time(r, fraction=0.9):
