@@ -24,8 +24,6 @@ sys.path.insert(0, HERE)
 import convergence  # noqa: E402
 import validate  # noqa: E402
 
-YOUNG_MODULUS = 5.96e9  # the shipped gypsum's E, Pa
-DISC_DIAMETER = 0.040
 QUANTILES = (0.01, 0.1, 0.5, 0.9)
 
 
@@ -38,7 +36,7 @@ def weakest_flaws(outdir):
     with h5py.File(newest, "r") as f:
         particles = f["peak/particles"]
         eps_min = np.asarray(particles["flaw_eps_min"])[np.asarray(particles["kind"]) == 0]
-    return {f"q{int(100 * q):02d}_Pa": float(YOUNG_MODULUS * np.quantile(eps_min, q)) for q in QUANTILES}
+    return {f"q{int(100 * q):02d}_Pa": float(validate.YOUNG_MODULUS * np.quantile(eps_min, q)) for q in QUANTILES}
 
 
 def numbers(case, r):
@@ -48,7 +46,7 @@ def numbers(case, r):
     if case == "wong_flaw_45":
         out["initiation_Pa"] = convergence.case_numbers(r)["initiation"]
     if case == "brazilian_flattened_40":
-        out.update(validate.disc_numbers(r, DISC_DIAMETER))
+        out.update(validate.disc_numbers(r, validate.DISCS[case]))
         out["sigma_t_over_sigma_t_of_volume"] = out["sigma_t_Pa"] / out["sigma_t_of_volume_Pa"]
     return out
 

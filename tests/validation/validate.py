@@ -44,7 +44,8 @@ CRACK_LINK = 1.5     # cracked particles within 1.5 spacings belong to one clust
 DISC_THICKNESS = 0.0254
 TWO_FLAW_CASES = {"wong_two_flaw_2a_30_30": "coplanar", "wong_two_flaw_2a_30_0": "stepped",
                   "wong_two_flaw_2a_30_90": "stacked (wing-to-wing)"}
-E_PLANE_STRAIN = 5.96e9 / (1.0 - 0.2 ** 2)
+YOUNG_MODULUS = 5.96e9  # the shipped gypsum's E, Pa
+E_PLANE_STRAIN = YOUNG_MODULUS / (1.0 - 0.2 ** 2)
 
 
 REUSE = False  # --reuse: load finished runs instead of running them again
