@@ -115,7 +115,7 @@ struct SphConfig {
   double viscosity_alpha = 1.0;
   double viscosity_beta = 1.0;
   double viscosity_eta2_factor = 0.01;  // eta^2 = factor * h^2
-  double artificial_stress_epsilon = 0.3;
+  double artificial_stress_epsilon = 0.0;  // off: why in kernels/sph/numerics.hpp
   int artificial_stress_exponent = 4;  // integer in [1, 8]
   double cfl = 0.2;
   double skin_over_h = 0.1;

@@ -10,7 +10,12 @@ struct SphNumerics {
   double viscosity_alpha = 1.0;         // alpha_Pi (R43)
   double viscosity_beta = 1.0;          // beta_Pi (R43)
   double viscosity_eta2_factor = 0.01;  // eta^2 = factor * h_ab^2 (R43)
-  double art_stress_epsilon = 0.3;      // Gray epsilon (R40); 0 switches it off
+  // Gray epsilon (R40); 0 switches it off, the default: R is not derived from a potential
+  // and, where stresses oscillate through zero, its tensile-only term pumps energy into
+  // the lattice's short waves (an undamped block gains x15 in 2000 steps at 0.3,
+  // tests/sph/test_elastic_solid.cpp). The viscosity then has to remove it, and the noise
+  // left breaks the specimens earlier the slower they are loaded (0.3 was PySPH's value).
+  double art_stress_epsilon = 0.0;
   int art_stress_exponent = 4;          // n in f_ab^n (R42)
   double cfl = 0.2;                     // C_cfl (R46)
   // Normalise the velocity gradient with B^-1, B = sum V_b (x_b - x_a) (x) grad W (Randles

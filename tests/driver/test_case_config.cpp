@@ -193,7 +193,7 @@ TEST(Defaults, MinimalCaseFillsTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(s.viscosity_alpha, 1.0);
   EXPECT_DOUBLE_EQ(s.viscosity_beta, 1.0);
   EXPECT_DOUBLE_EQ(s.viscosity_eta2_factor, 0.01);
-  EXPECT_DOUBLE_EQ(s.artificial_stress_epsilon, 0.3);
+  EXPECT_DOUBLE_EQ(s.artificial_stress_epsilon, 0.0);
   EXPECT_EQ(s.artificial_stress_exponent, 4);
   EXPECT_DOUBLE_EQ(s.cfl, 0.2);
   EXPECT_DOUBLE_EQ(s.skin_over_h, 0.1);

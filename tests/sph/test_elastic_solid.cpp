@@ -145,18 +145,22 @@ TYPED_TEST(ElasticSolid, LinearMomentumConservedToRoundOff) {
   EXPECT_GT(solver.neighbors().builds(), 1);  // the particles moved through the skin
 }
 
-// Kinetic + elastic strain energy of a freely vibrating block, without artificial
-// viscosity and artificial stress (both dissipate or add work by design): the largest
-// relative drift from the initial energy, sampled every `every` steps. The solver's own
-// per-step health check throws on any NaN, so reaching the end means none appeared.
+// Kinetic + elastic strain energy of a freely vibrating block without artificial viscosity
+// (it dissipates by design): the largest relative drift from the initial energy, sampled
+// every `every` steps, over `steps` steps or until the drift exceeds `stop_above`. The
+// solver's own per-step health check throws on any NaN.
+struct EnergyDrift {
+  double largest;
+  long steps;
+};
 template <class ExecSpace>
-double largest_energy_drift(long steps, long every) {
+EnergyDrift largest_energy_drift(long steps, long every, double art_stress_epsilon = 0.0, double stop_above = 1e300) {
   const double dp = 1e-3, side = 20;
   auto host = testing::square_lattice(side, side, dp, 1.3, rho0);
   for (int k = 0; k < host.n_owned; ++k) host.v(k, 0) = 0.5 * std::sin(M_PI * host.x(k, 1) / (side * dp));
   SolverConfig config = elastic_config(dp);
   config.numerics.viscosity_alpha = config.numerics.viscosity_beta = 0.0;
-  config.numerics.art_stress_epsilon = 0.0;
+  config.numerics.art_stress_epsilon = art_stress_epsilon;
   Solver<ExecSpace, 2> solver(host, config);
   const ElasticModuli m = config.material.elastic;
   auto energy = [&]() {
@@ -174,30 +178,44 @@ double largest_energy_drift(long steps, long every) {
   };
   const double e0 = energy();
   double worst = 0.0;
-  while (solver.steps() < steps) {
+  while (solver.steps() < steps && worst <= stop_above) {
     for (long n = 0; n < every; ++n) solver.step();
     const double drift = std::abs(energy() - e0) / e0;
     EXPECT_TRUE(std::isfinite(drift)) << "energy not finite after " << solver.steps() << " steps";
     worst = std::max(worst, drift);
   }
-  EXPECT_EQ(solver.steps(), steps);
-  return worst;
+  return {worst, solver.steps()};
 }
 
 TYPED_TEST(ElasticSolid, TotalEnergyDriftBelowOnePercentOverTenThousandSteps) {
-  const double drift = largest_energy_drift<TypeParam>(10000, 500);
-  std::cout << "energy: largest relative drift over 10^4 steps " << drift << "\n";
-  EXPECT_LT(drift, 0.01);
+  const EnergyDrift drift = largest_energy_drift<TypeParam>(10000, 500);
+  std::cout << "energy: largest relative drift over 10^4 steps " << drift.largest << "\n";
+  EXPECT_EQ(drift.steps, 10000);
+  EXPECT_LT(drift.largest, 0.01);
+}
+
+// Why Gray's artificial stress is off by default: it is not derived from a potential, and
+// where the stress oscillates through zero its tensile-only term (R40) pumps energy into
+// the lattice's short waves at a rate of order epsilon c_l / h, whatever the stress level.
+// Without viscosity the same block then gains energy without bound; with it, the
+// viscosity must remove that energy, and the noise left triggers fracture earlier the
+// slower the loading (tests/validation/results/resolution_independence.md).
+TYPED_TEST(ElasticSolid, GrayArtificialStressFeedsEnergyIntoAnUndampedBlock) {
+  const EnergyDrift drift = largest_energy_drift<TypeParam>(10000, 500, 0.3, 1.0);
+  std::cout << "energy with artificial stress 0.3 and no viscosity: relative drift " << drift.largest << " after "
+            << drift.steps << " steps\n";
+  EXPECT_GT(drift.largest, 1.0);
 }
 
 // The soak test: ten times longer, the same bound (excluded from the sanitizer run by name).
 TYPED_TEST(ElasticSolid, SoakHundredThousandStepsEnergyDriftBelowOnePercent) {
-  const double drift = largest_energy_drift<TypeParam>(100000, 5000);
-  std::cout << "energy: largest relative drift over 10^5 steps " << drift << "\n";
-  EXPECT_LT(drift, 0.01);
+  const EnergyDrift drift = largest_energy_drift<TypeParam>(100000, 5000);
+  std::cout << "energy: largest relative drift over 10^5 steps " << drift.largest << "\n";
+  EXPECT_EQ(drift.steps, 100000);
+  EXPECT_LT(drift.largest, 0.01);
 }
 
-// With the default damping and artificial stress on, the same block may only lose energy.
+// With the default viscosity on, the same block may only lose energy.
 TYPED_TEST(ElasticSolid, DefaultNumericsNeverGainEnergy) {
   const double dp = 1e-3, side = 20;
   auto host = testing::square_lattice(side, side, dp, 1.3, rho0);

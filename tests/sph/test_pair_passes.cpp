@@ -183,6 +183,7 @@ class PairPasses : public ::testing::Test {
           SphNumerics num;
           num.gradient_correction = correction;
           num.art_stress_exponent = exponent;
+          num.art_stress_epsilon = 0.3;  // on (off by default): the pass then adds the rows' R
           check(varying_h, num, kernel);
         }
   }

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Issue 25, item 3 (physics.md R49): a case at a list of platen speeds, each run's peak, first
 tensile crack and axial strain rate beside the Grady-Kipp transition rate its summary reports,
-and each halving's change of the peak (|change| < 3 % is quasi-static). A disc adds check 12's
+each halving's change of the peak (|change| < 3 % is quasi-static), and the peak the two
+slowest runs extrapolate to at rest if it is linear in the speed. A disc adds check 12's
 numbers (validate.disc_numbers), its strength being sigma_t.
 
   speed_halving.py --sphfrac BIN --out DIR --case CASE --speeds 0.1 0.05 ... [--set KEY=VALUE ...]
@@ -60,9 +61,18 @@ def main():
         print(f"{args.case} at {v} m/s: {strength} {n[strength] / 1e6:.2f} MPa{change}, strain rate "
               f"{n['axial_strain_rate_per_s']:.3g} 1/s (Grady-Kipp transition "
               f"{n['grady_kipp_transition_strain_rate_per_s']:.3g} 1/s)")
+    # A collapse that takes a fixed time overshoots the quasi-static strength by an amount
+    # proportional to the loading rate: then each halving's change halves, and the line
+    # through the two slowest runs meets v = 0 at the quasi-static strength.
+    at_rest = None
+    if len(speeds) >= 2:
+        (v1, s1), (v2, s2) = [(v, runs[f"{v:g}"][strength]) for v in speeds[-2:]]
+        at_rest = s2 - v2 * (s1 - s2) / (v1 - v2)
+        print(f"{args.case}: {strength} linear in v through the two slowest runs meets v = 0 at {at_rest / 1e6:.2f} MPa")
     if args.json:
         with open(args.json, "w") as f:
-            json.dump({"case": args.case, "overrides": args.overrides, "strength": strength, "runs": runs}, f, indent=1)
+            json.dump({"case": args.case, "overrides": args.overrides, "strength": strength, "runs": runs,
+                       "linear_extrapolation_to_rest_Pa": at_rest}, f, indent=1)
 
 
 if __name__ == "__main__":

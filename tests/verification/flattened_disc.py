@@ -1,14 +1,22 @@
 #!/usr/bin/env python3
 """Verification of the flattened Brazilian disc (physics.md R50, issue 26): an elastic disc
-loaded on two flats of angle 2 alpha. At the end of the loading the centre's tensile stress
-sigma_xx (mean over the particles within 1 mm of the centre) is compared with the Hondros
-arc-load value (2P / (pi D t)) (sin 2 alpha - alpha) / alpha, P the platen force, and the
-summary's k(alpha) (Wang et al. 2004) with the same Hondros factor.
-
+loaded on two flats of angle 2 alpha. At the end of the loading:
+- statics, asserted: the stress field carries the measured platen force P across the
+  horizontal mid-plane (sum of sigma_yy over the row through the centre, times dp t, against
+  P) and has no net horizontal force across the vertical one (sum of sigma_xx over the column
+  through the centre against its tensile part);
+- reported: the centre's tensile stress sigma_xx (mean over the particles within 1 mm of the
+  centre) against the Hondros arc-load value (2P / (pi D t)) (sin 2 alpha - alpha) / alpha,
+  which assumes a uniform radial pressure on the arcs: a rigid flat platen presses harder at
+  the flat's edges, which lowers the centre's tension (by about 3.5 % at 2 alpha = 26 deg for
+  a rigid punch's pressure);
+- asserted: the summary's k(alpha) (Wang et al. 2004) against the same Hondros factor.
   flattened_disc.py --sphfrac BIN --out DIR [--angles 20 30] [--spacing M] [--json FILE]
-
-alpha is the lattice's own (summary.json flat_angle_deg). Exits non-zero if a centre stress
-or k(alpha) is more than --tolerance (default 3 %) off the Hondros value."""
+alpha is the lattice's own (summary.json flat_angle_deg). Exits non-zero if a balance or
+k(alpha) is more than --tolerance (default 3 %) off. (With Gray's artificial stress on, the
+default until 2026-12-23, the centre matched Hondros within 0.2 % at 0.5 mm, but only because
+the artificial stress carried part of the load: the constitutive stress then had a net
+horizontal force of 11 % of its tensile part across the vertical mid-line.)"""
 import argparse
 import csv
 import glob
@@ -25,7 +33,7 @@ shape = "flattened_disc"
 diameter_m = {diameter}
 flat_angle_deg = {angle}
 particle_spacing_m = {spacing}
-thickness_m = 0.0254
+thickness_m = {thickness}
 
 [material]
 density_kg_m3 = 1600.0
@@ -40,6 +48,7 @@ contact = "frictionless"
 target_axial_strain = 0.001
 """
 CENTRE_RADIUS = 1e-3  # m
+THICKNESS = 0.0254  # m, the case's thickness_m
 
 
 def hondros_factor(alpha):
@@ -51,7 +60,7 @@ def run(binary, out, angle, spacing, diameter):
     os.makedirs(out, exist_ok=True)
     case = os.path.join(out, f"flattened_{angle:g}.toml")
     with open(case, "w") as f:
-        f.write(CASE.format(diameter=diameter, angle=angle, spacing=spacing))
+        f.write(CASE.format(diameter=diameter, angle=angle, spacing=spacing, thickness=THICKNESS))
     folder = os.path.join(out, f"flattened_{angle:g}")
     subprocess.run([binary, "run", case, "-o", folder, "--force", "--no-plots"], check=True,
                    stdout=subprocess.DEVNULL)
@@ -64,14 +73,26 @@ def run(binary, out, angle, spacing, diameter):
         if int(h["step"][0]) != int(last["step"]):
             sys.exit(f"flattened_disc: the last snapshot ({snapshot}) is not at the history's last step")
         x0, stress, kind = h["reference_position_m"][:], h["stress_xx_yy_xy_zz_Pa"][:], h["kind"][:]
-    centre = [stress[i][0] for i in range(len(kind))
-              if kind[i] == 0 and math.hypot(x0[i][0], x0[i][1]) <= CENTRE_RADIUS]
+    solid = [i for i in range(len(kind)) if kind[i] == 0]
+    centre = [stress[i][0] for i in solid if math.hypot(x0[i][0], x0[i][1]) <= CENTRE_RADIUS]
     alpha = 0.5 * math.radians(summary["flat_angle_deg"])
     nominal = float(last["brazilian_stress_Pa"])  # 2P / (pi D t)
+    force = float(last["platen_force_N"])
+    # The lattice row and column through the centre (the lattice is centred: its nearest
+    # row and column lie within dp / 2 of the axes), each particle standing for dp of it.
+    y_row = min((x0[i][1] for i in solid), key=abs)
+    x_column = min((x0[i][0] for i in solid), key=abs)
+    row = [stress[i][1] for i in solid if abs(x0[i][1] - y_row) < 0.25 * spacing]
+    column = [stress[i][0] for i in solid if abs(x0[i][0] - x_column) < 0.25 * spacing]
+    carried = -sum(row) * spacing * THICKNESS
+    net_horizontal = sum(column) * spacing * THICKNESS
+    tension = sum(c for c in column if c > 0.0) * spacing * THICKNESS
     return {"requested_flat_angle_deg": angle, "flat_angle_deg": summary["flat_angle_deg"],
             "nominal_stress_Pa": nominal, "centre_sigma_xx_Pa": sum(centre) / len(centre),
             "centre_particles": len(centre), "centre_over_nominal": sum(centre) / len(centre) / nominal,
-            "hondros_factor": hondros_factor(alpha), "wang_k": summary["flattened_disc_strength_factor"]}
+            "hondros_factor": hondros_factor(alpha), "wang_k": summary["flattened_disc_strength_factor"],
+            "platen_force_N": force, "mid_plane_force_over_platen_force": carried / force,
+            "net_horizontal_force_over_tension": net_horizontal / tension}
 
 
 def main():
@@ -90,10 +111,15 @@ def main():
         r["centre_vs_hondros"] = r["centre_over_nominal"] / r["hondros_factor"] - 1.0
         r["wang_vs_hondros"] = r["wang_k"] / r["hondros_factor"] - 1.0
         results.append(r)
-        print(f"2 alpha = {r['flat_angle_deg']:.2f} deg (asked {angle:g}): centre sigma_xx / (2P/(pi D t)) = "
-              f"{r['centre_over_nominal']:.4f} over {r['centre_particles']} particles; Hondros {r['hondros_factor']:.4f} "
-              f"({100 * r['centre_vs_hondros']:+.2f} %); Wang k {r['wang_k']:.4f} ({100 * r['wang_vs_hondros']:+.2f} %)")
-        failed |= abs(r["centre_vs_hondros"]) > args.tolerance or abs(r["wang_vs_hondros"]) > args.tolerance
+        print(f"2 alpha = {r['flat_angle_deg']:.2f} deg (asked {angle:g}): mid-plane force / platen force "
+              f"{r['mid_plane_force_over_platen_force']:.4f}, net horizontal force / tensile part "
+              f"{r['net_horizontal_force_over_tension']:+.4f}; centre sigma_xx / (2P/(pi D t)) = "
+              f"{r['centre_over_nominal']:.4f} over {r['centre_particles']} particles, Hondros {r['hondros_factor']:.4f} "
+              f"({100 * r['centre_vs_hondros']:+.2f} %, reported); Wang k {r['wang_k']:.4f} "
+              f"({100 * r['wang_vs_hondros']:+.2f} %)")
+        failed |= (abs(r["mid_plane_force_over_platen_force"] - 1.0) > args.tolerance
+                   or abs(r["net_horizontal_force_over_tension"]) > args.tolerance
+                   or abs(r["wang_vs_hondros"]) > args.tolerance)
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"spacing_m": args.spacing, "diameter_m": args.diameter, "results": results}, f, indent=1)

@@ -228,8 +228,10 @@ def case_text(case, dp, gc, extra=None):
     w = plate_size(case, dp) if plate == 1.0 else int(round(plate * g["plate"] / dp)) * dp
     speed = extra.get("platen_speed", PLATEN_SPEED)
     steps = int(estimated_steps(dp, w) * PLATEN_SPEED / speed) + 1
+    # Gray's artificial stress at 0.3, the solver's default when the tables were made (off
+    # since 2026-12-23): the diagnostics' *_no_art_stress runs are today's default.
     sph = {"h_over_dp": repr(H_OVER_DP), "cfl": repr(CFL), "gradient_correction": "true" if gc else "false",
-           "flaw_cut": '"reference"'}
+           "flaw_cut": '"reference"', "artificial_stress_epsilon": "0.3"}
     sph.update(extra.get("sph", {}))
     sph_text = "".join(f"{k} = {v}\n" for k, v in sph.items())
     return f"""# physics.md check 11 (tests/verification/hole_stress.py): {case}, dp = {dp * 1e3:g} mm
@@ -677,7 +679,7 @@ def write_markdown(path, runs, conv, plan, diags, noas=None):
          "particle's position. Position: arc distance of the simulated peak (centre of the particles within 5 % of "
          "it; in brackets the arg-max particle) from the analytic one, in spacings. "
          "gc: sph.gradient_correction. Final snapshot of each run.", "",
-         "## Solver defaults (artificial stress epsilon = 0.3)", ""]
+         "## Artificial stress epsilon = 0.3 (the solver default until 2026-12-23)", ""]
     L += main_table(runs, plan) + [""] + conv_table(conv) + [""] + series_table(runs, plan)
     if noas:
         noas_runs, noas_conv, noas_plan = noas
