@@ -534,6 +534,8 @@ MaterialConfig read_material(const toml::table& table, const SpecimenConfig& spe
   m.softening_onset_plastic_multiplier =
       reader.number("softening_onset_plastic_multiplier", m.softening_onset_plastic_multiplier,
                     Range::closed(0.0, 1.0));
+  m.softening_onset_slip_m =
+      reader.number("softening_onset_slip_m", m.softening_onset_slip_m, Range::non_negative());
   m.residual_cohesion_Pa =
       reader.number("residual_cohesion_Pa", m.residual_cohesion_Pa, Range::non_negative());
 
@@ -602,6 +604,22 @@ MaterialConfig read_material(const toml::table& table, const SpecimenConfig& spe
     reader.fail("shear_fracture_energy_J_m2",
                 "material.shear_fracture_energy_J_m2 and material.softening_modulus_Pa are both given; "
                 "give at most one (the crack band derives the softening modulus per particle size)");
+  }
+  if (m.softening_onset_slip_m > 0.0 && m.softening_onset_plastic_multiplier > 0.0) {
+    reader.fail("softening_onset_slip_m",
+                "material.softening_onset_slip_m and material.softening_onset_plastic_multiplier are both given; "
+                "give at most one (the slip sets the multiplier per particle size)");
+  }
+  const double onset_at_spacing =
+      m.softening_onset_slip_m / (m.shear_band_width_spacings * specimen.particle_spacing_m);
+  if (onset_at_spacing > 1.0) {
+    reader.fail("softening_onset_slip_m",
+                "material.softening_onset_slip_m = " + format_number(m.softening_onset_slip_m) +
+                    " with material.shear_band_width_spacings = " + format_number(m.shear_band_width_spacings) +
+                    " gives the onset multiplier " + format_number(onset_at_spacing) +
+                    " at specimen.particle_spacing_m = " + format_number(specimen.particle_spacing_m) +
+                    ", outside the allowed range [0, 1]; the finest spacing allowed is " +
+                    format_number(m.softening_onset_slip_m / m.shear_band_width_spacings) + " m");
   }
   if (m.shear_fracture_energy_J_m2 > 0.0) {
     const double dp = specimen.particle_spacing_m;

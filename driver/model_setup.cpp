@@ -29,6 +29,10 @@ MaterialModel make_material(const CaseConfig& config) {
       model.drucker_prager.softening_Pa_per_h_m = per_spacing_Pa_m / config.sph.h_over_dp;
     }
     model.drucker_prager.softening_onset = m.softening_onset_plastic_multiplier;
+    if (m.softening_onset_slip_m > 0.0) {  // (R47) kappa_0 = slip / (beta dp), handed over per unit h
+      model.drucker_prager.softening_onset_h_m =
+          m.softening_onset_slip_m * config.sph.h_over_dp / m.shear_band_width_spacings;
+    }
     model.drucker_prager.residual_cohesion_Pa = m.residual_cohesion_Pa;
     model.drucker_prager.integration = m.dp_integration;
   }

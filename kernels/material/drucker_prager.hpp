@@ -33,12 +33,16 @@ struct DruckerPragerParams {
   // (R47) crack band: when > 0, each particle softens with H = this x its smoothing length
   // h = (h/dp) dp, i.e. in proportion to its own size, and softening_Pa is not used.
   double softening_Pa_per_h_m = 0.0;
+  // (R47) the plateau too: when > 0, kappa_0 = this / h, so a band reaches the onset at the same
+  // slip whatever its particles' size, and softening_onset is not used.
+  double softening_onset_h_m = 0.0;
   DpIntegration integration = DpIntegration::implicit_return;
 
-  // The parameters of a particle of smoothing length h: its crack-band H (R47) if set.
+  // The parameters of a particle of smoothing length h: its crack-band H and onset (R47) if set.
   KOKKOS_INLINE_FUNCTION DruckerPragerParams at_smoothing_length(double h) const {
     DruckerPragerParams own = *this;
     if (softening_Pa_per_h_m > 0.0) own.softening_Pa = softening_Pa_per_h_m * h;
+    if (softening_onset_h_m > 0.0) own.softening_onset = softening_onset_h_m / h;
     return own;
   }
 

@@ -107,6 +107,21 @@ TEST(ModelSetup, CrackBandSofteningFollowsTheParticleSize) {
   EXPECT_EQ(plain.at_smoothing_length(0.65e-3).softening_Pa, 1e9);
 }
 
+// (R47) The plateau regularised with it: the shipped onset slip of 30 um over a band 3 spacings
+// wide is kappa_0 = 0.01 at dp = 1 mm (the calibration's) and 0.02 at 0.5 mm; with the onset
+// multiplier instead every particle keeps it.
+TEST(ModelSetup, SofteningOnsetSlipGivesEachParticleSizeItsOwnOnset) {
+  const DruckerPragerParams dp = make_solver_config(shipped_case("wong_flaw_45", {}), SpecimenLayout{}).material.drucker_prager;
+  EXPECT_NEAR(dp.at_smoothing_length(1.3e-3).softening_onset, 0.01, 1e-12);
+  EXPECT_NEAR(dp.at_smoothing_length(0.65e-3).softening_onset, 0.02, 1e-12);
+  const DruckerPragerParams fixed =
+      make_solver_config(shipped_case("wong_flaw_45", {"material.softening_onset_slip_m=0",
+                                                      "material.softening_onset_plastic_multiplier=0.01"}),
+                         SpecimenLayout{})
+          .material.drucker_prager;
+  EXPECT_EQ(fixed.at_smoothing_length(0.65e-3).softening_onset, 0.01);
+}
+
 // Fraction of the solids whose weakest flaw opens above strain eps.
 template <int Dim>
 double fraction_weakest_above(const Specimen<Dim>& specimen, double eps) {
