@@ -605,11 +605,6 @@ MaterialConfig read_material(const toml::table& table, const SpecimenConfig& spe
                 "material.shear_fracture_energy_J_m2 and material.softening_modulus_Pa are both given; "
                 "give at most one (the crack band derives the softening modulus per particle size)");
   }
-  if (m.softening_onset_slip_m > 0.0 && m.softening_onset_plastic_multiplier > 0.0) {
-    reader.fail("softening_onset_slip_m",
-                "material.softening_onset_slip_m and material.softening_onset_plastic_multiplier are both given; "
-                "give at most one (the slip sets the multiplier per particle size)");
-  }
   const double onset_at_spacing =
       m.softening_onset_slip_m / (m.shear_band_width_spacings * specimen.particle_spacing_m);
   if (onset_at_spacing > 1.0) {

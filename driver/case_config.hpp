@@ -91,7 +91,8 @@ struct MaterialConfig {
   double shear_fracture_energy_J_m2 = 0.0;  // G_II; 0 = no crack band
   double shear_band_width_spacings = 3.0;  // R47's beta, band width / particle spacing
   double softening_onset_plastic_multiplier = 0.0;  // kappa^p where softening starts
-  // R47's plateau: the band slip beta dp kappa_0 where softening starts (0 = the multiplier above)
+  // R47's plateau: the band slip beta dp kappa_0 where softening starts, with the multiplier above
+  // as a floor (0 = the multiplier alone)
   double softening_onset_slip_m = 0.0;
   double residual_cohesion_Pa = 0.0;
 

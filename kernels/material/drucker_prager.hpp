@@ -33,8 +33,8 @@ struct DruckerPragerParams {
   // (R47) crack band: when > 0, each particle softens with H = this x its smoothing length
   // h = (h/dp) dp, i.e. in proportion to its own size, and softening_Pa is not used.
   double softening_Pa_per_h_m = 0.0;
-  // (R47) the plateau too: when > 0, kappa_0 = this / h, so a band reaches the onset at the same
-  // slip whatever its particles' size, and softening_onset is not used.
+  // (R47) the plateau too: when > 0, kappa_0 = max(softening_onset, this / h), so a band reaches
+  // the onset at the same slip whatever its particles' size, and never before softening_onset.
   double softening_onset_h_m = 0.0;
   DpIntegration integration = DpIntegration::implicit_return;
 
@@ -42,7 +42,7 @@ struct DruckerPragerParams {
   KOKKOS_INLINE_FUNCTION DruckerPragerParams at_smoothing_length(double h) const {
     DruckerPragerParams own = *this;
     if (softening_Pa_per_h_m > 0.0) own.softening_Pa = softening_Pa_per_h_m * h;
-    if (softening_onset_h_m > 0.0) own.softening_onset = softening_onset_h_m / h;
+    if (softening_onset_h_m > 0.0) own.softening_onset = max_(softening_onset, softening_onset_h_m / h);
     return own;
   }
 

@@ -95,8 +95,8 @@ TEST(ShippedCases, GypsumIntactIsTheCoupledModelWithoutFlaw) {
   EXPECT_EQ(config.loading.contact, LoadingConfig::Contact::frictionless);
   EXPECT_EQ(config.run.stop_after_peak_fraction, 0.7);
   EXPECT_EQ(config.run.target_axial_strain, 0.015);
-  EXPECT_DOUBLE_EQ(m.softening_onset_plastic_multiplier, 0.0);
-  EXPECT_DOUBLE_EQ(m.softening_onset_slip_m, 3.0e-5);  // kappa_0 = 0.01 at 1 mm
+  EXPECT_DOUBLE_EQ(m.softening_onset_plastic_multiplier, 0.01);
+  EXPECT_DOUBLE_EQ(m.softening_onset_slip_m, 3.0e-5);  // and a slip that needs 0.01 at 1 mm
   EXPECT_DOUBLE_EQ(m.softening_modulus_Pa, 0.0);
   EXPECT_DOUBLE_EQ(m.shear_fracture_energy_J_m2, 139.07);  // crack band, 1 GPa per unit kappa^p at 1 mm
   EXPECT_DOUBLE_EQ(m.shear_band_width_spacings, 3.0);
@@ -534,14 +534,8 @@ TEST(CaseErrors, CrackBandAndSofteningModulusBothGiven) {
                     "give at most one");
 }
 
-// (R47) The onset slip sets kappa_0 = slip / (beta dp) per particle: not with kappa_0 itself, and
-// not where kappa_0 would pass 1 (the minimal case is 1 mm, beta = 3: 3 mm of slip gives 1).
-TEST(CaseErrors, SofteningOnsetSlipAndMultiplierBothGiven) {
-  expect_case_error(minimal_case_with("material.softening_onset_slip_m = 3e-5\n"
-                                      "material.softening_onset_plastic_multiplier = 0.01\n"),
-                    "give at most one");
-}
-
+// (R47) The onset slip sets kappa_0 = slip / (beta dp) per particle, not where kappa_0 would pass
+// 1 (the minimal case is 1 mm, beta = 3: 3 mm of slip gives 1).
 TEST(CaseErrors, SofteningOnsetSlipTooLargeForTheSpacingNamesTheFinestAllowed) {
   const std::string text = minimal_case_with("material.softening_onset_slip_m = 6e-3\n");
   expect_case_error(text, "material.softening_onset_slip_m");

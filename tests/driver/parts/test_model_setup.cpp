@@ -108,18 +108,20 @@ TEST(ModelSetup, CrackBandSofteningFollowsTheParticleSize) {
 }
 
 // (R47) The plateau regularised with it: the shipped onset slip of 30 um over a band 3 spacings
-// wide is kappa_0 = 0.01 at dp = 1 mm (the calibration's) and 0.02 at 0.5 mm; with the onset
-// multiplier instead every particle keeps it.
+// wide needs kappa^p = 0.01 at dp = 1 mm and 0.02 at 0.5 mm, and the shipped multiplier 0.01 is
+// the floor (2 mm: 0.01, not 0.005), so 1 mm and coarser keep the calibration exactly. The slip
+// alone scales at every spacing; the multiplier alone is the same everywhere.
 TEST(ModelSetup, SofteningOnsetSlipGivesEachParticleSizeItsOwnOnset) {
-  const DruckerPragerParams dp = make_solver_config(shipped_case("wong_flaw_45", {}), SpecimenLayout{}).material.drucker_prager;
-  EXPECT_NEAR(dp.at_smoothing_length(1.3e-3).softening_onset, 0.01, 1e-12);
-  EXPECT_NEAR(dp.at_smoothing_length(0.65e-3).softening_onset, 0.02, 1e-12);
-  const DruckerPragerParams fixed =
-      make_solver_config(shipped_case("wong_flaw_45", {"material.softening_onset_slip_m=0",
-                                                      "material.softening_onset_plastic_multiplier=0.01"}),
-                         SpecimenLayout{})
-          .material.drucker_prager;
-  EXPECT_EQ(fixed.at_smoothing_length(0.65e-3).softening_onset, 0.01);
+  const auto onset = [](std::vector<std::string> overrides, double h) {
+    return make_solver_config(shipped_case("wong_flaw_45", overrides), SpecimenLayout{})
+        .material.drucker_prager.at_smoothing_length(h)
+        .softening_onset;
+  };
+  EXPECT_EQ(onset({}, 2.6e-3), 0.01);
+  EXPECT_EQ(onset({}, 1.3e-3), 0.01);
+  EXPECT_NEAR(onset({}, 0.65e-3), 0.02, 1e-12);
+  EXPECT_NEAR(onset({"material.softening_onset_plastic_multiplier=0"}, 2.6e-3), 0.005, 1e-12);
+  EXPECT_EQ(onset({"material.softening_onset_slip_m=0"}, 0.65e-3), 0.01);
 }
 
 // Fraction of the solids whose weakest flaw opens above strain eps.
