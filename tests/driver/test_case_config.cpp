@@ -91,7 +91,7 @@ TEST(ShippedCases, GypsumIntactIsTheCoupledModelWithoutFlaw) {
   EXPECT_DOUBLE_EQ(m.weibull_m, 9.0);
   EXPECT_EQ(m.tensile_strength_Pa, 3.2e6);
   EXPECT_EQ(m.coupling, MaterialConfig::Coupling::spectral_split);
-  EXPECT_DOUBLE_EQ(config.loading.platen_speed_m_s, 0.25);
+  EXPECT_DOUBLE_EQ(config.loading.platen_speed_m_s, 0.0625);
   EXPECT_EQ(config.loading.contact, LoadingConfig::Contact::frictionless);
   EXPECT_EQ(config.run.stop_after_peak_fraction, 0.7);
   EXPECT_EQ(config.run.target_axial_strain, 0.015);

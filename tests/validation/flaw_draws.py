@@ -86,7 +86,8 @@ def main():
     ap.add_argument("--disc-spacings", type=float, nargs="+", default=[1e-3, 5e-4, 2.5e-4])
     ap.add_argument("--reference-volume", type=float, default=2.54e-8,
                     help="R48's V_ref, m^3 (default: the 1 mm plane particle of the 25.4 mm thick specimen)")
-    ap.add_argument("--platen-speed", type=float, default=0.25, help="uniaxial cases, each platen, m/s")
+    ap.add_argument("--platen-speed", type=float, default=validate.shipped_platen_speed(),
+                    help="uniaxial cases, each platen, m/s (default: the shipped speed)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--json")
     ap.add_argument("--markdown")

@@ -26,6 +26,7 @@ import math
 import os
 import subprocess
 import sys
+import tomllib
 
 CASES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases")
 SIGMA_Y = 26.59e6    # DP yield onset, plane-strain uniaxial (physics.md 3.3, phi = 30 deg)
@@ -50,6 +51,12 @@ E_PLANE_STRAIN = YOUNG_MODULUS / (1.0 - 0.2 ** 2)
 
 REUSE = False  # --reuse: load finished runs instead of running them again
 EVERY_RUN_OVERRIDES = []  # --set: case keys given to every run
+
+
+def shipped_platen_speed():
+    """The gypsum cases' platen speed, m/s (one for all of them: test_case_config checks it)."""
+    with open(os.path.join(CASES, "gypsum_intact.toml"), "rb") as f:
+        return tomllib.load(f)["loading"]["platen_speed_m_s"]
 
 
 class Unresolved(Exception):
@@ -500,7 +507,8 @@ def main():
     ap.add_argument("--sphfrac", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--spacing", type=float, default=2e-3)
-    ap.add_argument("--platen-speed", type=float, default=0.5)
+    ap.add_argument("--platen-speed", type=float, default=shipped_platen_speed(),
+                    help="m/s, each platen (default: the shipped gypsum cases' speed)")
     ap.add_argument("--seeds", type=int, default=3, help="Weibull seeds 1..N per flaw angle")
     ap.add_argument("--betas", type=int, nargs="+", default=[0, 30, 45, 60, 90],
                     help="flaw angles to run (the controls need 0, 45 and 90)")
