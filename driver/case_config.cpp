@@ -536,6 +536,8 @@ MaterialConfig read_material(const toml::table& table, const SpecimenConfig& spe
                     Range::closed(0.0, 1.0));
   m.softening_onset_slip_m =
       reader.number("softening_onset_slip_m", m.softening_onset_slip_m, Range::non_negative());
+  m.softening_onset_averaging_radius_m = reader.number(
+      "softening_onset_averaging_radius_m", m.softening_onset_averaging_radius_m, Range::closed(0.0, 0.1));
   m.residual_cohesion_Pa =
       reader.number("residual_cohesion_Pa", m.residual_cohesion_Pa, Range::non_negative());
 
@@ -615,6 +617,26 @@ MaterialConfig read_material(const toml::table& table, const SpecimenConfig& spe
                     " at specimen.particle_spacing_m = " + format_number(specimen.particle_spacing_m) +
                     ", outside the allowed range [0, 1]; the finest spacing allowed is " +
                     format_number(m.softening_onset_slip_m / m.shear_band_width_spacings) + " m");
+  }
+  if (m.softening_onset_averaging_radius_m > 0.0) {
+    if (m.softening_onset_slip_m > 0.0)
+      reader.fail("softening_onset_averaging_radius_m",
+                  "material.softening_onset_averaging_radius_m and material.softening_onset_slip_m are both given; "
+                  "give at most one (two rules for the same onset)");
+    if (!(m.softening_onset_plastic_multiplier > 0.0))
+      reader.fail("softening_onset_averaging_radius_m",
+                  "material.softening_onset_averaging_radius_m = " +
+                      format_number(m.softening_onset_averaging_radius_m) +
+                      " needs material.softening_onset_plastic_multiplier in (0, 1], the onset the average is "
+                      "compared with (0: softening from the first yield, nothing to average)");
+    // The average must span the particle's neighbourhood, not only the particle.
+    const double finest_radius_m = 2.0 * specimen.particle_spacing_m;
+    if (m.softening_onset_averaging_radius_m < finest_radius_m)
+      reader.fail("softening_onset_averaging_radius_m",
+                  "material.softening_onset_averaging_radius_m = " +
+                      format_number(m.softening_onset_averaging_radius_m) + " is outside the allowed range [" +
+                      format_number(finest_radius_m) + ", 0.1] (2 x specimen.particle_spacing_m = " +
+                      format_number(specimen.particle_spacing_m) + ")");
   }
   if (m.shear_fracture_energy_J_m2 > 0.0) {
     const double dp = specimen.particle_spacing_m;

@@ -94,6 +94,9 @@ struct MaterialConfig {
   // R47's plateau: the band slip beta dp kappa_0 where softening starts, with the multiplier above
   // as a floor (0 = the multiplier alone)
   double softening_onset_slip_m = 0.0;
+  // R47's plateau by a nonlocal onset: a particle softens once kappa^p averaged over this radius
+  // reaches the multiplier above (0 = off; exclusive with the slip)
+  double softening_onset_averaging_radius_m = 0.0;
   double residual_cohesion_Pa = 0.0;
 
   // Grady-Kipp keys, likewise always validated.

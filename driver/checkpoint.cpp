@@ -14,15 +14,19 @@ namespace {
 
 // 2: crack records (steps, position and principal stresses at the crack) added.
 // 3: only the fields flagged checkpointed (no scratch); a 2 holds them too and still loads.
+// 4: softening_onset (the nonlocal onset, R47) added; a 2 or 3 loads with it 0 (not yet, the
+// only value a run without that onset has).
 // The tag names the dimension: a checkpoint restarts only the solver of its own Dim.
 template <int Dim>
-std::string format_tag() {
-  return "sphfrac checkpoint 3 (" + std::to_string(Dim) + "-D)";
+std::string format_tag(int version = 4) {
+  return "sphfrac checkpoint " + std::to_string(version) + " (" + std::to_string(Dim) + "-D)";
 }
 template <int Dim>
 bool readable_format(const std::string& tag) {
-  return tag == format_tag<Dim>() || (Dim == 2 && tag == "sphfrac checkpoint 2 (2-D)");
+  return tag == format_tag<Dim>() || tag == format_tag<Dim>(3) || (Dim == 2 && tag == "sphfrac checkpoint 2 (2-D)");
 }
+// Fields a format before 4 does not hold.
+bool added_in_format_4(const std::string& field) { return field == "softening_onset"; }
 template <int Dim>
 using HostParticles = Particles<Kokkos::HostSpace, Dim>;
 
@@ -63,7 +67,9 @@ hsize_t particle_count(const Hdf5Reader& in, const std::string& group) {
 template <int Dim>
 HostParticles<Dim> read_particles(const Hdf5Reader& in, const std::string& group, const RowSlab& rows) {
   HostParticles<Dim> p(static_cast<int>(rows.count));
+  const bool before_format_4 = format_of(in) != format_tag<Dim>();
   for_each_particle_field(p, [&](const FieldInfo& info, auto& field, std::vector<hsize_t> dims) {
+    if (before_format_4 && added_in_format_4(info.name)) return;  // keeps its initial value
     dims[0] = rows.total;
     read_rows(in, group + "/" + info.name, field.data(), dims, rows);
   });

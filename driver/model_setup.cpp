@@ -33,6 +33,7 @@ MaterialModel make_material(const CaseConfig& config) {
       model.drucker_prager.softening_onset_h_m =
           m.softening_onset_slip_m * config.sph.h_over_dp / m.shear_band_width_spacings;
     }
+    model.drucker_prager.onset_averaging_radius_m = m.softening_onset_averaging_radius_m;
     model.drucker_prager.residual_cohesion_Pa = m.residual_cohesion_Pa;
     model.drucker_prager.integration = m.dp_integration;
   }

@@ -20,6 +20,7 @@
 #include "stages/pair_pass_momentum.hpp"
 #include "stages/pair_pass_rates.hpp"
 #include "stages/particle_pass.hpp"
+#include "stages/softening_onset.hpp"
 
 namespace sphfrac {
 
@@ -180,16 +181,30 @@ class Solver {
         particles_(create_device_copy<memory_space>(particles)),
         builder_(particles.n_total, kernel_support_over_h(config_.numerics.kernel), config_.skin_m,
                  segments_to_device<memory_space>(config_.cuts),
-                 config_.cut_frame) {
+                 config_.cut_frame),
+        onset_bins_(nonlocal_onset() ? particles.n_total : 0, 0.0,
+                    config_.material.drucker_prager.onset_averaging_radius_m + config_.skin_m,
+                    segments_to_device<memory_space>(config_.cuts), config_.cut_frame) {
     p_wave_modulus_ = config_.material.elastic.p_wave_modulus();
     if (config_.periodicity.any() && !config_.cuts.empty())
       throw std::invalid_argument("solver: cuts are not imaged across periodic faces; a run has cuts or periodic axes");
   }
 
   // Wraps the owned particles, makes the ghosts (periodic images) and lists neighbours.
+  // The onset stage's cells (R + skin) too, with ghosts that far out.
   void rebuild_neighbors() {
-    domain_.update_ghosts(particles_, builder_.cell_size(particles_, domain_));
+    const double reach = builder_.cell_size(particles_, domain_);
+    if (nonlocal_onset()) {
+      domain_.update_ghosts(particles_, std::max(reach, onset_bins_.cell_size(particles_, domain_)));
+      onset_bins_.bin(particles_, domain_);
+    } else {
+      domain_.update_ghosts(particles_, reach);
+    }
     builder_.build(particles_, domain_);
+  }
+  bool nonlocal_onset() const {
+    return config_.material.plasticity == Plasticity::drucker_prager &&
+           config_.material.drucker_prager.onset_averaging_radius_m > 0.0;
   }
 
   // The bounding box of the initial particles of every process, grown by its largest
@@ -282,6 +297,9 @@ class Solver {
   }
   // The stresses at the end of the step of length dt (0: refresh the momentum rows only).
   void update_stresses(double dt) {
+    // kappa^p of the last step, the ghosts' refreshed after the drift.
+    if (dt > 0.0 && nonlocal_onset())
+      mark_softening_onsets<ExecSpace, Dim>(exec_, particles_, onset_bins_.bins(), config_.material.drucker_prager);
     update_particles<ExecSpace, Dim>(exec_, particles_, config_.material, config_.numerics, config_.crack_marks,
                                      p_wave_modulus_, {dt, time_ + dt, steps_ + 1});
     domain_.exchange_halo(particles_);  // the platen pass reads its nearest solid's new state
@@ -306,6 +324,7 @@ class Solver {
   SolverConfig config_;
   ParticlesT particles_;
   NeighborBuilder<ExecSpace, Dim> builder_;
+  NeighborBuilder<ExecSpace, Dim> onset_bins_;  // binned only, and only for a nonlocal onset
   double p_wave_modulus_ = 0.0;
   DomainT domain_;
   int initial_max_neighbors_ = 0;

@@ -39,6 +39,11 @@ Particles<Kokkos::HostSpace, 2> initial_block(SolverConfig& config) {
   m.density0_kg_m3 = 1600.0;
   m.plasticity = Plasticity::drucker_prager;
   m.drucker_prager = DruckerPragerParams::plane_strain(0.5236, 10.77e6, 0.0);
+  // Softening from a nonlocal onset (R47): its averages reach over ghosts 3 spacings out.
+  m.drucker_prager.softening_Pa = 1e9;
+  m.drucker_prager.residual_cohesion_Pa = 0.2 * m.drucker_prager.cohesion_Pa;
+  m.drucker_prager.softening_onset = 3e-3;
+  m.drucker_prager.onset_averaging_radius_m = 3.0 * dp;
   m.damage = Damage::grady_kipp;
   const std::vector<double> volumes(host.n_owned, dp * dp * 0.0254);
   const auto flaws = assign_flaws(volumes, 9.0, weibull_k_from_strength(3.2e6, 5.96e9, 9.0, host.n_owned * volumes[0]), 7);
@@ -52,18 +57,20 @@ Particles<Kokkos::HostSpace, 2> initial_block(SolverConfig& config) {
 
 // Rows in particle-identity order, whatever order (or process) the solver kept them in.
 std::vector<double> state_by_id(const Particles<Kokkos::HostSpace, 2>& p) {
-  constexpr size_t width = 10;
+  constexpr size_t width = 11;
   std::vector<double> state(static_cast<size_t>(p.n_owned) * width, 0.0);
-  int damaged = 0, plastic = 0;
+  int damaged = 0, plastic = 0, softening = 0;
   for (int k = 0; k < p.n_owned; ++k) {
     double* row = &state[static_cast<size_t>(p.id(k)) * width];
     row[0] = p.x(k, 0); row[1] = p.x(k, 1); row[2] = p.v(k, 0); row[3] = p.v(k, 1);
     row[4] = p.rho(k); row[5] = p.stress(k, 0); row[6] = p.stress(k, 1); row[7] = p.stress(k, 2);
-    row[8] = p.damage_root(k); row[9] = p.plastic_multiplier(k);
+    row[8] = p.damage_root(k); row[9] = p.plastic_multiplier(k); row[10] = p.softening_onset(k);
     damaged += p.damage_root(k) > 0.0;
     plastic += p.plastic_multiplier(k) > 0.0;
+    softening += p.softening_onset(k) > 0.0;
   }
-  std::cout << "determinism_probe: " << damaged << " damaged and " << plastic << " plastic particles\n";
+  std::cout << "determinism_probe: " << damaged << " damaged, " << plastic << " plastic and " << softening
+            << " softening particles\n";
   return state;
 }
 

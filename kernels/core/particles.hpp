@@ -87,6 +87,8 @@ inline constexpr const char* stress_snapshot_name = Dim == 2 ? "stress_xx_yy_xy_
         "Gray's R (R40-41), c_l, rho")                                                                                \
   FIELD(plastic_multiplier, double*, state, field_persistent | field_halo, scalar, "plastic_multiplier", 0,           \
         "accumulated kappa^p (R30)")                                                                                  \
+  FIELD(softening_onset, double*, state, field_persistent, scalar, "softening_onset", 0,                              \
+        "kappa^p at which a nonlocal onset (R47) began the softening (0 = not yet, or a local onset)")               \
   FIELD(damage_root, double*, state, field_persistent | field_halo, none, nullptr, 0, "D^(1/r) (R35)")                \
   FIELD(flaw_eps_min, double*, state, field_persistent | field_halo, none, nullptr, 0,                                \
         "weakest flaw activation strain (R32)")                                                                       \

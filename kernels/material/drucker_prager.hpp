@@ -36,6 +36,9 @@ struct DruckerPragerParams {
   // (R47) the plateau too: when > 0, kappa_0 = max(softening_onset, this / h), so a band reaches
   // the onset at the same slip whatever its particles' size, and never before softening_onset.
   double softening_onset_h_m = 0.0;
+  // (R47, nonlocal onset) when > 0, a particle softens once the average of kappa^p over this radius
+  // around it reaches softening_onset (stages/softening_onset.hpp), from the kappa^p it then has.
+  double onset_averaging_radius_m = 0.0;
   DpIntegration integration = DpIntegration::implicit_return;
 
   // The parameters of a particle of smoothing length h: its crack-band H and onset (R47) if set.
@@ -43,6 +46,13 @@ struct DruckerPragerParams {
     DruckerPragerParams own = *this;
     if (softening_Pa_per_h_m > 0.0) own.softening_Pa = softening_Pa_per_h_m * h;
     if (softening_onset_h_m > 0.0) own.softening_onset = max_(softening_onset, softening_onset_h_m / h);
+    return own;
+  }
+  // The parameters of a particle whose softening the onset stage marked at kappa^p = marked_onset
+  // (0: not yet, a plateau without end), when the onset is nonlocal; else unchanged.
+  KOKKOS_INLINE_FUNCTION DruckerPragerParams with_marked_onset(double marked_onset) const {
+    DruckerPragerParams own = *this;
+    if (onset_averaging_radius_m > 0.0) own.softening_onset = marked_onset > 0.0 ? marked_onset : kDpNoBreak;
     return own;
   }
 

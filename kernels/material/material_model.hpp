@@ -27,6 +27,7 @@ struct MaterialState {
   double eps_min = 0.0, eps_max = 0.0;  // compact flaw triple (R32)
   int n_flaws = 0;                      // n_tot
   double n_active = 0.0;                // non-decreasing n_act (R34; real-valued, see there)
+  double softening_onset = 0.0;  // kappa^p where a nonlocal onset began this particle's softening (0: not yet)
 };
 
 KOKKOS_INLINE_FUNCTION double damage_of(const MaterialModel& model, const MaterialState& state) {
@@ -44,8 +45,10 @@ KOKKOS_INLINE_FUNCTION void update_material(const MaterialModel& model, Material
   if (model.plasticity == Plasticity::drucker_prager) {
     const double cohesion_scale =
         model.degrade_cohesion ? degraded_cohesion_scale(damage_of(model, state)) : 1.0;
-    const PlasticStep step = dp_step(model.drucker_prager.at_smoothing_length(smoothing_length), model.elastic,
-                                     state.stress, strain_rate, spin, dt, state.plastic_multiplier, cohesion_scale);
+    const DruckerPragerParams own =
+        model.drucker_prager.at_smoothing_length(smoothing_length).with_marked_onset(state.softening_onset);
+    const PlasticStep step = dp_step(own, model.elastic, state.stress, strain_rate, spin, dt, state.plastic_multiplier,
+                                     cohesion_scale);
     state.stress = step.stress;
     state.plastic_multiplier += step.plastic_increment;
   } else {

@@ -72,12 +72,18 @@ class NeighborBuilder {
   // The domain supplies the global reductions the cell grid is computed with.
   template <class Domain>
   void build(const ParticlesT& p, const Domain& domain) {
-    fit_capacity(p);
-    compute_grid(p, domain);
-    bin_particles(p, domain.image_codes());
+    bin(p, domain);
     count_and_fill(p);
     Kokkos::deep_copy(ExecSpace(), x_at_build_, p.x);
     ++builds_;
+  }
+  // Sorts the particles into cells of cell_size() and lists nothing: for a search of its own
+  // (for_each_candidate over bins()) until the rows change.
+  template <class Domain>
+  void bin(const ParticlesT& p, const Domain& domain) {
+    fit_capacity(p);
+    compute_grid(p, domain);
+    bin_particles(p, domain.image_codes());
   }
   // One process, no periodic images.
   void build(const ParticlesT& p) { build(p, SerialDomain<ExecSpace, Dim>()); }
@@ -103,6 +109,15 @@ class NeighborBuilder {
     int dims[Dim];
     int cells;
   };
+  // The cells of the last build or bin: each cell's rows, cell by cell, in a fixed order.
+  struct Bins {
+    Grid grid;
+    Kokkos::View<int*, memory_space> start;   // cell c holds sorted(start(c)) .. sorted(start(c + 1) - 1)
+    Kokkos::View<int*, memory_space> sorted;
+    Kokkos::View<Segment*, memory_space> cuts;
+    CutFrame cut_frame;
+  };
+  Bins bins() const { return {grid_, cell_start_, cell_sorted_, cuts_, cut_frame_}; }
 
   // The per-particle scratch follows the particles' capacity (it grows at rebuilds only).
   void fit_capacity(const ParticlesT& p) {

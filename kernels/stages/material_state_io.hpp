@@ -15,6 +15,7 @@ KOKKOS_INLINE_FUNCTION MaterialState load_material_state(const P& p, int i) {
   s.eps_max = p.flaw_eps_max(i);
   s.n_flaws = p.flaw_count(i);
   s.n_active = p.flaw_active(i);
+  s.softening_onset = p.softening_onset(i);
   return s;
 }
 

@@ -543,6 +543,21 @@ TEST(CaseErrors, SofteningOnsetSlipTooLargeForTheSpacingNamesTheFinestAllowed) {
   EXPECT_NO_THROW(parse_case(text, {"specimen.particle_spacing_m=2e-3"}, "c"));
 }
 
+// (R47, nonlocal onset) one rule for the onset, a multiplier to compare the average with, and a
+// radius that spans neighbours (the minimal case is 1 mm: at least 2 mm).
+TEST(CaseErrors, NonlocalOnsetNeedsAMultiplierNoSlipAndARadiusOfTwoSpacings) {
+  expect_case_error(minimal_case_with("material.softening_onset_plastic_multiplier = 0.01\n"
+                                      "material.softening_onset_slip_m = 3e-5\n"
+                                      "material.softening_onset_averaging_radius_m = 3e-3\n"),
+                    "give at most one");
+  expect_case_error(minimal_case_with("material.softening_onset_averaging_radius_m = 3e-3\n"),
+                    "needs material.softening_onset_plastic_multiplier in (0, 1]");
+  const std::string small = minimal_case_with("material.softening_onset_plastic_multiplier = 0.01\n"
+                                              "material.softening_onset_averaging_radius_m = 1.5e-3\n");
+  expect_case_error(small, "material.softening_onset_averaging_radius_m = 0.0015 is outside the allowed range [0.002, 0.1]");
+  EXPECT_NO_THROW(parse_case(small, {"specimen.particle_spacing_m=5e-4"}, "c"));
+}
+
 TEST(CaseErrors, WeibullExponentBelowOne) {
   expect_case_error(minimal_case_with("material.weibull_m = 0.5\n"), "material.weibull_m");
 }

@@ -364,5 +364,22 @@ TYPED_TEST(DruckerPrager, SofteningWaitsForItsOnsetThenEndsOnTheSoftenedSurface)
                    dp.kc_per_cohesion * dp.residual_cohesion_Pa);
 }
 
+// (R47, nonlocal onset) with an averaging radius the onset is the particle's marked one: no
+// softening before the stage marks it, however large kappa^p, and from the marked kappa^p after.
+TEST(DruckerPragerOnset, NonlocalOnsetSoftensFromTheMarkedPlasticMultiplier) {
+  auto dp = DruckerPragerParams::plane_strain(30.0 * kDegree, kCohesion, 0.0);
+  dp.softening_Pa = 2e8;
+  dp.softening_onset = 2e-3;
+  dp.residual_cohesion_Pa = 2e6;
+  const double k_intact = dp.kc_per_cohesion * dp.cohesion_Pa;
+  EXPECT_LT(dp_yield_strength(dp.with_marked_onset(0.0), 5e-3, 1.0), k_intact);  // local: no radius, kappa_0 rules
+  dp.onset_averaging_radius_m = 3e-3;
+  EXPECT_DOUBLE_EQ(dp_yield_strength(dp.with_marked_onset(0.0), 0.5, 1.0), k_intact);
+  const auto marked = dp.with_marked_onset(4e-3);
+  EXPECT_DOUBLE_EQ(dp_yield_strength(marked, 4e-3, 1.0), k_intact);
+  EXPECT_DOUBLE_EQ(dp_yield_strength(marked, 5e-3, 1.0), dp.kc_per_cohesion * (dp.cohesion_Pa - 2e8 * 1e-3));
+  EXPECT_DOUBLE_EQ(marked.residual_kappa(), 4e-3 + (dp.cohesion_Pa - 2e6) / 2e8);
+}
+
 }  // namespace
 }  // namespace sphfrac::testing

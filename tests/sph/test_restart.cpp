@@ -13,20 +13,21 @@ template <class ExecSpace>
 class Restart : public ::testing::Test {};
 TYPED_TEST_SUITE(Restart, testing::Backends, testing::BackendName);
 
-TYPED_TEST(Restart, ContinuedRunMatchesTheUninterruptedOneBitwise) {
-  SolverConfig config = full_model();
-  config.platen_ramp_time_s = 8e-5;  // the restart falls inside the ramp
+// Saved after first_leg steps, continued for second_leg: every field equal to the run's without
+// a break. Returns the uninterrupted run's particles.
+template <class ExecSpace>
+Particles<Kokkos::HostSpace, 2> expect_restart_is_bitwise(const SolverConfig& config) {
   const auto initial = bar_between_platens(1.0);
   const int first_leg = 400, second_leg = 400;
 
-  Solver<TypeParam, 2> uninterrupted(initial, config);
+  Solver<ExecSpace, 2> uninterrupted(initial, config);
   for (int n = 0; n < first_leg + second_leg; ++n) uninterrupted.step();
 
-  Solver<TypeParam, 2> first(initial, config);
+  Solver<ExecSpace, 2> first(initial, config);
   for (int n = 0; n < first_leg; ++n) first.step();
   SolverState<2> saved(first.particles().n_owned);
   first.save_state(saved);
-  Solver<TypeParam, 2> continued(saved, config);
+  Solver<ExecSpace, 2> continued(saved, config);
   for (int n = 0; n < second_leg; ++n) continued.step();
 
   EXPECT_EQ(continued.steps(), uninterrupted.steps());
@@ -55,6 +56,29 @@ TYPED_TEST(Restart, ContinuedRunMatchesTheUninterruptedOneBitwise) {
       }
   });
   EXPECT_EQ(mismatched_fields, 0);
+  return a;
+}
+
+TYPED_TEST(Restart, ContinuedRunMatchesTheUninterruptedOneBitwise) {
+  SolverConfig config = full_model();
+  config.platen_ramp_time_s = 8e-5;  // the restart falls inside the ramp
+  expect_restart_is_bitwise<TypeParam>(config);
+}
+
+// The onsets a nonlocal onset (R47) marked travel with the checkpoint, and the restarted
+// solver's averages see the same ghosts and cells.
+TYPED_TEST(Restart, ContinuedRunWithANonlocalOnsetMatchesBitwise) {
+  SolverConfig config = full_model();
+  config.platen_ramp_time_s = 8e-5;
+  auto& plastic = config.material.drucker_prager;
+  plastic.softening_Pa = 1e9;
+  plastic.residual_cohesion_Pa = 0.2 * plastic.cohesion_Pa;
+  plastic.softening_onset = 1e-5;
+  plastic.onset_averaging_radius_m = 3.0 * dp;
+  const auto end = expect_restart_is_bitwise<TypeParam>(config);
+  int softening = 0;
+  for (int i = 0; i < end.n_owned; ++i) softening += end.softening_onset(i) > 0.0;
+  EXPECT_GT(softening, 0) << "no particle reached its onset: the test shows nothing about the onsets";
 }
 
 }  // namespace
