@@ -608,7 +608,7 @@ MaterialConfig read_material(const toml::table& table, const SpecimenConfig& spe
                 "give at most one (the crack band derives the softening modulus per particle size)");
   }
   const double onset_at_spacing =
-      m.softening_onset_slip_m / (m.shear_band_width_spacings * specimen.particle_spacing_m);
+      band_slip_onset(m.softening_onset_slip_m, m.shear_band_width_spacings, specimen.particle_spacing_m);
   if (onset_at_spacing > 1.0) {
     reader.fail("softening_onset_slip_m",
                 "material.softening_onset_slip_m = " + format_number(m.softening_onset_slip_m) +

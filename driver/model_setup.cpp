@@ -30,8 +30,9 @@ MaterialModel make_material(const CaseConfig& config) {
     }
     model.drucker_prager.softening_onset = m.softening_onset_plastic_multiplier;
     if (m.softening_onset_slip_m > 0.0) {  // (R47) kappa_0 = slip / (beta dp), handed over per unit h
+      // (slip h/dp) / beta, rounded as before: kappa_0 = 0.01 exactly at 1 mm, the floor's value.
       model.drucker_prager.softening_onset_h_m =
-          m.softening_onset_slip_m * config.sph.h_over_dp / m.shear_band_width_spacings;
+          band_slip_onset(m.softening_onset_slip_m * config.sph.h_over_dp, m.shear_band_width_spacings, 1.0);
     }
     model.drucker_prager.onset_averaging_radius_m = m.softening_onset_averaging_radius_m;
     model.drucker_prager.residual_cohesion_Pa = m.residual_cohesion_Pa;

@@ -56,4 +56,10 @@ inline double crack_band_softening_modulus(const DruckerPragerMatch& match, doub
          (2.0 * fracture_energy_J_m2);
 }
 
+// (R47) The plateau's onset kappa_0 at which a band band_width_spacings particle sizes wide has
+// slipped slip_m: kappa^p times the band's width is its slip.
+inline double band_slip_onset(double slip_m, double band_width_spacings, double particle_size_m) {
+  return slip_m / (band_width_spacings * particle_size_m);
+}
+
 }  // namespace sphfrac
