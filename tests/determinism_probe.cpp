@@ -39,11 +39,12 @@ Particles<Kokkos::HostSpace, 2> initial_block(SolverConfig& config) {
   m.density0_kg_m3 = 1600.0;
   m.plasticity = Plasticity::drucker_prager;
   m.drucker_prager = DruckerPragerParams::plane_strain(0.5236, 10.77e6, 0.0);
-  // Softening from a nonlocal onset (R47): its averages reach over ghosts 3 spacings out.
+  // Softening from a nonlocal onset (R47): its averages reach over ghosts 6 spacings out, twice the
+  // neighbour search's.
   m.drucker_prager.softening_Pa = 1e9;
   m.drucker_prager.residual_cohesion_Pa = 0.2 * m.drucker_prager.cohesion_Pa;
   m.drucker_prager.softening_onset = 3e-3;
-  m.drucker_prager.onset_averaging_radius_m = 3.0 * dp;
+  m.drucker_prager.onset_averaging_radius_m = 6.0 * dp;
   m.damage = Damage::grady_kipp;
   const std::vector<double> volumes(host.n_owned, dp * dp * 0.0254);
   const auto flaws = assign_flaws(volumes, 9.0, weibull_k_from_strength(3.2e6, 5.96e9, 9.0, host.n_owned * volumes[0]), 7);
