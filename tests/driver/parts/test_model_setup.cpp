@@ -124,6 +124,19 @@ TEST(ModelSetup, SofteningOnsetSlipGivesEachParticleSizeItsOwnOnset) {
   EXPECT_EQ(onset({"material.softening_onset_slip_m=0"}, 0.65e-3), 0.01);
 }
 
+// (R47, nonlocal onset) the radius reaches the solver, the multiplier is the onset the average is
+// compared with at every spacing, and no slip rule is left beside it.
+TEST(ModelSetup, NonlocalOnsetHandsTheRadiusAndOneOnsetToTheSolver) {
+  const auto dp = make_solver_config(shipped_case("wong_flaw_45", {"material.softening_onset_slip_m=0",
+                                                                   "material.softening_onset_averaging_radius_m=3e-3"}),
+                                     SpecimenLayout{})
+                      .material.drucker_prager;
+  EXPECT_EQ(dp.onset_averaging_radius_m, 3e-3);
+  EXPECT_EQ(dp.softening_onset_h_m, 0.0);
+  EXPECT_EQ(dp.at_smoothing_length(0.325e-3).softening_onset, 0.01);
+  EXPECT_EQ(dp.with_marked_onset(0.0).softening_onset, kDpNoBreak);
+}
+
 // Fraction of the solids whose weakest flaw opens above strain eps.
 template <int Dim>
 double fraction_weakest_above(const Specimen<Dim>& specimen, double eps) {
