@@ -126,8 +126,10 @@ def header_section(levels):
             f"{tests} OUT",
             f"{tests} --sphfrac {BIN} OUT --levels {' '.join(LEVELS)}",
             "```", "",
-            "The `validation` ctest label runs the 2 mm level (β = 30°, 45°, 60°, the discs, the two-flaw "
-            "cases) and the β = 0° and 90° controls at 1 mm, and asserts the criteria that pass.", "",
+            "The `validation` ctest label runs the 2 mm level (β = 30°, 45°, 60°, three seeds), β = 30°, 45°, "
+            "60° and the intact specimen at 1 mm with check 14 between the two, the β = 0° and 90° controls "
+            "at 1 mm, the discs at their own 0.5 mm, the two-flaw cases at 2 mm, the 3-D prism and "
+            "cylinder, and asserts the criteria that pass.", "",
             "Model: DP φ = 30°, UCS-calibrated cohesion c₀ = 10.77 MPa, ψ = 0, crack-band cohesion softening "
             "(R47: c = c₀ up to κᵖ = max(0.01, 30 µm of band slip / (3 Δp)), i.e. 0.01 at 1 and 2 mm and "
             "0.02 at 0.5 mm, then down to 0.2 c₀ with G_II = 139.07 J/m² over a band 3 spacings "
