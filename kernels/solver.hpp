@@ -183,8 +183,8 @@ class Solver {
                  segments_to_device<memory_space>(config_.cuts),
                  config_.cut_frame),
         onset_bins_(nonlocal_onset() ? particles.n_total : 0, 0.0,
-                    config_.material.drucker_prager.onset_averaging_radius_m + config_.skin_m,
-                    segments_to_device<memory_space>(config_.cuts), config_.cut_frame) {
+                    config_.material.drucker_prager.onset_averaging_radius_m + config_.skin_m, builder_.bins().cuts,
+                    config_.cut_frame) {
     p_wave_modulus_ = config_.material.elastic.p_wave_modulus();
     if (config_.periodicity.any() && !config_.cuts.empty())
       throw std::invalid_argument("solver: cuts are not imaged across periodic faces; a run has cuts or periodic axes");
