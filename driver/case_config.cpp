@@ -629,14 +629,15 @@ MaterialConfig read_material(const toml::table& table, const SpecimenConfig& spe
                       format_number(m.softening_onset_averaging_radius_m) +
                       " needs material.softening_onset_plastic_multiplier in (0, 1], the onset the average is "
                       "compared with (0: softening from the first yield, nothing to average)");
-    // The average must span the particle's neighbourhood, not only the particle.
-    const double finest_radius_m = 2.0 * specimen.particle_spacing_m;
-    if (m.softening_onset_averaging_radius_m < finest_radius_m)
+    // The average must reach past the particle to its nearest neighbours (R <= dp weighs the
+    // particle alone: the local onset). A coarse lattice, where the band is wider than R, is
+    // allowed: the rule then tends to the local onset, as the continuum does.
+    if (!(m.softening_onset_averaging_radius_m > specimen.particle_spacing_m))
       reader.fail("softening_onset_averaging_radius_m",
                   "material.softening_onset_averaging_radius_m = " +
-                      format_number(m.softening_onset_averaging_radius_m) + " is outside the allowed range [" +
-                      format_number(finest_radius_m) + ", 0.1] (2 x specimen.particle_spacing_m = " +
-                      format_number(specimen.particle_spacing_m) + ")");
+                      format_number(m.softening_onset_averaging_radius_m) + " is outside the allowed range (" +
+                      format_number(specimen.particle_spacing_m) +
+                      ", 0.1]: it must exceed specimen.particle_spacing_m");
   }
   if (m.shear_fracture_energy_J_m2 > 0.0) {
     const double dp = specimen.particle_spacing_m;

@@ -96,7 +96,8 @@ TEST(ShippedCases, GypsumIntactIsTheCoupledModelWithoutFlaw) {
   EXPECT_EQ(config.run.stop_after_peak_fraction, 0.7);
   EXPECT_EQ(config.run.target_axial_strain, 0.015);
   EXPECT_DOUBLE_EQ(m.softening_onset_plastic_multiplier, 0.01);
-  EXPECT_DOUBLE_EQ(m.softening_onset_slip_m, 3.0e-5);  // and a slip that needs 0.01 at 1 mm
+  EXPECT_DOUBLE_EQ(m.softening_onset_averaging_radius_m, 3.0e-3);  // the nonlocal onset, over 3 mm
+  EXPECT_DOUBLE_EQ(m.softening_onset_slip_m, 0.0);
   EXPECT_DOUBLE_EQ(m.softening_modulus_Pa, 0.0);
   EXPECT_DOUBLE_EQ(m.shear_fracture_energy_J_m2, 139.07);  // crack band, 1 GPa per unit kappa^p at 1 mm
   EXPECT_DOUBLE_EQ(m.shear_band_width_spacings, 3.0);
@@ -545,7 +546,7 @@ TEST(CaseErrors, SofteningOnsetSlipTooLargeForTheSpacingNamesTheFinestAllowed) {
 
 // (R47, nonlocal onset) one rule for the onset, a multiplier to compare the average with, and a
 // radius that spans neighbours (the minimal case is 1 mm: at least 2 mm).
-TEST(CaseErrors, NonlocalOnsetNeedsAMultiplierNoSlipAndARadiusOfTwoSpacings) {
+TEST(CaseErrors, NonlocalOnsetNeedsAMultiplierNoSlipAndARadiusAboveTheSpacing) {
   expect_case_error(minimal_case_with("material.softening_onset_plastic_multiplier = 0.01\n"
                                       "material.softening_onset_slip_m = 3e-5\n"
                                       "material.softening_onset_averaging_radius_m = 3e-3\n"),
@@ -553,9 +554,9 @@ TEST(CaseErrors, NonlocalOnsetNeedsAMultiplierNoSlipAndARadiusOfTwoSpacings) {
   expect_case_error(minimal_case_with("material.softening_onset_averaging_radius_m = 3e-3\n"),
                     "needs material.softening_onset_plastic_multiplier in (0, 1]");
   const std::string small = minimal_case_with("material.softening_onset_plastic_multiplier = 0.01\n"
-                                              "material.softening_onset_averaging_radius_m = 1.5e-3\n");
-  expect_case_error(small, "material.softening_onset_averaging_radius_m = 0.0015 is outside the allowed range [0.002, 0.1]");
-  EXPECT_NO_THROW(parse_case(small, {"specimen.particle_spacing_m=5e-4"}, "c"));
+                                              "material.softening_onset_averaging_radius_m = 1e-3\n");
+  expect_case_error(small, "material.softening_onset_averaging_radius_m = 0.001 is outside the allowed range (0.001, 0.1]");
+  EXPECT_NO_THROW(parse_case(small, {"specimen.particle_spacing_m=9e-4"}, "c"));
 }
 
 TEST(CaseErrors, WeibullExponentBelowOne) {

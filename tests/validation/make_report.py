@@ -131,8 +131,8 @@ def header_section(levels):
             "at 1 mm, the discs at their own 0.5 mm, the two-flaw cases at 2 mm, the 3-D prism and "
             "cylinder, and asserts the criteria that pass.", "",
             "Model: DP φ = 30°, UCS-calibrated cohesion c₀ = 10.77 MPa, ψ = 0, crack-band cohesion softening "
-            "(R47: c = c₀ up to κᵖ = max(0.01, 30 µm of band slip / (3 Δp)), i.e. 0.01 at 1 and 2 mm and "
-            "0.02 at 0.5 mm, then down to 0.2 c₀ with G_II = 139.07 J/m² over a band 3 spacings "
+            "(R47: c = c₀ up to κᵖ = 0.01 with κᵖ averaged over R = 3 mm at 0.01 too, the nonlocal onset, "
+            "then down to 0.2 c₀ with G_II = 139.07 J/m² over a band 3 spacings "
             "wide, i.e. −1 GPa per unit κᵖ at 1 mm, −0.5 GPa at 0.5 mm, −2 GPa at 2 mm), Grady–Kipp m = 9, "
             "σ_t = 3.2 MPa, flaws by particle volume (R32), spectral-split coupling.", "", "## Levels", ""] + table(
         ["spacing", "status", "platen speed m/s", "seeds", "β run", "β the solver refused", "finished run folders"],

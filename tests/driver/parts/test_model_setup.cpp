@@ -107,12 +107,14 @@ TEST(ModelSetup, CrackBandSofteningFollowsTheParticleSize) {
   EXPECT_EQ(plain.at_smoothing_length(0.65e-3).softening_Pa, 1e9);
 }
 
-// (R47) The plateau regularised with it: the shipped onset slip of 30 um over a band 3 spacings
-// wide needs kappa^p = 0.01 at dp = 1 mm and 0.02 at 0.5 mm, and the shipped multiplier 0.01 is
-// the floor (2 mm: 0.01, not 0.005), so 1 mm and coarser keep the calibration exactly. The slip
-// alone scales at every spacing; the multiplier alone is the same everywhere.
+// (R47) The plateau regularised by a band slip: 30 um over a band 3 spacings wide needs
+// kappa^p = 0.01 at dp = 1 mm and 0.02 at 0.5 mm, and the multiplier 0.01 is the floor (2 mm:
+// 0.01, not 0.005). The slip alone scales at every spacing; the multiplier alone is the same
+// everywhere.
 TEST(ModelSetup, SofteningOnsetSlipGivesEachParticleSizeItsOwnOnset) {
   const auto onset = [](std::vector<std::string> overrides, double h) {
+    overrides.insert(overrides.begin(), {"material.softening_onset_averaging_radius_m=0",
+                                         "material.softening_onset_slip_m=3e-5"});
     return make_solver_config(shipped_case("wong_flaw_45", overrides), SpecimenLayout{})
         .material.drucker_prager.at_smoothing_length(h)
         .softening_onset;
@@ -124,16 +126,14 @@ TEST(ModelSetup, SofteningOnsetSlipGivesEachParticleSizeItsOwnOnset) {
   EXPECT_EQ(onset({"material.softening_onset_slip_m=0"}, 0.65e-3), 0.01);
 }
 
-// (R47, nonlocal onset) the radius reaches the solver, the multiplier is the onset the average is
-// compared with at every spacing, and no slip rule is left beside it.
+// (R47, nonlocal onset, shipped) the radius reaches the solver, the multiplier is the onset the
+// average is compared with at every spacing, and no slip rule is left beside it.
 TEST(ModelSetup, NonlocalOnsetHandsTheRadiusAndOneOnsetToTheSolver) {
-  const auto dp = make_solver_config(shipped_case("wong_flaw_45", {"material.softening_onset_slip_m=0",
-                                                                   "material.softening_onset_averaging_radius_m=3e-3"}),
-                                     SpecimenLayout{})
-                      .material.drucker_prager;
+  const auto dp = make_solver_config(shipped_case("wong_flaw_45", {}), SpecimenLayout{}).material.drucker_prager;
   EXPECT_EQ(dp.onset_averaging_radius_m, 3e-3);
   EXPECT_EQ(dp.softening_onset_h_m, 0.0);
   EXPECT_EQ(dp.at_smoothing_length(0.325e-3).softening_onset, 0.01);
+  EXPECT_EQ(dp.at_smoothing_length(2.6e-3).softening_onset, 0.01);
   EXPECT_EQ(dp.with_marked_onset(0.0).softening_onset, kDpNoBreak);
 }
 
