@@ -13,13 +13,16 @@ constexpr double axial_strain_rate_per_s = 10.0;
 constexpr double overstress_factor = 1.05;
 // Flaw thresholds at most this fraction of the strain the returned state keeps.
 constexpr double flaw_threshold_margin = 0.5;
-// One softening modulus at every size: a case's crack band (R47) is refused at the coarse
-// spacings of small benchmarks and in 3-D, and costs one multiply per particle either way.
-const std::vector<std::string> kOneSofteningModulus = {"material.shear_fracture_energy_J_m2=0",
-                                                       "material.softening_modulus_Pa=1e9"};
+// One softening modulus and one local onset at every size: a case's crack band (R47) is
+// refused at the coarse spacings of small benchmarks and in 3-D, and costs one multiply per
+// particle either way; its nonlocal onset is refused where the spacing reaches the 3 mm radius
+// (3-D at 10^4 particles), so the step timed here leaves the onset stage out.
+const std::vector<std::string> kOneSofteningRule = {"material.shear_fracture_energy_J_m2=0",
+                                                    "material.softening_modulus_Pa=1e9",
+                                                    "material.softening_onset_averaging_radius_m=0"};
 
 std::vector<std::string> bench_overrides(std::vector<std::string> overrides) {
-  overrides.insert(overrides.end(), kOneSofteningModulus.begin(), kOneSofteningModulus.end());
+  overrides.insert(overrides.end(), kOneSofteningRule.begin(), kOneSofteningRule.end());
   return overrides;
 }
 
