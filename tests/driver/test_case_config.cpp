@@ -545,7 +545,7 @@ TEST(CaseErrors, SofteningOnsetSlipTooLargeForTheSpacingNamesTheFinestAllowed) {
 }
 
 // (R47, nonlocal onset) one rule for the onset, a multiplier to compare the average with, and a
-// radius that spans neighbours (the minimal case is 1 mm: at least 2 mm).
+// radius that reaches past the particle (the minimal case is 1 mm: above 1 mm).
 TEST(CaseErrors, NonlocalOnsetNeedsAMultiplierNoSlipAndARadiusAboveTheSpacing) {
   expect_case_error(minimal_case_with("material.softening_onset_plastic_multiplier = 0.01\n"
                                       "material.softening_onset_slip_m = 3e-5\n"

@@ -238,15 +238,16 @@ TEST(Specimen, PrismIsThePlaneSpecimenExtrudedThroughItsThickness) {
   EXPECT_NEAR(z_lo, -z_hi, 1e-15);
 }
 
-// The 3-D gypsum's crack band is refused (snap-back) above 2.24 mm; these coarse lattices test
-// geometry only, with perfect plasticity.
+// The 3-D gypsum's crack band is refused (snap-back) above 2.24 mm and its nonlocal onset at 3 mm
+// and coarser; these coarse lattices test geometry only, with perfect plasticity.
 const std::string kNoCrackBand = "material.shear_fracture_energy_J_m2=0";
+const std::string kNoNonlocalOnset = "material.softening_onset_averaging_radius_m=0";
 
 // Point-symmetric in 3-D on every lattice, with the flaw; a disc becomes a cylinder.
 TEST(Specimen, ThreeDimensionalLatticesArePointSymmetricAndDiscsBecomeCylinders) {
   for (const char* lattice : {"square", "hexagonal", "jittered"}) {
     const Specimen<3> s = build_specimen<3>(shipped_case(
-        "wong_flaw_45_3d", {"specimen.particle_spacing_m=3e-3", kNoCrackBand,
+        "wong_flaw_45_3d", {"specimen.particle_spacing_m=3e-3", kNoCrackBand, kNoNonlocalOnset,
                             std::string("specimen.lattice=\"") + lattice + "\""}));
     EXPECT_LT(point_symmetry_error(s), 1e-12) << lattice;
   }
@@ -288,7 +289,8 @@ void expect_blocks_make_the_whole(const CaseConfig& config, int parts) {
 TEST(Specimen, BuiltInBlocksOfIdsTheBlocksMakeTheWholeSpecimenAndItsFlaws) {
   expect_blocks_make_the_whole<2>(
       shipped_case("wong_flaw_45", {"specimen.particle_spacing_m=2e-3", "specimen.lattice=\"jittered\""}), 3);
-  expect_blocks_make_the_whole<3>(shipped_case("wong_flaw_45_3d", {"specimen.particle_spacing_m=4e-3", kNoCrackBand}), 4);
+  expect_blocks_make_the_whole<3>(
+      shipped_case("wong_flaw_45_3d", {"specimen.particle_spacing_m=4e-3", kNoCrackBand, kNoNonlocalOnset}), 4);
 }
 
 }  // namespace
