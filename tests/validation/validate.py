@@ -399,6 +399,8 @@ def main_crack_plane(r, radius):
 CYLINDER_VARIANTS = {  # name: (case overrides, check-name suffix)
     "full": ([], ""),
     "elastic_gk": (["material.plasticity=none"], "_elastic_gk"),
+    # the flattened disc's flats through the cylinder's length (R50, 2 alpha = 30 deg asked)
+    "flattened": (['specimen.shape="flattened_disc"', "specimen.flat_angle_deg=30"], "_flattened"),
 }
 
 
@@ -419,7 +421,8 @@ def cylinder_3d_checks(args, check):
                 [f"specimen.thickness_m={cylinder_thickness}"] + overrides)
         plane = main_crack_plane(r, radius)
         first = r["summary"]["first_tensile_crack"]
-        bts = r["summary"]["brazilian_tensile_strength_Pa"]
+        # sigma_t = k(alpha) 2F/(pi D t) for the flattened cylinder (R50), 2F/(pi D t) otherwise
+        bts = r["summary"].get("flattened_disc_tensile_strength_Pa") or r["summary"]["brazilian_tensile_strength_Pa"]
         out[variant] = {
             "overrides": overrides, "thickness_m": cylinder_thickness, "bts_Pa": bts,
             "sigma_t_of_volume_Pa": sigma_t_of_volume(volume), "first_tensile_crack": first,
@@ -439,7 +442,8 @@ def cylinder_3d_checks(args, check):
               "first tensile crack within 0.3 R of the cylinder's axis (values: x-y distance / R)")
         check(f"check12_3d_brazilian_cylinder{suffix}_bts_of_the_order_of_sigma_t", [bts / sigma_t_of_volume(volume)],
               [0.5 <= bts / sigma_t_of_volume(volume) <= 2.0],
-              "sigma_BTS = 2 F_peak / (pi D t) within [0.5, 2] of sigma_t of the cylinder's volume (values: the ratio)")
+              "sigma_BTS = 2 F_peak / (pi D t) (flattened: k(alpha) times it) within [0.5, 2] of sigma_t of the "
+              "cylinder's volume (values: the ratio)")
     return out
 
 
