@@ -306,6 +306,12 @@ def disc_main_crack(r, radius):
     return angle, float(distance / radius)
 
 
+def disc_sigma_t(summary):
+    """sigma_t = k(alpha) 2F/(pi D t) for a flattened disc or cylinder (R50), 2F/(pi D t) for a plain one."""
+    flattened = summary.get("flattened_disc_tensile_strength_Pa")
+    return flattened if flattened is not None else summary["brazilian_tensile_strength_Pa"]
+
+
 def disc_numbers(r, diameter):
     """Check 12's numbers of one disc run: sigma_t (k(alpha) 2F/(pi D t) for a flattened disc,
     2F/(pi D t) for a plain one) against sigma_t of its volume; the failure sequence by mechanism
@@ -318,12 +324,11 @@ def disc_numbers(r, diameter):
     central = [c for c in tensile_cracks(r) if math.hypot(c["x_m"], c["y_m"]) <= CENTRAL_REACH * radius]
     near_platen = [c for c in shear_cracks(r) if abs(c["y_m"]) >= 0.5 * radius]
     volume = math.pi * radius ** 2 * DISC_THICKNESS
-    flattened = summary.get("flattened_disc_tensile_strength_Pa")
     main_crack = disc_main_crack(r, radius)
     return {
         **disc_failure_sequence(r, radius), "diameter_m": diameter, "bts_Pa": summary["brazilian_tensile_strength_Pa"],
         "flat_angle_deg": summary.get("flat_angle_deg"),
-        "sigma_t_Pa": flattened if flattened is not None else summary["brazilian_tensile_strength_Pa"],
+        "sigma_t_Pa": disc_sigma_t(summary),
         "sigma_t_of_volume_Pa": sigma_t_of_volume(volume),
         "first_tensile_record_r_over_R": math.hypot(first["x_m"], first["y_m"]) / radius if first else None,
         "first_tensile_record_s": first["time_s"] if first else None,
@@ -421,8 +426,7 @@ def cylinder_3d_checks(args, check):
                 [f"specimen.thickness_m={cylinder_thickness}"] + overrides)
         plane = main_crack_plane(r, radius)
         first = r["summary"]["first_tensile_crack"]
-        # sigma_t = k(alpha) 2F/(pi D t) for the flattened cylinder (R50), 2F/(pi D t) otherwise
-        bts = r["summary"].get("flattened_disc_tensile_strength_Pa") or r["summary"]["brazilian_tensile_strength_Pa"]
+        bts = disc_sigma_t(r["summary"])
         out[variant] = {
             "overrides": overrides, "thickness_m": cylinder_thickness, "bts_Pa": bts,
             "sigma_t_of_volume_Pa": sigma_t_of_volume(volume), "first_tensile_crack": first,
