@@ -30,6 +30,7 @@ struct SolverConfig {
   double skin_m = 0.0;          // Verlet skin; 0 rebuilds every time anything moves
   double fixed_dt_s = 0.0;      // > 0: constant time step instead of the CFL bound (R46)
   Contact contact = Contact::frictionless;  // platen contact, if there are boundary particles
+  PlatenFace platen_face;                   // flat platens by default
   double platen_ramp_time_s = 0.0;  // platen speed rises linearly from 0 over this time
   CrackMarks crack_marks;
   std::vector<Segment> cuts;    // segments no pair may cross (2-D)
@@ -304,7 +305,8 @@ class Solver {
                                      p_wave_modulus_, {dt, time_ + dt, steps_ + 1});
     domain_.exchange_halo(particles_);  // the platen pass reads its nearest solid's new state
     update_platen_particles<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.material, p_wave_modulus_,
-                                            config_.contact, platen_speed_scale(time_ + dt));
+                                            config_.contact, config_.platen_face, platen_speed_scale(time_ + dt),
+                                            platen_travel_per_speed(time_ + dt));
   }
   void compute_forces() {
     domain_.exchange_halo(particles_);  // the momentum rows the particle and platen passes wrote

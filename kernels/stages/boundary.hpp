@@ -3,8 +3,10 @@
 // move with their prescribed velocity (the integrator does not kick them) and carry the
 // damaged stress of the nearest solid particle (Bui-style copy), written into their
 // momentum row, so the contact transmits load. Run after the particle pass.
-// Frictionless contact: the copied shear stress is dropped and the platen particle takes
-// the tangential velocity of that solid particle, so the platen exerts no shear.
+// Frictionless contact: the copied shear traction on the platen's face is dropped and the
+// platen particle takes the tangential velocity of that solid particle, so the platen exerts
+// no shear. A face is flat (normal y) or, for the curved jaws of the ISRM Brazilian test, a
+// circular cylinder along z whose normal is radial from the jaw's axis.
 #include "core/particles.hpp"
 #include "core/vocabulary.hpp"
 #include "material/material_model.hpp"
@@ -14,14 +16,53 @@
 
 namespace sphfrac {
 
+// Where the platens' faces are: flat (jaw_radius_m = 0) or two curved jaws, the top one's
+// axis at height jaw_axis_height_m on the loading axis and the bottom one's point-symmetric,
+// each jaw's face row a contact_gap_m (one row spacing) from the nearest solid row.
+struct PlatenFace {
+  double jaw_radius_m = 0.0;
+  double jaw_axis_height_m = 0.0;
+  double contact_gap_m = 0.0;
+
+  KOKKOS_INLINE_FUNCTION bool curved() const { return jaw_radius_m != 0.0; }
+
+  // Whether a solid particle at (x, y) touches the jaw of the platen particle at reference
+  // height y0 once that jaw has moved by travel along y: the solid's half-spacing reaches the
+  // jaw's surface, half a row in front of its face row (a millionth of a row spare, for the
+  // rounding of the solid on the axis that touches it from the start).
+  KOKKOS_INLINE_FUNCTION bool touches(double y0, double travel, double x, double y) const {
+    const double axis = (y0 > 0.0 ? jaw_axis_height_m : -jaw_axis_height_m) + travel;
+    const double from_axis = sqrt_(x * x + (y - axis) * (y - axis));
+    return from_axis >= jaw_radius_m - (1.0 + 1e-6) * contact_gap_m;
+  }
+
+  // Unit normal (x, y) of the face a platen particle at reference position (x0, y0) belongs to.
+  KOKKOS_INLINE_FUNCTION void normal(double x0, double y0, double& nx, double& ny) const {
+    if (!curved()) {
+      nx = 0.0;
+      ny = 1.0;
+      return;
+    }
+    const double dy = y0 - (y0 > 0.0 ? jaw_axis_height_m : -jaw_axis_height_m);
+    const double length = sqrt_(x0 * x0 + dy * dy);
+    nx = x0 / length;
+    ny = dy / length;
+  }
+};
+
 // Each boundary particle moves along the loading axis at speed_scale * p.v_prescribed
-// (speed_scale ramps the loading up from rest).
+// (speed_scale ramps the loading up from rest; its platen has moved by travel_per_speed *
+// p.v_prescribed). Flat platens act through the kernel's reach, as bonded ghosts do. A
+// curved jaw acts where it touches: a jaw particle whose nearest solid does not touch its
+// jaw carries minus that solid's pair-term row and moves with it, so that the pair they make
+// exerts no force and no strain rate (the solid sees free space there), and the contact arc
+// grows as the disc flattens against the jaw.
 template <class ExecSpace, int Dim>
 void update_platen_particles(const ExecSpace& exec,
                              const Particles<typename ExecSpace::memory_space, Dim>& p,
                              const NeighborList<typename ExecSpace::memory_space>& nl,
                              const MaterialModel& model, double p_wave_modulus_Pa, Contact contact,
-                             double speed_scale) {
+                             const PlatenFace& face, double speed_scale, double travel_per_speed) {
   constexpr int normal = loading_axis<Dim>;
   const bool frictionless = contact == Contact::frictionless;
   Kokkos::parallel_for(
@@ -40,16 +81,41 @@ void update_platen_particles(const ExecSpace& exec,
             best = r2;
           }
         }
+        if constexpr (Dim >= 2) {
+          if (nearest >= 0 && face.curved() &&
+              !face.touches(p.x_initial(i, 1), travel_per_speed * p.v_prescribed(i), p.x(nearest, 0), p.x(nearest, 1))) {
+            for (int d = 0; d < Dim; ++d) p.v(i, d) = p.v(nearest, d);
+            store_negated_pair_terms<Dim>(p, i, nearest, p_wave_modulus_Pa);
+            return;
+          }
+        }
         for (int d = 0; d < Dim; ++d) p.v(i, d) = 0.0;
         p.v(i, normal) = speed_scale * p.v_prescribed(i);
         Sym3 s;  // no solid within reach: a stress-free platen particle
         if (nearest >= 0) {
           s = damaged_stress(model, load_material_state<Dim>(p, nearest));  // (R37), as its particle pass had it
-          if (frictionless) {
-            // No traction along the platen's face (normal y): sigma_xy = sigma_zy = 0.
-            s.xy = s.yz = 0.0;
-            for (int d = 0; d < Dim; ++d)
-              if (d != normal) p.v(i, d) = p.v(nearest, d);
+          if constexpr (Dim >= 2) {  // a 1-D platen has no face to slide along
+            if (frictionless) {
+              // No traction along the face: with t = s n and tau = t - (n.t) n, s - (tau n^T +
+              // n tau^T) keeps the normal traction and drops tau (for n = y: s_xy = s_zy = 0).
+              double n[3] = {0.0, 0.0, 0.0};
+              face.normal(p.x_initial(i, 0), p.x_initial(i, 1), n[0], n[1]);
+              const double t[3] = {s.xx * n[0] + s.xy * n[1], s.xy * n[0] + s.yy * n[1], s.xz * n[0] + s.yz * n[1]};
+              const double t_normal = t[0] * n[0] + t[1] * n[1];
+              const double tau[3] = {t[0] - t_normal * n[0], t[1] - t_normal * n[1], t[2]};
+              s.xx -= 2.0 * tau[0] * n[0];
+              s.yy -= 2.0 * tau[1] * n[1];
+              s.xy -= tau[0] * n[1] + n[0] * tau[1];
+              s.xz -= tau[2] * n[0];
+              s.yz -= tau[2] * n[1];
+              // The face moves along y at the platen's speed; the solid slides along it freely:
+              // v = (v_platen . n) n + v_solid - (v_solid . n) n.
+              const double v_platen = p.v(i, normal);
+              double v_solid_normal = 0.0;
+              for (int d = 0; d < 2; ++d) v_solid_normal += p.v(nearest, d) * n[d];
+              for (int d = 0; d < Dim; ++d)
+                p.v(i, d) = v_platen * n[normal] * n[d] + (p.v(nearest, d) - v_solid_normal * n[d]);
+            }
           }
         }
         store_pair_terms<Dim>(p, i, s, Sym3{}, p_wave_modulus_Pa);
