@@ -136,6 +136,8 @@ RunRecord read_record(const Hdf5Reader& in) {
   if (rows > 0) {
     std::vector<double> column(rows);
     for (const auto& [name, member] : history_columns()) {
+      // A column added since the checkpoint was written (contact_half_width_m) stays 0.
+      if (!in.has(std::string("history/") + name)) continue;
       read_array(in, std::string("history/") + name, column.data(), {rows});
       for (hsize_t k = 0; k < rows; ++k) r.history[k].*member = column[k];
     }

@@ -12,6 +12,7 @@ namespace sphfrac {
 struct HistoryRow {
   double time_s = 0, axial_strain = 0, gauge_axial_strain = 0, axial_stress_Pa = 0, platen_force_N = 0;
   double kinetic_energy_J = 0, damaged_fraction = 0, plastic_fraction = 0, dt_s = 0;
+  double contact_half_width_m = 0;  // the platens' contact, Diagnostics::contact_half_width
   long step = 0;
 };
 
@@ -26,7 +27,8 @@ inline const std::vector<std::pair<const char*, double HistoryRow::*>>& history_
       {"kinetic_energy_J", &HistoryRow::kinetic_energy_J},
       {"damaged_fraction", &HistoryRow::damaged_fraction},
       {"plastic_fraction", &HistoryRow::plastic_fraction},
-      {"dt_s", &HistoryRow::dt_s}};
+      {"dt_s", &HistoryRow::dt_s},
+      {"contact_half_width_m", &HistoryRow::contact_half_width_m}};
   return columns;
 }
 

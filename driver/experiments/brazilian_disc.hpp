@@ -1,8 +1,9 @@
 #pragma once
 // The Brazilian test: a disc compressed across a diameter between platens. It is loaded,
 // measured and stopped as the uniaxial test is (its axial stress F / (D t)); it adds the
-// indirect tensile stress 2F / (pi D t) to the history and the Brazilian tensile strength,
-// the one at peak load, to the summary. A flattened disc is loaded on its flats.
+// indirect tensile stress 2F / (pi D t) and the platens' contact half-width to the history,
+// and the Brazilian tensile strength and the contact arc, both at peak load, to the summary.
+// A flattened disc is loaded on its flats, a plain one by flat platens or curved jaws.
 #include "uniaxial_compression.hpp"
 
 namespace sphfrac {
@@ -15,15 +16,17 @@ class BrazilianDisc final : public UniaxialCompression {
  public:
   BrazilianDisc(const CaseConfig& config, const SpecimenLayout& specimen);
 
-  // The uniaxial columns and brazilian_stress_Pa.
+  // The uniaxial columns, brazilian_stress_Pa and contact_half_width_m.
   std::string csv_header() const override;
   std::string csv_row(const HistoryRow& row) const override;
-  // The uniaxial test's apparent modulus fields and brazilian_tensile_strength_Pa; for a
-  // flattened disc also its flats' angle on the lattice, k(alpha) and k(alpha) 2F/(pi D t).
+  // The uniaxial test's apparent modulus fields, brazilian_tensile_strength_Pa and the
+  // contact at the peak (half-width, and the arc it subtends at the centre); for a flattened
+  // disc also its flats' angle on the lattice, k(alpha) and k(alpha) 2F/(pi D t).
   std::vector<std::pair<std::string, std::string>> summary_fields(const RunRecord& record) const override;
 
  private:
   bool flattened_;
+  double radius_m_;
   double half_flat_angle_rad_;  // of the lattice's flats: cos(alpha) = loaded height / D
 };
 

@@ -54,6 +54,7 @@ HistoryRow UniaxialCompression::observe(const Diagnostics& d, const SolverClock&
   row.damaged_fraction = d.solids ? double(d.cracked) / d.solids : 0.0;
   row.plastic_fraction = d.solids ? double(d.plastic) / d.solids : 0.0;
   row.dt_s = clock.dt_s;
+  row.contact_half_width_m = d.contact_half_width();
   return row;
 }
 

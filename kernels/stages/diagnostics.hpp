@@ -13,6 +13,8 @@ namespace sphfrac {
 struct Diagnostics {
   double top_platen_force = 0.0;     // loading-axis force on platens moving down, N (per m in 2-D)
   double bottom_platen_force = 0.0;  // same for platens moving up
+  // Second moments of those forces about the loading axis, sum F x^2 (N m^2, per m in 2-D).
+  double top_platen_force_x2 = 0.0, bottom_platen_force_x2 = 0.0;
   double kinetic_energy = 0.0;       // J (per m in 2-D), solid particles
   int solids = 0;
   int cracked = 0;        // tensile cracks: D >= the mark
@@ -20,6 +22,15 @@ struct Diagnostics {
   // Strain gauge: sums for the least-squares slope of loading-axis displacement against
   // initial position, over solid particles within the gauge length about the centre.
   double gauge_n = 0.0, gauge_y = 0.0, gauge_yy = 0.0, gauge_u = 0.0, gauge_yu = 0.0;
+
+  // Half-width of the platens' contact: an elliptical (Hertz) pressure of half-width a has
+  // sum F x^2 / sum F = a^2 / 4, so a = 2 (that RMS), the mean over both platens; 0 while a
+  // platen's net force is not compressive.
+  KOKKOS_INLINE_FUNCTION double contact_half_width() const {
+    const double top = top_platen_force > 0.0 ? top_platen_force_x2 / top_platen_force : 0.0;
+    const double bottom = bottom_platen_force < 0.0 ? bottom_platen_force_x2 / bottom_platen_force : 0.0;
+    return sqrt_(max_(top, 0.0)) + sqrt_(max_(bottom, 0.0));
+  }
 
   // Axial strain over the gauge (compression positive); 0 without gauge particles.
   KOKKOS_INLINE_FUNCTION double gauge_strain() const {
@@ -29,12 +40,13 @@ struct Diagnostics {
 };
 
 // The summed diagnostics, in the order of a particle's terms below.
-inline constexpr int diagnostics_sums = 8;
+inline constexpr int diagnostics_sums = 10;
 using DiagnosticsSum = double Diagnostics::*;  // an alias: nvcc's front end parenthesises the raw declarator
 inline constexpr DiagnosticsSum diagnostics_sum_fields[diagnostics_sums] = {
     &Diagnostics::top_platen_force, &Diagnostics::bottom_platen_force, &Diagnostics::kinetic_energy,
     &Diagnostics::gauge_n,          &Diagnostics::gauge_y,             &Diagnostics::gauge_yy,
-    &Diagnostics::gauge_u,          &Diagnostics::gauge_yu};
+    &Diagnostics::gauge_u,          &Diagnostics::gauge_yu,            &Diagnostics::top_platen_force_x2,
+    &Diagnostics::bottom_platen_force_x2};
 
 // One particle's terms of the sums and its counts.
 struct DiagnosticsTerms {
@@ -49,7 +61,10 @@ KOKKOS_INLINE_FUNCTION DiagnosticsTerms diagnostics_terms(const Particles<Memory
   DiagnosticsTerms t;
   if (p.kind(i) == kind_boundary) {
     // The solid pushes on the platen: loading-axis force m a (platen-internal pairs cancel).
-    t.sum[p.v_prescribed(i) < 0.0 ? 0 : 1] = p.mass(i) * p.a(i, normal);
+    const bool top = p.v_prescribed(i) < 0.0;
+    const double force = p.mass(i) * p.a(i, normal);
+    t.sum[top ? 0 : 1] = force;
+    if constexpr (Dim >= 2) t.sum[top ? 8 : 9] = force * p.x(i, 0) * p.x(i, 0);
     return t;
   }
   double speed2 = 0.0;

@@ -118,6 +118,38 @@ TYPED_TEST(DiagnosticsSums, MatchLongDoubleSumsAndKeepTheirBitsUnderAnyRowOrder)
   EXPECT_GT(orders_where_double_sums_differ, 0);
 }
 
+// The contact half-width from the platens' reactions: an elliptical (Hertz) pressure of
+// half-width a on each platen gives back a (to the discretisation's 0.5 %), a uniform one
+// of half-width w gives 2 w / sqrt(3), and a platen pulled rather than pushed counts as no
+// contact.
+TYPED_TEST(DiagnosticsSums, ContactHalfWidthOfAHertzPressureIsItsHalfWidth) {
+  const double a = 3e-3, w = 2e-3, step = 0.05e-3, p0 = 5e7;
+  auto platen_rows = [&](auto pressure) {
+    const int per_row = static_cast<int>(std::lround(2 * a / step));  // midpoints of 2a / step strips
+    HostParticles p(2 * per_row);
+    for (int k = 0; k < p.n_owned; ++k) {
+      const bool top = k < per_row;
+      const double x = -a + (k % per_row + 0.5) * step;
+      p.id(k) = k;
+      p.kind(k) = kind_boundary;
+      p.x(k, 0) = p.x_initial(k, 0) = x;
+      p.x(k, 1) = p.x_initial(k, 1) = top ? 0.02 : -0.02;
+      p.v_prescribed(k) = top ? -0.1 : 0.1;
+      p.mass(k) = 1.0;
+      p.a(k, 1) = (top ? 1.0 : -1.0) * pressure(x) * step;  // the solid pushes each platen outwards
+    }
+    std::vector<int> identity(p.n_owned);
+    std::iota(identity.begin(), identity.end(), 0);
+    return diagnostics_of<TypeParam>(p, identity);
+  };
+  const Diagnostics hertz = platen_rows([&](double x) { return p0 * std::sqrt(std::max(0.0, 1.0 - x * x / (a * a))); });
+  EXPECT_NEAR(hertz.contact_half_width(), a, 0.005 * a);
+  const Diagnostics uniform = platen_rows([&](double x) { return std::abs(x) <= w ? p0 : 0.0; });
+  EXPECT_NEAR(uniform.contact_half_width(), 2.0 * w / std::sqrt(3.0), 0.001 * w);
+  const Diagnostics pulled = platen_rows([&](double x) { return -p0 * (1.0 + x / a); });
+  EXPECT_EQ(pulled.contact_half_width(), 0.0);
+}
+
 TEST(FixedPointSum, NonFiniteTermsGiveANonFiniteSumAndZeroTermsZero) {
   EXPECT_EQ(fixed_point_scale(0.0, 10), 0.0);
   EXPECT_EQ(fixed_point_total(0, 0.0, 0.0), 0.0);
