@@ -122,6 +122,8 @@ constexpr Choice<Kernel> kKernels[] = {{"cubic_spline", Kernel::cubic_spline},
                                        {"wendland_c2", Kernel::wendland_c2}};
 constexpr Choice<Contact> kContacts[] = {{"frictionless", Contact::frictionless},
                                          {"bonded", Contact::bonded}};
+constexpr Choice<LoadingConfig::Platens> kPlatens[] = {{"flat", LoadingConfig::Platens::flat},
+                                                       {"curved_jaws", LoadingConfig::Platens::curved_jaws}};
 
 // The case-file spelling of an enum value, from the same table that reads it.
 template <class Enum, std::size_t N>
@@ -690,8 +692,8 @@ SphConfig read_sph(const toml::table& table, const CaseContext& context) {
   return s;
 }
 
-LoadingConfig read_loading(const toml::table& table, const MaterialConfig& material,
-                           const SphConfig& sph, const CaseContext& context) {
+LoadingConfig read_loading(const toml::table& table, const SpecimenConfig& specimen,
+                           const MaterialConfig& material, const SphConfig& sph, const CaseContext& context) {
   TableReader reader(table, "loading", context);
   LoadingConfig l;
   l.platen_speed_m_s = reader.number("platen_speed_m_s", l.platen_speed_m_s, Range::positive());
@@ -700,6 +702,21 @@ LoadingConfig read_loading(const toml::table& table, const MaterialConfig& mater
       static_cast<int>(reader.integer("platen_rows", l.platen_rows, IntegerRange{3, 100}));
   l.ramp_time_s = reader.number("ramp_time_s", l.ramp_time_s, Range::closed(0.0, 1.0));
   l.platen_width_m = reader.optional_number("platen_width_m", Range::positive());
+  l.platens = reader.choice("platens", l.platens, kPlatens);
+  if (l.platens == LoadingConfig::Platens::curved_jaws) {
+    if (specimen.shape != SpecimenConfig::Shape::disc)
+      reader.fail("platens", "loading.platens = \"curved_jaws\" applies only to specimen.shape = \"disc\"");
+    // ISRM (1978): jaws of 1.5 R; a jaw of the disc's own radius or less would not touch it on
+    // the axis alone, and past 10 R it is a flat platen for the disc.
+    const double radius = 0.5 * specimen.diameter_m;
+    l.jaw_radius_m = reader.number("jaw_radius_m", 1.5 * radius, Range::open_closed(radius, 10.0 * radius));
+    if (l.platen_width_m && *l.platen_width_m > specimen.diameter_m)
+      reader.fail("platen_width_m", "loading.platen_width_m = " + format_number(*l.platen_width_m) +
+                                        " is outside the allowed range (0, " + format_number(specimen.diameter_m) +
+                                        "] for curved jaws (the jaw's chord, at most the disc's diameter)");
+  } else {
+    reader.forbid("jaw_radius_m", "applies only to platens = \"curved_jaws\"");
+  }
   reader.finish();
 
   const double wave_speed_m_s = ElasticModuli::from_young_poisson(material.young_modulus_Pa, material.poisson_ratio)
@@ -851,7 +868,7 @@ CaseConfig read_case(std::string_view toml_text, const std::vector<std::string>&
   config.material = read_material(section_table(root, "material", context), config.specimen, context);
   config.sph = read_sph(section_table(root, "sph", context), context);
   config.loading =
-      read_loading(section_table(root, "loading", context), config.material, config.sph, context);
+      read_loading(section_table(root, "loading", context), config.specimen, config.material, config.sph, context);
   config.run = read_run(section_table(root, "run", context), context);
   config.output = read_output(section_table(root, "output", context), context);
   config.name = std::move(name);

@@ -138,8 +138,13 @@ struct LoadingConfig {
   Contact contact = Contact::frictionless;
   int platen_rows = 3;
   double ramp_time_s = 1.5e-4;  // platen speed rises linearly from 0 over this time
-  // Width of the loading strips (jaws) centred on the loading axis; unset: platens wider
-  // than the specimen.
+  // Flat rigid platens, or the curved jaws of the ISRM Brazilian test (a plain disc only):
+  // faces that are arcs of jaw_radius_m, each touching the disc on the loading axis.
+  enum class Platens { flat, curved_jaws };
+  Platens platens = Platens::flat;
+  double jaw_radius_m = 0.0;  // curved_jaws only (default 1.5 R)
+  // Width of the loading strips centred on the loading axis (for curved jaws the jaw's
+  // chord, default R); unset: flat platens wider than the specimen.
   std::optional<double> platen_width_m;
 };
 

@@ -69,6 +69,7 @@ SolverConfig make_solver_config(const CaseConfig& config, const SpecimenLayout& 
   c.material = make_material(config);
   c.skin_m = s.skin_over_h * s.h_over_dp * spacing_m;
   c.contact = config.loading.contact;
+  c.platen_face = specimen.platen_face;
   c.cuts = specimen.cuts;
   c.cut_frame = s.flaw_cut == SphConfig::FlawCut::current ? CutFrame::current : CutFrame::reference;
   c.platen_ramp_time_s = config.loading.ramp_time_s;

@@ -79,11 +79,13 @@ struct Lattice {
   }
   // Height of row j before any jitter.
   double row_y(int j) const { return (j - 0.5 * (ny - 1)) * row_spacing; }
+  // Depth of layer k (0 in 2-D).
+  double layer_z(int k) const { return Dim == 3 ? (k - 0.5 * (nz - 1)) * dp : 0.0; }
   // Site (i, j, k); rows outside [0, ny) are the platens' (never jittered).
   Site site(int i, int j, int k) const {
     double shift = 0.0;
     if (kind == SpecimenConfig::Lattice::hexagonal) shift = (((j % 2) + 2) % 2 == 0 ? 0.25 : -0.25) * dp;
-    Site q{(i - 0.5 * (nx - 1)) * dp + shift, row_y(j), Dim == 3 ? (k - 0.5 * (nz - 1)) * dp : 0.0};
+    Site q{(i - 0.5 * (nx - 1)) * dp + shift, row_y(j), layer_z(k)};
     if (jitter > 0.0 && j >= 0 && j < ny) {
       // A site and its mirror image move by opposite offsets: the set stays point-symmetric.
       const long key = (static_cast<long>(k) * ny + j) * nx + i, mirror = static_cast<long>(nx) * ny * nz - 1 - key;
@@ -138,23 +140,44 @@ Specimen<Dim> build_lattice_specimen(const CaseConfig& config, int part, int par
   // Platens: rows of boundary particles continuing the lattice one row spacing beyond the
   // highest and lowest solid rows (the same gap at both), a little wider (and in 3-D
   // thicker) than the specimen so lateral expansion stays under them, or loading strips of
-  // a given width.
+  // a given width. Curved jaws: rows on arcs about the jaw's axis, the face one row spacing
+  // beyond the highest solid row on the loading axis, particles a spacing apart along each
+  // arc (symmetric about the axis), the bottom jaw the top one's point image.
   const int rows = config.loading.platen_rows;
   const int margin = rows;
   const int layer_margin = Dim == 3 ? margin : 0;
   const int bottom_index = lattice.ny - 1 - top_index;
+  const bool jaws = config.loading.platens == LoadingConfig::Platens::curved_jaws;
+  const double face_height = lattice.row_y(top_index) + lattice.row_spacing;
+  const double jaw_radius = config.loading.jaw_radius_m;
   std::vector<Site> platen;
   std::vector<double> platen_speed;
+  auto add_platen_site = [&](Site q, int side) {
+    platen.push_back(q);
+    platen_speed.push_back(side == 0 ? -config.loading.platen_speed_m_s : config.loading.platen_speed_m_s);
+  };
   for (int side = 0; side < 2; ++side)
     for (int r = 0; r < rows; ++r)
-      for (int k = -layer_margin; k < lattice.nz + layer_margin; ++k)
+      for (int k = -layer_margin; k < lattice.nz + layer_margin; ++k) {
+        const double z = lattice.layer_z(k);
+        if (jaws) {
+          const double arc_radius = jaw_radius + r * lattice.row_spacing;
+          const double half_chord = 0.5 * config.loading.platen_width_m.value_or(radius);
+          const int sites = static_cast<int>(std::floor(std::asin(half_chord / arc_radius) * arc_radius / dp));
+          for (int i = -sites; i <= sites; ++i) {
+            const double angle = i * dp / arc_radius;
+            const Site q{arc_radius * std::sin(angle), face_height - jaw_radius + arc_radius * std::cos(angle), z};
+            add_platen_site(side == 0 ? q : Site{-q.x, -q.y, z}, side);
+          }
+          continue;
+        }
         for (int i = -margin; i < lattice.nx + margin; ++i) {
           const int j = side == 0 ? top_index + 1 + r : bottom_index - 1 - r;
           const Site q = lattice.site(i, j, k);
           if (config.loading.platen_width_m && std::abs(q.x) > 0.5 * *config.loading.platen_width_m) continue;
-          platen.push_back(q);
-          platen_speed.push_back(side == 0 ? -config.loading.platen_speed_m_s : config.loading.platen_speed_m_s);
+          add_platen_site(q, side);
         }
+      }
 
   Specimen<Dim> out;
   out.solids = static_cast<int>(solid.size());
@@ -170,6 +193,7 @@ Specimen<Dim> build_lattice_specimen(const CaseConfig& config, int part, int par
   out.spacing_m = dp;
   out.removed_by_flaw = removed_by_flaw;
   out.particle_measure = lattice.measure_per_particle();
+  if (jaws) out.platen_face = {jaw_radius, face_height - jaw_radius, lattice.row_spacing};
   out.particles_total = out.solids + static_cast<int>(platen.size());
   const RowBlock ids = row_block(out.particles_total, part, parts);
   out.particles = Particles<Kokkos::HostSpace, Dim>(static_cast<int>(ids.count));

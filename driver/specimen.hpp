@@ -9,6 +9,7 @@
 #include "case_config.hpp"
 #include "core/particles.hpp"
 #include "neighbors/cuts.hpp"
+#include "stages/boundary.hpp"
 
 namespace sphfrac {
 
@@ -31,6 +32,7 @@ struct SpecimenLayout {
   // in 2-D, 1 in 3-D (the solver's sums are then the whole specimen's).
   double specimen_totals_per_solver_total = 1.0;
   std::vector<int> removed_by_flaw;  // lattice sites each flaw removed
+  PlatenFace platen_face;            // flat platens, or the curved jaws' geometry
 };
 
 template <int Dim>

@@ -50,7 +50,7 @@ const std::vector<std::string> kShippedCases = {"gypsum_intact", "wong_flaw_0", 
                                                 "wong_flaw_90",  "wong_two_flaw_2a_30_30",
                                                 "wong_two_flaw_2a_30_0", "wong_two_flaw_2a_30_90",
                                                 "brazilian_disc_40", "brazilian_disc_54", "brazilian_flattened_40",
-                                                "brazilian_flattened_54",
+                                                "brazilian_flattened_54", "brazilian_jaws_40", "brazilian_jaws_54",
                                                 "elastic_block", "wong_flaw_45_3d", "brazilian_cylinder_40_3d"};
 
 TEST(ShippedCases, EveryCaseParsesAndIsNamedAfterItsFile) {
@@ -603,6 +603,21 @@ TEST(CaseErrors, PlatenTooFastForQuasiStaticLoading) {
 
 TEST(CaseErrors, TooFewPlatenRowsForTheKernelSupport) {
   expect_case_error(minimal_case_with("sph.h_over_dp = 2.0\n"), "loading.platen_rows");
+}
+
+// Curved jaws load a plain disc only, with a radius above the disc's and at most 10 R; a jaw
+// radius without jaws, or a chord wider than the disc, names its key.
+TEST(CaseErrors, CurvedJawsNeedAPlainDiscAndARadiusAboveItsOwn) {
+  const std::string jaws = "loading.platens=\"curved_jaws\"";
+  expect_case_error(minimal_case_with(), {jaws}, "loading.platens");
+  expect_case_error(minimal_case_with(), {jaws}, "applies only to specimen.shape = \"disc\"");
+  const std::string disc = read_text(kCasesDir + "/brazilian_disc_40.toml");
+  expect_case_error(disc, {jaws, "loading.jaw_radius_m=0.02"}, "loading.jaw_radius_m = 0.02 is outside the allowed range (0.02, 0.2]");
+  expect_case_error(disc, {jaws, "loading.jaw_radius_m=0.3"}, "loading.jaw_radius_m");
+  expect_case_error(disc, {"loading.jaw_radius_m=0.03"}, "loading.jaw_radius_m applies only to platens = \"curved_jaws\"");
+  expect_case_error(disc, {jaws, "loading.platen_width_m=0.05"}, "loading.platen_width_m = 0.05 is outside the allowed range (0, 0.04]");
+  expect_case_error(read_text(kCasesDir + "/brazilian_flattened_40.toml"), {jaws}, "loading.platens");
+  EXPECT_NO_THROW(parse_case(disc, {jaws, "loading.jaw_radius_m=0.2"}, "jaws"));
 }
 
 TEST(CaseErrors, TwoPlatenRows) {

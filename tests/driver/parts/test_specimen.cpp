@@ -182,6 +182,62 @@ TEST(Specimen, LoadingStripsKeepThePlatensWithinTheirWidth) {
   EXPECT_EQ(top, 3 * 8);  // three rows of the 8 columns at |x| <= 2 mm (0.5 mm lattice, no column at 0)
 }
 
+// Curved jaws (ISRM): each jaw particle lies on an arc about its jaw's axis, row r at radius
+// R_jaw + r spacings, a spacing apart along the arc; the face touches the loading axis one
+// row spacing above the highest solid; the chord is the given width; the set is
+// point-symmetric; and the face normal the platen pass uses is radial from the axis. In 3-D
+// the jaws run through the cylinder's length and beyond it by the platen rows.
+TEST(Specimen, CurvedJawsAreArcsAboutTheirAxisOneRowAboveTheDisc) {
+  for (const char* chord : {"", "loading.platen_width_m=0.012"}) {
+    std::vector<std::string> o = {"loading.platens=\"curved_jaws\"", "loading.jaw_radius_m=0.03"};
+    if (*chord) o.push_back(chord);
+    const CaseConfig config = shipped_case("brazilian_disc_40", o);
+    const Specimen<2> s = build_specimen<2>(config);
+    const auto& p = s.particles;
+    const double dp = 0.5e-3, half_chord = *chord ? 0.006 : 0.01;
+    double top_solid = -INFINITY;
+    for (int i = 0; i < s.solids; ++i) top_solid = std::max(top_solid, p.x(i, 1));
+    const PlatenFace& face = s.platen_face;
+    EXPECT_EQ(face.jaw_radius_m, 0.03);
+    EXPECT_NEAR(face.jaw_axis_height_m + face.jaw_radius_m, top_solid + dp, 1e-15);
+    std::map<long, int> per_row;
+    int top = 0, on_axis = 0;
+    double widest = 0.0;
+    for (int i = s.solids; i < p.n_owned; ++i) {
+      const double x = p.x(i, 0), y = p.x(i, 1);
+      const double axis = y > 0.0 ? face.jaw_axis_height_m : -face.jaw_axis_height_m;
+      const double r = std::hypot(x, y - axis);
+      const double rows_out = (r - face.jaw_radius_m) / dp;
+      EXPECT_NEAR(rows_out, std::round(rows_out), 1e-9) << "particle " << i;
+      ++per_row[std::lround(rows_out)];
+      EXPECT_LE(std::abs(x), half_chord + 1e-15);
+      widest = std::max(widest, std::abs(x));
+      double nx = 0.0, ny = 0.0;
+      face.normal(x, y, nx, ny);
+      EXPECT_NEAR(nx * (y - axis) - ny * x, 0.0, 1e-12);  // radial
+      EXPECT_NEAR(nx * nx + ny * ny, 1.0, 1e-12);
+      if (y > 0.0) ++top;
+      if (x == 0.0) ++on_axis;
+    }
+    EXPECT_GT(widest, half_chord - dp);
+    EXPECT_EQ(per_row.size(), 3u);
+    EXPECT_EQ(on_axis, 6);  // one particle per row on the axis, in each jaw
+    EXPECT_EQ(2 * top, p.n_owned - s.solids);
+    EXPECT_LT(point_symmetry_error(s), 1e-12) << chord;
+    // Particles a spacing apart along the face arc.
+    const double face_angle = dp / face.jaw_radius_m;
+    EXPECT_EQ(per_row[0], 2 * (2 * static_cast<int>(std::asin(half_chord / face.jaw_radius_m) / face_angle) + 1));
+  }
+  const Specimen<3> cylinder = build_specimen<3>(shipped_case(
+      "brazilian_cylinder_40_3d", {"specimen.particle_spacing_m=2e-3", "loading.platens=\"curved_jaws\""}));
+  EXPECT_LT(point_symmetry_error(cylinder), 1e-12);
+  EXPECT_EQ(cylinder.platen_face.jaw_radius_m, 0.03);  // 1.5 R by default
+  double z_max = 0.0;
+  for (int i = cylinder.solids; i < cylinder.particles.n_owned; ++i)
+    z_max = std::max(z_max, std::abs(cylinder.particles.x(i, 2)));
+  EXPECT_NEAR(z_max, (0.5 * (13 - 1) + 3) * 2e-3, 1e-12);  // 13 layers and 3 platen rows beyond
+}
+
 // A 3-D prism is the plane specimen extruded: every layer holds the 2-D solids at their
 // x-y positions, layers dp apart centred on z = 0, through-thickness flaws remove the same
 // sites from every layer, masses are rho dp^3, and the platens are slabs whose x-z extent
