@@ -193,7 +193,8 @@ Specimen<Dim> build_lattice_specimen(const CaseConfig& config, int part, int par
   out.spacing_m = dp;
   out.removed_by_flaw = removed_by_flaw;
   out.particle_measure = lattice.measure_per_particle();
-  if (jaws) out.platen_face = {jaw_radius, face_height - jaw_radius, lattice.row_spacing};
+  // A jaw's grip ramps up over the last quarter row of a solid's approach.
+  if (jaws) out.platen_face = {jaw_radius, face_height - jaw_radius, lattice.row_spacing, 0.25 * lattice.row_spacing};
   out.particles_total = out.solids + static_cast<int>(platen.size());
   const RowBlock ids = row_block(out.particles_total, part, parts);
   out.particles = Particles<Kokkos::HostSpace, Dim>(static_cast<int>(ids.count));

@@ -18,22 +18,28 @@ namespace sphfrac {
 
 // Where the platens' faces are: flat (jaw_radius_m = 0) or two curved jaws, the top one's
 // axis at height jaw_axis_height_m on the loading axis and the bottom one's point-symmetric,
-// each jaw's face row a contact_gap_m (one row spacing) from the nearest solid row.
+// each jaw's face row a contact_gap_m (one row spacing) from the nearest solid row; a jaw's
+// grip on a solid ramps up over the last contact_ramp_m of its approach.
 struct PlatenFace {
   double jaw_radius_m = 0.0;
   double jaw_axis_height_m = 0.0;
   double contact_gap_m = 0.0;
+  double contact_ramp_m = 0.0;
 
   KOKKOS_INLINE_FUNCTION bool curved() const { return jaw_radius_m != 0.0; }
 
-  // Whether a solid particle at (x, y) touches the jaw of the platen particle at reference
-  // height y0 once that jaw has moved by travel along y: the solid's half-spacing reaches the
-  // jaw's surface, half a row in front of its face row (a millionth of a row spare, for the
-  // rounding of the solid on the axis that touches it from the start).
-  KOKKOS_INLINE_FUNCTION bool touches(double y0, double travel, double x, double y) const {
+  // How firmly the jaw of the platen particle at reference height y0, moved by travel along
+  // y, holds a solid particle at (x, y): 1 once the solid's half-spacing reaches the jaw's
+  // surface (half a row in front of the face row; a millionth of a row spare for the
+  // rounding of the solid on the axis that touches from the start), 0 while it is more
+  // than contact_ramp_m short of that, linear between, so that the contact grows without
+  // switching a particle on in one step.
+  KOKKOS_INLINE_FUNCTION double contact_weight(double y0, double travel, double x, double y) const {
     const double axis = (y0 > 0.0 ? jaw_axis_height_m : -jaw_axis_height_m) + travel;
     const double from_axis = sqrt_(x * x + (y - axis) * (y - axis));
-    return from_axis >= jaw_radius_m - (1.0 + 1e-6) * contact_gap_m;
+    const double short_of_contact = jaw_radius_m - (1.0 + 1e-6) * contact_gap_m - from_axis;
+    if (short_of_contact <= 0.0) return 1.0;
+    return short_of_contact >= contact_ramp_m ? 0.0 : 1.0 - short_of_contact / contact_ramp_m;
   }
 
   // Unit normal (x, y) of the face a platen particle at reference position (x0, y0) belongs to.
@@ -50,13 +56,23 @@ struct PlatenFace {
   }
 };
 
+// Particle i's pair-term row and velocity as grip times its platen's plus (1 - grip) times
+// free space to solid j: minus j's stress and artificial-stress terms, j's velocity.
+template <int Dim, class P>
+KOKKOS_INLINE_FUNCTION void blend_with_free_space(const P& p, int i, int j, double grip) {
+  constexpr int n_sym = inplane_components<Dim>;
+  for (int k = 0; k < 2 * n_sym; ++k) p.pair_terms(i, k) = grip * p.pair_terms(i, k) - (1.0 - grip) * p.pair_terms(j, k);
+  for (int d = 0; d < Dim; ++d) p.v(i, d) = grip * p.v(i, d) + (1.0 - grip) * p.v(j, d);
+}
+
 // Each boundary particle moves along the loading axis at speed_scale * p.v_prescribed
 // (speed_scale ramps the loading up from rest; its platen has moved by travel_per_speed *
 // p.v_prescribed). Flat platens act through the kernel's reach, as bonded ghosts do. A
 // curved jaw acts where it touches: a jaw particle whose nearest solid does not touch its
 // jaw carries minus that solid's pair-term row and moves with it, so that the pair they make
 // exerts no force and no strain rate (the solid sees free space there), and the contact arc
-// grows as the disc flattens against the jaw.
+// grows as the disc flattens against the jaw; over the contact ramp its row and velocity
+// blend the two by PlatenFace::contact_weight.
 template <class ExecSpace, int Dim>
 void update_platen_particles(const ExecSpace& exec,
                              const Particles<typename ExecSpace::memory_space, Dim>& p,
@@ -79,14 +95,6 @@ void update_platen_particles(const ExecSpace& exec,
           if (nearest < 0 || r2 < best) {
             nearest = b;
             best = r2;
-          }
-        }
-        if constexpr (Dim >= 2) {
-          if (nearest >= 0 && face.curved() &&
-              !face.touches(p.x_initial(i, 1), travel_per_speed * p.v_prescribed(i), p.x(nearest, 0), p.x(nearest, 1))) {
-            for (int d = 0; d < Dim; ++d) p.v(i, d) = p.v(nearest, d);
-            store_negated_pair_terms<Dim>(p, i, nearest, p_wave_modulus_Pa);
-            return;
           }
         }
         for (int d = 0; d < Dim; ++d) p.v(i, d) = 0.0;
@@ -119,6 +127,13 @@ void update_platen_particles(const ExecSpace& exec,
           }
         }
         store_pair_terms<Dim>(p, i, s, Sym3{}, p_wave_modulus_Pa);
+        if constexpr (Dim >= 2) {
+          const double grip = nearest >= 0 && face.curved()
+                                  ? face.contact_weight(p.x_initial(i, 1), travel_per_speed * p.v_prescribed(i),
+                                                        p.x(nearest, 0), p.x(nearest, 1))
+                                  : 1.0;
+          if (grip < 1.0) blend_with_free_space<Dim>(p, i, nearest, grip);
+        }
       });
 }
 

@@ -23,14 +23,4 @@ KOKKOS_INLINE_FUNCTION void store_pair_terms(const P& p, int i, const Sym3& dama
   p.pair_terms(i, 2 * n_sym + 1) = rho;
 }
 
-// Row i as the negative of row j's stress and artificial-stress terms, with i's own c_l and
-// rho: the momentum term of a pair (i, j) at equal velocities is then zero exactly.
-template <int Dim, class P>
-KOKKOS_INLINE_FUNCTION void store_negated_pair_terms(const P& p, int i, int j, double p_wave_modulus_Pa) {
-  constexpr int n_sym = inplane_components<Dim>;
-  for (int k = 0; k < 2 * n_sym; ++k) p.pair_terms(i, k) = -p.pair_terms(j, k);
-  p.pair_terms(i, 2 * n_sym) = sqrt_(p_wave_modulus_Pa / p.rho(i));
-  p.pair_terms(i, 2 * n_sym + 1) = p.rho(i);
-}
-
 }  // namespace sphfrac

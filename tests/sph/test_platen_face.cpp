@@ -100,7 +100,8 @@ TYPED_TEST(PlatenFaces, FrictionlessJawKeepsTheNormalTractionAndSlidesAlongItsFa
   PlatenFace face;
   face.jaw_axis_height_m = y0 - x0 / std::tan(angle);
   face.jaw_radius_m = std::hypot(x0, y0 - face.jaw_axis_height_m);
-  face.contact_gap_m = kDp;  // the solid below is 0.82 spacings nearer the axis: it touches
+  face.contact_gap_m = kDp;  // the solid below is 0.66 spacings nearer the axis than the face row: it touches
+  face.contact_ramp_m = 0.25 * kDp;
   double n[2], tangent[2];
   face.normal(x0, y0, n[0], n[1]);
   ASSERT_NEAR(n[0], std::sin(angle), 1e-12);
@@ -118,35 +119,51 @@ TYPED_TEST(PlatenFaces, FrictionlessJawKeepsTheNormalTractionAndSlidesAlongItsFa
   EXPECT_NEAR(v_tangent, kSolidVelocity[0] * tangent[0] + kSolidVelocity[1] * tangent[1], 1e-15);
 }
 
-// touches(): a solid touches its jaw once its distance from the jaw's (moving) axis reaches
-// the face radius less the contact gap.
-TEST(PlatenFace, ASolidTouchesItsJawWithinTheGapAndTheJawsTravelBringsItCloser) {
-  const PlatenFace face{0.03, -0.01, 0.5e-3};
-  const double on_axis_gap = -0.01 + 0.03 - 0.5e-3;  // the height where a solid on the axis touches
-  EXPECT_TRUE(face.touches(0.02, 0.0, 0.0, on_axis_gap));
-  EXPECT_FALSE(face.touches(0.02, 0.0, 0.0, on_axis_gap - 1e-6));
-  EXPECT_TRUE(face.touches(0.02, -2e-6, 0.0, on_axis_gap - 1e-6));  // the jaw came down 2 um
-  EXPECT_TRUE(face.touches(-0.02, 0.0, 0.0, -on_axis_gap));          // the bottom jaw: its point image
-  EXPECT_FALSE(face.touches(-0.02, 0.0, 0.0, -on_axis_gap + 1e-6));
-  // Off the axis the solid must be as far from the axis: 3 mm out, lower by R - sqrt(R^2 - x^2).
-  const double r = 0.03 - 0.5e-3, x = 3e-3;
-  EXPECT_TRUE(face.touches(0.02, 0.0, x, -0.01 + std::sqrt(r * r - x * x) + 1e-9));
-  EXPECT_FALSE(face.touches(0.02, 0.0, x, -0.01 + std::sqrt(r * r - x * x) - 1e-6));
+// contact_weight(): 1 once a solid's distance from the jaw's (moving) axis reaches the face
+// radius less the contact gap, 0 beyond the ramp short of that, linear between.
+TEST(PlatenFace, AJawGripsASolidWithinTheGapAndRampsUpOverTheLastQuarterRow) {
+  const double gap = 0.5e-3, ramp = 0.25 * gap;
+  const PlatenFace face{0.03, -0.01, gap, ramp};
+  const double touching = -0.01 + 0.03 - gap;  // the height where a solid on the axis touches
+  EXPECT_EQ(face.contact_weight(0.02, 0.0, 0.0, touching), 1.0);
+  EXPECT_NEAR(face.contact_weight(0.02, 0.0, 0.0, touching - 0.5 * ramp), 0.5, 1e-5);
+  EXPECT_EQ(face.contact_weight(0.02, 0.0, 0.0, touching - 1.01 * ramp), 0.0);
+  EXPECT_EQ(face.contact_weight(0.02, -1.02 * ramp, 0.0, touching - ramp), 1.0);  // the jaw came down
+  EXPECT_EQ(face.contact_weight(-0.02, 0.0, 0.0, -touching), 1.0);               // the bottom jaw: the point image
+  EXPECT_NEAR(face.contact_weight(-0.02, 0.0, 0.0, -touching + 0.5 * ramp), 0.5, 1e-5);
+  // Off the axis the solid must be as far from the axis: 3 mm out, lower by R - sqrt(R^2 - x^2);
+  // three quarters of the ramp nearer the axis along the radius, a quarter grip.
+  const double r = 0.03 - gap, x = 3e-3, angle = std::asin(x / r), nearer = r - 0.75 * ramp;
+  EXPECT_EQ(face.contact_weight(0.02, 0.0, x, -0.01 + std::sqrt(r * r - x * x) + 1e-9), 1.0);
+  EXPECT_NEAR(face.contact_weight(0.02, 0.0, nearer * std::sin(angle), -0.01 + nearer * std::cos(angle)), 0.25, 1e-4);
 }
 
-TYPED_TEST(PlatenFaces, JawParticleOutOfContactIsFreeSpaceToItsNearestSolid) {
-  // The same jaw as above with half the gap: the solid below no longer touches.
+// The jaw above with the gap set so that the solid below is `short_of_contact` from touching.
+PlatenFace jaw_short_of_its_solid(double short_of_contact) {
   const double x0 = kDp, y0 = 2.0 * kDp, angle = 35.0 * M_PI / 180.0;
   PlatenFace face;
   face.jaw_axis_height_m = y0 - x0 / std::tan(angle);
   face.jaw_radius_m = std::hypot(x0, y0 - face.jaw_axis_height_m);
-  face.contact_gap_m = 0.5 * kDp;
-  const PlatenParticle b = platen_particle_after_update<TypeParam>(face, Contact::frictionless);
-  ASSERT_EQ(b.nearest_row.size(), b.row.size());
-  for (int k = 0; k < 2 * inplane_components<2>; ++k) EXPECT_EQ(b.row[k], -b.nearest_row[k]) << "term " << k;
-  EXPECT_EQ(b.row[2 * inplane_components<2> + 1], kRho0);
-  EXPECT_EQ(b.v[0], kSolidVelocity[0]);
-  EXPECT_EQ(b.v[1], kSolidVelocity[1]);
+  face.contact_gap_m = face.jaw_radius_m - std::hypot(x0, y0 - kDp - face.jaw_axis_height_m) - short_of_contact;
+  face.contact_ramp_m = 0.25 * kDp;
+  return face;
+}
+
+TYPED_TEST(PlatenFaces, JawParticleOutOfContactIsFreeSpaceToItsNearestSolidAndHalfWayUpTheRampHalfOfIt) {
+  const PlatenParticle free = platen_particle_after_update<TypeParam>(jaw_short_of_its_solid(0.3 * kDp), Contact::frictionless);
+  ASSERT_EQ(free.nearest_row.size(), free.row.size());
+  for (int k = 0; k < 2 * inplane_components<2>; ++k) EXPECT_EQ(free.row[k], -free.nearest_row[k]) << "term " << k;
+  EXPECT_EQ(free.row[2 * inplane_components<2> + 1], kRho0);
+  EXPECT_EQ(free.v[0], kSolidVelocity[0]);
+  EXPECT_EQ(free.v[1], kSolidVelocity[1]);
+
+  const PlatenParticle held = platen_particle_after_update<TypeParam>(jaw_short_of_its_solid(-0.1 * kDp), Contact::frictionless);
+  const PlatenParticle half = platen_particle_after_update<TypeParam>(jaw_short_of_its_solid(0.125 * kDp), Contact::frictionless);
+  for (int k = 0; k < 2 * inplane_components<2>; ++k) {
+    const double expected = 0.5 * held.row[k] - 0.5 * held.nearest_row[k];
+    EXPECT_NEAR(half.row[k], expected, 1e-5 * std::abs(held.nearest_row[k]) + 1e-30) << "term " << k;
+  }
+  for (int d = 0; d < 2; ++d) EXPECT_NEAR(half.v[d], 0.5 * held.v[d] + 0.5 * kSolidVelocity[d], 1e-6) << "v " << d;
 }
 
 TYPED_TEST(PlatenFaces, FlatPlatenDropsSigmaXyExactlyAndBondedCopiesTheWholeStress) {
@@ -156,7 +173,7 @@ TYPED_TEST(PlatenFaces, FlatPlatenDropsSigmaXyExactlyAndBondedCopiesTheWholeStre
   EXPECT_EQ(flat.stress.yy, kSolidStress.yy);
   EXPECT_EQ(flat.v[0], kSolidVelocity[0]);
   EXPECT_EQ(flat.v[1], kPlatenSpeed);
-  const PlatenFace jaw{0.03, 0.02, 0.02};  // touching
+  const PlatenFace jaw{0.03, 0.02, 0.02, 0.001};  // touching
   const PlatenParticle bonded = platen_particle_after_update<TypeParam>(jaw, Contact::bonded);
   EXPECT_EQ(bonded.stress.xy, kSolidStress.xy);
   EXPECT_EQ(bonded.stress.yy, kSolidStress.yy);
