@@ -256,20 +256,23 @@ add_test(NAME validation.controls_1mm
 set_tests_properties(validation.controls_1mm PROPERTIES LABELS validation TIMEOUT 1800
                      ENVIRONMENT "OMP_PROC_BIND=false")
 
-# Brazilian discs (check 12 as revised 2026-12-23: the flattened discs judged, the plain ones
-# reported, all at their own 0.5 mm) and two-flaw coalescence (check 13, at 2 mm, three
-# seeds, 0.25 m/s); the criteria asserted here pass, REPORT.md lists all of them. Reported, not
-# asserted, since Gray's artificial stress is off (2026-12-23; its noise had broken the discs
-# early): sigma_t / sigma_t(V) = 1.56 (40 mm) and 1.58 (54 mm) against check 12's 1.5, the
-# 40 mm disc's main crack at 13.1 deg / 0.06 R against 10 deg, the 54 mm disc's first
-# tension-driven record at 0.87 R, its main crack at 14.2 deg, and (since the nonlocal onset,
-# whose broad crushing zone softens at kappa^p = 0.01 where the band-slip rule gave 0.02 at
-# 0.5 mm) its crushing at 5.65 ms, 0.15 ms before the centre cracks, after the peak
+# Brazilian discs (check 12 as revised 2026-12-23: the flattened discs, judged, at their own
+# 0.5 mm; the discs between curved jaws and the plain ones are in REPORT.md, not run here) and
+# two-flaw coalescence (check 13, at 2 mm, three seeds, 0.25 m/s); the criteria asserted here
+# pass, REPORT.md lists all of them. The 40 mm disc passes check 12 but for sigma_t: its first
+# tension-driven record at 0.20 R, its main crack (the tension-driven records of the central
+# half) at 1.4 deg and 0.04 R, before any crushing; reported, not asserted: sigma_t /
+# sigma_t(V) = 1.56 (40 mm) and 1.58 (54 mm) against check 12's 1.5 (Gray's artificial
+# stress is off, 2026-12-23), the 54 mm disc's first tension-driven record at 0.87 R and (since
+# the nonlocal onset, whose broad crushing zone softens at kappa^p = 0.01 where the band-slip
+# rule gave 0.02 at 0.5 mm) its crushing at 5.65 ms, 0.15 ms before its centre cracks
 # (tests/validation/results/resolution_independence.md section 8).
 add_test(NAME validation.discs_and_two_flaws
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/validate.py
                  --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation_groups
-                 --groups brazilian two_flaw --platen-speed 0.25
+                 --groups brazilian two_flaw --disc-loadings flattened --platen-speed 0.25
+                 --assert check12_brazilian_flattened_40_first_tensile_damage_near_centre
+                 --assert check12_brazilian_flattened_40_main_crack_along_loaded_diameter
                  --assert check12_brazilian_flattened_40_crushing_after_central_crack
                  --assert check12_size_effect_larger_disc_weaker
                  --assert check13_wong_two_flaw_2a_30_90_inner_tips_coalesce_by_peak)
@@ -287,14 +290,17 @@ add_test(NAME validation.prism_3d
 set_tests_properties(validation.prism_3d PROPERTIES LABELS validation TIMEOUT 1800
                      ENVIRONMENT "OMP_PROC_BIND=false")
 
-# The 3-D tensile path on a Brazilian cylinder (check 12's crack plane): the elastic +
-# Grady-Kipp control at the case's 1 mm, 4 layers long (about 5 minutes on 2 cores). The full
-# DP+GK cylinder crushes under its platens first (REPORT_3D.md), so it is not asserted.
+# The 3-D Brazilian cylinder at the case's 1 mm, 4 layers long (about 5 minutes on 2 cores):
+# the full DP+GK model splits a flattened cylinder (2 alpha = 30 deg asked) along its loaded
+# diametral plane (1.4 deg, 0.0005 R, every layer), and the elastic + Grady-Kipp control splits
+# the round one. The full model on the round cylinder crushes under its flat platens first
+# (REPORT_3D.md), so it is not run here.
 add_test(NAME validation.cylinder_3d_split
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/validate.py
                  --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation_cylinder_3d
-                 --groups cylinder_3d --cylinder-thickness 4e-3 --cylinder-variants elastic_gk
-                 --assert check12_3d_brazilian_cylinder_elastic_gk_cracks_along_loaded_diametral_plane)
+                 --groups cylinder_3d --cylinder-thickness 4e-3 --cylinder-variants elastic_gk flattened
+                 --assert check12_3d_brazilian_cylinder_elastic_gk_cracks_along_loaded_diametral_plane
+                 --assert check12_3d_brazilian_cylinder_flattened_cracks_along_loaded_diametral_plane)
 set_tests_properties(validation.cylinder_3d_split PROPERTIES LABELS validation TIMEOUT 1800
                      ENVIRONMENT "OMP_PROC_BIND=false")
 

@@ -289,8 +289,11 @@ def disc_row(level, case, d):
 
     at = d["first_shear_record_near_platen_at_mm"]
     shear_at = "" if at is None else f" at ({at[0]:.2f}, {at[1]:.2f})"
-    flats = "plain" if d["flat_angle_deg"] is None else f"2α = {d['flat_angle_deg']:.1f}°"
-    return [f"{1e3 * d['diameter_m']:g}, {flats}", f"{d['sigma_t_Pa'] / 1e6:.2f}",
+    loading = {"flattened": f"2α = {d['flat_angle_deg'] or 0:.1f}°", "jaws": "curved jaws",
+               "plain": "plain"}[d.get("loading", "flattened" if d["flat_angle_deg"] else "plain")]
+    arc = d.get("contact_arc_at_peak_deg")
+    return [f"{1e3 * d['diameter_m']:g}, {loading}", "–" if arc is None else f"{arc:.1f}",
+            f"{d['sigma_t_Pa'] / 1e6:.2f}",
             f"{d['sigma_t_of_volume_Pa'] / 1e6:.2f}",
             marked(f"{d['sigma_t_Pa'] / d['sigma_t_of_volume_Pa']:.3f}", "sigma_t_of_the_order_of_sigma_t_of_its_volume"),
             marked("–" if d["first_tension_driven_r_over_R"] is None else f"{d['first_tension_driven_r_over_R']:.2f}",
@@ -303,13 +306,12 @@ def disc_row(level, case, d):
             fmt_ms(d["first_shear_record_near_platen_s"]) + shear_at, f"{d['wall_s']:.0f}"]
 
 
-def size_effect_line(level):
-    small, large = (level.val["brazilian"][c] for c in validate.DISCS)
-    return (f"Size effect (flattened discs): measured σ_t(54 mm) / σ_t(40 mm) = "
+def size_effect_line(level, loading, check_name):
+    small, large = (level.val["brazilian"][c] for c in validate.DISC_LOADINGS[loading])
+    return (f"Size effect ({loading} discs): measured σ_t(54 mm) / σ_t(40 mm) = "
             f"{large['sigma_t_Pa'] / small['sigma_t_Pa']:.3f}; Weibull predicts σ_t(V_54) / σ_t(V_40) = "
             f"(V_40 / V_54)^(1/9) = {large['sigma_t_of_volume_Pa'] / small['sigma_t_of_volume_Pa']:.3f} "
-            f"(`check12_size_effect_larger_disc_weaker`, measured < 1: "
-            f"{check_mark(level, 'check12_size_effect_larger_disc_weaker')}).")
+            f"(`{check_name}`, measured < 1: {check_mark(level, check_name)}).")
 
 
 def disc_figure(level, case):
@@ -330,9 +332,12 @@ def brazilian_section(levels):
                                  for c in discs if c in level.runs}))
     lines += [f"The discs run in the {level.label} level's validate.py pass, so their run folders are "
               f"`WORK_DIR/dp_{level.name}/<case>`, but at the discs' own case-file spacing ({spacings}) and platen "
-              "speed, not at the level's. Check 12 (revised 2026-12-23) judges the flattened discs (R50) and reports "
-              "the plain discs on flat platens (contact-dominated) unmarked. σ_t = k(α) 2 F_peak / (π D t) for a "
-              "flattened disc, 2 F_peak / (π D t) for a plain one; σ_t of its volume = 3.2 MPa (V_prism / "
+              "speed, not at the level's. Check 12 (revised 2026-12-23) judges the flattened discs (R50) and those "
+              "between the ISRM's curved jaws (radius 1.5 R), and reports the plain discs on flat platens "
+              "(contact-dominated) unmarked. Contact arc: the arc at the centre subtended by twice the contact "
+              "half-width, twice the RMS distance of the platens' reaction from the loading axis (a Hertz "
+              "pressure's half-width). σ_t = k(α) 2 F_peak / (π D t) for a "
+              "flattened disc, 2 F_peak / (π D t) between jaws or flat platens; σ_t of its volume = 3.2 MPa (V_prism / "
               "V_disc)^(1/9), criterion [0.7, 1.5]. A crack record is tension-driven when the particle's largest "
               "undamaged principal stress at its first record is tensile: a tensile crack, or Drucker–Prager "
               "yielding under the undamaged stress of a particle already damaging in tension (the disc centre's "
@@ -340,16 +345,21 @@ def brazilian_section(levels):
               f"(criterion ≤ {validate.CENTRAL_REACH}). Crushing: compressive shear records (all principal "
               f"stresses compressive) near a platen (|y| ≥ R/2) linked across {validate.CRUSH_EXTENT} R; the first "
               "shear record near a platen (a flat's corner yielding) is shown beside it. Main crack: the line "
-              "fitted to the particles cracked in tension within |y| ≤ R/2 in the last snapshot, its angle from "
+              "fitted to the largest linked cluster of the particles whose first record is tension-driven within "
+              "|y| ≤ R/2 in the last snapshot (at a disc's centre Drucker–Prager yields under tension-dominated "
+              "stress before or instead of the Grady–Kipp cracks, which alone are a scatter along the split), its "
+              "angle from "
               "the loaded (vertical) diameter and its distance from the centre over R (criterion ≤ 10°, ≤ 0.1). "
               "Marks: the check 12 criteria (`check12_<case>_*`).", ""]
-    lines += table(["D mm, flats", "σ_t MPa", "σ_t of its volume MPa", "σ_t / σ_t(V)",
+    lines += table(["D mm, loading", "contact arc at the peak °", "σ_t MPa", "σ_t of its volume MPa", "σ_t / σ_t(V)",
                     "first tension-driven record r / R", "main crack: angle from the loaded diameter, offset / R",
                     "first central tension-driven record ms", "crushing ms", "first",
                     "first shear record near a platen ms (at x, y mm)", "wall s"],
                    [disc_row(level, c, d) for c, d in discs.items()])
-    if all(c in discs for c in validate.DISCS):
-        lines += ["", size_effect_line(level)]
+    for loading, check_name in (("flattened", "check12_size_effect_larger_disc_weaker"),
+                                ("jaws", "check12_size_effect_larger_disc_weaker_between_jaws")):
+        if all(c in discs for c in validate.DISC_LOADINGS[loading]):
+            lines += ["", size_effect_line(level, loading, check_name)]
     links = ", ".join(disc_figure(level, c) for c in discs if c in level.runs)
     return lines + ["", f"Crack type at the end of each disc run on reference positions ({CRACK_TYPE_COLOURS}; "
                     f"black: the disc's outline): {links}.", ""]

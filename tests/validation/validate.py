@@ -7,12 +7,14 @@ on reference (initial) positions (driver/crack_analysis.hpp).
 
   validate.py --sphfrac BIN --out DIR [--spacing M] [--platen-speed V] [--seeds N] [--betas B ...]
               [--groups uniaxial brazilian two_flaw prism_3d cylinder_3d] [--reuse] [--assert NAME ...]
-              [--cylinder-thickness M] [--cylinder-variants full elastic_gk] [--set KEY=VALUE ...]
+              [--disc-loadings flattened jaws plain] [--cylinder-thickness M]
+              [--cylinder-variants full elastic_gk flattened] [--set KEY=VALUE ...]
 
 Groups: uniaxial (checks 2, 9, 10; the default), brazilian (check 12: the shipped discs at
-their own spacing), two_flaw (check 13: the shipped two-flaw cases at --spacing), prism_3d
-(3-D: the beta = 45 deg prism's first tensile cracks start at the flaw tips, 4 layers
-thick), cylinder_3d (check 12 on the 3-D Brazilian cylinder, 10 layers long unless
+their own spacing, flattened, between curved jaws and plain, or those --disc-loadings
+names), two_flaw (check 13: the shipped two-flaw cases at --spacing), prism_3d (3-D: the
+beta = 45 deg prism's first tensile cracks start at the flaw tips, 4 layers thick),
+cylinder_3d (check 12 on the 3-D Brazilian cylinder, 10 layers long unless
 --cylinder-thickness says otherwise, with the full model and without plasticity).
 
 Writes DIR/validation.json (every criterion: value, expectation, pass/fail per seed).
@@ -35,10 +37,14 @@ UCS_EXPERIMENT = 34.5e6  # molded gypsum (physics.md 4.2)
 WEIBULL_M = 9.0
 PRISM_VOLUME = 0.0762 * 0.1524 * 0.0254  # the volume the discs' Weibull k is calibrated on
 SIGMA_T_PRISM = 3.2e6
-# Check 12 (revised 2026-12-23) judges the discs loaded as laboratories do (flattened, R50) and
-# reports the plain discs on flat platens (contact-dominated) beside them.
-DISCS = {"brazilian_flattened_40": 0.040, "brazilian_flattened_54": 0.054}  # diameter, m
+# Check 12 (revised 2026-12-23) judges the discs loaded as laboratories do (flattened, R50, and
+# between the ISRM's curved jaws) and reports the plain discs on flat platens (contact-dominated)
+# beside them. Diameters, m.
+FLATTENED_DISCS = {"brazilian_flattened_40": 0.040, "brazilian_flattened_54": 0.054}
+JAW_DISCS = {"brazilian_jaws_40": 0.040, "brazilian_jaws_54": 0.054}
+DISCS = {**FLATTENED_DISCS, **JAW_DISCS}
 PLAIN_DISCS = {"brazilian_disc_40": 0.040, "brazilian_disc_54": 0.054}
+DISC_LOADINGS = {"flattened": FLATTENED_DISCS, "jaws": JAW_DISCS, "plain": PLAIN_DISCS}
 CENTRAL_REACH = 0.2  # check 12: the first tensile damage within 0.2 R of the centre
 CRUSH_EXTENT = 0.1   # crushing: compressive shear records near a platen linked across 0.1 R
 CRACK_LINK = 1.5     # cracked particles within 1.5 spacings belong to one cluster
@@ -191,20 +197,40 @@ def sigma_t_of_volume(volume):
     return SIGMA_T_PRISM * (PRISM_VOLUME / volume) ** (1.0 / WEIBULL_M)
 
 
-def central_tension_cracks(r, radius, until_s=None):
-    """Reference positions (x, y, z; z = 0 in 2-D) of the solid particles of the final snapshot
-    that cracked in tension (tensile first, or shear then tensile) within the central half
-    of the loaded diameter (|y| <= R/2); with until_s, only those cracked by that time."""
+def crack_records(r):
+    """Per solid particle of the final snapshot: reference position (x, y, z; z = 0 in 2-D),
+    the time of its first crack record (a shear record, if any, came first; inf if none),
+    whether that record is tension-driven (its largest undamaged principal stress tensile: a
+    tensile crack, or Drucker-Prager yielding under the undamaged stress of a particle already
+    damaging in tension, as at a disc's centre) or compressive shear (all three compressive),
+    and whether it is a shear record."""
     import h5py
     import numpy as np
     last = sorted(glob.glob(os.path.join(r["dir"], "snapshot_*.h5")))[-1]
     with h5py.File(last, "r") as f:
-        ref = np.asarray(f["reference_position_m"])
-        cracked = np.isin(np.asarray(f["crack_type"]), (1, 3)) & (np.asarray(f["kind"]) == 0)
-        if until_s is not None:
-            crack_time = np.asarray(f["tensile_crack_time_s"])
-            cracked &= (crack_time > 0) & (crack_time <= until_s)
-    return ref[cracked & (np.abs(ref[:, 1]) <= 0.5 * radius)]
+        solid = np.asarray(f["kind"]) == 0
+        ref = np.asarray(f["reference_position_m"])[solid]
+        shear = (np.asarray(f["shear_crack_step"]) >= 0)[solid]
+        tensile = (np.asarray(f["tensile_crack_step"]) >= 0)[solid]
+        time = np.where(shear, np.asarray(f["shear_crack_time_s"])[solid], np.asarray(f["tensile_crack_time_s"])[solid])
+        largest = np.asarray(f["crack_principal_stress_Pa"])[solid].max(axis=1)
+    recorded = shear | tensile
+    return {"ref": ref, "time": np.where(recorded, time, np.inf), "shear": shear,
+            "tension_driven": recorded & (largest > 0), "compressive_shear": shear & (largest <= 0)}
+
+
+def central_tension_driven(r, radius, until_s=None):
+    """Reference positions (x, y, z) of the particles whose first crack record is
+    tension-driven (crack_records) within the central half of the loaded diameter
+    (|y| <= R/2); with until_s, only those recorded by that time. A disc's split: at its
+    centre Drucker-Prager yields under tension-dominated stress before (or instead of) the
+    Grady-Kipp cracks, so the tensile cracks alone are a scatter along it."""
+    import numpy as np
+    records = crack_records(r)
+    chosen = records["tension_driven"] & (np.abs(records["ref"][:, 1]) <= 0.5 * radius)
+    if until_s is not None:
+        chosen &= records["time"] <= until_s
+    return records["ref"][chosen]
 
 
 def linked_clusters(points, link):
@@ -231,30 +257,17 @@ def linked_extent(points, link):
 
 
 def disc_failure_sequence(r, radius):
-    """A disc's failure sequence from the final snapshot's per-particle crack records (reference
-    positions): each particle's first record (a shear record, if any, came first) is
-    tension-driven when its largest undamaged principal stress is tensile (a tensile crack, or
-    Drucker-Prager yielding under the undamaged stress of a particle already damaging in
-    tension, as at a disc's centre) and compressive shear when all three are compressive.
-    Returns the time and r / R of the first tension-driven record anywhere, the time of the
-    first within CENTRAL_REACH R of the centre, and when crushing starts: a cluster of
-    compressive shear records at |y| >= R/2 first spans CRUSH_EXTENT R (a rigid flat's
-    corners yield at any load; a crushed zone is a band that grows from them)."""
-    import h5py
+    """A disc's failure sequence from its crack records (crack_records, reference positions):
+    the time and r / R of the first tension-driven record anywhere, the time of the first
+    within CENTRAL_REACH R of the centre, and when crushing starts: a cluster of compressive
+    shear records at |y| >= R/2 first spans CRUSH_EXTENT R (a rigid flat's corners yield at
+    any load; a crushed zone is a band that grows from them)."""
     import numpy as np
-    last = sorted(glob.glob(os.path.join(r["dir"], "snapshot_*.h5")))[-1]
-    with h5py.File(last, "r") as f:
-        ref = np.asarray(f["reference_position_m"])[:, :2]
-        solid = np.asarray(f["kind"]) == 0
-        shear = np.asarray(f["shear_crack_step"]) >= 0
-        tensile = np.asarray(f["tensile_crack_step"]) >= 0
-        time = np.where(shear, np.asarray(f["shear_crack_time_s"]), np.asarray(f["tensile_crack_time_s"]))
-        principal = np.asarray(f["crack_principal_stress_Pa"])
-    recorded = solid & (shear | tensile)
-    tension_driven = recorded & (principal.max(axis=1) > 0)
+    records = crack_records(r)
+    ref, time, tension_driven = records["ref"][:, :2], records["time"], records["tension_driven"]
     central = tension_driven & (np.hypot(ref[:, 0], ref[:, 1]) <= CENTRAL_REACH * radius)
     first = np.argmin(np.where(tension_driven, time, np.inf)) if tension_driven.any() else None
-    crushing = solid & shear & (principal.max(axis=1) <= 0) & (np.abs(ref[:, 1]) >= 0.5 * radius)
+    crushing = records["compressive_shear"] & (np.abs(ref[:, 1]) >= 0.5 * radius)
     crush_s = None
     link = CRACK_LINK * r["summary"]["particle_spacing_m"]
     for t in np.unique(time[crushing]):
@@ -288,12 +301,12 @@ def principal_axes(pts):
 
 
 def disc_main_crack(r, radius):
-    """The main crack of a disc, from its final snapshot: the largest cluster (linked within
-    CRACK_LINK spacings) of the particles cracked in tension (tensile first, or shear then
-    tensile) within the central half of the loaded diameter (|y| <= R/2), fitted by a line:
-    (angle from the loading axis in degrees, distance of the line from the centre / R), or None
-    for fewer than 3 such particles."""
-    pts = central_tension_cracks(r, radius)[:, :2]
+    """The main crack of a disc: the largest cluster (linked within CRACK_LINK spacings) of
+    the particles whose first crack record is tension-driven within the central half of the
+    loaded diameter (central_tension_driven), fitted by a line: (angle from the loading axis
+    in degrees, distance of the line from the centre / R), or None for fewer than 3 such
+    particles."""
+    pts = central_tension_driven(r, radius)[:, :2]
     if len(pts) < 3:
         return None
     pts = pts[linked_clusters(pts, CRACK_LINK * r["summary"]["particle_spacing_m"])[0]]
@@ -321,13 +334,16 @@ def disc_numbers(r, diameter):
     summary = r["summary"]
     radius = 0.5 * diameter
     first = summary["first_tensile_crack"]
+    loading = next(name for name, discs in DISC_LOADINGS.items() if summary["case"] in discs)
     central = [c for c in tensile_cracks(r) if math.hypot(c["x_m"], c["y_m"]) <= CENTRAL_REACH * radius]
     near_platen = [c for c in shear_cracks(r) if abs(c["y_m"]) >= 0.5 * radius]
     volume = math.pi * radius ** 2 * DISC_THICKNESS
     main_crack = disc_main_crack(r, radius)
     return {
         **disc_failure_sequence(r, radius), "diameter_m": diameter, "bts_Pa": summary["brazilian_tensile_strength_Pa"],
-        "flat_angle_deg": summary.get("flat_angle_deg"),
+        "loading": loading, "flat_angle_deg": summary.get("flat_angle_deg"),
+        "contact_half_width_at_peak_m": summary.get("contact_half_width_at_peak_m"),
+        "contact_arc_at_peak_deg": summary.get("contact_arc_at_peak_deg"),
         "sigma_t_Pa": disc_sigma_t(summary),
         "sigma_t_of_volume_Pa": sigma_t_of_volume(volume),
         "first_tensile_record_r_over_R": math.hypot(first["x_m"], first["y_m"]) / radius if first else None,
@@ -343,10 +359,11 @@ def disc_numbers(r, diameter):
 
 
 def brazilian_checks(args, check):
-    """Check 12 on the shipped discs at their own spacing and platen speed: the flattened discs
-    judged, the plain discs on flat platens reported."""
+    """Check 12 on the shipped discs of the asked loadings at their own spacing and platen speed:
+    the flattened discs and those between curved jaws judged, the plain discs on flat platens
+    reported."""
     out = {}
-    for case, diameter in {**DISCS, **PLAIN_DISCS}.items():
+    for case, diameter in {c: d for loading in args.disc_loadings for c, d in DISC_LOADINGS[loading].items()}.items():
         r = run(args.sphfrac, case, os.path.join(args.out, case), [])
         d = out[case] = disc_numbers(r, diameter)
         if case not in DISCS:
@@ -358,7 +375,7 @@ def brazilian_checks(args, check):
         angle, offset = d["main_crack_angle_deg"], d["main_crack_offset_over_R"]
         check(f"{name}_main_crack_along_loaded_diameter", [[angle, offset]],
               [angle is not None and angle <= 10 and offset <= 0.1],
-              "tensile cracks of the central half within 10 deg of the loaded diameter, their line within "
+              "tension-driven crack records of the central half within 10 deg of the loaded diameter, their line within "
               "0.1 R of the centre (values: angle deg, offset / R)")
         crush, centre = d["crushing_s"], d["first_central_tension_driven_s"]
         check(f"{name}_crushing_after_central_crack", [[centre, crush]],
@@ -367,29 +384,34 @@ def brazilian_checks(args, check):
               f"shear records near a platen (|y| >= R/2) linked across {CRUSH_EXTENT} R (values: times s)")
         ratio = d["sigma_t_Pa"] / d["sigma_t_of_volume_Pa"]
         check(f"{name}_sigma_t_of_the_order_of_sigma_t_of_its_volume", [ratio], [0.7 <= ratio <= 1.5],
-              "sigma_t = k(alpha) 2 F_peak / (pi D t) within [0.7, 1.5] of sigma_t of the disc's volume, "
-              "3.2 MPa (V_prism / V_disc)^(1/m) (values: the ratio)")
-    small, large = (out[c] for c in DISCS)
-    predicted = large["sigma_t_of_volume_Pa"] / small["sigma_t_of_volume_Pa"]
-    measured = large["sigma_t_Pa"] / small["sigma_t_Pa"]
-    check("check12_size_effect_larger_disc_weaker", [[measured, predicted]], [measured < 1.0],
-          "sigma_t(54 mm) / sigma_t(40 mm) of the flattened discs < 1, Weibull predicts (V_40 / V_54)^(1/m) "
-          "(values: measured, predicted)")
+              "sigma_t (k(alpha) 2 F_peak / (pi D t) flattened, 2 F_peak / (pi D t) between jaws) within "
+              "[0.7, 1.5] of sigma_t of the disc's volume, 3.2 MPa (V_prism / V_disc)^(1/m) (values: the ratio)")
+    # The flattened discs' check keeps its name (CI asserts it).
+    for loading, suffix in (("flattened", ""), ("jaws", "_between_jaws")):
+        if loading not in args.disc_loadings:
+            continue
+        small, large = (out[c] for c in DISC_LOADINGS[loading])
+        predicted = large["sigma_t_of_volume_Pa"] / small["sigma_t_of_volume_Pa"]
+        measured = large["sigma_t_Pa"] / small["sigma_t_Pa"]
+        check(f"check12_size_effect_larger_disc_weaker{suffix}", [[measured, predicted]], [measured < 1.0],
+              f"sigma_t(54 mm) / sigma_t(40 mm) of the {loading} discs < 1, Weibull predicts "
+              "(V_40 / V_54)^(1/m) (values: measured, predicted)")
     return out
 
 
 def main_crack_plane(r, radius):
-    """The main crack of a 3-D cylinder: the particles cracked in tension within the central
-    half of the loaded diameter (|y| <= R/2) by the time the load first falls below 90 % of
-    its peak (the split; later cracks are post-failure fragmentation), their x-y trace fitted
-    by a line, the plane through it along the cylinder's axis: (angle in degrees between its
-    normal and x, the normal of the loaded diametral plane x = 0; distance of the plane from
-    the axis / R; the fraction of the particle layers the crack reaches), or None for fewer
-    than 4 such particles. The x-y trace, not a 3-D plane fit: in a cylinder 10 layers long a
-    crack spread over the central half is thinnest along z, so the least principal axis of
-    its particles is not the normal of its plane."""
+    """The main crack of a 3-D cylinder: the particles whose first crack record is
+    tension-driven within the central half of the loaded diameter (central_tension_driven)
+    by the time the load first falls below 90 % of its peak (the split; later records are
+    post-failure fragmentation), their x-y trace fitted by a line, the plane through it along
+    the cylinder's axis: (angle in degrees between its normal and x, the normal of the loaded
+    diametral plane x = 0; distance of the plane from the axis / R; the fraction of the
+    particle layers the crack reaches), or None for fewer than 4 such particles. The x-y
+    trace, not a 3-D plane fit: in a cylinder 10 layers long a crack spread over the central
+    half is thinnest along z, so the least principal axis of its particles is not the normal
+    of its plane."""
     import numpy as np
-    pts = central_tension_cracks(r, radius, until_s=load_drop_time(r))
+    pts = central_tension_driven(r, radius, until_s=load_drop_time(r))
     if len(pts) < 4:
         return None
     centroid, vectors = principal_axes(pts[:, :2])
@@ -426,9 +448,10 @@ def cylinder_3d_checks(args, check):
                 [f"specimen.thickness_m={cylinder_thickness}"] + overrides)
         plane = main_crack_plane(r, radius)
         first = r["summary"]["first_tensile_crack"]
+        sequence = disc_failure_sequence(r, radius)
         bts = disc_sigma_t(r["summary"])
         out[variant] = {
-            "overrides": overrides, "thickness_m": cylinder_thickness, "bts_Pa": bts,
+            **sequence, "overrides": overrides, "thickness_m": cylinder_thickness, "bts_Pa": bts,
             "sigma_t_of_volume_Pa": sigma_t_of_volume(volume), "first_tensile_crack": first,
             "first_shear_crack": r["summary"]["first_shear_crack"], "cracks": r["summary"]["cracks"],
             "main_crack_normal_angle_from_x_deg": plane[0] if plane else None,
@@ -437,13 +460,13 @@ def cylinder_3d_checks(args, check):
             "wall_s": r["summary"]["wall_s"], "particle_steps_per_s": r["summary"]["particle_steps_per_s"]}
         check(f"check12_3d_brazilian_cylinder{suffix}_cracks_along_loaded_diametral_plane", [plane],
               [plane is not None and plane[0] <= 15 and plane[1] <= 0.1 and plane[2] >= 0.8],
-              "tensile cracks of the central half by the post-peak load drop to 90 % fit a plane whose "
+              "tension-driven crack records of the central half by the post-peak load drop to 90 % fit a plane whose "
               "normal is within 15 deg of x (the loaded diametral plane x = 0), within 0.1 R of the axis, "
               "reaching >= 80 % of the particle layers (values: angle deg, offset / R, layer fraction)")
-        r_first = math.hypot(first["x_m"], first["y_m"]) / radius if first else None
+        r_first = sequence["first_tension_driven_r_over_R"]
         check(f"check12_3d_brazilian_cylinder{suffix}_first_tensile_damage_near_axis", [r_first],
               [r_first is not None and r_first <= 0.3],
-              "first tensile crack within 0.3 R of the cylinder's axis (values: x-y distance / R)")
+              "first tension-driven crack record within 0.3 R of the cylinder's axis (values: x-y distance / R)")
         check(f"check12_3d_brazilian_cylinder{suffix}_bts_of_the_order_of_sigma_t", [bts / sigma_t_of_volume(volume)],
               [0.5 <= bts / sigma_t_of_volume(volume) <= 2.0],
               "sigma_BTS = 2 F_peak / (pi D t) (flattened: k(alpha) times it) within [0.5, 2] of sigma_t of the "
@@ -522,6 +545,9 @@ def main():
                     help="flaw angles to run (the controls need 0, 45 and 90)")
     ap.add_argument("--assert", dest="asserted", action="append", default=[])
     ap.add_argument("--groups", nargs="+", default=["uniaxial"], choices=["uniaxial", "brazilian", "two_flaw", "prism_3d", "cylinder_3d"])
+    ap.add_argument("--disc-loadings", nargs="+", default=list(DISC_LOADINGS), choices=list(DISC_LOADINGS),
+                    help="brazilian: the discs to run, by how they are loaded (flattened and jaws judged, "
+                         "plain reported)")
     ap.add_argument("--cylinder-thickness", type=float, default=10e-3,
                     help="cylinder_3d: the cylinder's length along its axis, m (1 mm layers)")
     ap.add_argument("--cylinder-variants", nargs="+", default=list(CYLINDER_VARIANTS), choices=list(CYLINDER_VARIANTS),
