@@ -202,8 +202,10 @@ def crack_records(r):
     the time of its first crack record (a shear record, if any, came first; inf if none),
     whether that record is tension-driven (its largest undamaged principal stress tensile: a
     tensile crack, or Drucker-Prager yielding under the undamaged stress of a particle already
-    damaging in tension, as at a disc's centre) or compressive shear (all three compressive),
-    and whether it is a shear record."""
+    damaging in tension, as at a disc's centre) or compressive shear (all three compressive).
+    Read once per run (kept in r): the failure sequence and the main crack both ask for them."""
+    if "crack_records" in r:
+        return r["crack_records"]
     import h5py
     import numpy as np
     last = sorted(glob.glob(os.path.join(r["dir"], "snapshot_*.h5")))[-1]
@@ -215,8 +217,9 @@ def crack_records(r):
         time = np.where(shear, np.asarray(f["shear_crack_time_s"])[solid], np.asarray(f["tensile_crack_time_s"])[solid])
         largest = np.asarray(f["crack_principal_stress_Pa"])[solid].max(axis=1)
     recorded = shear | tensile
-    return {"ref": ref, "time": np.where(recorded, time, np.inf), "shear": shear,
-            "tension_driven": recorded & (largest > 0), "compressive_shear": shear & (largest <= 0)}
+    r["crack_records"] = {"ref": ref, "time": np.where(recorded, time, np.inf),
+                          "tension_driven": recorded & (largest > 0), "compressive_shear": shear & (largest <= 0)}
+    return r["crack_records"]
 
 
 def central_tension_driven(r, radius, until_s=None):
