@@ -356,8 +356,7 @@ def brazilian_section(levels):
                     "first central tension-driven record ms", "crushing ms", "first",
                     "first shear record near a platen ms (at x, y mm)", "wall s"],
                    [disc_row(level, c, d) for c, d in discs.items()])
-    for loading, check_name in (("flattened", "check12_size_effect_larger_disc_weaker"),
-                                ("jaws", "check12_size_effect_larger_disc_weaker_between_jaws")):
+    for loading, check_name in validate.SIZE_EFFECT_CHECKS.items():
         if all(c in discs for c in validate.DISC_LOADINGS[loading]):
             lines += ["", size_effect_line(level, loading, check_name)]
     links = ", ".join(disc_figure(level, c) for c in discs if c in level.runs)

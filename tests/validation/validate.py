@@ -45,6 +45,9 @@ JAW_DISCS = {"brazilian_jaws_40": 0.040, "brazilian_jaws_54": 0.054}
 DISCS = {**FLATTENED_DISCS, **JAW_DISCS}
 PLAIN_DISCS = {"brazilian_disc_40": 0.040, "brazilian_disc_54": 0.054}
 DISC_LOADINGS = {"flattened": FLATTENED_DISCS, "jaws": JAW_DISCS, "plain": PLAIN_DISCS}
+# The judged loadings' size-effect checks (the flattened discs' keeps its older name: CI asserts it).
+SIZE_EFFECT_CHECKS = {"flattened": "check12_size_effect_larger_disc_weaker",
+                      "jaws": "check12_size_effect_larger_disc_weaker_between_jaws"}
 CENTRAL_REACH = 0.2  # check 12: the first tensile damage within 0.2 R of the centre
 CRUSH_EXTENT = 0.1   # crushing: compressive shear records near a platen linked across 0.1 R
 CRACK_LINK = 1.5     # cracked particles within 1.5 spacings belong to one cluster
@@ -389,14 +392,13 @@ def brazilian_checks(args, check):
         check(f"{name}_sigma_t_of_the_order_of_sigma_t_of_its_volume", [ratio], [0.7 <= ratio <= 1.5],
               "sigma_t (k(alpha) 2 F_peak / (pi D t) flattened, 2 F_peak / (pi D t) between jaws) within "
               "[0.7, 1.5] of sigma_t of the disc's volume, 3.2 MPa (V_prism / V_disc)^(1/m) (values: the ratio)")
-    # The flattened discs' check keeps its name (CI asserts it).
-    for loading, suffix in (("flattened", ""), ("jaws", "_between_jaws")):
+    for loading, check_name in SIZE_EFFECT_CHECKS.items():
         if loading not in args.disc_loadings:
             continue
         small, large = (out[c] for c in DISC_LOADINGS[loading])
         predicted = large["sigma_t_of_volume_Pa"] / small["sigma_t_of_volume_Pa"]
         measured = large["sigma_t_Pa"] / small["sigma_t_Pa"]
-        check(f"check12_size_effect_larger_disc_weaker{suffix}", [[measured, predicted]], [measured < 1.0],
+        check(check_name, [[measured, predicted]], [measured < 1.0],
               f"sigma_t(54 mm) / sigma_t(40 mm) of the {loading} discs < 1, Weibull predicts "
               "(V_40 / V_54)^(1/m) (values: measured, predicted)")
     return out
