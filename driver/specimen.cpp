@@ -150,6 +150,7 @@ Specimen<Dim> build_lattice_specimen(const CaseConfig& config, int part, int par
   const bool jaws = config.loading.platens == LoadingConfig::Platens::curved_jaws;
   const double face_height = lattice.row_y(top_index) + lattice.row_spacing;
   const double jaw_radius = config.loading.jaw_radius_m;
+  const double jaw_half_chord = 0.5 * config.loading.platen_width_m.value_or(radius);
   std::vector<Site> platen;
   std::vector<double> platen_speed;
   auto add_platen_site = [&](Site q, int side) {
@@ -162,8 +163,7 @@ Specimen<Dim> build_lattice_specimen(const CaseConfig& config, int part, int par
         const double z = lattice.layer_z(k);
         if (jaws) {
           const double arc_radius = jaw_radius + r * lattice.row_spacing;
-          const double half_chord = 0.5 * config.loading.platen_width_m.value_or(radius);
-          const int sites = static_cast<int>(std::floor(std::asin(half_chord / arc_radius) * arc_radius / dp));
+          const int sites = static_cast<int>(std::floor(std::asin(jaw_half_chord / arc_radius) * arc_radius / dp));
           for (int i = -sites; i <= sites; ++i) {
             const double angle = i * dp / arc_radius;
             const Site q{arc_radius * std::sin(angle), face_height - jaw_radius + arc_radius * std::cos(angle), z};
