@@ -7,7 +7,8 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 
 packages=(cmake g++ make patch xz-utils libeigen3-dev libhdf5-dev libgtest-dev
-          libtomlplusplus-dev libcli11-dev python3-h5py python3-matplotlib python3-meshio python3-numpy)
+          libtomlplusplus-dev libcli11-dev python3-h5py python3-matplotlib python3-meshio python3-numpy
+          python3-scipy)
 if [ "${1:-}" = mpi ]; then
   packages+=(libopenmpi-dev openmpi-bin libtrilinos-zoltan-dev libhdf5-openmpi-dev)
 elif [ -n "${1:-}" ]; then

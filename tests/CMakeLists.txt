@@ -305,10 +305,11 @@ set_tests_properties(validation.cylinder_3d_split PROPERTIES LABELS validation T
                      ENVIRONMENT "OMP_PROC_BIND=false")
 
 # The flattened Brazilian disc (physics.md R50): an elastic disc's statics (the mid-plane carries
-# the platen force, no net horizontal force across the vertical mid-line) and Wang's k(alpha)
-# against Hondros, within 3 %, at the lattice's 25.7 deg (D = 40 mm) and 31.3 deg (D = 54 mm)
-# flats at 0.5 mm; the centre stress against Hondros is reported
-# (tests/verification/results/flattened_disc.md).
+# the platen force, no net horizontal force across the vertical mid-line), Wang's k(alpha) against
+# Hondros and against finite elements under a uniform pressure on the flats, within 3 %, and the
+# centre stress against finite elements under the same rigid frictionless platens, within 8 %
+# (-6.5 % and -4.3 % measured at 0.5 mm, -3.5 % at 0.25 mm), at the lattice's 25.7 deg (D = 40 mm)
+# and 31.3 deg (D = 54 mm) flats at 0.5 mm (tests/verification/results/flattened_disc.md).
 add_test(NAME verification.flattened_disc_40
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/flattened_disc.py --angles 30
                  --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/verification/flattened_disc_40)

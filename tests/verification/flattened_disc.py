@@ -1,21 +1,26 @@
 #!/usr/bin/env python3
 """Verification of the flattened Brazilian disc (physics.md R50, issue 26): an elastic disc
-loaded on two flats of angle 2 alpha. At the end of the loading:
+loaded on two flats of angle 2 alpha by rigid frictionless flat platens. At the end of the
+loading:
 - statics, asserted: the stress field carries the measured platen force P across the
   horizontal mid-plane (sum of sigma_yy over the row through the centre, times dp t, against
   P) and has no net horizontal force across the vertical one (sum of sigma_xx over the column
   through the centre against its tensile part);
-- reported: the centre's tensile stress sigma_xx (mean over the particles within 1 mm of the
-  centre) against the Hondros arc-load value (2P / (pi D t)) (sin 2 alpha - alpha) / alpha,
-  which assumes a uniform radial pressure on the arcs: a rigid flat platen presses harder at
-  the flat's edges, which lowers the centre's tension (by about 3.5 % at 2 alpha = 26 deg for
-  a rigid punch's pressure);
-- asserted: the summary's k(alpha) (Wang et al. 2004) against the same Hondros factor.
+- the centre's tensile stress sigma_xx (mean over the particles within 1 mm of the centre) over
+  2P/(pi D t), against an independent plane-strain finite-element solution of the same disc
+  under the same rigid frictionless platens (disc_fem.py, body-fitted triangles; asserted
+  within --fem-tolerance), and, reported, against Hondros' uniform arc pressure
+  (sin 2 alpha - alpha) / sin alpha (P the arcs' resultant): a rigid platen presses hardest at
+  the flat's edges, which lowers the centre's tension by 2-7 % (the finite elements show it);
+- asserted: the summary's k(alpha) (Wang et al. 2004) against Hondros and against the finite
+  elements under a uniform pressure on the flats, and the finite elements' arc load against
+  Hondros (which checks the reference itself).
   flattened_disc.py --sphfrac BIN --out DIR [--angles 20 30] [--spacing M] [--json FILE]
-alpha is the lattice's own (summary.json flat_angle_deg). Exits non-zero if a balance or
-k(alpha) is more than --tolerance (default 3 %) off. (With Gray's artificial stress on, the
-default until 2026-12-23, the centre matched Hondros within 0.2 % at 0.5 mm, but only because
-the artificial stress carried part of the load: the constitutive stress then had a net
+alpha is the lattice's own (summary.json flat_angle_deg). Exits non-zero if a balance,
+k(alpha) or the finite elements' arc load is more than --tolerance (default 3 %) off, or the
+centre more than --fem-tolerance off the finite elements. (With Gray's artificial stress on,
+the default until 2026-12-23, the centre matched Hondros within 0.2 % at 0.5 mm, but only
+because the artificial stress carried part of the load: the constitutive stress then had a net
 horizontal force of 11 % of its tensile part across the vertical mid-line.)"""
 import argparse
 import csv
@@ -27,6 +32,8 @@ import subprocess
 import sys
 
 import h5py
+
+import disc_fem
 
 CASE = """[specimen]
 shape = "flattened_disc"
@@ -49,11 +56,23 @@ target_axial_strain = 0.001
 """
 CENTRE_RADIUS = 1e-3  # m
 THICKNESS = 0.0254  # m, the case's thickness_m
+FEM_SIZES = (4e-4, 2e-4)  # m, the finite-element meshes: the finer is the reference, the change its error (< 0.4 %)
 
 
 def hondros_factor(alpha):
-    """Centre tension of a disc under radial pressure on two arcs of half-angle alpha, over 2P/(pi D t)."""
-    return (math.sin(2.0 * alpha) - alpha) / alpha
+    """Centre tension of a disc under a uniform radial pressure p on two arcs of half-angle
+    alpha, (2p/pi)(sin 2 alpha - alpha), over 2P/(pi D t) with P = 2 p R t sin alpha the arcs'
+    resultant, the force a platen measures."""
+    return (math.sin(2.0 * alpha) - alpha) / math.sin(alpha)
+
+
+def finite_elements(diameter, flat_angle_deg):
+    """The centre factor of each loading on the finest mesh, and its change from the one before."""
+    out = {}
+    for loading in ("rigid_flats", "uniform_flats", "hondros_arcs"):
+        values = [disc_fem.centre_factor(loading, diameter, flat_angle_deg, size)[0] for size in FEM_SIZES]
+        out[loading] = {"value": values[-1], "mesh_change": values[-1] - values[-2]}
+    return out
 
 
 def run(binary, out, angle, spacing, diameter):
@@ -103,23 +122,37 @@ def main():
     ap.add_argument("--spacing", type=float, default=0.5e-3)
     ap.add_argument("--diameter", type=float, default=0.04)
     ap.add_argument("--tolerance", type=float, default=0.03)
+    ap.add_argument("--fem-tolerance", type=float, default=0.08,
+                    help="the centre against the finite elements (measured -6.5 %% at 0.5 mm, -2.7 %% at 0.25 mm)")
     ap.add_argument("--json")
     args = ap.parse_args()
     results, failed = [], False
     for angle in args.angles:
         r = run(args.sphfrac, args.out, angle, args.spacing, args.diameter)
+        fem = finite_elements(args.diameter, r["flat_angle_deg"])
+        r["finite_elements"] = {"sizes_m": list(FEM_SIZES), **fem}
+        r["centre_vs_finite_elements"] = r["centre_over_nominal"] / fem["rigid_flats"]["value"] - 1.0
         r["centre_vs_hondros"] = r["centre_over_nominal"] / r["hondros_factor"] - 1.0
         r["wang_vs_hondros"] = r["wang_k"] / r["hondros_factor"] - 1.0
+        r["wang_vs_uniform_flats"] = r["wang_k"] / fem["uniform_flats"]["value"] - 1.0
+        r["arcs_vs_hondros"] = fem["hondros_arcs"]["value"] / r["hondros_factor"] - 1.0
         results.append(r)
         print(f"2 alpha = {r['flat_angle_deg']:.2f} deg (asked {angle:g}): mid-plane force / platen force "
               f"{r['mid_plane_force_over_platen_force']:.4f}, net horizontal force / tensile part "
               f"{r['net_horizontal_force_over_tension']:+.4f}; centre sigma_xx / (2P/(pi D t)) = "
-              f"{r['centre_over_nominal']:.4f} over {r['centre_particles']} particles, Hondros {r['hondros_factor']:.4f} "
-              f"({100 * r['centre_vs_hondros']:+.2f} %, reported); Wang k {r['wang_k']:.4f} "
-              f"({100 * r['wang_vs_hondros']:+.2f} %)")
+              f"{r['centre_over_nominal']:.4f} over {r['centre_particles']} particles, finite elements "
+              f"{fem['rigid_flats']['value']:.4f} ({100 * r['centre_vs_finite_elements']:+.2f} %), Hondros "
+              f"{r['hondros_factor']:.4f} ({100 * r['centre_vs_hondros']:+.2f} %, reported); Wang k {r['wang_k']:.4f} "
+              f"({100 * r['wang_vs_hondros']:+.2f} % against Hondros, {100 * r['wang_vs_uniform_flats']:+.2f} % against "
+              f"the finite elements' uniform pressure on the flats {fem['uniform_flats']['value']:.4f}); the finite "
+              f"elements' arc load {fem['hondros_arcs']['value']:.4f} ({100 * r['arcs_vs_hondros']:+.2f} % against "
+              f"Hondros)")
         failed |= (abs(r["mid_plane_force_over_platen_force"] - 1.0) > args.tolerance
                    or abs(r["net_horizontal_force_over_tension"]) > args.tolerance
-                   or abs(r["wang_vs_hondros"]) > args.tolerance)
+                   or abs(r["wang_vs_hondros"]) > args.tolerance
+                   or abs(r["wang_vs_uniform_flats"]) > args.tolerance
+                   or abs(r["arcs_vs_hondros"]) > args.tolerance
+                   or abs(r["centre_vs_finite_elements"]) > args.fem_tolerance)
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"spacing_m": args.spacing, "diameter_m": args.diameter, "results": results}, f, indent=1)
