@@ -137,6 +137,25 @@ if(SPHFRAC_MPI)
   add_test(NAME driver.mpi.same_outputs
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/same_outputs.py ${_mpi_runs})
   set_tests_properties(driver.mpi.same_outputs PROPERTIES FIXTURES_REQUIRED mpi_runs LABELS mpi)
+  # Curved jaws on 1 and 3 processes: a jaw particle's grip reads its nearest solid's pair-term
+  # row and velocity, which may be a ghost, so the disc's outputs must not depend on the cut.
+  # Three, because RCB halves the longest side first: two processes would cut the disc
+  # between its jaws, three should also cut one jaw at its axis (brazilian_jaws_40 at 1 mm,
+  # 8000 steps, through which the contact arc grows; 5 s on one process).
+  set(_jaw_runs "")
+  foreach(_ranks IN ITEMS 1 3)
+    set(_out ${CMAKE_BINARY_DIR}/mpi_runs/brazilian_jaws_40_np${_ranks})
+    add_test(NAME driver.mpi.brazilian_jaws_40.ranks${_ranks}
+             COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --bind-to none ${MPIEXEC_NUMPROC_FLAG} ${_ranks}
+                     $<TARGET_FILE:sphfrac> run ${PROJECT_SOURCE_DIR}/cases/brazilian_jaws_40.toml -o ${_out} --force
+                     --no-plots --set specimen.particle_spacing_m=1e-3 --set run.max_steps=8000 --kokkos-threads=1)
+    set_tests_properties(driver.mpi.brazilian_jaws_40.ranks${_ranks} PROPERTIES FIXTURES_SETUP mpi_jaw_runs LABELS mpi
+                         PROCESSORS ${_ranks} RESOURCE_LOCK mpi TIMEOUT 600 ENVIRONMENT "${_mpi_env}")
+    list(APPEND _jaw_runs ${_out})
+  endforeach()
+  add_test(NAME driver.mpi.brazilian_jaws_40.same_outputs
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/same_outputs.py ${_jaw_runs})
+  set_tests_properties(driver.mpi.brazilian_jaws_40.same_outputs PROPERTIES FIXTURES_REQUIRED mpi_jaw_runs LABELS mpi)
   # A numerical fault found by one process of many: every process stops at the same step,
   # one message, a blowup.h5 of the whole state, the same outputs on 1, 2 and 4 processes.
   add_test(NAME driver.mpi.fault_on_one_of_many
