@@ -9,8 +9,12 @@ sigma_t of its volume, and the per-particle weakest flaw (E eps_min of every sol
 from the run's peak state) as quantiles.
 
   flaw_draws.py --sphfrac BIN --out DIR [--spacings 2e-3 1e-3 5e-4] [--disc-spacings 1e-3 5e-4 2.5e-4]
-                [--reference-volume 2.54e-8]
-                [--platen-speed 0.25] [--jobs 2] [--json FILE] [--markdown FILE]
+                [--reference-volume 2.54e-8] [--cylinders full elastic_gk flattened]
+                [--cylinder-thickness 0.01] [--platen-speed 0.25] [--jobs 2] [--json FILE] [--markdown FILE]
+
+--cylinders runs the 3-D Brazilian cylinders (validate.py's variants, 1 mm, --cylinder-thickness
+long) with each draw instead of the 2-D specimens, and reports check 12's 3-D numbers with the
+weakest flaws.
 
 Runs already finished in DIR are reused. Reports only: it asserts nothing."""
 import argparse
@@ -51,6 +55,38 @@ def numbers(case, r):
     return out
 
 
+def cylinders(args, draws):
+    """validate.py's 3-D cylinder numbers for each draw, with the weakest flaws of each run."""
+    report = {}
+    for d, (draw, draw_keys) in enumerate(draws.items()):
+        validate.EVERY_RUN_OVERRIDES[:] = draw_keys
+        out = os.path.join(args.out, "R48" if d else "R32")
+        options = argparse.Namespace(sphfrac=args.sphfrac, out=out, cylinder_thickness=args.cylinder_thickness,
+                                     cylinder_variants=args.cylinders)
+        report[draw] = validate.cylinder_3d_checks(options, lambda *_: None)
+        for variant in args.cylinders:
+            suffix = validate.CYLINDER_VARIANTS[variant][1]
+            report[draw]["brazilian_cylinder" + suffix]["weakest_flaw"] = weakest_flaws(
+                os.path.join(out, "brazilian_cylinder_40_3d" + suffix))
+    validate.EVERY_RUN_OVERRIDES.clear()
+    return report
+
+
+def cylinder_markdown(report, draws):
+    def number(x, form):
+        return "–" if x is None else format(x, form)
+    lines = ["| draw | cylinder | σ_BTS MPa (/ σ_t(V)) | first tension-driven record r/R | main crack plane angle / offset "
+             "| weakest flaw q01 / q10 / q50 / q90 MPa |", "|---|---|---|---|---|---|"]
+    for draw in draws:
+        for variant, c in report[draw].items():
+            weakest = " / ".join(f"{c['weakest_flaw'][k] / 1e6:.2f}" for k in sorted(c["weakest_flaw"]))
+            lines.append(f"| {draw} | {variant} | {c['bts_Pa'] / 1e6:.2f} ({c['bts_Pa'] / c['sigma_t_of_volume_Pa']:.2f}) | "
+                         f"{number(c['first_tension_driven_r_over_R'], '.2f')} | "
+                         f"{number(c['main_crack_normal_angle_from_x_deg'], '.1f')}° / "
+                         f"{number(c['main_crack_offset_over_R'], '.3f')} | {weakest} |")
+    return "\n".join(lines) + "\n"
+
+
 def markdown(report, draws):
     def mpa(x):
         return "–" if x is None else f"{x / 1e6:.2f}"
@@ -88,12 +124,21 @@ def main():
                     help="R48's V_ref, m^3 (default: the 1 mm plane particle of the 25.4 mm thick specimen)")
     ap.add_argument("--platen-speed", type=float, default=validate.shipped_platen_speed(),
                     help="uniaxial cases, each platen, m/s (default: the shipped speed)")
+    ap.add_argument("--cylinders", nargs="+", choices=list(validate.CYLINDER_VARIANTS),
+                    help="run the 3-D Brazilian cylinders of these variants instead of the 2-D specimens")
+    ap.add_argument("--cylinder-thickness", type=float, default=10e-3, help="m (default: 10 layers)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--json")
     ap.add_argument("--markdown")
     args = ap.parse_args()
     validate.REUSE = True
     draws = {"own volume (R32)": [], "reference volume (R48)": [f"material.flaw_reference_volume_m3={args.reference_volume}"]}
+    if args.cylinders:
+        report = cylinders(args, draws)
+        table = cylinder_markdown(report, list(draws))
+        report["reference_volume_m3"] = args.reference_volume
+        write(args, report, table)
+        return
     cases = {"gypsum_intact": [f"loading.platen_speed_m_s={args.platen_speed}"],
              "wong_flaw_45": [f"loading.platen_speed_m_s={args.platen_speed}", "material.seed=1"],
              "brazilian_flattened_40": []}
@@ -111,7 +156,10 @@ def main():
                          for case in cases} for draw in draws}
     report["reference_volume_m3"] = args.reference_volume
     report["platen_speed_m_s"] = args.platen_speed
-    table = markdown(report, list(draws))
+    write(args, report, markdown(report, list(draws)))
+
+
+def write(args, report, table):
     print(table)
     if args.json:
         with open(args.json, "w") as f:
