@@ -14,8 +14,8 @@ within --centre-radius of the centre, as flattened_disc.py averages the particle
 
   disc_fem.py [--diameter 0.04] [--flat-angles 25.68 31.48] [--sizes 4e-4 2e-4 1e-4]
 
-Prints a table per loading with the mesh sizes and the Richardson extrapolation of the two
-finest (first order: CST stresses at a point converge as h)."""
+Prints each loading's factor per mesh size; the change between the two finest is the
+reference's error (under 0.4 % at 0.2 mm)."""
 import argparse
 import math
 
@@ -183,11 +183,11 @@ def centre_factor(loading, diameter, flat_angle_deg, size):
     return centre_sigma_xx(nodes, triangles, B, u) / nominal, len(nodes)
 
 
-def hondros_over_nominal(flat_angle_deg):
-    """Hondros' centre stress (2p/pi)(sin 2a - a) over 2P/(pi D), P the arcs' resultant
-    2 p R sin a (per unit thickness)."""
-    a = 0.5 * math.radians(flat_angle_deg)
-    return (math.sin(2 * a) - a) / math.sin(a)
+def hondros_factor(alpha):
+    """Centre tension of a disc under a uniform radial pressure p on two arcs of half-angle
+    alpha (radians), (2p/pi)(sin 2 alpha - alpha), over 2P/(pi D t) with P = 2 p R t sin alpha
+    the arcs' resultant, the force a platen measures."""
+    return (math.sin(2.0 * alpha) - alpha) / math.sin(alpha)
 
 
 def main():
@@ -204,9 +204,8 @@ def main():
                 values.append(value)
                 print(f"D = {args.diameter * 1e3:g} mm, 2 alpha = {angle:g} deg, {loading}, h = {size * 1e3:g} mm "
                       f"({count} nodes): centre sigma_xx / (2P/(pi D t)) = {value:.4f}", flush=True)
-            extrapolated = 2 * values[-1] - values[-2]
-            extra = f", Hondros {hondros_over_nominal(angle):.4f}" if loading == "hondros_arcs" else ""
-            print(f"  -> extrapolated {extrapolated:.4f}{extra}", flush=True)
+            extra = f", Hondros {hondros_factor(0.5 * math.radians(angle)):.4f}" if loading == "hondros_arcs" else ""
+            print(f"  -> change between the two finest meshes {values[-1] - values[-2]:+.4f}{extra}", flush=True)
 
 
 if __name__ == "__main__":

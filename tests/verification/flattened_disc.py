@@ -59,13 +59,6 @@ THICKNESS = 0.0254  # m, the case's thickness_m
 FEM_SIZES = (4e-4, 2e-4)  # m, the finite-element meshes: the finer is the reference, the change its error (< 0.4 %)
 
 
-def hondros_factor(alpha):
-    """Centre tension of a disc under a uniform radial pressure p on two arcs of half-angle
-    alpha, (2p/pi)(sin 2 alpha - alpha), over 2P/(pi D t) with P = 2 p R t sin alpha the arcs'
-    resultant, the force a platen measures."""
-    return (math.sin(2.0 * alpha) - alpha) / math.sin(alpha)
-
-
 def finite_elements(diameter, flat_angle_deg):
     """The centre factor of each loading on the finest mesh, and its change from the one before."""
     out = {}
@@ -109,7 +102,7 @@ def run(binary, out, angle, spacing, diameter):
     return {"requested_flat_angle_deg": angle, "flat_angle_deg": summary["flat_angle_deg"],
             "nominal_stress_Pa": nominal, "centre_sigma_xx_Pa": sum(centre) / len(centre),
             "centre_particles": len(centre), "centre_over_nominal": sum(centre) / len(centre) / nominal,
-            "hondros_factor": hondros_factor(alpha), "wang_k": summary["flattened_disc_strength_factor"],
+            "hondros_factor": disc_fem.hondros_factor(alpha), "wang_k": summary["flattened_disc_strength_factor"],
             "platen_force_N": force, "mid_plane_force_over_platen_force": carried / force,
             "net_horizontal_force_over_tension": net_horizontal / tension}
 
