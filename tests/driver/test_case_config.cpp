@@ -51,7 +51,8 @@ const std::vector<std::string> kShippedCases = {"gypsum_intact", "wong_flaw_0", 
                                                 "wong_two_flaw_2a_30_0", "wong_two_flaw_2a_30_90",
                                                 "brazilian_disc_40", "brazilian_disc_54", "brazilian_flattened_40",
                                                 "brazilian_flattened_54", "brazilian_jaws_40", "brazilian_jaws_54",
-                                                "elastic_block", "wong_flaw_45_3d", "brazilian_cylinder_40_3d"};
+                                                "elastic_block", "wong_flaw_45_3d", "brazilian_cylinder_40_3d",
+                                                "brazilian_flattened_40_3d", "brazilian_jaws_40_3d"};
 
 TEST(ShippedCases, EveryCaseParsesAndIsNamedAfterItsFile) {
   for (const std::string& name : kShippedCases) {
