@@ -468,10 +468,18 @@ def case_runs(levels, case):
 
 
 def change_row(coarse, fine, numbers):
+    def present(level, quantity):
+        n = numbers[level]
+        if quantity.startswith("kink"):
+            return n["kink"].get(next(t for t, name in validate.TIPS if quantity == f"kink {name}")) is not None
+        return n[quantity] is not None
+
     marks = {}
     for quantity, change, ok in convergence.check14(numbers[coarse], numbers[fine]):
         if change is None:
-            marks[quantity] = "–"
+            # a number at one spacing only is a criterion that did not hold (check14 fails it)
+            at = [lv.label for lv in (coarse, fine) if present(lv, quantity)]
+            marks[quantity] = f"**fail** (only at {at[0]})" if at else "–"
         else:
             text = f"{change:+.0f}°" if quantity.startswith("kink") else f"{100 * change:+.1f} %"
             marks[quantity] = f"{text} {'pass' if ok else '**fail**'}"
