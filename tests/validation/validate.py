@@ -428,7 +428,10 @@ def main_crack_plane(r, radius):
     return angle, float(distance / radius), layers / all_layers
 
 
-CYLINDER_VARIANTS = {  # name: (case overrides, check-name suffix)
+# name: (case overrides, check-name suffix). Each runs brazilian_cylinder_40_3d at its 0.1 m/s,
+# above the cylinder's Grady-Kipp transition rate: at the twins' quasi-static 0.025 m/s the
+# flattened cylinder does not split (REPORT_3D.md, session 21).
+CYLINDER_VARIANTS = {
     "full": ([], ""),
     "elastic_gk": (["material.plasticity=none"], "_elastic_gk"),
     # the flattened disc's flats through the cylinder's length (R50, 2 alpha = 30 deg asked)
