@@ -430,7 +430,7 @@ def main_crack_plane(r, radius):
 
 # name: (case overrides, check-name suffix). Each runs brazilian_cylinder_40_3d at its 0.1 m/s,
 # above the cylinder's Grady-Kipp transition rate: at the twins' quasi-static 0.025 m/s the
-# flattened cylinder does not split (REPORT_3D.md, session 21).
+# flattened cylinder splits 10 layers long but not 4 (CI's length; REPORT_3D.md, session 21).
 CYLINDER_VARIANTS = {
     "full": ([], ""),
     "elastic_gk": (["material.plasticity=none"], "_elastic_gk"),
