@@ -327,7 +327,7 @@ set_tests_properties(validation.cylinder_3d_split PROPERTIES LABELS validation T
 # the platen force, no net horizontal force across the vertical mid-line), Wang's k(alpha) against
 # Hondros and against finite elements under a uniform pressure on the flats, within 3 %, and the
 # centre stress against finite elements under the same rigid frictionless platens, within 8 %
-# (-6.5 % and -4.3 % measured at 0.5 mm, -3.5 % at 0.25 mm), at the lattice's 25.7 deg (D = 40 mm)
+# (-6.5 % and -4.2 % measured at 0.5 mm, -2.4 to -3.4 % at 0.25 mm), at the lattice's 25.7 deg (D = 40 mm)
 # and 31.3 deg (D = 54 mm) flats at 0.5 mm (tests/verification/results/flattened_disc.md).
 add_test(NAME verification.flattened_disc_40
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/flattened_disc.py --angles 30

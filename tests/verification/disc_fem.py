@@ -17,6 +17,7 @@ within --centre-radius of the centre, as flattened_disc.py averages the particle
 Prints each loading's factor per mesh size; the change between the two finest is the
 reference's error (under 0.4 % at 0.2 mm)."""
 import argparse
+import functools
 import math
 
 import numpy as np
@@ -152,15 +153,23 @@ def nearest(nodes, mask, point):
     return int(candidates[np.argmin(np.hypot(*(nodes[candidates] - point).T))])
 
 
+@functools.lru_cache(maxsize=4)
+def discretised(radius, flat_y, size, arc_break):
+    """The mesh with its stiffness and strain matrices, built once for the loadings that share it
+    (the rigid and the uniform flats)."""
+    nodes, triangles, top, bottom = mesh(radius, flat_y, size, arc_break)
+    K, B = stiffness(nodes, triangles)
+    return nodes, triangles, top, bottom, K, B
+
+
 def centre_factor(loading, diameter, flat_angle_deg, size):
-    """Centre sigma_xx over 2P/(pi D) per unit thickness, and for hondros_arcs the analytic
-    value's ratio to the same nominal stress, for one mesh size."""
+    """Centre sigma_xx over 2P/(pi D) per unit thickness for one mesh size, and the mesh's
+    node count."""
     radius = 0.5 * diameter
     alpha = 0.5 * math.radians(flat_angle_deg)
     flat_y = radius * math.cos(alpha) if loading != "hondros_arcs" else 2.0 * radius
-    nodes, triangles, top, bottom = mesh(radius, flat_y, size, alpha if loading == "hondros_arcs" else None)
-    K, B = stiffness(nodes, triangles)
-    centre = nearest(nodes, np.ones(len(nodes), bool), np.zeros(2))
+    nodes, triangles, top, bottom, K, B = discretised(radius, flat_y, size,
+                                                      alpha if loading == "hondros_arcs" else None)
     if loading == "rigid_flats":
         delta = 1e-3 * diameter
         anchors = [nearest(nodes, top, np.array([0.0, flat_y])), nearest(nodes, bottom, np.array([0.0, -flat_y]))]
@@ -176,6 +185,7 @@ def centre_factor(loading, diameter, flat_angle_deg, size):
             f = pressure_loads(nodes, edges, lambda m: abs(m[0]) <= abs(m[1]) * math.tan(alpha) + 1e-12)
         force = -f[2 * np.flatnonzero(nodes[:, 1] > 0) + 1].sum()
         # rigid-body modes: the centre node fixed, the top node of the y axis kept on it
+        centre = nearest(nodes, np.ones(len(nodes), bool), np.zeros(2))
         top_node = nearest(nodes, nodes[:, 1] > 0.5 * radius, np.array([0.0, radius]))
         fixed = np.array([2 * centre, 2 * centre + 1, 2 * top_node])
         u = solve(K, f, fixed, np.zeros(3))

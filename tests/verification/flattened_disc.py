@@ -116,7 +116,7 @@ def main():
     ap.add_argument("--diameter", type=float, default=0.04)
     ap.add_argument("--tolerance", type=float, default=0.03)
     ap.add_argument("--fem-tolerance", type=float, default=0.08,
-                    help="the centre against the finite elements (measured -6.5 %% at 0.5 mm, -2.7 %% at 0.25 mm)")
+                    help="the centre against the finite elements (measured -4.2 to -6.5 %% at 0.5 mm, -2.4 to -3.4 %% at 0.25 mm)")
     ap.add_argument("--json")
     args = ap.parse_args()
     results, failed = [], False
