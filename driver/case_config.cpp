@@ -20,8 +20,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
-// More particles than this would not fit one node; it is almost always a unit slip.
-constexpr double kMaxParticleCount = 5.0e7;
 // Coarser than this the specimen is only a few particles across.
 constexpr double kMaxSpacingOverSpecimenSize = 0.1;
 // Quasi-static loading: each platen moves at most 1 % of the P-wave speed.
@@ -35,6 +33,9 @@ constexpr double kDefaultTensileStrength_Pa = 3.2e6;
 const std::array<std::string_view, 6> kSectionNames = {"specimen", "material", "sph",
                                                        "loading",  "run",      "output"};
 constexpr std::string_view kFlawsKey = "flaws";
+constexpr std::string_view kRefinementKey = "refinement";
+// The arrays of tables a case may hold; an override names an entry as key[i].
+const std::array<std::string_view, 2> kArrayNames = {kFlawsKey, kRefinementKey};
 
 std::string format_number(double value) {
   std::ostringstream out;
@@ -104,6 +105,9 @@ constexpr Choice<FlawConfig::Tip> kFlawTips[] = {{"square", FlawConfig::Tip::squ
 constexpr Choice<SphConfig::FlawCut> kFlawCuts[] = {{"reference", SphConfig::FlawCut::reference},
                                                     {"current", SphConfig::FlawCut::current},
                                                     {"none", SphConfig::FlawCut::none}};
+constexpr Choice<RefinementConfig::Region> kRefinementRegions[] = {{"flaws", RefinementConfig::Region::flaws},
+                                                                  {"box", RefinementConfig::Region::box},
+                                                                  {"disc", RefinementConfig::Region::disc}};
 constexpr Choice<Plasticity> kPlasticities[] = {{"none", Plasticity::none},
                                                 {"drucker_prager", Plasticity::drucker_prager}};
 constexpr Choice<DpIntegration> kDpIntegrations[] = {{"implicit", DpIntegration::implicit_return},
@@ -326,9 +330,8 @@ const toml::table& section_table(const toml::table& root, std::string_view secti
 
 void reject_unknown_sections(const toml::table& root, const CaseContext& context) {
   for (const auto& [key, node] : root) {
-    const bool known =
-        key.str() == kFlawsKey ||
-        std::find(kSectionNames.begin(), kSectionNames.end(), key.str()) != kSectionNames.end();
+    const bool known = std::find(kArrayNames.begin(), kArrayNames.end(), key.str()) != kArrayNames.end() ||
+                       std::find(kSectionNames.begin(), kSectionNames.end(), key.str()) != kSectionNames.end();
     if (!known) {
       context.fail(std::string(key.str()),
                    (node.is_table() ? "unknown section " : "unknown key ") + in_quotes(key.str()));
@@ -368,6 +371,8 @@ SpecimenConfig read_specimen(const toml::table& table, const CaseContext& contex
   } else {
     reader.forbid("lattice_jitter_fraction", "applies only to lattice = \"jittered\"");
   }
+  specimen.refinement_band_spacings =
+      reader.number("refinement_band_spacings", specimen.refinement_band_spacings, Range::closed(2.0, 16.0));
   reader.finish();
 
   const bool is_rectangle = specimen.shape == Shape::rectangle;
@@ -508,6 +513,83 @@ std::vector<FlawConfig> read_flaws(const toml::table& root, const SpecimenConfig
     flaws.push_back(flaw);
   }
   return flaws;
+}
+
+// The spacing ratios a refinement zone may ask for: 1, 2 or 3 halvings of the spacing.
+constexpr int kMaxRefinementLevels = 3;
+
+// [[refinement]] entries, after [specimen], [[flaws]] and [sph] (the grading band must cover
+// the kernel support, which sph sets).
+std::vector<RefinementConfig> read_refinements(const toml::table& root, SpecimenConfig& specimen,
+                                               const std::vector<FlawConfig>& flaws, const SphConfig& sph,
+                                               const CaseContext& context) {
+  std::vector<RefinementConfig> zones;
+  const toml::node* node = root.get(kRefinementKey);
+  if (node == nullptr) return zones;
+  const toml::array* entries = node->as_array();
+  if (entries == nullptr) {
+    context.fail("refinement", "refinement must be an array of tables ([[refinement]]), got " +
+                                   std::string(type_name(*node)));
+  }
+  if (specimen.lattice != Lattice::square) {
+    context.fail("specimen.lattice", "[[refinement]] needs specimen.lattice = \"square\" (the zones split "
+                                     "square cells into 2^dimension children)");
+  }
+  for (std::size_t i = 0; i < entries->size(); ++i) {
+    const std::string name = "refinement[" + std::to_string(i) + "]";
+    const toml::table* table = entries->get(i)->as_table();
+    if (table == nullptr) {
+      context.fail(name, name + " must be a table, got " + std::string(type_name(*entries->get(i))));
+    }
+    TableReader reader(*table, name, context);
+    RefinementConfig zone;
+    zone.region = reader.required_choice("region", kRefinementRegions);
+    const std::int64_t ratio = reader.integer("spacing_ratio", zone.spacing_ratio, IntegerRange{2, 8});
+    if (ratio != 2 && ratio != 4 && ratio != 8) {
+      reader.fail("spacing_ratio", name + ".spacing_ratio = " + std::to_string(ratio) + " is not one of 2, 4, 8");
+    }
+    zone.spacing_ratio = static_cast<int>(ratio);
+    const bool is_flaws = zone.region == RefinementConfig::Region::flaws;
+    const bool is_box = zone.region == RefinementConfig::Region::box;
+    const bool is_disc = zone.region == RefinementConfig::Region::disc;
+    for (const char* key : {"distance_m"})
+      if (!is_flaws) reader.forbid(key, "applies only to region = \"flaws\"");
+    for (const char* key : {"x_min_m", "x_max_m", "y_min_m", "y_max_m"})
+      if (!is_box) reader.forbid(key, "applies only to region = \"box\"");
+    for (const char* key : {"center_x_m", "center_y_m", "radius_m"})
+      if (!is_disc) reader.forbid(key, "applies only to region = \"disc\"");
+    if (is_flaws) {
+      zone.distance_m = reader.required_number("distance_m", Range::non_negative());
+      if (flaws.empty()) reader.fail("region", name + ".region = \"flaws\" but the case has no [[flaws]]");
+    } else if (is_box) {
+      zone.x_min_m = reader.required_number("x_min_m", Range::any_finite());
+      zone.x_max_m = reader.required_number("x_max_m", Range::any_finite());
+      zone.y_min_m = reader.required_number("y_min_m", Range::any_finite());
+      zone.y_max_m = reader.required_number("y_max_m", Range::any_finite());
+    } else {
+      zone.center_x_m = reader.required_number("center_x_m", Range::any_finite());
+      zone.center_y_m = reader.required_number("center_y_m", Range::any_finite());
+      zone.radius_m = reader.required_number("radius_m", Range::positive());
+    }
+    reader.finish();
+    if (is_box && !(zone.x_min_m < zone.x_max_m && zone.y_min_m < zone.y_max_m)) {
+      reader.fail("x_max_m", name + " is an empty box: needs x_min_m < x_max_m and y_min_m < y_max_m");
+    }
+    zones.push_back(zone);
+  }
+  // A pair of particles two levels apart is kept out of each other's support when a band,
+  // half its width in the coarser spacing, exceeds the pair reach kappa h_ab + skin of a
+  // coarse particle and one two levels finer: (kappa (1 + 1/4)/2 + skin/h) h/dp.
+  const double band_needed =
+      2.0 * (kernel_support_over_h(sph.kernel) * 0.625 + sph.skin_over_h) * sph.h_over_dp;
+  if (specimen.refinement_band_spacings < band_needed) {
+    context.fail("specimen.refinement_band_spacings",
+                 "specimen.refinement_band_spacings = " + format_number(specimen.refinement_band_spacings) +
+                     " is outside the allowed range [" + format_number(band_needed) +
+                     ", 16]: narrower, particles two levels apart would be neighbours (2 (kappa 5/8 + "
+                     "sph.skin_over_h) sph.h_over_dp)");
+  }
+  return zones;
 }
 
 MaterialConfig read_material(const toml::table& table, const SpecimenConfig& specimen, const CaseContext& context) {
@@ -805,11 +887,11 @@ toml::table parse_override_value(std::string_view value_text) {
   return bare;
 }
 
-// Writes "section.key=value" or "flaws[i].key=value" into the document, so the value is
+// Writes "section.key=value" or "array[i].key=value" (flaws, refinement) into the document, so the value is
 // validated exactly like one from the file.
 void apply_override(toml::table& root, const std::string& assignment, CaseContext& context) {
   const std::string usage = "override " + in_quotes(assignment) +
-                            " is not of the form section.key=value or flaws[i].key=value";
+                            " is not of the form section.key=value, flaws[i].key=value or refinement[i].key=value";
   const auto equals = assignment.find('=');
   if (equals == std::string::npos) context.fail(usage);
   const std::string_view whole_key = trim(std::string_view(assignment).substr(0, equals));
@@ -822,24 +904,27 @@ void apply_override(toml::table& root, const std::string& assignment, CaseContex
 
   toml::table* target = nullptr;
   std::string section_name(section);
-  if (section.rfind("flaws[", 0) == 0 && section.back() == ']') {
-    const std::string_view digits = section.substr(6, section.size() - 7);
-    toml::array* flaws = root[kFlawsKey].as_array();
-    const std::size_t flaw_count = flaws ? flaws->size() : 0;
+  const auto bracket = section.find('[');
+  const std::string_view array_name = section.substr(0, bracket);
+  const bool names_array = std::find(kArrayNames.begin(), kArrayNames.end(), array_name) != kArrayNames.end();
+  if (names_array && bracket != std::string_view::npos && section.back() == ']') {
+    const std::string_view digits = section.substr(bracket + 1, section.size() - bracket - 2);
+    toml::array* entries = root[array_name].as_array();
+    const std::size_t entry_count = entries ? entries->size() : 0;
     const bool is_index = !digits.empty() && digits.size() < 10 &&
                           digits.find_first_not_of("0123456789") == std::string_view::npos;
-    const std::size_t index = is_index ? std::stoul(std::string(digits)) : flaw_count;
-    if (index >= flaw_count) {
+    const std::size_t index = is_index ? std::stoul(std::string(digits)) : entry_count;
+    if (index >= entry_count) {
       context.fail("override " + in_quotes(assignment) + ": unknown key " + in_quotes(whole_key) +
-                   ", the case has " + std::to_string(flaw_count) + " flaw(s)");
+                   ", the case has " + std::to_string(entry_count) + " " + std::string(array_name) + " entr" +
+                   (entry_count == 1 ? "y" : "ies"));
     }
-    target = flaws->get(index)->as_table();
-    section_name = "flaws[" + std::to_string(index) + "]";
+    target = entries->get(index)->as_table();
+    section_name = std::string(array_name) + "[" + std::to_string(index) + "]";
   } else {
     if (std::find(kSectionNames.begin(), kSectionNames.end(), section) == kSectionNames.end()) {
-      const std::string hint = section == kFlawsKey
-                                   ? " (a flaw's key is flaws[i].key)"
-                                   : " (unknown section " + in_quotes(section) + ")";
+      const std::string hint = names_array ? " (an entry's key is " + std::string(array_name) + "[i].key)"
+                                           : " (unknown section " + in_quotes(section) + ")";
       context.fail("override " + in_quotes(assignment) + ": unknown key " + in_quotes(whole_key) +
                    hint);
     }
@@ -867,6 +952,7 @@ CaseConfig read_case(std::string_view toml_text, const std::vector<std::string>&
   config.flaws = read_flaws(root, config.specimen, context);
   config.material = read_material(section_table(root, "material", context), config.specimen, context);
   config.sph = read_sph(section_table(root, "sph", context), context);
+  config.refinements = read_refinements(root, config.specimen, config.flaws, config.sph, context);
   config.loading =
       read_loading(section_table(root, "loading", context), config.specimen, config.material, config.sph, context);
   config.run = read_run(section_table(root, "run", context), context);

@@ -15,6 +15,9 @@
 
 namespace sphfrac {
 
+// More particles than this would not fit one node; it is almost always a unit slip.
+inline constexpr double kMaxParticleCount = 5.0e7;
+
 // Any problem with a case: the message names the offending key and what was allowed.
 struct CaseError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -38,6 +41,9 @@ struct SpecimenConfig {
   double particle_spacing_m = 1.0e-3;
   double thickness_m = 0.0254;  // out-of-plane: force units and the Weibull volume
   int dimension = 2;  // 2: plane strain; 3: a solid (picks the build's Dim = 2 or 3 code)
+  // Local refinement ([[refinement]]): each grading band between two levels is this many of
+  // the coarser level's spacings wide, so no neighbour pair's spacings differ by more than 2.
+  double refinement_band_spacings = 4.0;
 };
 
 inline bool is_disc(SpecimenConfig::Shape shape) { return shape != SpecimenConfig::Shape::rectangle; }
@@ -60,6 +66,19 @@ struct FlawConfig {
   double length_m = 0.0;
   double aperture_m = 0.0;
   double angle_deg = 0.0;
+};
+
+// A region of the x-y plane (through the thickness in 3-D) whose particles are spacing_ratio
+// (2, 4 or 8) times finer than particle_spacing_m: within distance_m of every flaw (its centre
+// line widened by half its aperture), a box, or a disc; coordinates from the specimen centre.
+// Between levels the spacing halves in bands of SpecimenConfig::refinement_band_spacings.
+struct RefinementConfig {
+  enum class Region { flaws, box, disc };
+  Region region = Region::flaws;
+  int spacing_ratio = 2;
+  double distance_m = 0.0;  // flaws
+  double x_min_m = 0.0, x_max_m = 0.0, y_min_m = 0.0, y_max_m = 0.0;  // box
+  double center_x_m = 0.0, center_y_m = 0.0, radius_m = 0.0;         // disc
 };
 
 struct MaterialConfig {
@@ -170,6 +189,7 @@ struct OutputConfig {
 struct CaseConfig {
   SpecimenConfig specimen;
   std::vector<FlawConfig> flaws;
+  std::vector<RefinementConfig> refinements;
   MaterialConfig material;
   SphConfig sph;
   LoadingConfig loading;
@@ -188,7 +208,7 @@ std::string read_case_text(const std::string& path);
 // Reads the file at path; name becomes the file's stem. Throws CaseError.
 CaseConfig load_case(const std::string& path, const std::vector<std::string>& overrides);
 
-// Each override is "section.key=value" or "flaws[i].key=value"; the value is a TOML value
+// Each override is "section.key=value", "flaws[i].key=value" or "refinement[i].key=value"; the value is a TOML value
 // (number, boolean, quoted string) or else taken as a bare string. Throws CaseError.
 CaseConfig parse_case(std::string_view toml_text, const std::vector<std::string>& overrides,
                       std::string name);

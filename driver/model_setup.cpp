@@ -58,7 +58,7 @@ SolverConfig make_solver_config(const CaseConfig& config, const SpecimenLayout& 
   const auto& s = config.sph;
   const double spacing_m = config.specimen.particle_spacing_m;
   c.numerics.kernel = s.kernel;
-  c.numerics.reference_spacing_m = spacing_m;
+  c.numerics.spacing_over_h = 1.0 / s.h_over_dp;
   c.numerics.viscosity_alpha = s.viscosity_alpha;
   c.numerics.viscosity_beta = s.viscosity_beta;
   c.numerics.viscosity_eta2_factor = s.viscosity_eta2_factor;
@@ -88,12 +88,13 @@ long assign_weibull_flaws(const CaseConfig& config, Specimen<Dim>& specimen) {
   const auto& m = config.material;
   if (m.damage != Damage::grady_kipp) return 0;
   // Volumes in m^3, so k is per m^3 as in physics.md 3.3; k is the specimen's (calibrated on
-  // its volume), the draw gives each particle its own volume (R32) or V_ref (R48).
-  const double volume = particle_volume_m3<Dim>(config, specimen);
+  // its volume), the draw gives each particle its own volume (R32, its level's) or V_ref (R48).
   auto& p = specimen.particles;
-  const double total_volume = specimen.solids * volume;
-  const double k = weibull_k_per_m3(config, total_volume);
-  const std::vector<double> volume_by_id(specimen.solids, m.flaw_reference_volume_m3.value_or(volume));
+  const double k = weibull_k_per_m3(config, solids_volume_m3<Dim>(config, specimen));
+  std::vector<double> volume_by_id(specimen.solids);
+  for (int id = 0; id < specimen.solids; ++id)
+    volume_by_id[id] =
+        m.flaw_reference_volume_m3.value_or(particle_volume_m3<Dim>(config, specimen, specimen.solid_level[id]));
   const FlawAssignment flaws = assign_flaws(volume_by_id, m.weibull_m, k, m.seed);
   for (int i = 0; i < p.n_owned; ++i) {  // the solids among the rows built here (ids below solids)
     if (p.id(i) >= specimen.solids) continue;

@@ -70,7 +70,7 @@ std::vector<std::pair<std::string, std::string>> strain_rate_fields(const CaseCo
   const auto& m = config.material;
   std::string transition = "null";
   if (m.damage == Damage::grady_kipp) {
-    const double volume = specimen.solids * particle_volume_m3<Dim>(config, specimen);
+    const double volume = solids_volume_m3<Dim>(config, specimen);
     const double static_strain = std::pow(weibull_k_per_m3(config, volume) * volume, -1.0 / m.weibull_m);
     const double crack_speed = m.crack_speed_factor * ElasticModuli::from_young_poisson(m.young_modulus_Pa, m.poisson_ratio)
                                                           .p_wave_speed(m.density_kg_m3);
@@ -101,6 +101,7 @@ void write_run_summary(const std::string& folder, const CaseConfig& config, cons
       {"solid_particles", std::to_string(specimen.solids)},
       {"flaws", std::to_string(tally.weibull_flaws)},
       {"particle_spacing_m", json_number(specimen.spacing_m)},
+      {"finest_particle_spacing_m", json_number(specimen.finest_spacing_m)},
       {"loaded_width_m", json_number(specimen.loaded_width_m)},
       {"loaded_height_m", json_number(specimen.loaded_height_m)},
       {"loaded_depth_m", Dim == 3 ? json_number(specimen.loaded_depth_m) : "null"},

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/row_block.hpp"
+#include "refinement.hpp"
 #include "core/vocabulary.hpp"
 
 namespace sphfrac {
@@ -117,25 +118,54 @@ Specimen<Dim> build_lattice_specimen(const CaseConfig& config, int part, int par
   const Lattice<Dim> lattice(s, width, height, config.material.seed);
   const double radius = 0.5 * s.diameter_m;
 
+  // Each lattice site is a square cell that refinement zones may split into 2^Dim children,
+  // recursively (children in a fixed order, each the mirror image of its mirror cell's).
+  RefinementLevels refinement(config);
   std::vector<Site> solid;
+  std::vector<std::uint8_t> solid_level;
   std::vector<int> removed_by_flaw(config.flaws.size(), 0);
   int top_index = -1;  // highest lattice row holding a solid particle
+  int top_split = -1, bottom_split = lattice.ny;  // highest and lowest rows with split cells
+  auto add_cell = [&](auto&& self, const Site& q, int level, int row) -> void {
+    if (level < refinement.finest() && refinement.splits(q.x, q.y, level)) {
+      top_split = std::max(top_split, row);
+      bottom_split = std::min(bottom_split, row);
+      const double offset = std::ldexp(dp, -level - 2);
+      for (int c = 0; c < (1 << Dim); ++c) {
+        const Site child{q.x + ((c & 1) ? offset : -offset), q.y + ((c & 2) ? offset : -offset),
+                         Dim == 3 ? q.z + ((c & 4) ? offset : -offset) : q.z};
+        self(self, child, level + 1, row);
+      }
+      return;
+    }
+    if (disc && q.x * q.x + q.y * q.y > radius * radius) return;
+    bool in_flaw = false;
+    for (size_t f = 0; f < config.flaws.size(); ++f)
+      if (inside_flaw(config.flaws[f], q.x, q.y, std::ldexp(dp, -level))) {
+        in_flaw = true;
+        ++removed_by_flaw[f];
+      }
+    if (in_flaw) return;
+    if (solid.size() >= kMaxParticleCount)
+      throw CaseError("[[refinement]] gives more than " + std::to_string(static_cast<long>(kMaxParticleCount)) +
+                      " particles: narrow its zones or lower their spacing_ratio");
+    solid.push_back(q);
+    solid_level.push_back(static_cast<std::uint8_t>(level));
+    top_index = std::max(top_index, row);
+  };
   for (int k = 0; k < lattice.nz; ++k)
     for (int j = 0; j < lattice.ny; ++j)
       for (int i = 0; i < lattice.nx; ++i) {
-        const Site q = lattice.site(i, j, k);
-        if (disc && q.x * q.x + q.y * q.y > radius * radius) continue;
+        // A flattened disc's rows are kept or dropped whole, by the unsplit row's height.
         if (flattened && std::abs(lattice.row_y(j)) > flat_distance) continue;
-        bool in_flaw = false;
-        for (size_t f = 0; f < config.flaws.size(); ++f)
-          if (inside_flaw(config.flaws[f], q.x, q.y, dp)) {
-            in_flaw = true;
-            ++removed_by_flaw[f];
-          }
-        if (in_flaw) continue;
-        solid.push_back(q);
-        top_index = std::max(top_index, j);
+        add_cell(add_cell, lattice.site(i, j, k), 0, j);
       }
+  for (int z : refinement.unused_zones())
+    throw CaseError("refinement[" + std::to_string(z) + "] refines no particle: its zone lies outside the specimen");
+  // The platens continue the background lattice: the rows they load stay unsplit.
+  if (top_split >= top_index || bottom_split <= lattice.ny - 1 - top_index)
+    throw CaseError("[[refinement]] reaches the rows the platens load (the highest or lowest lattice row): "
+                    "keep its zones at least one spacing_m plus the grading bands from the loaded faces");
 
   // Platens: rows of boundary particles continuing the lattice one row spacing beyond the
   // highest and lowest solid rows (the same gap at both), a little wider (and in 3-D
@@ -191,6 +221,8 @@ Specimen<Dim> build_lattice_specimen(const CaseConfig& config, int part, int par
     out.specimen_totals_per_solver_total = s.thickness_m;
   }
   out.spacing_m = dp;
+  out.finest_spacing_m = std::ldexp(dp, -refinement.finest());
+  out.solid_level = std::move(solid_level);
   out.removed_by_flaw = removed_by_flaw;
   out.particle_measure = lattice.measure_per_particle();
   // A jaw's grip ramps up over the last quarter row of a solid's approach.
@@ -208,9 +240,10 @@ Specimen<Dim> build_lattice_specimen(const CaseConfig& config, int part, int par
     p.kind(row) = is_solid ? kind_solid : kind_boundary;
     const double position[3] = {q.x, q.y, q.z};
     for (int d = 0; d < Dim; ++d) p.x(row, d) = p.x_initial(row, d) = position[d];
+    const int level = is_solid ? out.solid_level[id] : 0;
     p.rho(row) = rho;
-    p.mass(row) = rho * out.particle_measure;  // 2-D: per unit thickness
-    p.h(row) = config.sph.h_over_dp * dp;
+    p.mass(row) = rho * std::ldexp(out.particle_measure, -Dim * level);  // 2-D: per unit thickness
+    p.h(row) = config.sph.h_over_dp * std::ldexp(dp, -level);
     if (!is_solid) {
       p.v_prescribed(row) = platen_speed[id - out.solids];
       p.v(row, loading_axis<Dim>) = p.v_prescribed(row);

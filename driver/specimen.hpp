@@ -4,6 +4,8 @@
 // rigid loading platens. 2-D (plane strain) or 3-D: the plane specimen extruded through
 // specimen.thickness_m (prisms; a disc becomes a cylinder along z; flaws through-thickness
 // slots whose cuts are planes along z).
+#include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "case_config.hpp"
@@ -18,11 +20,13 @@ struct SpecimenLayout {
   std::vector<Segment> cuts;       // one per flaw, tip to tip (none if sph.flaw_cut = none)
   int solids = 0;
   int particles_total = 0;         // solids and platen particles, ids 0 .. particles_total - 1
-  double spacing_m = 0.0;          // lattice spacing dp
-  // What each particle stands for, m^Dim: its area in 2-D (dp^2, or dp^2 sqrt(3)/2
-  // hexagonal; masses are then per unit thickness, as the plane-strain forces are), its
-  // volume in 3-D.
+  double spacing_m = 0.0;          // lattice spacing dp (the background's, with refinement)
+  double finest_spacing_m = 0.0;   // dp / 2^(finest refinement level); dp without refinement
+  // What each background particle stands for, m^Dim: its area in 2-D (dp^2, or dp^2
+  // sqrt(3)/2 hexagonal; masses are then per unit thickness, as the plane-strain forces
+  // are), its volume in 3-D. A particle of refinement level l stands for 2^(-Dim l) of it.
   double particle_measure = 0.0;
+  std::vector<std::uint8_t> solid_level;  // each solid's refinement level, by id (0: dp)
   double loaded_width_m = 0.0;     // lattice width (or disc diameter) under the platens
   double loaded_height_m = 0.0;    // initial platen gap less one row spacing: the lattice height
   // The lattice thickness under the platens in 3-D; 1 m in 2-D, whose forces are per metre
@@ -50,12 +54,25 @@ struct Specimen : SpecimenLayout {
 template <int Dim>
 Specimen<Dim> build_specimen(const CaseConfig& config, int part = 0, int parts = 1);
 
-// The volume one particle stands for, m^3 (the Weibull flaw volume, physics.md 3.3): in
-// 2-D its area times specimen.thickness_m.
+// The volume one particle of refinement level `level` stands for, m^3 (the Weibull flaw
+// volume, physics.md 3.3): in 2-D its area times specimen.thickness_m.
 template <int Dim>
-double particle_volume_m3(const CaseConfig& config, const SpecimenLayout& layout) {
+double particle_volume_m3(const CaseConfig& config, const SpecimenLayout& layout, int level = 0) {
   static_assert(Dim == 2 || Dim == 3, "specimens are 2-D or 3-D");
-  return Dim == 2 ? layout.particle_measure * config.specimen.thickness_m : layout.particle_measure;
+  const double measure = std::ldexp(layout.particle_measure, -Dim * level);
+  return Dim == 2 ? measure * config.specimen.thickness_m : measure;
+}
+
+// The solids' volume, m^3: each level's particle count times its particles' volume.
+template <int Dim>
+double solids_volume_m3(const CaseConfig& config, const SpecimenLayout& layout) {
+  constexpr int levels = 4;  // refinement levels 0 .. 3
+  long count[levels] = {};
+  for (std::uint8_t level : layout.solid_level) ++count[level];
+  double volume = 0.0;
+  for (int l = 0; l < levels; ++l)
+    if (count[l] > 0) volume += count[l] * particle_volume_m3<Dim>(config, layout, l);
+  return volume;
 }
 
 }  // namespace sphfrac

@@ -32,7 +32,6 @@ Particles<Kokkos::HostSpace, 2> initial_block(SolverConfig& config) {
     host.v(k, 0) = 12.0 * std::sin(0.37 * k);
     host.v(k, 1) = 9.0 * std::cos(0.11 * k);
   }
-  config.numerics.reference_spacing_m = dp;
   config.skin_m = 0.1 * 1.3 * dp;
   auto& m = config.material;
   m.elastic = ElasticModuli::from_young_poisson(5.96e9, 0.2);

@@ -6,7 +6,9 @@ namespace sphfrac {
 
 struct SphNumerics {
   KernelKind kernel = KernelKind::cubic_spline;
-  double reference_spacing_m = 0.5e-3;  // initial lattice spacing dp (R42 reference)
+  // dp / h of every particle (h = 1.3 dp of its own spacing): R42's reference spacing of a
+  // pair is h_ab times this, the lattice spacing when h is uniform.
+  double spacing_over_h = 1.0 / 1.3;
   double viscosity_alpha = 1.0;         // alpha_Pi (R43)
   double viscosity_beta = 1.0;          // beta_Pi (R43)
   double viscosity_eta2_factor = 0.01;  // eta^2 = factor * h_ab^2 (R43)

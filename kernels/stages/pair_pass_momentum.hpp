@@ -25,14 +25,15 @@ void compute_accelerations(const ExecSpace& exec,
   constexpr int n_sym = inplane_components<Dim>;
   constexpr int col_c = 2 * n_sym, col_rho = 2 * n_sym + 1;
   const double alpha = num.viscosity_alpha, beta = num.viscosity_beta;
-  const double eta2 = num.viscosity_eta2_factor, spacing = num.reference_spacing_m;
+  const double eta2 = num.viscosity_eta2_factor, spacing_over_h = num.spacing_over_h;
   const int n_exp = num.art_stress_exponent;
   const bool art = num.art_stress_epsilon != 0.0;
   const auto terms = p.pair_terms;
   const auto values = nl.pair_values;
   const PairScaleSource<Kernel> scale_of(num.uniform_smoothing_length_m);
-  // f_ab = W(r)/W(dp) (R42, dp the lattice spacing): 1/W(dp) once per launch when h is uniform.
-  const double inv_w_dp_uniform = scale_of.is_uniform() ? 1.0 / Kernel::pair(spacing, scale_of.uniform.inv_h).w : 0.0;
+  // f_ab = W(r)/W(dp_ab) (R42, dp_ab = h_ab dp/h, the pair's spacing): once per launch when h is uniform.
+  const double inv_w_dp_uniform =
+      scale_of.is_uniform() ? 1.0 / Kernel::pair(scale_of.uniform.h * spacing_over_h, scale_of.uniform.inv_h).w : 0.0;
   Kokkos::parallel_for(
       "sphfrac::pair_pass_momentum::pairs", Kokkos::RangePolicy<ExecSpace>(exec, 0, p.n_owned),
       KOKKOS_LAMBDA(int a) {
@@ -64,7 +65,7 @@ void compute_accelerations(const ExecSpace& exec,
           double fn = 0.0;
           if (art) {
             const double inv_w_dp =
-                scale_of.is_uniform() ? inv_w_dp_uniform : 1.0 / Kernel::pair(spacing, scale.inv_h).w;
+                scale_of.is_uniform() ? inv_w_dp_uniform : 1.0 / Kernel::pair(scale.h * spacing_over_h, scale.inv_h).w;
             fn = artificial_stress_factor(kp.w * inv_w_dp, n_exp);
           }
           // (R44) sigma_a/rho_a^2 + sigma_b/rho_b^2 - Pi_ab I + f^n (R_a + R_b), dotted with

@@ -49,7 +49,6 @@ inline Particles<Kokkos::HostSpace, 2> bar_between_platens(double separation_spe
 
 inline SolverConfig full_model() {
   SolverConfig c;
-  c.numerics.reference_spacing_m = dp;
   c.skin_m = 0.13 * dp;
   c.contact = Contact::bonded;
   auto& m = c.material;

@@ -66,7 +66,6 @@ TYPED_TEST_SUITE(OwnedAndGhostRows, testing::Backends, testing::BackendName);
 TYPED_TEST(OwnedAndGhostRows, GhostsAreNeighboursWithoutRowsAndOwnedResultsMatchTheWholeBlock) {
   using Mem = typename TypeParam::memory_space;
   SphNumerics num;
-  num.reference_spacing_m = dp;
   const auto whole_host = random_block();
   const double skin = 0.2 * dp, reach = 2.0 * 1.3 * dp + skin;
   std::vector<int> source_row;

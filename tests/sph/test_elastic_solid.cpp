@@ -24,7 +24,6 @@ MaterialModel elastic_gypsum() {
 
 SolverConfig elastic_config(double dp) {
   SolverConfig c;
-  c.numerics.reference_spacing_m = dp;
   c.material = elastic_gypsum();
   c.skin_m = 0.1 * 1.3 * dp;
   return c;

@@ -14,7 +14,6 @@ TYPED_TEST_SUITE(NumericalFaults, testing::Backends, testing::BackendName);
 
 SolverConfig elastic(double dp) {
   SolverConfig c;
-  c.numerics.reference_spacing_m = dp;
   c.material.elastic = ElasticModuli::from_young_poisson(5.96e9, 0.2);
   c.material.density0_kg_m3 = 1600.0;
   c.skin_m = 0.13 * dp;

@@ -87,7 +87,6 @@ class PairPasses : public ::testing::Test {
     const Cloud cloud = random_cloud(varying_h);
     const auto& host = cloud.p;
     SphNumerics num = base;
-    num.reference_spacing_m = dp;
     num.uniform_smoothing_length_m = varying_h ? 0.0 : host.h(0);
     auto p = create_device_copy<Mem>(host);
     NeighborBuilder<ExecSpace, 2> builder(p.n_owned, Kernel::support, 0.3 * dp, Kokkos::View<Segment*, Mem>());
@@ -133,8 +132,9 @@ class PairPasses : public ::testing::Test {
           const double rho_ab = 0.5 * (host.rho(a) + host.rho(b));
           viscosity = (-num.viscosity_alpha * c_ab * mu + num.viscosity_beta * mu * mu) / rho_ab;
         }
-        // (R42) f^n with f = W(r) / W(dp); (R44) the momentum sum.
-        const double fn = std::pow(q.w / Kernel::value(dp, q.h), num.art_stress_exponent);
+        // (R42) f^n with f = W(r) / W(dp_ab), the pair's spacing dp_ab = h_ab / 1.3 (dp when h
+        // is uniform); (R44) the momentum sum.
+        const double fn = std::pow(q.w / Kernel::value(q.h / 1.3, q.h), num.art_stress_exponent);
         for (int al = 0; al < 2; ++al)
           for (int be = 0; be < 2; ++be) {
             const double t = in_plane(cloud.damaged[a], al, be) / (host.rho(a) * host.rho(a)) +

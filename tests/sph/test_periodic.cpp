@@ -33,7 +33,6 @@ Periodicity periodic_box(int nx, int ny, bool x, bool y) {
 
 SolverConfig elastic_config(const Periodicity& periodicity) {
   SolverConfig c;
-  c.numerics.reference_spacing_m = dp;
   c.material.elastic = ElasticModuli::from_young_poisson(young, poisson);
   c.material.density0_kg_m3 = rho0;
   c.skin_m = 0.13 * dp;

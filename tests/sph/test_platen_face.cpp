@@ -56,7 +56,6 @@ PlatenParticle platen_particle_after_update(const PlatenFace& face, Contact cont
     }
   }
   SolverConfig config;
-  config.numerics.reference_spacing_m = kDp;
   config.material.elastic = ElasticModuli::from_young_poisson(5.96e9, 0.2);
   config.material.density0_kg_m3 = kRho0;
   config.contact = contact;

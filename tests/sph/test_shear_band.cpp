@@ -46,7 +46,6 @@ DruckerPragerParams gypsum_drucker_prager() {
 
 SolverConfig band_config(double dp_m, bool crack_band) {
   SolverConfig c;
-  c.numerics.reference_spacing_m = dp_m;
   c.skin_m = 0.13 * dp_m;
   c.contact = Contact::frictionless;
   auto& m = c.material;

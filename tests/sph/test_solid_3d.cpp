@@ -107,7 +107,6 @@ TYPED_TEST(Solid3d, JaumannRateRotatesStressAboutATiltedAxis) {
   NeighborBuilder<TypeParam, 3> builder(p.n_owned, 2.0, 0.0, Kokkos::View<Segment*, Mem>());
   builder.build(p);  // rigid motion: the neighbour set never changes
   SphNumerics numerics;
-  numerics.reference_spacing_m = dp;
   numerics.gradient_correction = true;
   const MaterialModel model = elastic_rock();
   const Vec<3> axis = unit(1, 2, 2);
@@ -189,7 +188,6 @@ TYPED_TEST(Solid3d, StandingPWaveOscillatesAtClTimesKAlongXAndZ) {
   const double c_l = moduli.p_wave_speed(rho0), omega = c_l * k;
   auto config = [](const int (&cells)[3]) {
     SolverConfig c;
-    c.numerics.reference_spacing_m = dp;
     c.numerics.viscosity_alpha = c.numerics.viscosity_beta = 0.0;
     c.numerics.art_stress_epsilon = 0.0;
     c.material = elastic_rock();
@@ -335,7 +333,6 @@ Particles<HostSpace, Dim> affine_history(const Particles<HostSpace, Dim>& initia
       move.m[a][b] = (a == b ? 1.0 : 0.0) + dt * gradient.m[a][b];
     }
   SphNumerics numerics;
-  numerics.reference_spacing_m = dp;
   numerics.gradient_correction = true;
   SerialDomain<ExecSpace, Dim> domain(DomainBounds<Dim>{}, periodicity);
   auto p = create_device_copy<Mem>(initial);
@@ -433,7 +430,6 @@ TYPED_TEST(Solid3d, ExtrudedSlabMatchesThePlaneStrainBlockThroughTheFullStep) {
   for (int i = 0; i < slab.n_owned; ++i)
     for (int d = 0; d < 2; ++d) slab.v(i, d) = drift[d];
   SolverConfig config;
-  config.numerics.reference_spacing_m = dp;
   config.material = plastic_damaging_rock();
   config.material.gk.crack_speed_factor = 0.04;  // damage grows over about 130 steps instead of 13
   config.skin_m = skin;

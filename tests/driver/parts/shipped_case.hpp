@@ -1,5 +1,6 @@
 #pragma once
-// A case of cases/ (SPHFRAC_CASES_DIR) read with overrides, as `sphfrac run` reads it.
+// A case of cases/ (SPHFRAC_CASES_DIR) read with overrides, as `sphfrac run` reads it, with
+// `appended` TOML (array entries such as [[refinement]], which overrides cannot add).
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -9,10 +10,11 @@
 
 namespace sphfrac::testing {
 
-inline CaseConfig shipped_case(const std::string& name, const std::vector<std::string>& overrides) {
+inline CaseConfig shipped_case(const std::string& name, const std::vector<std::string>& overrides,
+                               const std::string& appended = "") {
   std::ifstream in(std::string(SPHFRAC_CASES_DIR) + "/" + name + ".toml");
   std::stringstream text;
-  text << in.rdbuf();
+  text << in.rdbuf() << "\n" << appended;
   return parse_case(text.str(), overrides, name);
 }
 
