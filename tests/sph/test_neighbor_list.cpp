@@ -39,7 +39,7 @@ PairSet brute_force_pairs(const Particles<Kokkos::HostSpace, 2>& p, double skin,
 
 template <class ExecSpace>
 class NeighborListTest : public ::testing::Test {
- protected:
+ public:
   using Mem = typename ExecSpace::memory_space;
 
   static Kokkos::View<Segment*, Mem> to_device(const std::vector<Segment>& cuts) {
@@ -241,6 +241,40 @@ TYPED_TEST(NeighborListTest, ThreeDimensionalListMatchesBruteForceWithAThroughTh
   auto line_on_device = create_device_copy<typename TestFixture::Mem>(line);
   EXPECT_THROW((NeighborBuilder<TypeParam, 1>(line_on_device.n_owned, kappa, skin, this->to_device({flaw}))),
                std::invalid_argument);
+}
+
+// Mixed supports: a zone of particles 4 or 8 times finer than the lattice around it, the
+// spacing jumping at once (harder than the graded zones the specimen builder makes), in 2-D
+// and 3-D, with the pairs (full list, reverse entries) equal to brute force's.
+template <int Dim, class ExecSpace>
+void expect_nested_zone_matches_brute_force(int side, int ratio) {
+  const double dp = 1e-3, skin = 0.13e-3;
+  auto host = testing::nested_lattice<Dim>(side, dp, ratio, 1.5 * dp);
+  PairSet expected;
+  for (int i = 0; i < host.n_owned; ++i)
+    for (int j = 0; j < host.n_owned; ++j) {
+      double r2 = 0.0;
+      for (int d = 0; d < Dim; ++d) r2 += (host.x(i, d) - host.x(j, d)) * (host.x(i, d) - host.x(j, d));
+      const double reach = kappa * 0.5 * (host.h(i) + host.h(j)) + skin;
+      if (i != j && r2 < reach * reach) expected.insert({i, j});
+    }
+  auto p = create_device_copy<typename ExecSpace::memory_space>(host);
+  NeighborBuilder<ExecSpace, Dim> builder(p.n_owned, kappa, skin,
+                                          segments_to_device<typename ExecSpace::memory_space>({}));
+  builder.build(p);
+  const PairSet actual = NeighborListTest<ExecSpace>::device_pairs(builder.list(), p.n_owned);
+  EXPECT_EQ(actual, expected) << Dim << "-D, ratio " << ratio;
+  // Both kinds of mixed pair occur, or the test would not test mixed supports.
+  int mixed = 0;
+  for (const auto& [i, j] : expected) mixed += host.h(i) > 2.0 * host.h(j);
+  EXPECT_GT(mixed, 10 * ratio) << Dim << "-D, ratio " << ratio;
+}
+
+TYPED_TEST(NeighborListTest, ZonesFourAndEightTimesFinerMatchBruteForceIn2dAnd3d) {
+  for (int ratio : {4, 8}) {
+    expect_nested_zone_matches_brute_force<2, TypeParam>(15, ratio);
+    expect_nested_zone_matches_brute_force<3, TypeParam>(7, ratio);
+  }
 }
 
 }  // namespace
