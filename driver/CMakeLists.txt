@@ -13,7 +13,7 @@ endif()
 
 # Specimen building, the experiments (experiments/), crack analysis and output files: the
 # driver's parts that tests use too.
-add_library(sphfrac_driver_parts STATIC specimen.cpp refinement.cpp model_setup.cpp outputs.cpp crack_analysis.cpp
+add_library(sphfrac_driver_parts STATIC specimen.cpp refinement.cpp gradient_offsets.cpp model_setup.cpp outputs.cpp crack_analysis.cpp
             atomic_file.cpp hdf5_io.cpp checkpoint.cpp run_summary.cpp
             experiments/experiment.cpp experiments/uniaxial_compression.cpp experiments/brazilian_disc.cpp)
 target_include_directories(sphfrac_driver_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -16,17 +16,30 @@ namespace {
 // 3: only the fields flagged checkpointed (no scratch); a 2 holds them too and still loads.
 // 4: softening_onset (the nonlocal onset, R47) added; a 2 or 3 loads with it 0 (not yet, the
 // only value a run without that onset has).
+// 5: gradient_offset (refinement interfaces, RF1) added; an older one loads with it 0 (no
+// run before 5 had refinement).
 // The tag names the dimension: a checkpoint restarts only the solver of its own Dim.
+constexpr int kFormat = 5;
 template <int Dim>
-std::string format_tag(int version = 4) {
+std::string format_tag(int version = kFormat) {
   return "sphfrac checkpoint " + std::to_string(version) + " (" + std::to_string(Dim) + "-D)";
+}
+// The version of a tag this build reads, or 0.
+template <int Dim>
+int format_version(const std::string& tag) {
+  for (int version = kFormat; version >= 3; --version)
+    if (tag == format_tag<Dim>(version)) return version;
+  return Dim == 2 && tag == "sphfrac checkpoint 2 (2-D)" ? 2 : 0;
 }
 template <int Dim>
 bool readable_format(const std::string& tag) {
-  return tag == format_tag<Dim>() || tag == format_tag<Dim>(3) || (Dim == 2 && tag == "sphfrac checkpoint 2 (2-D)");
+  return format_version<Dim>(tag) > 0;
 }
-// Fields a format before 4 does not hold.
-bool added_in_format_4(const std::string& field) { return field == "softening_onset"; }
+// The format that added a field (the fields of format 2 and 3: 2).
+int format_adding(const std::string& field) {
+  if (field == "gradient_offset") return 5;
+  return field == "softening_onset" ? 4 : 2;
+}
 template <int Dim>
 using HostParticles = Particles<Kokkos::HostSpace, Dim>;
 
@@ -67,9 +80,9 @@ hsize_t particle_count(const Hdf5Reader& in, const std::string& group) {
 template <int Dim>
 HostParticles<Dim> read_particles(const Hdf5Reader& in, const std::string& group, const RowSlab& rows) {
   HostParticles<Dim> p(static_cast<int>(rows.count));
-  const bool before_format_4 = format_of(in) != format_tag<Dim>();
+  const int version = format_version<Dim>(format_of(in));
   for_each_particle_field(p, [&](const FieldInfo& info, auto& field, std::vector<hsize_t> dims) {
-    if (before_format_4 && added_in_format_4(info.name)) return;  // keeps its initial value
+    if (format_adding(info.name) > version) return;  // keeps its initial value
     dims[0] = rows.total;
     read_rows(in, group + "/" + info.name, field.data(), dims, rows);
   });

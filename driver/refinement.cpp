@@ -9,17 +9,15 @@ namespace {
 
 int level_of_ratio(int spacing_ratio) { return spacing_ratio == 8 ? 3 : (spacing_ratio == 4 ? 2 : 1); }
 
-// Distance from (x, y) to flaw f's centre line, less half its aperture, in the flaw frame
-// (exactly odd in the position about the flaw centre).
-double distance_to_flaw(const FlawConfig& f, double x, double y) {
+}  // namespace
+
+double distance_to_flaw_m(const FlawConfig& f, double x, double y) {
   const double angle = f.angle_deg * M_PI / 180.0;
   const double dx = x - f.center_x_m, dy = y - f.center_y_m;
   const double along = dx * std::cos(angle) + dy * std::sin(angle), across = -dx * std::sin(angle) + dy * std::cos(angle);
   const double beyond = std::max(std::abs(along) - 0.5 * f.length_m, 0.0);
   return std::sqrt(beyond * beyond + across * across) - 0.5 * f.aperture_m;
 }
-
-}  // namespace
 
 RefinementLevels::RefinementLevels(const CaseConfig& config)
     : zones_(config.refinements), flaws_(config.flaws), spacing_m_(config.specimen.particle_spacing_m) {
@@ -41,7 +39,7 @@ double RefinementLevels::distance_to_zone(int z, double x, double y) const {
   switch (zone.region) {
     case RefinementConfig::Region::flaws: {
       double nearest = std::numeric_limits<double>::infinity();
-      for (const FlawConfig& f : flaws_) nearest = std::min(nearest, distance_to_flaw(f, x, y));
+      for (const FlawConfig& f : flaws_) nearest = std::min(nearest, distance_to_flaw_m(f, x, y));
       return nearest - zone.distance_m;
     }
     case RefinementConfig::Region::box: {

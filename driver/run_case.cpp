@@ -241,6 +241,11 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
       << (many ? " on each of " + std::to_string(domain.ranks()) + " processes" : std::string()) << "): "
       << specimen.solids << " solid + " << specimen.particles_total - specimen.solids << " platen particles, "
       << flaws << " Weibull flaws, dt = " << solver.dt() << " s" << std::endl;
+  if (const auto& g = specimen.gradient_offsets; g.unknowns > 0)
+    out << "sphfrac: refinement: finest spacing " << specimen.finest_spacing_m << " m; interface gradient offsets at "
+        << g.unknowns << " particles: largest |sum V grad W| h " << g.largest_before << " -> " << g.largest_after
+        << " (" << g.iterations << " CG iterations), anchored particles' sums changed by at most "
+        << g.largest_anchored_change << std::endl;
 
   RunRecord record = restart ? restart->record : RunRecord{};
   auto& history = record.history;

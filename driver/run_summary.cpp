@@ -102,6 +102,10 @@ void write_run_summary(const std::string& folder, const CaseConfig& config, cons
       {"flaws", std::to_string(tally.weibull_flaws)},
       {"particle_spacing_m", json_number(specimen.spacing_m)},
       {"finest_particle_spacing_m", json_number(specimen.finest_spacing_m)},
+      // (RF1) at the refinement interfaces: max |sum_b V_b grad_a W_ab| h_a without and with the offsets.
+      {"gradient_offset_particles", std::to_string(specimen.gradient_offsets.unknowns)},
+      {"interface_gradient_sum_plain", json_number(specimen.gradient_offsets.largest_before)},
+      {"interface_gradient_sum_offset", json_number(specimen.gradient_offsets.largest_after)},
       {"loaded_width_m", json_number(specimen.loaded_width_m)},
       {"loaded_height_m", json_number(specimen.loaded_height_m)},
       {"loaded_depth_m", Dim == 3 ? json_number(specimen.loaded_depth_m) : "null"},

@@ -119,46 +119,39 @@ Specimen<Dim> build_lattice_specimen(const CaseConfig& config, int part, int par
   const double radius = 0.5 * s.diameter_m;
 
   // Each lattice site is a square cell that refinement zones may split into 2^Dim children,
-  // recursively (children in a fixed order, each the mirror image of its mirror cell's).
+  // recursively (refinement.hpp).
   RefinementLevels refinement(config);
   std::vector<Site> solid;
   std::vector<std::uint8_t> solid_level;
   std::vector<int> removed_by_flaw(config.flaws.size(), 0);
   int top_index = -1;  // highest lattice row holding a solid particle
   int top_split = -1, bottom_split = lattice.ny;  // highest and lowest rows with split cells
-  auto add_cell = [&](auto&& self, const Site& q, int level, int row) -> void {
-    if (level < refinement.finest() && refinement.splits(q.x, q.y, level)) {
-      top_split = std::max(top_split, row);
-      bottom_split = std::min(bottom_split, row);
-      const double offset = std::ldexp(dp, -level - 2);
-      for (int c = 0; c < (1 << Dim); ++c) {
-        const Site child{q.x + ((c & 1) ? offset : -offset), q.y + ((c & 2) ? offset : -offset),
-                         Dim == 3 ? q.z + ((c & 4) ? offset : -offset) : q.z};
-        self(self, child, level + 1, row);
-      }
-      return;
-    }
-    if (disc && q.x * q.x + q.y * q.y > radius * radius) return;
-    bool in_flaw = false;
-    for (size_t f = 0; f < config.flaws.size(); ++f)
-      if (inside_flaw(config.flaws[f], q.x, q.y, std::ldexp(dp, -level))) {
-        in_flaw = true;
-        ++removed_by_flaw[f];
-      }
-    if (in_flaw) return;
-    if (solid.size() >= kMaxParticleCount)
-      throw CaseError("[[refinement]] gives more than " + std::to_string(static_cast<long>(kMaxParticleCount)) +
-                      " particles: narrow its zones or lower their spacing_ratio");
-    solid.push_back(q);
-    solid_level.push_back(static_cast<std::uint8_t>(level));
-    top_index = std::max(top_index, row);
-  };
   for (int k = 0; k < lattice.nz; ++k)
     for (int j = 0; j < lattice.ny; ++j)
       for (int i = 0; i < lattice.nx; ++i) {
         // A flattened disc's rows are kept or dropped whole, by the unsplit row's height.
         if (flattened && std::abs(lattice.row_y(j)) > flat_distance) continue;
-        add_cell(add_cell, lattice.site(i, j, k), 0, j);
+        const Site site = lattice.site(i, j, k);
+        for_each_leaf<Dim>(refinement, {site.x, site.y, site.z}, 0, [&](const std::array<double, 3>& c, int level) {
+          if (level > 0) {
+            top_split = std::max(top_split, j);
+            bottom_split = std::min(bottom_split, j);
+          }
+          if (disc && c[0] * c[0] + c[1] * c[1] > radius * radius) return;
+          bool in_flaw = false;
+          for (size_t f = 0; f < config.flaws.size(); ++f)
+            if (inside_flaw(config.flaws[f], c[0], c[1], std::ldexp(dp, -level))) {
+              in_flaw = true;
+              ++removed_by_flaw[f];
+            }
+          if (in_flaw) return;
+          if (solid.size() >= kMaxParticleCount)
+            throw CaseError("[[refinement]] gives more than " + std::to_string(static_cast<long>(kMaxParticleCount)) +
+                            " particles: narrow its zones or lower their spacing_ratio");
+          solid.push_back({c[0], c[1], c[2]});
+          solid_level.push_back(static_cast<std::uint8_t>(level));
+          top_index = std::max(top_index, j);
+        });
       }
   for (int z : refinement.unused_zones())
     throw CaseError("refinement[" + std::to_string(z) + "] refines no particle: its zone lies outside the specimen");
@@ -229,32 +222,58 @@ Specimen<Dim> build_lattice_specimen(const CaseConfig& config, int part, int par
   if (jaws) out.platen_face = {jaw_radius, face_height - jaw_radius, lattice.row_spacing, 0.25 * lattice.row_spacing};
   out.particles_total = out.solids + static_cast<int>(platen.size());
   const RowBlock ids = row_block(out.particles_total, part, parts);
-  out.particles = Particles<Kokkos::HostSpace, Dim>(static_cast<int>(ids.count));
-  auto& p = out.particles;
   const double rho = config.material.density_kg_m3;
-  for (int row = 0; row < p.n_owned; ++row) {
-    const int id = static_cast<int>(ids.first) + row;
-    const bool is_solid = id < out.solids;
-    const Site q = is_solid ? solid[id] : platen[id - out.solids];
-    p.id(row) = id;
-    p.kind(row) = is_solid ? kind_solid : kind_boundary;
-    const double position[3] = {q.x, q.y, q.z};
-    for (int d = 0; d < Dim; ++d) p.x(row, d) = p.x_initial(row, d) = position[d];
-    const int level = is_solid ? out.solid_level[id] : 0;
-    p.rho(row) = rho;
-    p.mass(row) = rho * std::ldexp(out.particle_measure, -Dim * level);  // 2-D: per unit thickness
-    p.h(row) = config.sph.h_over_dp * std::ldexp(dp, -level);
-    if (!is_solid) {
-      p.v_prescribed(row) = platen_speed[id - out.solids];
-      p.v(row, loading_axis<Dim>) = p.v_prescribed(row);
+  // Rows of the particles of ids first, first + 1, ...
+  auto fill_rows = [&](Particles<Kokkos::HostSpace, Dim>& p, int first) {
+    for (int row = 0; row < p.n_owned; ++row) {
+      const int id = first + row;
+      const bool is_solid = id < out.solids;
+      const Site q = is_solid ? solid[id] : platen[id - out.solids];
+      p.id(row) = id;
+      p.kind(row) = is_solid ? kind_solid : kind_boundary;
+      const double position[3] = {q.x, q.y, q.z};
+      for (int d = 0; d < Dim; ++d) p.x(row, d) = p.x_initial(row, d) = position[d];
+      const int level = is_solid ? out.solid_level[id] : 0;
+      p.rho(row) = rho;
+      p.mass(row) = rho * std::ldexp(out.particle_measure, -Dim * level);  // 2-D: per unit thickness
+      p.h(row) = config.sph.h_over_dp * std::ldexp(dp, -level);
+      if (!is_solid) {
+        p.v_prescribed(row) = platen_speed[id - out.solids];
+        p.v(row, loading_axis<Dim>) = p.v_prescribed(row);
+      }
     }
-  }
+  };
+  out.particles = Particles<Kokkos::HostSpace, Dim>(static_cast<int>(ids.count));
+  fill_rows(out.particles, static_cast<int>(ids.first));
   // A cut is the flaw's centre line, tip to tip; in 3-D the plane through it along z.
   for (const auto& f : config.flaws) {
     const double angle = f.angle_deg * M_PI / 180.0;
     const double hx = 0.5 * f.length_m * std::cos(angle), hy = 0.5 * f.length_m * std::sin(angle);
     if (config.sph.flaw_cut != SphConfig::FlawCut::none)
       out.cuts.push_back({f.center_x_m - hx, f.center_y_m - hy, f.center_x_m + hx, f.center_y_m + hy});
+  }
+  if (!config.refinements.empty()) {
+    // (RF1) The offsets of the whole specimen, the same on every part. Anchored: the platens
+    // and the solids within two kernel supports of a free face or a flaw, whose sums are the
+    // surface's own.
+    Particles<Kokkos::HostSpace, Dim> all(out.particles_total);
+    fill_rows(all, 0);
+    const double half_width = 0.5 * out.loaded_width_m, half_height = 0.5 * out.loaded_height_m;
+    const double half_depth = 0.5 * out.loaded_depth_m;
+    const double support = kernel_support_over_h(config.sph.kernel);
+    std::vector<bool> anchored(all.n_owned);
+    for (int i = 0; i < all.n_owned; ++i) {
+      const double x = all.x(i, 0), y = all.x(i, 1), z = Dim == 3 ? all.x(i, Dim - 1) : 0.0;
+      double to_surface = disc ? radius - std::hypot(x, y) : std::min(half_width - std::abs(x), half_height - std::abs(y));
+      if (flattened) to_surface = std::min(to_surface, half_height - std::abs(y));
+      if (Dim == 3) to_surface = std::min(to_surface, half_depth - std::abs(z));
+      for (const auto& f : config.flaws) to_surface = std::min(to_surface, distance_to_flaw_m(f, x, y));
+      anchored[i] = all.kind(i) != kind_solid || to_surface < support * all.h(i);
+    }
+    out.gradient_offsets = solve_gradient_offsets<Dim>(all, anchored, out.cuts, config.sph.kernel);
+    auto& p = out.particles;
+    for (int row = 0; row < p.n_owned; ++row)
+      for (int d = 0; d < Dim; ++d) p.gradient_offset(row, d) = all.gradient_offset(p.id(row), d);
   }
   return out;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "case_config.hpp"
+#include "gradient_offsets.hpp"
 #include "core/particles.hpp"
 #include "neighbors/cuts.hpp"
 #include "stages/boundary.hpp"
@@ -37,6 +38,8 @@ struct SpecimenLayout {
   double specimen_totals_per_solver_total = 1.0;
   std::vector<int> removed_by_flaw;  // lattice sites each flaw removed
   PlatenFace platen_face;            // flat platens, or the curved jaws' geometry
+  // With [[refinement]]: the interfaces' gradient offsets (RF1) solved for the whole specimen.
+  GradientOffsetReport gradient_offsets;
 };
 
 template <int Dim>

@@ -26,6 +26,9 @@ struct SphNumerics {
   // with the momentum equation R44; with the correction alone an undamped elastic block
   // gains energy (measured: x43 over 10^4 steps without viscosity).
   bool gradient_correction = false;
+  // The pair gradient carries the offsets of the refinement interfaces, grad_a W_ab +
+  // (c_a - c_b) W_ab (RF1, docs/refinement.md; the set-up solves c). Off: the plain gradient.
+  bool gradient_offsets = false;
   // > 0: every particle has this smoothing length (the solver detects it), so pair loops
   // skip h_ab = (h_a + h_b)/2 and its divisions. 0: per-pair h_ab.
   double uniform_smoothing_length_m = 0.0;

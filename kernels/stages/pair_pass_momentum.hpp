@@ -27,7 +27,7 @@ void compute_accelerations(const ExecSpace& exec,
   const double alpha = num.viscosity_alpha, beta = num.viscosity_beta;
   const double eta2 = num.viscosity_eta2_factor, spacing_over_h = num.spacing_over_h;
   const int n_exp = num.art_stress_exponent;
-  const bool art = num.art_stress_epsilon != 0.0;
+  const bool art = num.art_stress_epsilon != 0.0, offsets = num.gradient_offsets;
   const auto terms = p.pair_terms;
   const auto values = nl.pair_values;
   const PairScaleSource<Kernel> scale_of(num.uniform_smoothing_length_m);
@@ -77,6 +77,15 @@ void compute_accelerations(const ExecSpace& exec,
             double t_dot_x = -pi_ab * xab[al];
             for (int be = 0; be < Dim; ++be) t_dot_x += t[inplane_index<Dim>(al, be)] * xab[be];
             values(k, al) = kp.grad_factor * t_dot_x;
+          }
+          if (offsets) {  // (RF1) the gradient's offset part (c_a - c_b) W_ab, antisymmetric too
+            double dc[Dim];
+            for (int d = 0; d < Dim; ++d) dc[d] = p.gradient_offset(a, d) - p.gradient_offset(b, d);
+            for (int al = 0; al < Dim; ++al) {
+              double t_dot_c = -pi_ab * dc[al];
+              for (int be = 0; be < Dim; ++be) t_dot_c += t[inplane_index<Dim>(al, be)] * dc[be];
+              values(k, al) += kp.w * t_dot_c;
+            }
           }
         }
       });

@@ -47,7 +47,7 @@ template <class ExecSpace, int Dim, class Kernel>
 void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::memory_space, Dim>& p,
                    const NeighborList<typename ExecSpace::memory_space>& nl,
                    const SphNumerics& num, Kernel) {
-  const bool correct = num.gradient_correction;
+  const bool correct = num.gradient_correction, offsets = num.gradient_offsets;
   // In 2-D the kernel values of this step's positions, which pair pass 2 reads too.
   evaluate_pair_kernels<ExecSpace, Dim>(exec, p, nl, num, Kernel{});
   const auto values = nl.pair_values;
@@ -70,21 +70,23 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
             xab[d] = p.x(a, d) - p.x(b, d);
             r2 += xab[d] * xab[d];
           }
-          double grad_factor;
+          KernelPair kp;
           // A plain if (the condition is a constant): CUDA's extended lambdas cannot first
           // capture a variable inside if constexpr.
           if (kernel_values_once<Dim>) {
             const int row = pair_kernel_row(nl, a, k);
             if (values(row, pair_kernel_w) == pair_kernel_skipped) continue;
-            grad_factor = values(row, pair_kernel_grad);
+            kp = KernelPair{values(row, pair_kernel_w), values(row, pair_kernel_grad)};
           } else {
             const PairScale scale = scale_of.is_uniform() ? scale_of.uniform : scale_of(p.h(a), p.h(b));
             if (r2 >= scale.support2 || r2 == 0.0) continue;
-            grad_factor = Kernel::pair(sqrt_(r2), scale.inv_h).grad_factor;  // (R16)
+            kp = Kernel::pair(sqrt_(r2), scale.inv_h);  // (R16)
           }
           const double volume_b = p.volume(b);
           double grad[Dim];
-          for (int d = 0; d < Dim; ++d) grad[d] = xab[d] * grad_factor;
+          for (int d = 0; d < Dim; ++d) grad[d] = xab[d] * kp.grad_factor;
+          if (offsets)  // (RF1)
+            for (int d = 0; d < Dim; ++d) grad[d] += kp.w * (p.gradient_offset(a, d) - p.gradient_offset(b, d));
           for (int al = 0; al < Dim; ++al) {
             const double dv = volume_b * (p.v(b, al) - p.v(a, al));
             for (int be = 0; be < Dim; ++be) G[al][be] += dv * grad[be];
