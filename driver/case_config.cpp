@@ -769,6 +769,7 @@ SphConfig read_sph(const toml::table& table, const CaseContext& context) {
   s.cfl = reader.number("cfl", s.cfl, Range::open_closed(0.0, 0.5));
   s.skin_over_h = reader.number("skin_over_h", s.skin_over_h, Range::closed(0.0, 1.0));
   s.gradient_correction = reader.boolean("gradient_correction", s.gradient_correction);
+  s.gradient_offsets = reader.boolean("gradient_offsets", s.gradient_offsets);
   s.flaw_cut = reader.choice("flaw_cut", s.flaw_cut, kFlawCuts);
   reader.finish();
   return s;

@@ -145,6 +145,9 @@ struct SphConfig {
   double cfl = 0.2;
   double skin_over_h = 0.1;
   bool gradient_correction = false;  // see kernels/sph/numerics.hpp
+  // With [[refinement]]: the interfaces' pair-gradient offsets (RF1, docs/refinement.md);
+  // false keeps the plain gradient (for comparison: the interfaces then push like a surface).
+  bool gradient_offsets = true;
   // No pair interacts across a flaw's centre line, tested on reference or current
   // positions, or no cut at all (a flaw several particles across separates its faces).
   enum class FlawCut { reference, current, none };

@@ -297,8 +297,12 @@ CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawCon
   std::sort(records.begin(), records.end(), [](const CrackRecord& a, const CrackRecord& b) {
     return a.time_s < b.time_s || (a.time_s == b.time_s && a.id < b.id);
   });
-  const double link = link_over_spacing(dimension) * spacing_m, border = border_over_spacing * spacing_m;
-  Grid grid(link);
+  // Links and borders at each record's own spacing (a link between two: the coarser's); the
+  // grid's cells and the tip zones at the background's.
+  auto own_spacing = [&](const CrackRecord& r) { return r.spacing_m > 0.0 ? r.spacing_m : spacing_m; };
+  double coarsest = spacing_m;
+  for (const CrackRecord& r : records) coarsest = std::max(coarsest, own_spacing(r));
+  Grid grid(link_over_spacing(dimension) * coarsest);
   std::vector<int> crack_of(records.size(), -1);
   std::vector<std::vector<const CrackRecord*>> members;
   std::map<std::pair<int, int>, CrackLink> links;
@@ -318,6 +322,7 @@ CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawCon
     int own = -1;
     std::vector<int> touched;
     grid.for_each_near(q, [&](int j) {
+      const double link = link_over_spacing(dimension) * std::max(own_spacing(records[j]), own_spacing(r));
       if ((reference_3d(records[j]) - reference_3d(r)).norm() > link) return;
       touched.push_back(crack_of[j]);
       // Earlier records have lower indices: the first same-kind one is the earliest.
@@ -338,7 +343,8 @@ CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawCon
         bridges.join(other, crack);
       }
     for (size_t f = 0; f < flaws.size(); ++f)
-      if (distance_to_slot(flaws[f], q) <= border) bridges.touch(crack, {static_cast<int>(f), &r});
+      if (distance_to_slot(flaws[f], q) <= border_over_spacing * own_spacing(r))
+        bridges.touch(crack, {static_cast<int>(f), &r});
     const auto& touches = bridges.touches(crack);
     for (size_t i = 0; i < touches.size(); ++i)
       for (size_t j = i + 1; j < touches.size(); ++j) {
@@ -409,7 +415,7 @@ CrackSet find_cracks(std::vector<CrackRecord> records, const std::vector<FlawCon
 }
 
 template <int Dim>
-std::vector<CrackRecord> crack_records(const Particles<Kokkos::HostSpace, Dim>& p) {
+std::vector<CrackRecord> crack_records(const Particles<Kokkos::HostSpace, Dim>& p, double h_over_dp) {
   std::vector<CrackRecord> out;
   for (int i = 0; i < p.n_owned; ++i) {
     if (p.kind(i) != kind_solid || !has_crack_record(p, i)) continue;
@@ -429,13 +435,14 @@ std::vector<CrackRecord> crack_records(const Particles<Kokkos::HostSpace, Dim>& 
       r.z_m = p.crack_position(i, 2);
     }
     for (int c = 0; c < 3; ++c) r.principal_stress_Pa[c] = p.crack_principal_stress(i, c);
+    r.spacing_m = p.h(i) / h_over_dp;
     out.push_back(r);
   }
   return out;
 }
 
-template std::vector<CrackRecord> crack_records<2>(const Particles<Kokkos::HostSpace, 2>&);
-template std::vector<CrackRecord> crack_records<3>(const Particles<Kokkos::HostSpace, 3>&);
+template std::vector<CrackRecord> crack_records<2>(const Particles<Kokkos::HostSpace, 2>&, double);
+template std::vector<CrackRecord> crack_records<3>(const Particles<Kokkos::HostSpace, 3>&, double);
 
 std::string crack_json(const Crack& c) {
   const auto& r = c.first;

@@ -41,6 +41,7 @@ struct CrackRecord {
   double x_m = 0.0, y_m = 0.0, z_m = 0.0;              // position when it cracked
   double principal_stress_Pa[3] = {0.0, 0.0, 0.0};  // undamaged sigma_1 >= sigma_2 >= sigma_3 then
   double later_tensile_time_s = 0.0;    // shear-first particle: when it cracked in tension, 0 = never
+  double spacing_m = 0.0;  // the particle's own spacing, h / sph.h_over_dp (0: the background's)
 };
 
 // Branch kinds of a tip crack, by its signed kink angle k: coplanar |k| <= 20 deg (beyond
@@ -114,9 +115,9 @@ bool has_crack_record(const Particles<Kokkos::HostSpace, Dim>& p, int i) {
   return p.tensile_crack_step(i) >= 0 || p.shear_crack_step(i) >= 0;
 }
 
-// The crack records of the solid particles that have one.
+// The crack records of the solid particles that have one (each with its own spacing, h / h_over_dp).
 template <int Dim>
-std::vector<CrackRecord> crack_records(const Particles<Kokkos::HostSpace, Dim>& p);
+std::vector<CrackRecord> crack_records(const Particles<Kokkos::HostSpace, Dim>& p, double h_over_dp);
 
 // cracks.json: {"cracks": [...], "links": [...], "coalescences": [...]}; crack_json and
 // coalescence_json are one entry's object.

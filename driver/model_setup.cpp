@@ -66,7 +66,7 @@ SolverConfig make_solver_config(const CaseConfig& config, const SpecimenLayout& 
   c.numerics.art_stress_exponent = s.artificial_stress_exponent;
   c.numerics.cfl = s.cfl;
   c.numerics.gradient_correction = s.gradient_correction;
-  c.numerics.gradient_offsets = !config.refinements.empty();  // (RF1), solved with the specimen
+  c.numerics.gradient_offsets = !config.refinements.empty() && s.gradient_offsets;  // (RF1), solved with the specimen
   c.material = make_material(config);
   c.skin_m = s.skin_over_h * s.h_over_dp * spacing_m;
   c.contact = config.loading.contact;

@@ -367,7 +367,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   if (!root) return exit_code;
   write_text_atomically(folder + "/history.csv", history_csv(experiment, history));
   const RunTally tally{backend, ExecSpace().concurrency(), flaws, solver.steps(), first_step, restart != nullptr,
-                       wall_s, stop_reason};
+                       wall_s, solver.initial_dt(), stop_reason};
   write_run_summary(folder, config, specimen, tally, record, summary_fields, cracked);
   std::cout << "sphfrac: " << stop_reason << " after " << solver.steps() << " steps, " << wall_s
             << " s; peak axial stress " << record.peak_stress_Pa / 1e6 << " MPa at strain " << record.strain_at_peak

@@ -88,7 +88,7 @@ void write_run_summary(const std::string& folder, const CaseConfig& config, cons
                        const RunTally& tally, const RunRecord& record,
                        const std::vector<std::pair<std::string, std::string>>& experiment_fields,
                        const Particles<Kokkos::HostSpace, Dim>& cracked) {
-  const CrackSet cracks = find_cracks(crack_records(cracked), config.flaws, specimen.spacing_m, Dim,
+  const CrackSet cracks = find_cracks(crack_records(cracked, config.sph.h_over_dp), config.flaws, specimen.spacing_m, Dim,
                                       [&](double t) { return stress_at_time(record.history, t); });
   write_text_atomically(folder + "/cracks.json", cracks_json(cracks));
   const long steps_run = tally.steps - tally.first_step;
@@ -111,6 +111,7 @@ void write_run_summary(const std::string& folder, const CaseConfig& config, cons
       {"loaded_depth_m", Dim == 3 ? json_number(specimen.loaded_depth_m) : "null"},
       {"open_flaws", open_flaws_json(config.flaws)},
       {"steps", std::to_string(tally.steps)},
+      {"initial_time_step_s", json_number(tally.initial_dt_s)},
       {"wall_s", json_number(tally.wall_s)},
       {"steps_this_run", std::to_string(steps_run)},
       {"restarted_at_step", tally.restarted ? std::to_string(tally.first_step) : "null"},

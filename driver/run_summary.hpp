@@ -21,6 +21,7 @@ struct RunTally {
   long first_step = 0;         // this run's: 0, or the step it restarted at
   bool restarted = false;
   double wall_s = 0.0;         // this run's
+  double initial_dt_s = 0.0;   // the first step's time step
   std::string stop_reason;
 };
 

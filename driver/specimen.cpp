@@ -252,7 +252,7 @@ Specimen<Dim> build_lattice_specimen(const CaseConfig& config, int part, int par
     if (config.sph.flaw_cut != SphConfig::FlawCut::none)
       out.cuts.push_back({f.center_x_m - hx, f.center_y_m - hy, f.center_x_m + hx, f.center_y_m + hy});
   }
-  if (!config.refinements.empty()) {
+  if (!config.refinements.empty() && config.sph.gradient_offsets) {
     // (RF1) The offsets of the whole specimen, the same on every part. Anchored: the platens
     // and the solids within two kernel supports of a free face or a flaw, whose sums are the
     // surface's own.

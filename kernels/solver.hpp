@@ -172,6 +172,8 @@ class Solver {
   const SolverConfig& config() const { return config_; }
   double time() const { return time_; }
   double dt() const { return dt_; }
+  // The first step's, from the smallest particle's h (R46): what a refined run pays for its finest zone.
+  double initial_dt() const { return initial_dt_; }
   long steps() const { return steps_; }
 
  private:

@@ -77,7 +77,7 @@ inline constexpr const char* stress_snapshot_name = Dim == 2 ? "stress_xx_yy_xy_
   FIELD(drho, double*, scratch, 0, none, nullptr, 0, "density rate (R20), kg/m^3/s")                                  \
   FIELD(volume, double*, scratch, 0, none, nullptr, 0,                                                                \
         "m / rho, m^3 (m^2 in 2-D), of every row, ghosts too: pair pass 1 reads it per neighbour")                    \
-  FIELD(h, double*, state, field_persistent | field_halo, none, nullptr, 0, "smoothing length, m")                    \
+  FIELD(h, double*, state, field_persistent | field_halo, scalar, "smoothing_length_m", 0, "smoothing length, m")    \
   FIELD(gradient_offset, double* [Dim], state, field_persistent | field_halo, none, nullptr, 0,                        \
         "c of the pair gradient grad_a W_ab + (c_a - c_b) W_ab at refinement interfaces (RF1), 1/m")               \
   FIELD(grad_v, double* [Dim][Dim], scratch, 0, none, nullptr, 0, "velocity gradient L (R17), 1/s")                   \

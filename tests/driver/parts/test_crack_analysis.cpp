@@ -208,6 +208,30 @@ TEST(CrackAnalysis, CrackTypeFollowsWhichRecordCameFirst) {
   ASSERT_EQ(set.links.size(), 1u);  // the tensile and the shear crack side by side
 }
 
+// Refined particles link at their own spacing (two of different sizes at the coarser's): two
+// vertical lines of particles 0.2 mm apart along, 0.6 mm apart across, are two cracks at
+// 0.25 mm spacing (link 1.5 x 0.25 mm) and one at the background 0.5 mm (link 0.75 mm); a
+// 0.25 mm line 0.6 mm from a 0.5 mm one joins it.
+TEST(CrackAnalysis, RefinedRecordsLinkAtTheirOwnSpacing) {
+  auto cracks_of_two_lines = [](double spacing_a, double spacing_b) {
+    std::vector<CrackRecord> r;
+    for (int line = 0; line < 2; ++line)
+      for (int k = 0; k < 15; ++k) {
+        CrackRecord rec;
+        rec.id = 100 * line + k;
+        rec.time_s = 1e-3 * (line + 1) + 1e-6 * k;
+        rec.x_ref_m = rec.x_m = -5e-3 + 0.6e-3 * line;
+        rec.y_ref_m = rec.y_m = 0.2e-3 * k;
+        rec.spacing_m = line == 0 ? spacing_a : spacing_b;
+        r.push_back(rec);
+      }
+    return find_cracks(r, {}, dp, 2, no_stress).cracks.size();
+  };
+  EXPECT_EQ(cracks_of_two_lines(0.25e-3, 0.25e-3), 2u);
+  EXPECT_EQ(cracks_of_two_lines(dp, dp), 1u);
+  EXPECT_EQ(cracks_of_two_lines(0.25e-3, dp), 1u);
+}
+
 // The analysis reads the reference positions: the same cracks on a strongly deformed
 // state (sheared, stretched and moved) give the same kink.
 TEST(CrackAnalysis, DeformedStateMeasuredOnReferencePositions) {
@@ -225,7 +249,7 @@ TEST(CrackAnalysis, DeformedStateMeasuredOnReferencePositions) {
     p.tensile_crack_step(i) = b.step;
   }
   p.kind(p.n_owned - 1) = kind_solid;  // an uncracked particle: no record
-  const auto records = crack_records(p);
+  const auto records = crack_records(p, 1.3);
   ASSERT_EQ(records.size(), base.size());
   EXPECT_DOUBLE_EQ(records[0].x_m, 1.3 * base[0].x_ref_m + 0.4 * base[0].y_ref_m + 2e-3);
   const CrackSet set = find_cracks(records, {flaw45}, dp, 2, no_stress);
