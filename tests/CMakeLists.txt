@@ -338,6 +338,14 @@ add_test(NAME verification.flattened_disc_54
 set_tests_properties(verification.flattened_disc_40 verification.flattened_disc_54 PROPERTIES LABELS validation
                      TIMEOUT 600 ENVIRONMENT "OMP_PROC_BIND=false")
 
+# Local refinement under load (issue 27, docs/refinement.md): an elastic prism with a zone 4
+# times finer stays as uniform as the uniform lattice (tests/verification/results/refined_block.json).
+add_test(NAME verification.refined_block
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/refined_block.py --no-plain --strain 2e-4
+                 --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/verification/refined_block)
+set_tests_properties(verification.refined_block PROPERTIES LABELS validation
+                     TIMEOUT 600 ENVIRONMENT "OMP_PROC_BIND=false")
+
 # Elastic hoop stress around an open flaw against Kirsch / Inglis (physics.md check 11):
 # the quick resolutions only (circle at 1 and 0.5 mm, the beta = 90 ellipse at 1.3 mm).
 # tests/verification/results/ holds the full run at three spacings, failures included.

@@ -62,6 +62,7 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
       KOKKOS_LAMBDA(int a) {
         double G[Dim][Dim] = {};  // sum V_b (v_b - v_a) (x) grad_a W_ab
         double B[Dim][Dim] = {};  // sum V_b (x_b - x_a) (x) grad_a W_ab (correction only)
+        bool mixed = false;       // a neighbour of another smoothing length (refinement interface)
         for (int k = nl.begin(a); k < nl.end(a); ++k) {
           const int b = nl.neighbor(k);
           double xab[Dim];
@@ -91,12 +92,15 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
             const double dv = volume_b * (p.v(b, al) - p.v(a, al));
             for (int be = 0; be < Dim; ++be) G[al][be] += dv * grad[be];
           }
-          if (correct)
+          mixed = mixed || p.h(b) != p.h(a);
+          if (correct || offsets)
             for (int al = 0; al < Dim; ++al)
               for (int be = 0; be < Dim; ++be) B[al][be] -= volume_b * xab[al] * grad[be];
         }
+        // (RF2) At a refinement interface the offsets make the sums vanish but not
+        // sum V_b x_ba (x) G_ab = I: there the velocity gradient is corrected (docs/refinement.md).
         double Binv[Dim][Dim];
-        const bool use_correction = correct && invert_small<Dim>(B, Binv);
+        const bool use_correction = (correct || (offsets && mixed)) && invert_small<Dim>(B, Binv);
         double trace = 0.0;
         for (int al = 0; al < Dim; ++al)
           for (int be = 0; be < Dim; ++be) {

@@ -7,9 +7,11 @@ the refined one with the plain pair gradient and with the gradient offsets (RF1)
 solids within `--region` of the centre (the zone, its bands and the background next to
 them), the largest and the 99th-percentile |sigma_yy / sigma_ref - 1|, sigma_ref the median
 sigma_yy of all solids more than 20 mm from the platens; and sigma_ref against F/A.
-Asserted: with the offsets the 99th percentile stays within --tolerance (default 2 %) of the
-uniform lattice's, i.e. the interfaces add no stress the uniform lattice does not have.
-  refined_block.py --sphfrac BIN --out DIR [--ratio 4] [--strain 4e-4] [--json FILE]"""
+Asserted: with the offsets (and the interface particles' corrected velocity gradient, RF2)
+the 99th percentile stays within --tolerance (default 2 %) of the uniform lattice's, i.e. the
+interfaces add no stress the uniform lattice does not have. --no-plain skips the plain run
+(CI: it only shows what the offsets remove).
+  refined_block.py --sphfrac BIN --out DIR [--ratio 4] [--strain 4e-4] [--no-plain] [--json FILE]"""
 import argparse
 import glob
 import json
@@ -64,6 +66,7 @@ def main():
     ap.add_argument("--region", type=float, default=16e-3, help="half side of the region judged, m")
     ap.add_argument("--strain", type=float, default=4e-4)
     ap.add_argument("--tolerance", type=float, default=0.02)
+    ap.add_argument("--no-plain", action="store_true")
     ap.add_argument("--json")
     args = ap.parse_args()
     with open(os.path.join(CASES, "gypsum_intact.toml")) as f:
@@ -73,8 +76,9 @@ def main():
     common = ["material.plasticity=\"none\"", "material.damage=\"none\"", f"run.target_axial_strain={args.strain}",
               "output.snapshot_every_steps=0"]
     results = {}
-    for name, text, extra in [("uniform", intact, []), ("refined_plain", intact + zone, ["sph.gradient_offsets=false"]),
-                              ("refined_offsets", intact + zone, [])]:
+    variants = [("uniform", intact, []), ("refined_plain", intact + zone, ["sph.gradient_offsets=false"]),
+                ("refined_offsets", intact + zone, [])]
+    for name, text, extra in [v for v in variants if not (args.no_plain and v[0] == "refined_plain")]:
         summary, x, sigma_yy, h, log = run(args.sphfrac, os.path.join(args.out, name), text, common + extra)
         stats = statistics(summary, x, sigma_yy, args.region)
         stats["F_over_A_Pa"] = -summary["peak_axial_stress_Pa"]
