@@ -338,6 +338,25 @@ add_test(NAME verification.flattened_disc_54
 set_tests_properties(verification.flattened_disc_40 verification.flattened_disc_54 PROPERTIES LABELS validation
                      TIMEOUT 600 ENVIRONMENT "OMP_PROC_BIND=false")
 
+# The refined shipped case (issue 27) on Serial, on OpenMP with 1 and with 2 threads, 3000
+# steps: the same outputs bit for bit (mixed smoothing lengths, the interfaces' offsets and
+# their corrected velocity gradient included).
+set(_refined_runs "")
+foreach(_variant IN ITEMS "serial;1" "openmp;1" "openmp;2")
+  list(GET _variant 0 _backend)
+  list(GET _variant 1 _threads)
+  set(_out ${CMAKE_BINARY_DIR}/refined_runs/${_backend}_${_threads})
+  add_test(NAME driver.refined.${_backend}_${_threads}
+           COMMAND $<TARGET_FILE:sphfrac> run ${PROJECT_SOURCE_DIR}/cases/wong_flaw_45_refined.toml -o ${_out} --force
+                   --no-plots --set run.max_steps=3000 --backend ${_backend} --kokkos-threads=${_threads})
+  set_tests_properties(driver.refined.${_backend}_${_threads} PROPERTIES FIXTURES_SETUP refined_runs LABELS unit
+                       TIMEOUT 600 ENVIRONMENT "OMP_PROC_BIND=false")
+  list(APPEND _refined_runs ${_out})
+endforeach()
+add_test(NAME driver.refined.same_outputs
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/same_outputs.py ${_refined_runs})
+set_tests_properties(driver.refined.same_outputs PROPERTIES FIXTURES_REQUIRED refined_runs LABELS unit)
+
 # Local refinement under load (issue 27, docs/refinement.md): an elastic prism with a zone 4
 # times finer stays as uniform as the uniform lattice (tests/verification/results/refined_block.json).
 add_test(NAME verification.refined_block

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Checks that runs wrote the same outputs bit for bit: history.csv and cracks.json byte for
-byte, summary.json key for key (except the wall time, the throughput and the process, re-balancing and halo counts), and every
-dataset of every snapshot, of peak.h5 and of blowup.h5 (if the reference has one), and the
-solver and peak states and the history of the newest checkpoint exactly. Used for the same case on different
-numbers of MPI processes.
+byte, summary.json key for key (except the wall time, the throughput, the backend, and the
+thread, process, re-balancing and halo counts), and every dataset of every snapshot, of
+peak.h5 and of blowup.h5 (if the reference has one), and the solver and peak states and the
+history of the newest checkpoint exactly. Used for the same case on different backends,
+thread counts and numbers of MPI processes.
 
   same_outputs.py REFERENCE_DIR OTHER_DIR...
 
@@ -17,7 +18,8 @@ import h5py
 import numpy as np
 
 # What depends on the machine or the number of processes, not on the physics.
-RUN_SPECIFIC = {"wall_s", "particle_steps_per_s", "processes", "rebalances", "halo", "steps_this_run", "restarted_at_step"}
+RUN_SPECIFIC = {"wall_s", "particle_steps_per_s", "processes", "rebalances", "halo", "steps_this_run", "restarted_at_step",
+                "backend", "threads"}
 
 
 def differences(reference, other):

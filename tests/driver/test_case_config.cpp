@@ -52,7 +52,7 @@ const std::vector<std::string> kShippedCases = {"gypsum_intact", "wong_flaw_0", 
                                                 "brazilian_disc_40", "brazilian_disc_54", "brazilian_flattened_40",
                                                 "brazilian_flattened_54", "brazilian_jaws_40", "brazilian_jaws_54",
                                                 "elastic_block", "wong_flaw_45_3d", "brazilian_cylinder_40_3d",
-                                                "brazilian_flattened_40_3d", "brazilian_jaws_40_3d"};
+                                                "brazilian_flattened_40_3d", "brazilian_jaws_40_3d", "wong_flaw_45_refined"};
 
 TEST(ShippedCases, EveryCaseParsesAndIsNamedAfterItsFile) {
   for (const std::string& name : kShippedCases) {
