@@ -156,6 +156,23 @@ if(SPHFRAC_MPI)
   add_test(NAME driver.mpi.brazilian_jaws_40.same_outputs
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/same_outputs.py ${_jaw_runs})
   set_tests_properties(driver.mpi.brazilian_jaws_40.same_outputs PROPERTIES FIXTURES_REQUIRED mpi_jaw_runs LABELS mpi)
+  # The refined case (issue 27) on 1 and 3 processes, 3000 steps: halos of mixed smoothing
+  # lengths and of the interfaces' offsets, the same outputs.
+  set(_refined_mpi_runs "")
+  foreach(_ranks IN ITEMS 1 3)
+    set(_out ${CMAKE_BINARY_DIR}/mpi_runs/wong_flaw_45_refined_np${_ranks})
+    add_test(NAME driver.mpi.wong_flaw_45_refined.ranks${_ranks}
+             COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --bind-to none ${MPIEXEC_NUMPROC_FLAG} ${_ranks}
+                     $<TARGET_FILE:sphfrac> run ${PROJECT_SOURCE_DIR}/cases/wong_flaw_45_refined.toml -o ${_out}
+                     --force --no-plots --set run.max_steps=3000 --kokkos-threads=1)
+    set_tests_properties(driver.mpi.wong_flaw_45_refined.ranks${_ranks} PROPERTIES FIXTURES_SETUP mpi_refined_runs
+                         LABELS mpi PROCESSORS ${_ranks} RESOURCE_LOCK mpi TIMEOUT 600 ENVIRONMENT "${_mpi_env}")
+    list(APPEND _refined_mpi_runs ${_out})
+  endforeach()
+  add_test(NAME driver.mpi.wong_flaw_45_refined.same_outputs
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/same_outputs.py ${_refined_mpi_runs})
+  set_tests_properties(driver.mpi.wong_flaw_45_refined.same_outputs PROPERTIES FIXTURES_REQUIRED mpi_refined_runs
+                       LABELS mpi)
   # A numerical fault found by one process of many: every process stops at the same step,
   # one message, a blowup.h5 of the whole state, the same outputs on 1, 2 and 4 processes.
   add_test(NAME driver.mpi.fault_on_one_of_many
