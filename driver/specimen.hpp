@@ -6,6 +6,7 @@
 // slots whose cuts are planes along z).
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "case_config.hpp"
@@ -69,6 +70,8 @@ double particle_volume_m3(const CaseConfig& config, const SpecimenLayout& layout
 // The solids' volume, m^3: each level's particle count times its particles' volume.
 template <int Dim>
 double solids_volume_m3(const CaseConfig& config, const SpecimenLayout& layout) {
+  if (static_cast<int>(layout.solid_level.size()) != layout.solids)
+    throw std::logic_error("specimen: solid_level must hold one level per solid");
   constexpr int levels = 4;  // refinement levels 0 .. 3
   long count[levels] = {};
   for (std::uint8_t level : layout.solid_level) ++count[level];

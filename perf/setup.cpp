@@ -49,6 +49,8 @@ BlockSetup<Dim> make_loaded_block(const std::string& case_path, long target_part
   if constexpr (Dim == 3) block.loaded_depth_m = side * dp;
   block.spacing_m = dp;
   block.particle_measure = std::pow(dp, Dim);
+  block.finest_spacing_m = dp;
+  block.solid_level.assign(n, 0);  // one spacing: no refinement
   block.particles = Particles<Kokkos::HostSpace, Dim>(n);
   auto& p = block.particles;
   for (int k = 0; k < n; ++k) {

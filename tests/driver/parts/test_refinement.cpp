@@ -12,12 +12,14 @@
 #include <tuple>
 
 #include "model_setup.hpp"
+#include "point_symmetry.hpp"
 #include "shipped_case.hpp"
 #include "specimen.hpp"
 
 namespace sphfrac {
 namespace {
 
+using testing::point_symmetry_error;
 using testing::shipped_case;
 
 std::string zone_around_flaws(int ratio, double distance_m) {
@@ -152,32 +154,6 @@ TEST(Refinement, BoxAndDiscZonesTileTheLatticeExactly) {
       EXPECT_EQ(s.particles.h(i), config.sph.h_over_dp * s.spacing_m);
     }
   }
-}
-
-// Largest distance from any particle's point image to the nearest particle of the same h.
-template <int Dim>
-double point_symmetry_error(const Specimen<Dim>& s) {
-  const auto& p = s.particles;
-  std::map<std::tuple<long, long, long>, std::vector<int>> near;
-  const double cell = 0.25 * s.finest_spacing_m;
-  auto key = [&](double x, double y, double z) {
-    return std::make_tuple(std::lround(x / cell), std::lround(y / cell), std::lround(z / cell));
-  };
-  for (int i = 0; i < p.n_owned; ++i) near[key(p.x(i, 0), p.x(i, 1), Dim == 3 ? p.x(i, 2) : 0.0)].push_back(i);
-  double worst = 0.0;
-  for (int i = 0; i < p.n_owned; ++i) {
-    const auto it = near.find(key(-p.x(i, 0), -p.x(i, 1), Dim == 3 ? -p.x(i, 2) : 0.0));
-    double best = INFINITY;
-    if (it != near.end())
-      for (int j : it->second) {
-        if (p.kind(j) != p.kind(i) || p.h(j) != p.h(i)) continue;
-        double d2 = 0.0;
-        for (int d = 0; d < Dim; ++d) d2 += (p.x(j, d) + p.x(i, d)) * (p.x(j, d) + p.x(i, d));
-        best = std::min(best, std::sqrt(d2));
-      }
-    worst = std::max(worst, best);
-  }
-  return worst;
 }
 
 TEST(Refinement, PointSymmetricAndDeterministicIn2dAnd3d) {

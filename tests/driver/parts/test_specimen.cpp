@@ -11,42 +11,15 @@
 
 #include "field_values.hpp"
 #include "model_setup.hpp"
+#include "point_symmetry.hpp"
 #include "shipped_case.hpp"
 #include "specimen.hpp"
 
 namespace sphfrac {
 namespace {
 
+using testing::point_symmetry_error;
 using testing::shipped_case;
-
-// Largest distance from any particle's point image (-x, -y[, -z]) to the nearest particle
-// of the same kind; the search is over a hash of rounded x-y coordinates.
-template <int Dim>
-double point_symmetry_error(const Specimen<Dim>& s) {
-  const auto& p = s.particles;
-  const double cell = 0.25 * s.spacing_m;
-  std::multimap<std::pair<long, long>, int> grid;
-  auto key = [&](double x, double y) { return std::make_pair(std::lround(x / cell), std::lround(y / cell)); };
-  for (int i = 0; i < p.n_owned; ++i) grid.insert({key(p.x(i, 0), p.x(i, 1)), i});
-  double worst = 0.0;
-  for (int i = 0; i < p.n_owned; ++i) {
-    const auto k = key(-p.x(i, 0), -p.x(i, 1));
-    double best = INFINITY;
-    for (long dx = -1; dx <= 1; ++dx)
-      for (long dy = -1; dy <= 1; ++dy) {
-        const auto range = grid.equal_range({k.first + dx, k.second + dy});
-        for (auto it = range.first; it != range.second; ++it) {
-          const int j = it->second;
-          if (p.kind(j) != p.kind(i)) continue;
-          double d2 = 0.0;
-          for (int d = 0; d < Dim; ++d) d2 += (p.x(j, d) + p.x(i, d)) * (p.x(j, d) + p.x(i, d));
-          best = std::min(best, std::sqrt(d2));
-        }
-      }
-    worst = std::max(worst, best);
-  }
-  return worst;
-}
 
 TEST(Specimen, PointSymmetricOnEveryLatticeWithAndWithoutAFlaw) {
   for (const char* lattice : {"square", "hexagonal", "jittered"})
