@@ -92,7 +92,7 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
             const double dv = volume_b * (p.v(b, al) - p.v(a, al));
             for (int be = 0; be < Dim; ++be) G[al][be] += dv * grad[be];
           }
-          mixed = mixed || p.h(b) != p.h(a);
+          if (offsets) mixed = mixed || p.h(b) != p.h(a);
           if (correct || offsets)
             for (int al = 0; al < Dim; ++al)
               for (int be = 0; be < Dim; ++be) B[al][be] -= volume_b * xab[al] * grad[be];
