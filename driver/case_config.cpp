@@ -515,9 +515,6 @@ std::vector<FlawConfig> read_flaws(const toml::table& root, const SpecimenConfig
   return flaws;
 }
 
-// The spacing ratios a refinement zone may ask for: 1, 2 or 3 halvings of the spacing.
-constexpr int kMaxRefinementLevels = 3;
-
 // [[refinement]] entries, after [specimen], [[flaws]] and [sph] (the grading band must cover
 // the kernel support, which sph sets).
 std::vector<RefinementConfig> read_refinements(const toml::table& root, SpecimenConfig& specimen,
