@@ -39,8 +39,7 @@ GradientOffsetReport solve_gradient_offsets(Particles<Kokkos::HostSpace, Dim>& p
   int unknowns = 0;
   for (int i = 0; i < n; ++i)
     if (!anchored[i]) unknown[i] = unknowns++;
-  std::vector<Eigen::Triplet<double>> entries;
-  std::vector<std::array<double, Dim>> sum(n);
+  std::vector<std::array<double, Dim>> sum(n);  // value-initialised: zeros
   std::vector<double> diagonal(n, 0.0);
   struct Link {
     int a, b;
@@ -51,7 +50,6 @@ GradientOffsetReport solve_gradient_offsets(Particles<Kokkos::HostSpace, Dim>& p
     using Kernel = decltype(kernel_type);
     const PairScaleSource<Kernel> scale_of(0.0);
     for (int a = 0; a < n; ++a) {
-      sum[a].fill(0.0);
       for (int k = nl.begin(a); k < nl.end(a); ++k) {
         const int g = nl.neighbor(k), b = g < n ? g : row_of_id.at(q.id(g));
         double xab[Dim], r2 = 0.0;
@@ -82,6 +80,7 @@ GradientOffsetReport solve_gradient_offsets(Particles<Kokkos::HostSpace, Dim>& p
     for (int d = 0; d < Dim; ++d) p.gradient_offset(a, d) = 0.0;
   if (unknowns == 0) return report;
 
+  std::vector<Eigen::Triplet<double>> entries;
   for (int a = 0; a < n; ++a)
     if (unknown[a] >= 0) entries.push_back({unknown[a], unknown[a], diagonal[a]});
   for (const Link& l : links)

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "core/row_block.hpp"
-#include "refinement.hpp"
 #include "core/vocabulary.hpp"
+#include "refinement.hpp"
 
 namespace sphfrac {
 namespace {
@@ -254,8 +254,8 @@ Specimen<Dim> build_lattice_specimen(const CaseConfig& config, int part, int par
   }
   if (!config.refinements.empty() && config.sph.gradient_offsets) {
     // (RF1) The offsets of the whole specimen, the same on every part. Anchored: the platens
-    // and the solids within two kernel supports of a free face or a flaw, whose sums are the
-    // surface's own.
+    // and the solids within one kernel support (kappa h) of a free face or a flaw, whose sums
+    // are the surface's own.
     Particles<Kokkos::HostSpace, Dim> all(out.particles_total);
     fill_rows(all, 0);
     const double half_width = 0.5 * out.loaded_width_m, half_height = 0.5 * out.loaded_height_m;
