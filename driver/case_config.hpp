@@ -145,7 +145,8 @@ struct SphConfig {
   double cfl = 0.2;
   double skin_over_h = 0.1;
   bool gradient_correction = false;  // see kernels/sph/numerics.hpp
-  // With [[refinement]]: the interfaces' pair-gradient offsets (RF1, docs/refinement.md);
+  // With [[refinement]]: the interfaces' pair-gradient offsets, corrected velocity gradient and
+  // momentum difference form (RF1-RF3, docs/refinement.md);
   // false keeps the plain gradient (for comparison: the interfaces then push like a surface).
   bool gradient_offsets = true;
   // No pair interacts across a flaw's centre line, tested on reference or current

@@ -78,9 +78,10 @@ class Solver {
     particles_ = reordered<ExecSpace, Dim>(particles_, builder_.cell_order());
     rebuild_neighbors();
     update_stresses(0.0);
-    // Pair pass 2 reads the kernel values pair pass 1 leaves, and no pass 1 ran yet.
+    // Pair pass 2 reads what pair pass 1 leaves (the kernel values, the interface sums of
+    // RF3); its rates are scratch that the first step computes again.
     with_kernel<Dim>(config_.numerics.kernel, [&](auto kernel) {
-      evaluate_pair_kernels<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.numerics, kernel);
+      compute_rates<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.numerics, kernel);
     });
     compute_forces();
     initial_max_neighbors_ = domain_.global_max(builder_.list().max_count);

@@ -80,6 +80,9 @@ inline constexpr const char* stress_snapshot_name = Dim == 2 ? "stress_xx_yy_xy_
   FIELD(h, double*, state, field_persistent | field_halo, scalar, "smoothing_length_m", 0, "smoothing length, m")    \
   FIELD(gradient_offset, double* [Dim], state, field_persistent | field_halo, none, nullptr, 0,                        \
         "c of the pair gradient grad_a W_ab + (c_a - c_b) W_ab at refinement interfaces (RF1), 1/m")               \
+  FIELD(interface_gradient_sum, double* [Dim], scratch, 0, none, nullptr, 0,                                          \
+        "sum_b m_b G_ab of a particle with a neighbour of another h, else 0 (pair pass 1 for the momentum's "       \
+        "difference form there, RF3), kg/m^4")                                                                        \
   FIELD(grad_v, double* [Dim][Dim], scratch, 0, none, nullptr, 0, "velocity gradient L (R17), 1/s")                   \
   FIELD(stress, double* [stress_components<Dim>], state, field_persistent | field_halo, columns,                      \
         stress_snapshot_name<Dim>, 0,                                                                                 \

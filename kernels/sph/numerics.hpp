@@ -28,7 +28,8 @@ struct SphNumerics {
   bool gradient_correction = false;
   // The pair gradient carries the offsets of the refinement interfaces, grad_a W_ab +
   // (c_a - c_b) W_ab (RF1, docs/refinement.md; the set-up solves c), and a particle with a
-  // neighbour of another h takes the corrected velocity gradient (RF2). Off: the plain gradient.
+  // neighbour of another h takes the corrected velocity gradient (RF2) and the momentum's
+  // difference form (RF3). Off: the plain gradient.
   bool gradient_offsets = false;
   // > 0: every particle has this smoothing length (the solver detects it), so pair loops
   // skip h_ab = (h_a + h_b)/2 and its divisions. 0: per-pair h_ab.

@@ -13,8 +13,8 @@ namespace sphfrac {
 // . grad_a W_ab (R44 without the mass) is antisymmetric, F_ba = -F_ab, bit for bit (every
 // factor is symmetric in a and b or changes sign exactly). So it is evaluated once per pair,
 // at the entry nl.evaluates() picks (in 2-D from the kernel values pair pass 1 left in that
-// row of nl.pair_values, or evaluate_pair_kernels when pass 1 did not run at these
-// positions; stages/pair_kernels.hpp), into that row, and a second pass adds
+// row of nl.pair_values, stages/pair_kernels.hpp; pass 1 runs before every pass 2), into
+// that row, and a second pass adds
 // m_b F_ab over each particle's full list in list order: half the kernel maths of a
 // full-list loop, no atomics, and sums that do not depend on the thread count or backend.
 template <class ExecSpace, int Dim, class Kernel>
@@ -99,6 +99,13 @@ void compute_accelerations(const ExecSpace& exec,
           const int row = here ? k : nl.reverse(k);
           for (int d = 0; d < Dim; ++d) acc[d] += m_b * (here ? values(row, d) : -values(row, d));  // (R44)
         }
+        // (RF3) At a refinement interface the difference form sum_b m_b (S_b - S_a) . G_ab:
+        // the sum above less 2 S_a . sum_b m_b G_ab, so that a uniform stress pushes no
+        // interface particle in any configuration (docs/refinement.md).
+        if (offsets)
+          for (int al = 0; al < Dim; ++al)
+            for (int be = 0; be < Dim; ++be)
+              acc[al] -= 2.0 * terms(a, inplane_index<Dim>(al, be)) * p.interface_gradient_sum(a, be);
         for (int d = 0; d < Dim; ++d) p.a(a, d) = acc[d];
       });
 }

@@ -63,6 +63,7 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
         double G[Dim][Dim] = {};  // sum V_b (v_b - v_a) (x) grad_a W_ab
         double B[Dim][Dim] = {};  // sum V_b (x_b - x_a) (x) grad_a W_ab (correction only)
         bool mixed = false;       // a neighbour of another smoothing length (refinement interface)
+        double gradient_sum[Dim] = {};  // sum m_b G_ab (RF3, offsets only)
         for (int k = nl.begin(a); k < nl.end(a); ++k) {
           const int b = nl.neighbor(k);
           double xab[Dim];
@@ -92,7 +93,10 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
             const double dv = volume_b * (p.v(b, al) - p.v(a, al));
             for (int be = 0; be < Dim; ++be) G[al][be] += dv * grad[be];
           }
-          if (offsets) mixed = mixed || p.h(b) != p.h(a);
+          if (offsets) {
+            mixed = mixed || p.h(b) != p.h(a);
+            for (int d = 0; d < Dim; ++d) gradient_sum[d] += p.mass(b) * grad[d];
+          }
           if (correct || offsets)
             for (int al = 0; al < Dim; ++al)
               for (int be = 0; be < Dim; ++be) B[al][be] -= volume_b * xab[al] * grad[be];
@@ -117,6 +121,8 @@ void compute_rates(const ExecSpace& exec, const Particles<typename ExecSpace::me
         // (tr G without the correction; with it, the corrected trace keeps density and
         // strain rate consistent).
         p.drho(a) = -p.rho(a) * trace;
+        if (offsets)
+          for (int d = 0; d < Dim; ++d) p.interface_gradient_sum(a, d) = mixed ? gradient_sum[d] : 0.0;
       });
 }
 

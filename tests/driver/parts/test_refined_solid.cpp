@@ -10,6 +10,7 @@
 //    energy (no viscosity, so that energy is only carried).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <iostream>
 
@@ -138,6 +139,55 @@ TYPED_TEST(RefinedSolid, RefinedPatchUniformStressStaysUniformWithoutEnergyGrowt
   EXPECT_LT(corrected_acceleration, 1e-6);
   EXPECT_LT(spurious, 0.01);
   EXPECT_LT(largest_gain, 1e-4);
+}
+
+// Under a large uniform compression (2 % of E, elastic: far beyond what gypsum carries) a
+// refined box whose velocities carry a small deterministic noise must stay at the applied
+// stress, the noise damped by the viscosity. Without the interface particles' difference
+// form (RF3) the noise grows: the pre-stress acting through the interface's uneven
+// stencils has a geometric stiffness that a short mode there grows from (measured with
+// RF1 + RF2 alone: 1e-3 -> 0.6 m/s in 2000 steps at ratio 2, docs/refinement.md). RF3 gives
+// up exact momentum conservation at the interface particles: the drift is measured.
+TYPED_TEST(RefinedSolid, CompressedRefinedBoxDampsANoiseInsteadOfGrowingIt) {
+  const int side = 24;
+  Sym3 sigma{};
+  sigma.yy = -0.02 * young;
+  sigma.xx = sigma.zz = 0.25 * sigma.yy;
+  const double noise = 1e-3;  // m/s, against c_l ~ 2 km/s
+  for (int ratio : {2, 4}) {
+    auto host = refined_periodic_box(side, ratio, 3.5e-3, sigma);
+    for (int k = 0; k < host.n_owned; ++k)
+      for (int d = 0; d < 2; ++d) host.v(k, d) = noise * std::sin(12.9898 * (k + 1) + 78.233 * (d + 1));
+    solve_gradient_offsets<2>(host, std::vector<bool>(host.n_owned, false), {}, KernelKind::cubic_spline,
+                              periodic_box(side));
+    auto momentum = [](const auto& p) {
+      std::array<double, 2> sum{};
+      for (int i = 0; i < p.n_owned; ++i)
+        for (int d = 0; d < 2; ++d) sum[d] += p.mass(i) * p.v(i, d);
+      return sum;
+    };
+    double mass = 0.0;
+    for (int i = 0; i < host.n_owned; ++i) mass += host.mass(i);
+    const auto momentum0 = momentum(host);
+    Solver<TypeParam, 2> solver(host, periodic_elastic(side));
+    while (solver.steps() < 8000) solver.step();
+    const auto p = create_host_copy(solver.particles());
+    double speed = 0.0, error = 0.0;
+    for (int i = 0; i < p.n_owned; ++i) {
+      speed = std::max(speed, std::hypot(p.v(i, 0), p.v(i, 1)));
+      const Sym3 s = load_sym<2>(p.stress, i);
+      error = std::max(error, std::abs(s.yy - sigma.yy) / std::abs(sigma.yy));
+    }
+    const auto momentum1 = momentum(p);
+    const double drift = std::hypot(momentum1[0] - momentum0[0], momentum1[1] - momentum0[1]) / (mass * noise);
+    std::cout << "compressed refined box (ratio " << ratio << ", " << p.n_owned << " particles, sigma_yy "
+              << sigma.yy / 1e6 << " MPa), after 8000 steps: largest speed " << speed << " m/s (noise " << noise
+              << "), largest sigma_yy error " << error << " of the applied, momentum change " << drift
+              << " of (total mass x noise)\n";
+    EXPECT_LT(speed, noise) << "ratio " << ratio << ": the noise grew";
+    EXPECT_LT(error, 1e-3) << "ratio " << ratio;
+    EXPECT_LT(drift, 2e-3) << "ratio " << ratio;  // measured 8e-4 (ratio 2), 4e-4 (ratio 4)
+  }
 }
 
 // A strip `cells` background cells long (x) and `rows` high (periodic along y), the half
