@@ -99,9 +99,10 @@ void compute_accelerations(const ExecSpace& exec,
           const int row = here ? k : nl.reverse(k);
           for (int d = 0; d < Dim; ++d) acc[d] += m_b * (here ? values(row, d) : -values(row, d));  // (R44)
         }
-        // (RF3) At a refinement interface the difference form sum_b m_b (S_b - S_a) . G_ab:
-        // the sum above less 2 S_a . sum_b m_b G_ab, so that a uniform stress pushes no
-        // interface particle in any configuration (docs/refinement.md).
+        // (RF3) At a refinement interface the difference form sum_b m_b (S_b - S_a) . G_ab,
+        // S = sigma^D / rho^2 (the row's first terms): the sum above less 2 S_a . sum_b m_b G_ab,
+        // so that a uniform stress pushes no interface particle in any configuration and
+        // has no geometric stiffness there (docs/refinement.md).
         if (offsets)
           for (int al = 0; al < Dim; ++al)
             for (int be = 0; be < Dim; ++be)
