@@ -228,6 +228,8 @@ def case_text(case, dp, gc, extra=None):
     w = plate_size(case, dp) if plate == 1.0 else int(round(plate * g["plate"] / dp)) * dp
     speed = extra.get("platen_speed", PLATEN_SPEED)
     steps = int(estimated_steps(dp, w) * PLATEN_SPEED / speed) + 1
+    # a [[refinement]] zone `ratio` times finer: its particles' time step is ratio times shorter
+    ratio = extra.get("refinement", {}).get("spacing_ratio", 1)
     # Gray's artificial stress at 0.3, the solver's default when the tables were made (off
     # since 2026-12-23): the diagnostics' *_no_art_stress runs are today's default.
     sph = {"h_over_dp": repr(H_OVER_DP), "cfl": repr(CFL), "gradient_correction": "true" if gc else "false",
@@ -263,14 +265,22 @@ contact = "frictionless"
 
 [run]
 target_axial_strain = {TARGET_STRAIN!r}
-max_steps = {3 * steps}
+max_steps = {3 * steps * ratio}
 
 [output]
 history_every_steps = 20
-snapshot_every_steps = {max(1, steps // 4)}
+snapshot_every_steps = {max(1, steps // 4) * ratio}
 checkpoint_every_steps = 0
 write_png = false
-""", w
+""" + refinement_text(extra.get("refinement")), w
+
+
+def refinement_text(zone):
+    """A [[refinement]] table around the flaws (zone: spacing_ratio, distance_m), or nothing."""
+    if not zone:
+        return ""
+    return (f"\n[[refinement]]\nregion = \"flaws\"\nspacing_ratio = {zone['spacing_ratio']}\n"
+            f"distance_m = {zone['distance_m']!r}\n")
 
 
 def run_one(binary, outroot, name, text, reuse):

@@ -14,7 +14,6 @@ import argparse
 import concurrent.futures
 import json
 import os
-import re
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -28,14 +27,11 @@ CASES = ("ellipse_b0", "ellipse_b45", "ellipse_b90")
 
 
 def refined_case_text(case, ratio):
-    """hole_stress.py's case at the background spacing, with the zone, the step limit and
-    the snapshot interval scaled to the finest particles' time step."""
-    text, width = hs.case_text(case, BACKGROUND_M, False, {"sph": {"artificial_stress_epsilon": 0.0}})
-    text = re.sub(r"max_steps = (\d+)", lambda m: f"max_steps = {int(m.group(1)) * ratio}", text)
-    text = re.sub(r"snapshot_every_steps = (\d+)", lambda m: f"snapshot_every_steps = {int(m.group(1)) * ratio}", text)
-    text += (f"\n[[refinement]]\nregion = \"flaws\"\nspacing_ratio = {ratio}\n"
-             f"distance_m = {ZONE_DISTANCE_M!r}\n")
-    return text, width
+    """hole_stress.py's case at the background spacing with the zone (its step limit and
+    snapshot interval follow the finest particles' time step)."""
+    return hs.case_text(case, BACKGROUND_M, False, {"sph": {"artificial_stress_epsilon": 0.0},
+                                                     "refinement": {"spacing_ratio": ratio,
+                                                                    "distance_m": ZONE_DISTANCE_M}})
 
 
 def main():
