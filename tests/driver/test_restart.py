@@ -8,6 +8,8 @@
 2. SIGTERM writes a final checkpoint from which the run finishes as if never stopped.
 3. SIGKILL at random moments leaves a folder whose every file opens, and the newest
    checkpoint in it finishes the run as if never killed.
+4. A format-4 checkpoint (the tag rewritten and gradient_offset, which format 5 added,
+   removed, by h5py) restarts and finishes the run as the uninterrupted one.
 Usage: test_restart.py SPHFRAC CASES_DIR WORK_DIR [--steps N] [BACKEND ...]
 (--steps: the run's length, 1200 by default, checkpoints every quarter of it; the
 sanitiser build passes 400. The platen speed scales as 1/steps^2: a short run lies mostly
@@ -167,5 +169,27 @@ for attempt in range(3):
     every_file_opens(folder, label)
     run("--restart", os.path.join(folder, checkpoints(folder)[-1]), "--no-plots")
     same_run(reference[backend], folder, f"{label} restart", 1e-12)
+
+# 4. Format 4 lacks gradient_offset (format 5: the refinement interfaces, RF1). A run without
+# refinement holds 0 in it, the value the reader gives a field its file lacks. (Format 3 also
+# lacks softening_onset, which this case's nonlocal onset sets, so it would not finish the same.)
+folder = os.path.join(work, "format_4")
+os.makedirs(folder)
+older = os.path.join(folder, "format_4.h5")
+shutil.copy(os.path.join(reference[backend], f"checkpoint_{STEPS - EVERY:08d}.h5"), older)
+with h5py.File(older, "r+") as f:
+    tag = f["format"][()].decode()
+    expect(tag.startswith("sphfrac checkpoint 5 ("), f"the checkpoint's format is {tag!r}, expected 5")
+    del f["format"]  # written anew: h5py would null-terminate the file's fixed-length string
+    f["format"] = np.bytes_(tag.replace(" 5 (", " 4 ("))
+    offsets = []
+    f.visititems(lambda name, obj: offsets.append(name)
+                 if isinstance(obj, h5py.Dataset) and name.endswith("/gradient_offset") else None)
+    expect(len(offsets) > 0, "the checkpoint holds no gradient_offset")
+    for name in offsets:
+        expect(not np.asarray(f[name]).any(), f"{name} is not 0 in a run without refinement")
+        del f[name]
+run("--restart", older, "-o", folder, "--force", "--no-plots")
+same_run(reference[backend], folder, "format 4 checkpoint restart", 1e-12)
 
 finish("test_restart")
