@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Pictures of a sphfrac run: the stress-strain curve; damage and plastic-multiplier maps
 at peak stress and at the end (current positions); and crack maps on the reference
-(initial) positions, coloured by the time each particle cracked and by its crack type.
-Each particle is drawn as a filled cell of the lattice spacing; flaw outlines are drawn.
-A 3-D run is drawn on its mid-thickness slice: the particle layer whose reference z is
-nearest the specimen's mid-plane z = 0.
+(initial) positions, coloured by the time each particle cracked and by its crack type (and,
+with refinement zones, the crack types around the zones, close up).
+Each particle is drawn as a filled cell of its own spacing (refinement zones at their finer
+spacing); flaw outlines are drawn. A 3-D run is drawn on its mid-thickness slice: the
+particles whose reference cell holds the plane just below z = 0 (one per column of cells).
 Usage: plot_results.py OUTDIR (needs h5py, matplotlib)."""
 import csv
 import glob
@@ -60,22 +61,25 @@ def flaw_outline(f):
     return [x0 + c * u - s * v for u, v in local], [y0 + s * u + c * v for u, v in local]
 
 
-def cell_map(summary, x, y, values, png, label, cmap, vmin=None, vmax=None, ticks=None, ticklabels=None):
-    """Particles as filled square cells of the lattice spacing, flaw outlines on top."""
+def cell_map(summary, x, y, spacing, values, png, label, cmap, vmin=None, vmax=None, ticks=None, ticklabels=None,
+             window=None):
+    """Particles as filled square cells of their own spacing (mm), flaw outlines on top;
+    window (x0, x1, y0, y1, mm) draws only that part."""
     dp = summary["particle_spacing_m"] * 1e3
-    fig, ax = plt.subplots(figsize=(3.8, 6.2))
+    fig, ax = plt.subplots(figsize=(3.8, 6.2) if window is None else (5.0, 4.2))
     pad = 2 * dp
-    ax.set_xlim(x.min() - pad, x.max() + pad)
-    ax.set_ylim(y.min() - pad, y.max() + pad)
+    x0, x1, y0, y1 = window or (x.min() - pad, x.max() + pad, y.min() - pad, y.max() + pad)
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
     ax.set_aspect("equal")
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
     fig.tight_layout()
     fig.canvas.draw()
-    # Marker side in points = one spacing in data units (plus a hair, so cells touch).
+    # Marker side in points = the particle's spacing in data units (plus a hair, so cells touch).
     bbox = ax.get_window_extent()
     points_per_mm = bbox.width / (ax.get_xlim()[1] - ax.get_xlim()[0]) * 72.0 / fig.dpi
-    size = (1.05 * dp * points_per_mm) ** 2
+    size = (1.05 * spacing * points_per_mm) ** 2
     sc = ax.scatter(x, y, c=values, s=size, marker="s", linewidths=0, cmap=cmap, vmin=vmin, vmax=vmax)
     for f in summary.get("open_flaws", []):
         ox, oy = flaw_outline(f)
@@ -87,42 +91,61 @@ def cell_map(summary, x, y, values, png, label, cmap, vmin=None, vmax=None, tick
     plt.close(fig)
 
 
-def drawn(f, summary):
-    """The solid particles drawn: all in 2-D; in 3-D the layer nearest the mid-plane z = 0
-    (of two equally near, the one at z < 0)."""
+def own_spacing(f, summary):
+    """Each particle's own lattice spacing, m: h scales with it (h = h_over_dp x spacing), and
+    the largest h is the background's (the platens keep the background lattice)."""
+    h = f["smoothing_length_m"][:]
+    return summary["particle_spacing_m"] * h / h.max()
+
+
+def drawn(f, summary, spacing):
+    """The solid particles drawn: all in 2-D; in 3-D those whose reference cell (its own
+    spacing high) holds the plane z = -1e-6 x the background spacing, just below the
+    mid-plane, so one particle of each column of cells and, of two layers equally near
+    z = 0, the one below."""
     solid = f["kind"][:] == 0
     if summary.get("dimension", 2) == 3:
-        dp = summary["particle_spacing_m"]
+        plane = -1e-6 * summary["particle_spacing_m"]
         z = f["reference_position_m"][:, 2]
-        nearest = z[solid][abs(z[solid] + 1e-6 * dp).argmin()]
-        solid &= abs(z - nearest) < 0.5 * dp
+        solid &= (z - 0.5 * spacing <= plane) & (plane < z + 0.5 * spacing)
     return solid
 
 
 def snapshot_maps(summary, snapshot, outdir, name):
     with h5py.File(snapshot, "r") as f:
-        solid = drawn(f, summary)
+        spacing = own_spacing(f, summary)
+        solid = drawn(f, summary, spacing)
         x, y = f["position_m"][solid, 0] * 1e3, f["position_m"][solid, 1] * 1e3
         damage = f["damage"][solid]
         kappa = f["plastic_multiplier"][solid]
-    cell_map(summary, x, y, damage, os.path.join(outdir, f"damage_{name}.png"), "damage D", "inferno_r", 0.0, 1.0)
-    cell_map(summary, x, y, kappa, os.path.join(outdir, f"plastic_{name}.png"), "plastic multiplier κᵖ",
+    mm = spacing[solid] * 1e3
+    cell_map(summary, x, y, mm, damage, os.path.join(outdir, f"damage_{name}.png"), "damage D", "inferno_r", 0.0, 1.0)
+    cell_map(summary, x, y, mm, kappa, os.path.join(outdir, f"plastic_{name}.png"), "plastic multiplier κᵖ",
              "inferno_r", 0.0)
 
 
 def crack_maps(summary, snapshot, outdir):
     """On reference positions: crack time (ms, first record) and crack type."""
     with h5py.File(snapshot, "r") as f:
-        solid = drawn(f, summary)
+        spacing = own_spacing(f, summary)
+        solid = drawn(f, summary, spacing)
         x, y = f["reference_position_m"][solid, 0] * 1e3, f["reference_position_m"][solid, 1] * 1e3
         kind = f["crack_type"][solid]
         tensile, shear = f["tensile_crack_time_s"][solid], f["shear_crack_time_s"][solid]
+    mm = spacing[solid] * 1e3
     first = [1e3 * (s if s > 0 else t) if k > 0 else float("nan") for k, t, s in zip(kind, tensile, shear)]
     cmap = plt.get_cmap("viridis").copy()
     cmap.set_bad("#f2f2f2")
-    cell_map(summary, x, y, first, os.path.join(outdir, "crack_time.png"), "crack time (ms)", cmap)
-    cell_map(summary, x, y, kind, os.path.join(outdir, "crack_type.png"), "crack type", ListedColormap(CRACK_COLOURS),
-             -0.5, 3.5, ticks=[0, 1, 2, 3], ticklabels=CRACK_TYPES)
+    cell_map(summary, x, y, mm, first, os.path.join(outdir, "crack_time.png"), "crack time (ms)", cmap)
+    types = dict(label="crack type", cmap=ListedColormap(CRACK_COLOURS), vmin=-0.5, vmax=3.5, ticks=[0, 1, 2, 3],
+                 ticklabels=CRACK_TYPES)
+    cell_map(summary, x, y, mm, kind, os.path.join(outdir, "crack_type.png"), **types)
+    dp = summary["particle_spacing_m"] * 1e3
+    refined = mm < (1 - 1e-9) * dp
+    if refined.any():  # the refinement zones close up: their cells are too small to see whole
+        pad = 2 * dp
+        window = (x[refined].min() - pad, x[refined].max() + pad, y[refined].min() - pad, y[refined].max() + pad)
+        cell_map(summary, x, y, mm, kind, os.path.join(outdir, "crack_type_refined.png"), window=window, **types)
 
 
 def main(outdir):
