@@ -65,6 +65,44 @@ KOKKOS_INLINE_FUNCTION void blend_with_free_space(const P& p, int i, int j, doub
   for (int d = 0; d < Dim; ++d) p.v(i, d) = grip * p.v(i, d) + (1.0 - grip) * p.v(j, d);
 }
 
+// Frictionless contact of platen particle i with its nearest solid j: s keeps the normal
+// traction on i's face and drops the shear (with t = s n and tau = t - (n.t) n, s - (tau n^T
+// + n tau^T); for n = y: s_xy = s_zy = 0), and i's velocity becomes the face's along n and
+// j's along the face: v = (v_platen . n) n + v_j - (v_j . n) n. A 1-D platen has no face to
+// slide along.
+template <int Dim, class P>
+KOKKOS_INLINE_FUNCTION void drop_face_traction(const P& p, int i, int j, const PlatenFace& face, Sym3& s) {
+  if constexpr (Dim >= 2) {
+    constexpr int normal = loading_axis<Dim>;
+    double n[3] = {0.0, 0.0, 0.0};
+    face.normal(p.x_initial(i, 0), p.x_initial(i, 1), n[0], n[1]);
+    const double t[3] = {s.xx * n[0] + s.xy * n[1], s.xy * n[0] + s.yy * n[1], s.xz * n[0] + s.yz * n[1]};
+    const double t_normal = t[0] * n[0] + t[1] * n[1];
+    const double tau[3] = {t[0] - t_normal * n[0], t[1] - t_normal * n[1], t[2]};
+    s.xx -= 2.0 * tau[0] * n[0];
+    s.yy -= 2.0 * tau[1] * n[1];
+    s.xy -= tau[0] * n[1] + n[0] * tau[1];
+    s.xz -= tau[2] * n[0];
+    s.yz -= tau[2] * n[1];
+    const double v_platen = p.v(i, normal);
+    double v_solid_normal = 0.0;
+    for (int d = 0; d < 2; ++d) v_solid_normal += p.v(j, d) * n[d];
+    for (int d = 0; d < Dim; ++d) p.v(i, d) = v_platen * n[normal] * n[d] + (p.v(j, d) - v_solid_normal * n[d]);
+  }
+}
+
+// A curved jaw's platen particle i (its platen moved by travel) holds its nearest solid j
+// by PlatenFace::contact_weight: below 1, its row and velocity blend with free space to j.
+// Flat platens and 1-D hold every solid fully.
+template <int Dim, class P>
+KOKKOS_INLINE_FUNCTION void grip_curved_contact(const P& p, int i, int j, const PlatenFace& face, double travel) {
+  if constexpr (Dim >= 2) {
+    if (j < 0 || !face.curved()) return;
+    const double grip = face.contact_weight(p.x_initial(i, 1), travel, p.x(j, 0), p.x(j, 1));
+    if (grip < 1.0) blend_with_free_space<Dim>(p, i, j, grip);
+  }
+}
+
 // Each boundary particle moves along the loading axis at speed_scale * p.v_prescribed
 // (speed_scale ramps the loading up from rest; its platen has moved by travel_per_speed *
 // p.v_prescribed). Flat platens act through the kernel's reach, as bonded ghosts do. A
@@ -102,38 +140,10 @@ void update_platen_particles(const ExecSpace& exec,
         Sym3 s;  // no solid within reach: a stress-free platen particle
         if (nearest >= 0) {
           s = damaged_stress(model, load_material_state<Dim>(p, nearest));  // (R37), as its particle pass had it
-          if constexpr (Dim >= 2) {  // a 1-D platen has no face to slide along
-            if (frictionless) {
-              // No traction along the face: with t = s n and tau = t - (n.t) n, s - (tau n^T +
-              // n tau^T) keeps the normal traction and drops tau (for n = y: s_xy = s_zy = 0).
-              double n[3] = {0.0, 0.0, 0.0};
-              face.normal(p.x_initial(i, 0), p.x_initial(i, 1), n[0], n[1]);
-              const double t[3] = {s.xx * n[0] + s.xy * n[1], s.xy * n[0] + s.yy * n[1], s.xz * n[0] + s.yz * n[1]};
-              const double t_normal = t[0] * n[0] + t[1] * n[1];
-              const double tau[3] = {t[0] - t_normal * n[0], t[1] - t_normal * n[1], t[2]};
-              s.xx -= 2.0 * tau[0] * n[0];
-              s.yy -= 2.0 * tau[1] * n[1];
-              s.xy -= tau[0] * n[1] + n[0] * tau[1];
-              s.xz -= tau[2] * n[0];
-              s.yz -= tau[2] * n[1];
-              // The face moves along y at the platen's speed; the solid slides along it freely:
-              // v = (v_platen . n) n + v_solid - (v_solid . n) n.
-              const double v_platen = p.v(i, normal);
-              double v_solid_normal = 0.0;
-              for (int d = 0; d < 2; ++d) v_solid_normal += p.v(nearest, d) * n[d];
-              for (int d = 0; d < Dim; ++d)
-                p.v(i, d) = v_platen * n[normal] * n[d] + (p.v(nearest, d) - v_solid_normal * n[d]);
-            }
-          }
+          if (frictionless) drop_face_traction<Dim>(p, i, nearest, face, s);
         }
         store_pair_terms<Dim>(p, i, s, Sym3{}, p_wave_modulus_Pa);
-        if constexpr (Dim >= 2) {
-          const double grip = nearest >= 0 && face.curved()
-                                  ? face.contact_weight(p.x_initial(i, 1), travel_per_speed * p.v_prescribed(i),
-                                                        p.x(nearest, 0), p.x(nearest, 1))
-                                  : 1.0;
-          if (grip < 1.0) blend_with_free_space<Dim>(p, i, nearest, grip);
-        }
+        grip_curved_contact<Dim>(p, i, nearest, face, travel_per_speed * p.v_prescribed(i));
       });
 }
 
