@@ -830,6 +830,7 @@ RunConfig read_run(const toml::table& table, const CaseContext& context) {
   r.stop_after_peak_fraction =
       reader.optional_number("stop_after_peak_fraction", Range::open(0.0, 1.0));
   r.rebalance_imbalance = reader.number("rebalance_imbalance", r.rebalance_imbalance, Range::closed_open(1.0, kInf));
+  r.work_weighted_partition = reader.boolean("work_weighted_partition", r.work_weighted_partition);
   reader.finish();
   if (!r.end_time_s && !r.max_steps && !r.target_axial_strain && !r.stop_after_peak_fraction) {
     context.fail(

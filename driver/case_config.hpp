@@ -177,9 +177,12 @@ struct RunConfig {
   std::optional<std::int64_t> max_steps;
   std::optional<double> target_axial_strain;
   std::optional<double> stop_after_peak_fraction;  // stop once stress < fraction * peak, after it
-  // Many processes: cut new boxes at a neighbour rebuild once (most particles on one
-  // process) / (mean per process) passes this (results do not depend on it).
+  // Many processes: cut new boxes at a neighbour rebuild once (most work on one process) /
+  // (mean per process) passes this (results do not depend on it).
   double rebalance_imbalance = 1.1;
+  // Many processes, particles of several h: weigh each by its share of a step's work
+  // (MpiDomain::WorkWeight) when cutting the boxes; false: by count.
+  bool work_weighted_partition = true;
 };
 
 struct OutputConfig {

@@ -117,9 +117,12 @@ void write_whole_checkpoint(const MpiDomain<ExecSpace, Dim>& domain, const std::
 
 // What the run's processes and halo exchanges were, for summary.json: the largest per
 // process of the ghosts, the bytes sent and the exchange time per step (in all, and its
-// pack, MPI and unpack parts: MpiDomain::HaloCost).
+// pack, MPI and unpack parts: MpiDomain::HaloCost), and each process's owned particles
+// and listed pairs (the particle pass's and the pair passes' work) at the last neighbour
+// build.
 template <class ExecSpace, int Dim>
-std::vector<std::pair<std::string, std::string>> domain_fields(const MpiDomain<ExecSpace, Dim>& d, long steps) {
+std::vector<std::pair<std::string, std::string>> domain_fields(const MpiDomain<ExecSpace, Dim>& d, long steps,
+                                                               long long owned, long long listed_pairs) {
   const auto& cost = d.halo_cost();
   const double per_step = steps > 0 ? 1.0 / steps : 0.0;
   auto number = [](double v) {
@@ -128,8 +131,16 @@ std::vector<std::pair<std::string, std::string>> domain_fields(const MpiDomain<E
     s << v;
     return s.str();
   };
+  auto list = [&](long long local) {
+    std::string text;
+    for (const long long v : d.all_gathered(local)) text += (text.empty() ? "[" : ", ") + std::to_string(v);
+    return text + "]";
+  };
   return {{"processes", std::to_string(d.ranks())},
           {"rebalances", std::to_string(d.rebalances())},
+          {"work_weighted_partition", d.work_weight().h_max > 0.0 ? "true" : "false"},
+          {"owned_particles_per_process", list(owned)},
+          {"listed_pairs_per_process", list(listed_pairs)},
           {"halo", "{\"ghosts_max\": " + std::to_string(d.global_max(d.ghosts())) +
                        ", \"exchanges_per_step\": " + number(cost.exchanges * per_step) +
                        ", \"bytes_sent_per_step_max\": " + number(d.global_max(cost.bytes_sent) * per_step) +
@@ -141,7 +152,8 @@ std::vector<std::pair<std::string, std::string>> domain_fields(const MpiDomain<E
 }
 #endif
 template <class ExecSpace, int Dim>
-std::vector<std::pair<std::string, std::string>> domain_fields(const SerialDomain<ExecSpace, Dim>&, long) {
+std::vector<std::pair<std::string, std::string>> domain_fields(const SerialDomain<ExecSpace, Dim>&, long, long long,
+                                                               long long) {
   return {};
 }
 template <class ExecSpace, int Dim>
@@ -217,7 +229,11 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   constexpr bool collective_files = !std::is_same_v<DomainT, SerialDomain<ExecSpace, Dim>>;
   // Partitioned before the domain is copied into the solver: each process built a block of
   // the specimen's ids, or read a block of a checkpoint's rows (of any number of processes).
-  if constexpr (collective_files) domain.set_rebalance_imbalance(config.run.rebalance_imbalance);
+  if constexpr (collective_files) {
+    domain.set_rebalance_imbalance(config.run.rebalance_imbalance);
+    if (config.run.work_weighted_partition)
+      domain.weigh_by_listed_pairs(kernel_support_over_h(solver_config.numerics.kernel), solver_config.skin_m);
+  }
   std::optional<SolverT> started;
   try {
     if (restart) {
@@ -363,7 +379,9 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   }
   const auto& cracked = cracked_particles(solver.domain(), local_rows(), gathered);
   auto summary_fields = experiment.summary_fields(record);
-  for (auto& field : domain_fields(solver.domain(), solver.steps() - first_step)) summary_fields.push_back(field);
+  for (auto& field : domain_fields(solver.domain(), solver.steps() - first_step, solver.particles().n_owned,
+                                   solver.neighbors().list().total))
+    summary_fields.push_back(field);
   if (!root) return exit_code;
   write_text_atomically(folder + "/history.csv", history_csv(experiment, history));
   const RunTally tally{backend, ExecSpace().concurrency(), flaws, solver.steps(), first_step, restart != nullptr,

@@ -173,6 +173,20 @@ if(SPHFRAC_MPI)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/driver/same_outputs.py ${_refined_mpi_runs})
   set_tests_properties(driver.mpi.wong_flaw_45_refined.same_outputs PROPERTIES FIXTURES_REQUIRED mpi_refined_runs
                        LABELS mpi)
+  # Work-weighted partition (MpiDomain::WorkWeight): the 0.25 mm tips in 1 mm (ratio 4) on 3
+  # processes, 200 steps, weighted and by count: the same outputs, and the weighted boxes
+  # balance the step's work (a third the particle pass, by owned particles, two thirds the
+  # pair passes, by listed pairs) better than boxes of equal counts.
+  set(_weights_out ${CMAKE_BINARY_DIR}/mpi_runs/partition_weights)
+  add_test(NAME driver.mpi.work_weighted_partition
+           COMMAND sh -c "for w in true false; do ${MPIEXEC_EXECUTABLE} --oversubscribe --bind-to none \
+                   ${MPIEXEC_NUMPROC_FLAG} 3 '$<TARGET_FILE:sphfrac>' run '${PROJECT_SOURCE_DIR}/cases/wong_flaw_45_refined.toml' \
+                   -o '${_weights_out}_'$w --force --no-plots --set refinement[0].spacing_ratio=4 --set run.max_steps=200 \
+                   --set run.work_weighted_partition=$w --kokkos-threads=1 > /dev/null || exit 1; done; \
+                   /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/driver/same_outputs.py' '${_weights_out}_true' '${_weights_out}_false' && \
+                   /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/driver/partition_balance.py' '${_weights_out}_true' '${_weights_out}_false'")
+  set_tests_properties(driver.mpi.work_weighted_partition PROPERTIES LABELS mpi PROCESSORS 3 RESOURCE_LOCK mpi TIMEOUT 300
+                       ENVIRONMENT "${_mpi_env}")
   # A numerical fault found by one process of many: every process stops at the same step,
   # one message, a blowup.h5 of the whole state, the same outputs on 1, 2 and 4 processes.
   add_test(NAME driver.mpi.fault_on_one_of_many
@@ -250,7 +264,7 @@ set(_beta60_tips_asserted
 # runs along the flaw face (76.7 deg at the other tip).
 add_test(NAME validation.gypsum_single_flaw
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/validate.py
-                 --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation
+                 --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation --jobs 2
                  ${_gypsum_asserted} ${_beta60_tips_asserted}
                  --assert check9_intact_peak_vs_experiment
                  --betas 30 45 60)
@@ -264,7 +278,7 @@ set_tests_properties(validation.gypsum_single_flaw PROPERTIES LABELS validation 
 # stress (-28, -14, +22 %) and the kinks (tests/validation/results/resolution_independence.md).
 add_test(NAME validation.gypsum_1mm
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/validate.py
-                 --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation_1mm
+                 --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation_1mm --jobs 2
                  --spacing 1e-3 --seeds 1 --betas 30 45 60
                  ${_gypsum_asserted} --assert check10c_beta30_kink_angle)
 set_tests_properties(validation.gypsum_1mm PROPERTIES LABELS validation TIMEOUT 2700
@@ -285,7 +299,7 @@ set_tests_properties(validation.convergence_2mm_to_1mm PROPERTIES LABELS validat
 # shipped speed).
 add_test(NAME validation.controls_1mm
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/validate.py
-                 --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation_controls
+                 --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation_controls --jobs 2
                  --spacing 1e-3 --seeds 1 --betas 0 90 --no-intact --platen-speed 0.25
                  --assert check10_control_beta0_first_damage_mid_flaw
                  --assert check10_control_beta90_tip_cracks_along_the_flaw)
@@ -305,7 +319,7 @@ set_tests_properties(validation.controls_1mm PROPERTIES LABELS validation TIMEOU
 # (tests/validation/results/resolution_independence.md section 8).
 add_test(NAME validation.discs_and_two_flaws
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/validate.py
-                 --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation_groups
+                 --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation_groups --jobs 2
                  --groups brazilian two_flaw --disc-loadings flattened --platen-speed 0.25
                  --assert check12_brazilian_flattened_40_first_tensile_damage_near_centre
                  --assert check12_brazilian_flattened_40_main_crack_along_loaded_diameter

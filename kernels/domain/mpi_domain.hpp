@@ -18,9 +18,11 @@
 //    of that name, for a CUDA-aware MPI), MPI reads and writes the device buffers.
 //  - Reductions: MPI_Allreduce (min and max are exact; the history's sums are fixed-point
 //    integers, stages/diagnostics.hpp), so results do not depend on the rank count.
-//  - Re-balancing: at a neighbour rebuild, when the most particles one process owns over
-//    the mean passes a threshold (set_rebalance_imbalance), Zoltan cuts new boxes from the
+//  - Re-balancing: at a neighbour rebuild, when the most work one process owns over the
+//    mean passes a threshold (set_rebalance_imbalance), Zoltan cuts new boxes from the
 //    particles where they are now, and they migrate to them.
+//  - Work: a particle count, or with particles of several h (refinement zones) and
+//    weigh_by_listed_pairs, each particle's WorkWeight (finer particles list more pairs).
 // Periodic axes are refused.
 #include <mpi.h>
 #include <zoltan.h>
@@ -137,14 +139,49 @@ class MpiDomain {
   // No periodic images: every row is unshifted.
   ImageCodes<memory_space, Dim> image_codes() const { return {{}, 0, 0}; }
 
+  // A particle's share of a step's work against a background particle's (h_max): a third
+  // is the particle pass, two thirds the pair passes (perf/RESULTS.md: the three stages
+  // take about a third each), which go as the pairs it lists, the neighbours within
+  // kappa h + skin counted in its own spacing (proportional to h):
+  // ((kappa + skin/h) / (kappa + skin/h_max))^Dim. Measured on the 0.25 mm tips in 1 mm
+  // (docs/refinement.md): 24.8 pairs at h_max/4, 19.6 at h_max; the model 1.31x, listed 1.27x.
+  struct WorkWeight {
+    double kappa = 0.0, skin_m = 0.0, h_max = 0.0;  // h_max 0: every particle 1 (one h)
+    KOKKOS_INLINE_FUNCTION double operator()(double h) const {
+      if (h_max == 0.0) return 1.0;
+      const double ratio = (kappa + skin_m / h) / (kappa + skin_m / h_max);
+      double pairs = ratio;
+      for (int d = 1; d < Dim; ++d) pairs *= ratio;
+      return (1.0 + 2.0 * pairs) / 3.0;
+    }
+  };
+  // Partitions and re-balancing weigh particles by WorkWeight when their h differ (kappa:
+  // the kernel's support / h; the neighbour list's skin); with one h they stay unweighted,
+  // as without this call.
+  void weigh_by_listed_pairs(double kappa, double skin_m) { work_ = {kappa, skin_m, 0.0}; }
+  const WorkWeight& work_weight() const { return work_; }
+
   // Zoltan RCB of the particles every process holds a different part of: rows [0, n) of
-  // `positions` (n x Dim, host) with their distinct `ids`. Rows then go to owner(x).
+  // `positions` (n x Dim, host) with their distinct `ids` (and their smoothing lengths `h`,
+  // which weigh them after weigh_by_listed_pairs). Rows then go to owner(x).
   template <class Positions>
-  void partition_distributed(const Positions& positions, const std::vector<int>& ids) {
+  void partition_distributed(const Positions& positions, const std::vector<int>& ids,
+                             const std::vector<double>& h = {}) {
     std::vector<double> coords;
     for (size_t i = 0; i < ids.size(); ++i)
       for (int d = 0; d < Dim; ++d) coords.push_back(positions(i, d));
-    rcb_boxes(coords, ids);
+    std::vector<float> weights;
+    work_.h_max = 0.0;
+    if (work_.kappa > 0.0 && h.size() == ids.size()) {  // the same on every process
+      const double inf = std::numeric_limits<double>::infinity();
+      const double h_min = global_min(h.empty() ? inf : *std::min_element(h.begin(), h.end()));
+      const double h_max = global_max(h.empty() ? -inf : *std::max_element(h.begin(), h.end()));
+      if (h_min < h_max) {
+        work_.h_max = h_max;
+        for (const double hi : h) weights.push_back(static_cast<float>(work_(hi)));
+      }
+    }
+    rcb_boxes(coords, ids, weights);
     migrated_before_ = false;  // the next migration may send anywhere
   }
 
@@ -155,7 +192,8 @@ class MpiDomain {
   // columns (Regrouped).
   template <unsigned Required, class Positions>
   Regrouped partition_at(const HostParticles& part, const Positions& where, const HostTable& extra) {
-    partition_distributed(where, std::vector<int>(part.id.data(), part.id.data() + part.n_owned));
+    partition_distributed(where, std::vector<int>(part.id.data(), part.id.data() + part.n_owned),
+                          std::vector<double>(part.h.data(), part.h.data() + part.n_owned));
     return regroup_rows<Required>(part, extra, [&](int i) {
       double x[Dim];
       for (int d = 0; d < Dim; ++d) x[d] = where(i, d);
@@ -192,7 +230,7 @@ class MpiDomain {
     p.n_total = p.n_owned;
     near_ranks_ = ranks_near(host_boxes_, reach);
     migrate(p);
-    if (std::isfinite(rebalance_imbalance_) && imbalance(p.n_owned) > rebalance_imbalance_) {
+    if (std::isfinite(rebalance_imbalance_) && imbalance(p) > rebalance_imbalance_) {
       rebalance(p);
       near_ranks_ = ranks_near(host_boxes_, reach);
       migrate(p);
@@ -242,6 +280,13 @@ class MpiDomain {
   template <class T>
   T global_sum(T local) const {
     return all_reduce(local, MPI_SUM);
+  }
+  // Every process's value, in rank order, on every process.
+  template <class T>
+  std::vector<T> all_gathered(T local) const {
+    std::vector<T> all(static_cast<size_t>(ranks_));
+    check_mpi(MPI_Allgather(&local, 1, mpi_datatype<T>(), all.data(), 1, mpi_datatype<T>(), comm_), "MPI_Allgather");
+    return all;
   }
   // On every process, the message of the lowest rank that has one (`has`); "" if none has.
   std::string first_message(bool has, const std::string& message) const {
@@ -564,16 +609,19 @@ class MpiDomain {
   struct RcbInput {
     const std::vector<double>* coords;  // ids->size() x Dim
     const std::vector<int>* ids;
+    const std::vector<float>* weights;  // one per id, or empty
   };
   static int rcb_count(void* data, int* ierr) {
     *ierr = ZOLTAN_OK;
     return static_cast<int>(static_cast<RcbInput*>(data)->ids->size());
   }
-  static void rcb_list(void* data, int, int, ZOLTAN_ID_PTR global_ids, ZOLTAN_ID_PTR local_ids, int, float*, int* ierr) {
+  static void rcb_list(void* data, int, int, ZOLTAN_ID_PTR global_ids, ZOLTAN_ID_PTR local_ids, int weight_dim,
+                       float* weights, int* ierr) {
     const auto* in = static_cast<RcbInput*>(data);
     for (size_t i = 0; i < in->ids->size(); ++i) {
       global_ids[i] = static_cast<ZOLTAN_ID_TYPE>((*in->ids)[i]);
       local_ids[i] = static_cast<ZOLTAN_ID_TYPE>(i);
+      if (weight_dim > 0) weights[i] = (*in->weights)[i];
     }
     *ierr = ZOLTAN_OK;
   }
@@ -599,9 +647,10 @@ class MpiDomain {
     return global;
   }
 
-  // Zoltan RCB over every process's slice, then each part's box with its outer faces moved
-  // to infinity (so that the boxes tile space), on the host and the device.
-  void rcb_boxes(const std::vector<double>& coords, const std::vector<int>& ids) {
+  // Zoltan RCB over every process's slice (weighted by `weights` unless empty), then each
+  // part's box with its outer faces moved to infinity (so that the boxes tile space), on
+  // the host and the device.
+  void rcb_boxes(const std::vector<double>& coords, const std::vector<int>& ids, const std::vector<float>& weights) {
     static bool zoltan_ready = false;
     if (!zoltan_ready) {
       float version = 0.0f;
@@ -613,9 +662,9 @@ class MpiDomain {
     if (!zz) throw std::runtime_error("Zoltan: Zoltan_Create failed");
     const std::pair<const char*, const char*> parameters[] = {
         {"DEBUG_LEVEL", "0"},     {"LB_METHOD", "RCB"},    {"KEEP_CUTS", "1"}, {"RETURN_LISTS", "NONE"},
-        {"NUM_GID_ENTRIES", "1"}, {"NUM_LID_ENTRIES", "1"}, {"OBJ_WEIGHT_DIM", "0"}};
+        {"NUM_GID_ENTRIES", "1"}, {"NUM_LID_ENTRIES", "1"}, {"OBJ_WEIGHT_DIM", weights.empty() ? "0" : "1"}};
     for (const auto& [key, value] : parameters) check_zoltan(Zoltan_Set_Param(zz.get(), key, value), key);
-    RcbInput input{&coords, &ids};
+    RcbInput input{&coords, &ids, &weights};
     Zoltan_Set_Num_Obj_Fn(zz.get(), rcb_count, &input);
     Zoltan_Set_Obj_List_Fn(zz.get(), rcb_list, &input);
     Zoltan_Set_Num_Geom_Fn(zz.get(), rcb_dimension, &input);
@@ -692,11 +741,20 @@ class MpiDomain {
     return others;
   }
 
-  // (most owned particles on one process) / (mean owned), the same on every process.
-  double imbalance(int owned) const {
+  // (most work owned by one process) / (mean), the same on every process: owned particles,
+  // or the sum of their WorkWeights where the partition was weighted.
+  double imbalance(const ParticlesT& p) const {
     if (ranks_ == 1) return 1.0;
-    const long long most = global_max(static_cast<long long>(owned)), total = global_sum(static_cast<long long>(owned));
-    return total > 0 ? static_cast<double>(most) * ranks_ / static_cast<double>(total) : 1.0;
+    double owned = p.n_owned;
+    if (work_.h_max > 0.0) {
+      const auto h = p.h;
+      const WorkWeight work = work_;
+      Kokkos::parallel_reduce(
+          "sphfrac::domain::mpi::owned_work", Kokkos::RangePolicy<ExecSpace>(0, p.n_owned),
+          KOKKOS_LAMBDA(int i, double& sum) { sum += work(h(i)); }, owned);
+    }
+    const double most = global_max(owned), total = global_sum(owned);
+    return total > 0 ? most * ranks_ / total : 1.0;
   }
 
   // New boxes from the owned particles where they are now (a host copy of their positions
@@ -706,7 +764,8 @@ class MpiDomain {
     const auto x = Kokkos::create_mirror_view_and_copy(
         Kokkos::HostSpace(), Kokkos::subview(p.x, std::make_pair(0, n), Kokkos::ALL));
     const auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(p.id, std::make_pair(0, n)));
-    partition_distributed(x, std::vector<int>(id.data(), id.data() + n));
+    const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(p.h, std::make_pair(0, n)));
+    partition_distributed(x, std::vector<int>(id.data(), id.data() + n), std::vector<double>(h.data(), h.data() + n));
     ++rebalances_;
   }
 
@@ -714,6 +773,7 @@ class MpiDomain {
   int rank_ = 0, ranks_ = 1;
   long long arrivals_ = 0;
   double rebalance_imbalance_ = std::numeric_limits<double>::infinity();
+  WorkWeight work_{};
   int rebalances_ = 0;
   bool migrated_before_ = false;
   std::vector<int> near_ranks_;   // boxes within reach of this one, at the last build

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Checks that runs wrote the same outputs bit for bit: history.csv and cracks.json byte for
 byte, summary.json key for key (except the wall time, the throughput, the backend, and the
-thread, process, re-balancing and halo counts), and every dataset of every snapshot, of
+thread, process, re-balancing and halo counts, and the partition's weighting and balance), and every dataset of every snapshot, of
 peak.h5 and of blowup.h5 (if the reference has one), and the solver and peak states and the
 history of the newest checkpoint exactly. Used for the same case on different backends,
 thread counts and numbers of MPI processes.
@@ -19,7 +19,7 @@ import numpy as np
 
 # What depends on the machine or the number of processes, not on the physics.
 RUN_SPECIFIC = {"wall_s", "particle_steps_per_s", "processes", "rebalances", "halo", "steps_this_run", "restarted_at_step",
-                "backend", "threads"}
+                "backend", "threads", "work_weighted_partition", "owned_particles_per_process", "listed_pairs_per_process"}
 
 
 def differences(reference, other):
