@@ -7,7 +7,7 @@ on reference (initial) positions (driver/crack_analysis.hpp).
 
   validate.py --sphfrac BIN --out DIR [--spacing M] [--platen-speed V] [--seeds N] [--betas B ...]
               [--groups uniaxial brazilian two_flaw prism_3d cylinder_3d] [--reuse] [--assert NAME ...]
-              [--disc-loadings flattened jaws plain] [--cylinder-thickness M]
+              [--disc-loadings flattened jaws plain] [--cylinder-thickness M] [--jobs N]
               [--cylinder-variants full elastic_gk flattened] [--set KEY=VALUE ...]
 
 Groups: uniaxial (checks 2, 9, 10; the default), brazilian (check 12: the shipped discs at
@@ -17,10 +17,14 @@ beta = 45 deg prism's first tensile cracks start at the flaw tips, 4 layers thic
 cylinder_3d (check 12 on the 3-D Brazilian cylinder, 10 layers long unless
 --cylinder-thickness says otherwise, with the full model and without plasticity).
 
+--jobs N runs up to N cases at once, each on one thread (the results do not depend on the
+thread count; two one-thread runs use 2 cores better than one two-thread run).
+
 Writes DIR/validation.json (every criterion: value, expectation, pass/fail per seed).
 Exits non-zero if a criterion named with --assert fails (CI asserts those; the rest are
 reported in tests/validation/REPORT.md, failures included)."""
 import argparse
+import concurrent.futures
 import csv
 import glob
 import json
@@ -59,6 +63,7 @@ E_PLANE_STRAIN = YOUNG_MODULUS / (1.0 - 0.2 ** 2)
 
 
 REUSE = False  # --reuse: load finished runs instead of running them again
+POOL = None  # --jobs N > 1: the runs started at once, each on one thread
 EVERY_RUN_OVERRIDES = []  # --set: case keys given to every run
 
 
@@ -100,6 +105,19 @@ def run(binary, case, outdir, overrides, threads=None):
     if result.returncode != 0:
         sys.exit(f"validate: {' '.join(cmd)} failed:\n{result.stdout}")
     return load(outdir)
+
+
+def start(binary, case, outdir, overrides):
+    """run(), as a future: in the pool of --jobs on one thread, or at once without one (its
+    Unresolved then raised by .result(), as from the pool)."""
+    if POOL:
+        return POOL.submit(run, binary, case, outdir, overrides, 1)
+    future = concurrent.futures.Future()
+    try:
+        future.set_result(run(binary, case, outdir, overrides))
+    except Unresolved as why:
+        future.set_exception(why)
+    return future
 
 
 def load(outdir):
@@ -369,8 +387,10 @@ def brazilian_checks(args, check):
     the flattened discs and those between curved jaws judged, the plain discs on flat platens
     reported."""
     out = {}
-    for case, diameter in {c: d for loading in args.disc_loadings for c, d in DISC_LOADINGS[loading].items()}.items():
-        r = run(args.sphfrac, case, os.path.join(args.out, case), [])
+    discs = {c: d for loading in args.disc_loadings for c, d in DISC_LOADINGS[loading].items()}
+    started = {case: start(args.sphfrac, case, os.path.join(args.out, case), []) for case in discs}
+    for case, diameter in discs.items():
+        r = started[case].result()
         d = out[case] = disc_numbers(r, diameter)
         if case not in DISCS:
             continue
@@ -519,11 +539,13 @@ def two_flaw_checks(args, base, seeds, check):
     """Check 13 on the shipped two-flaw cases: the inner tips (flaw 0's tip 1, flaw 1's tip 0,
     i.e. tips 1 and 2) link by the peak."""
     out = {}
+    started = {(case, s): start(args.sphfrac, case, os.path.join(args.out, f"{case}_seed{s}"),
+                                base + [f"loading.platen_speed_m_s={args.platen_speed}", f"material.seed={s}"])
+               for case in TWO_FLAW_CASES for s in seeds}
     for case, kind in TWO_FLAW_CASES.items():
         rows, passed = [], []
         for s in seeds:
-            r = run(args.sphfrac, case, os.path.join(args.out, f"{case}_seed{s}"),
-                    base + [f"loading.platen_speed_m_s={args.platen_speed}", f"material.seed={s}"])
+            r = started[(case, s)].result()
             with open(os.path.join(r["dir"], "cracks.json")) as f:
                 coalescences = json.load(f)["coalescences"]
             peak = r["summary"]["peak_axial_stress_Pa"]
@@ -566,9 +588,13 @@ def main():
     ap.add_argument("--no-intact", action="store_true",
                     help="skip the intact specimens (checks 2 and 9, the strength ratios and the beta = 90 "
                          "peak control): for the finest spacing, where they cost hours")
+    ap.add_argument("--jobs", type=int, default=1, help="runs at once, each on one thread (default 1: one run at "
+                                                            "a time on Kokkos' default threads)")
     args = ap.parse_args()
-    global REUSE
+    global REUSE, POOL
     REUSE = args.reuse
+    if args.jobs > 1:
+        POOL = concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs)
     EVERY_RUN_OVERRIDES.extend(args.overrides)
     seeds = tuple(range(1, args.seeds + 1))
     dp = args.spacing
@@ -586,11 +612,17 @@ def main():
         # Check 2 and 9: intact specimen.
         speed = args.platen_speed
         intact = intact_slow = None
+        # Every run started first (the longest, at half speed, first of all), then read.
         if not args.no_intact:
-            intact = run(args.sphfrac, "gypsum_intact", os.path.join(args.out, "intact"),
-                         base + [f"loading.platen_speed_m_s={speed}"])
-            intact_slow = run(args.sphfrac, "gypsum_intact", os.path.join(args.out, "intact_half_speed"),
-                              base + [f"loading.platen_speed_m_s={speed / 2}"])
+            intact_slow = start(args.sphfrac, "gypsum_intact", os.path.join(args.out, "intact_half_speed"),
+                                base + [f"loading.platen_speed_m_s={speed / 2}"])
+            intact = start(args.sphfrac, "gypsum_intact", os.path.join(args.out, "intact"),
+                           base + [f"loading.platen_speed_m_s={speed}"])
+        flawed = {beta: [start(args.sphfrac, f"wong_flaw_{beta}", os.path.join(args.out, f"beta{beta}_seed{s}"),
+                               base + [f"loading.platen_speed_m_s={speed}", f"material.seed={s}"])
+                         for s in seeds] for beta in args.betas}
+        if not args.no_intact:
+            intact, intact_slow = intact.result(), intact_slow.result()
             modulus = intact["summary"]["apparent_modulus_Pa"]
             check("check2_apparent_modulus", [modulus], [abs(modulus / E_PLANE_STRAIN - 1) <= 0.05],
                   "E_app = E/(1-nu^2) = 6.21 GPa +-5% (frictionless platens)")
@@ -610,9 +642,7 @@ def main():
         runs, unresolved = {}, {}
         for beta in args.betas:
             try:
-                runs[beta] = [run(args.sphfrac, f"wong_flaw_{beta}", os.path.join(args.out, f"beta{beta}_seed{s}"),
-                                  base + [f"loading.platen_speed_m_s={speed}", f"material.seed={s}"])
-                              for s in seeds]
+                runs[beta] = [r.result() for r in flawed[beta]]
             except Unresolved as why:  # reported, not run: its checks are absent at this spacing
                 unresolved[str(beta)] = str(why)
         reach = tip_reach(dp)
