@@ -81,7 +81,9 @@ struct LoadedAxes {
   bool loaded[3];
   bool free[3];
 };
-inline constexpr LoadedAxes plane_strain_uniaxial{{false, true, false}, {true, false, false}};
+// Plane-strain uniaxial: y loaded, x free, z held (a function: device code may not read a
+// namespace-scope host variable).
+KOKKOS_INLINE_FUNCTION constexpr LoadedAxes plane_strain_uniaxial() { return {{false, true, false}, {true, false, false}}; }
 inline constexpr LoadedAxes triaxial_uniaxial{{false, true, false}, {true, false, true}};  // free x, z
 inline constexpr LoadedAxes equal_biaxial{{true, true, false}, {false, false, true}};      // free z
 
@@ -137,7 +139,7 @@ KOKKOS_INLINE_FUNCTION MaterialState stress_free_step(const MaterialModel& model
 // Plane-strain uniaxial stress: eps_dot_yy prescribed, eps_dot_zz = 0, sigma_xx = 0.
 KOKKOS_INLINE_FUNCTION MaterialState uniaxial_stress_step(const MaterialModel& model, const MaterialState& before,
                                                           double axial_rate, double dt, double density, double h) {
-  return stress_free_step(model, before, plane_strain_uniaxial, axial_rate, dt, density, h);
+  return stress_free_step(model, before, plane_strain_uniaxial(), axial_rate, dt, density, h);
 }
 
 }  // namespace sphfrac::testing
