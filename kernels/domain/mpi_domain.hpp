@@ -163,22 +163,23 @@ class MpiDomain {
 
   // Zoltan RCB of the particles every process holds a different part of: rows [0, n) of
   // `positions` (n x Dim, host) with their distinct `ids` (and their smoothing lengths `h`,
-  // which weigh them after weigh_by_listed_pairs). Rows then go to owner(x).
+  // which weigh them after weigh_by_listed_pairs; every process passes them, or none).
+  // Rows then go to owner(x).
   template <class Positions>
   void partition_distributed(const Positions& positions, const std::vector<int>& ids,
-                             const std::vector<double>& h = {}) {
+                             const std::vector<double>* h = nullptr) {
     std::vector<double> coords;
     for (size_t i = 0; i < ids.size(); ++i)
       for (int d = 0; d < Dim; ++d) coords.push_back(positions(i, d));
     std::vector<float> weights;
     work_.h_max = 0.0;
-    if (work_.kappa > 0.0 && h.size() == ids.size()) {  // the same on every process
+    if (work_.kappa > 0.0 && h) {  // the same on every process
       const double inf = std::numeric_limits<double>::infinity();
-      const double h_min = global_min(h.empty() ? inf : *std::min_element(h.begin(), h.end()));
-      const double h_max = global_max(h.empty() ? -inf : *std::max_element(h.begin(), h.end()));
+      const double h_min = global_min(h->empty() ? inf : *std::min_element(h->begin(), h->end()));
+      const double h_max = global_max(h->empty() ? -inf : *std::max_element(h->begin(), h->end()));
       if (h_min < h_max) {
         work_.h_max = h_max;
-        for (const double hi : h) weights.push_back(static_cast<float>(work_(hi)));
+        for (const double hi : *h) weights.push_back(static_cast<float>(work_(hi)));
       }
     }
     rcb_boxes(coords, ids, weights);
@@ -192,8 +193,8 @@ class MpiDomain {
   // columns (Regrouped).
   template <unsigned Required, class Positions>
   Regrouped partition_at(const HostParticles& part, const Positions& where, const HostTable& extra) {
-    partition_distributed(where, std::vector<int>(part.id.data(), part.id.data() + part.n_owned),
-                          std::vector<double>(part.h.data(), part.h.data() + part.n_owned));
+    const std::vector<double> h(part.h.data(), part.h.data() + part.n_owned);
+    partition_distributed(where, std::vector<int>(part.id.data(), part.id.data() + part.n_owned), &h);
     return regroup_rows<Required>(part, extra, [&](int i) {
       double x[Dim];
       for (int d = 0; d < Dim; ++d) x[d] = where(i, d);
@@ -765,7 +766,8 @@ class MpiDomain {
         Kokkos::HostSpace(), Kokkos::subview(p.x, std::make_pair(0, n), Kokkos::ALL));
     const auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(p.id, std::make_pair(0, n)));
     const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(p.h, std::make_pair(0, n)));
-    partition_distributed(x, std::vector<int>(id.data(), id.data() + n), std::vector<double>(h.data(), h.data() + n));
+    const std::vector<double> h_rows(h.data(), h.data() + n);
+    partition_distributed(x, std::vector<int>(id.data(), id.data() + n), &h_rows);
     ++rebalances_;
   }
 
