@@ -12,6 +12,7 @@
 #include <sstream>
 #include <utility>
 
+#include "core/readable_number.hpp"
 #include "material/drucker_prager_match.hpp"
 #include "material/elastic_moduli.hpp"
 
@@ -36,12 +37,6 @@ constexpr std::string_view kFlawsKey = "flaws";
 constexpr std::string_view kRefinementKey = "refinement";
 // The arrays of tables a case may hold; an override names an entry as key[i].
 const std::array<std::string_view, 2> kArrayNames = {kFlawsKey, kRefinementKey};
-
-std::string format_number(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 std::string in_quotes(std::string_view text) { return "'" + std::string(text) + "'"; }
 

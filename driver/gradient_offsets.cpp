@@ -8,6 +8,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "core/readable_number.hpp"
 #include "neighbors/neighbor_list.hpp"
 
 namespace sphfrac {
@@ -98,7 +99,7 @@ GradientOffsetReport solve_gradient_offsets(Particles<Kokkos::HostSpace, Dim>& p
     const Eigen::VectorXd c = cg.solve(rhs);
     if (cg.info() != Eigen::Success)
       throw std::runtime_error("gradient offsets: the conjugate gradients did not converge (" +
-                               std::to_string(cg.iterations()) + " iterations, error " + std::to_string(cg.error()) +
+                               std::to_string(cg.iterations()) + " iterations, error " + format_number(cg.error()) +
                                ")");
     report.iterations = std::max(report.iterations, static_cast<int>(cg.iterations()));
     for (int a = 0; a < n; ++a)

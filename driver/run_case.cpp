@@ -15,6 +15,7 @@
 #include <type_traits>
 
 #include "core/backends.hpp"
+#include "core/readable_number.hpp"
 #include "checkpoint.hpp"
 #include "crack_analysis.hpp"
 #include "experiments/experiment.hpp"
@@ -125,12 +126,6 @@ std::vector<std::pair<std::string, std::string>> domain_fields(const MpiDomain<E
                                                                long long owned, long long listed_pairs) {
   const auto& cost = d.halo_cost();
   const double per_step = steps > 0 ? 1.0 / steps : 0.0;
-  auto number = [](double v) {
-    std::ostringstream s;
-    s.precision(6);
-    s << v;
-    return s.str();
-  };
   auto list = [&](long long local) {
     std::string text;
     for (const long long v : d.all_gathered(local)) text += (text.empty() ? "[" : ", ") + std::to_string(v);
@@ -142,12 +137,13 @@ std::vector<std::pair<std::string, std::string>> domain_fields(const MpiDomain<E
           {"owned_particles_per_process", list(owned)},
           {"listed_pairs_per_process", list(listed_pairs)},
           {"halo", "{\"ghosts_max\": " + std::to_string(d.global_max(d.ghosts())) +
-                       ", \"exchanges_per_step\": " + number(cost.exchanges * per_step) +
-                       ", \"bytes_sent_per_step_max\": " + number(d.global_max(cost.bytes_sent) * per_step) +
-                       ", \"seconds_per_step_max\": " + number(d.global_max(cost.seconds()) * per_step) +
-                       ", \"pack_seconds_per_step_max\": " + number(d.global_max(cost.pack_seconds) * per_step) +
-                       ", \"mpi_seconds_per_step_max\": " + number(d.global_max(cost.mpi_seconds) * per_step) +
-                       ", \"unpack_seconds_per_step_max\": " + number(d.global_max(cost.unpack_seconds) * per_step) +
+                       ", \"exchanges_per_step\": " + format_number(cost.exchanges * per_step) +
+                       ", \"bytes_sent_per_step_max\": " + format_number(d.global_max(cost.bytes_sent) * per_step) +
+                       ", \"seconds_per_step_max\": " + format_number(d.global_max(cost.seconds()) * per_step) +
+                       ", \"pack_seconds_per_step_max\": " + format_number(d.global_max(cost.pack_seconds) * per_step) +
+                       ", \"mpi_seconds_per_step_max\": " + format_number(d.global_max(cost.mpi_seconds) * per_step) +
+                       ", \"unpack_seconds_per_step_max\": " +
+                       format_number(d.global_max(cost.unpack_seconds) * per_step) +
                        "}"}};
 }
 #endif

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/numerical_fault.hpp"
+#include "core/readable_number.hpp"
 #include "core/reorder.hpp"
 #include "neighbors/neighbor_list.hpp"
 #include "stages/boundary.hpp"
@@ -151,7 +152,7 @@ class Solver {
     ++steps_;
     dt_ = next_dt(limits);
     if (!(dt_ > 1e-3 * initial_dt_))
-      fault(-1, "time step collapsed to " + std::to_string(dt_) + " s (initially " + std::to_string(initial_dt_) + " s)");
+      fault(-1, "time step collapsed to " + format_number(dt_) + " s (initially " + format_number(initial_dt_) + " s)");
   }
 
   // Reductions for the history: platen forces, energy, crack fractions, strain gauge over
@@ -252,7 +253,7 @@ class Solver {
     }
     std::string field = reason;
     auto check = [&](const char* name, double value) {
-      if (field.empty() && !std::isfinite(value)) field = std::string(name) + " is " + std::to_string(value);
+      if (field.empty() && !std::isfinite(value)) field = std::string(name) + " is " + format_number(value);
     };
     for (int d = 0; d < Dim; ++d) check("position", p.x(i, d));
     for (int d = 0; d < Dim; ++d) check("velocity", p.v(i, d));

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "core/particles.hpp"
+#include "core/readable_number.hpp"
 
 namespace sphfrac {
 
@@ -128,7 +129,7 @@ class SerialDomain {
     for (int d = 0; d < Dim; ++d)
       if (wrap_.periodic[d] && wrap_.hi[d] - wrap_.lo[d] < 2.0 * reach)
         throw std::invalid_argument("domain: the period along axis " + std::to_string(d) +
-                                    " is shorter than twice the neighbour reach " + std::to_string(reach) +
+                                    " is shorter than twice the neighbour reach " + format_number(reach) +
                                     " m, so a particle would meet more than one image of another");
     wrap_owned(p);
     const int ghosts = count_images(p, reach);
