@@ -1,11 +1,13 @@
 #include "checkpoint.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 #include <type_traits>
 
+#include "core/readable_number.hpp"
 #include "core/row_block.hpp"
 #include "hdf5_io.hpp"
 
@@ -76,6 +78,35 @@ hsize_t particle_count(const Hdf5Reader& in, const std::string& group) {
   return static_cast<hsize_t>(count);
 }
 
+// A checkpoint's particles must hold a state a run can reach: finite numbers, a positive
+// value in every field flagged positive (mass, density, h), a known kind. Anything else is
+// refused here, naming the dataset and the particle, instead of faulting a step later.
+template <int Dim>
+void refuse_impossible_values(const Hdf5Reader& in, const std::string& group, const HostParticles<Dim>& p,
+                              const RowSlab& rows) {
+  auto refuse = [&](const char* field, size_t row, const std::string& what) {
+    throw Hdf5Error(in.path() + ": " + group + "/" + field + " holds " + what + " at particle id " +
+                    std::to_string(p.id(row)) + " (row " + std::to_string(rows.first + row) + ")");
+  };
+  for_each_particle_field(p, [&](const FieldInfo& info, auto& field, const std::vector<hsize_t>&) {
+    if constexpr (std::is_floating_point_v<typename std::decay_t<decltype(field)>::value_type>) {
+      if (field.extent(0) == 0) return;
+      const size_t per_row = field.size() / field.extent(0);
+      for (size_t k = 0; k < field.size(); ++k) {
+        const double value = field.data()[k];
+        if (!std::isfinite(value)) refuse(info.name, k / per_row, format_number(value));
+        if (info.has(field_positive) && !(value > 0.0))
+          refuse(info.name, k / per_row, format_number(value) + ", which must be positive");
+      }
+    }
+  });
+  for (int i = 0; i < p.n_owned; ++i)
+    if (p.kind(i) != kind_solid && p.kind(i) != kind_boundary)
+      refuse("kind", i,
+             std::to_string(p.kind(i)) + ", not a particle kind (" + std::to_string(kind_solid) + " solid, " +
+                 std::to_string(kind_boundary) + " boundary)");
+}
+
 // Rows [rows.first, rows.first + rows.count) of the group's rows.total particles.
 template <int Dim>
 HostParticles<Dim> read_particles(const Hdf5Reader& in, const std::string& group, const RowSlab& rows) {
@@ -86,6 +117,7 @@ HostParticles<Dim> read_particles(const Hdf5Reader& in, const std::string& group
     dims[0] = rows.total;
     read_rows(in, group + "/" + info.name, field.data(), dims, rows);
   });
+  refuse_impossible_values(in, group, p, rows);
   return p;
 }
 
@@ -271,9 +303,21 @@ Checkpoint<Dim> read_checkpoint(const std::string& path, int part, int parts) {
   const int n = c.solver.particles.n_owned;
   c.solver.positions_at_build = decltype(c.solver.positions_at_build)("positions_at_build", n);
   read_rows(in, "solver/positions_at_build", c.solver.positions_at_build.data(), {total, Dim}, rows);
+  for (size_t k = 0; k < c.solver.positions_at_build.size(); ++k)
+    if (!std::isfinite(c.solver.positions_at_build.data()[k]))
+      throw Hdf5Error(path + ": solver/positions_at_build holds " +
+                      format_number(c.solver.positions_at_build.data()[k]) + " at row " +
+                      std::to_string(rows.first + k / Dim));
   c.solver.time_s = read_scalar<double>(in, "solver/time_s");
   c.solver.dt_s = read_scalar<double>(in, "solver/dt_s");
   c.solver.initial_dt_s = read_scalar<double>(in, "solver/initial_dt_s");
+  if (!(std::isfinite(c.solver.time_s) && c.solver.time_s >= 0.0))
+    throw Hdf5Error(path + ": solver/time_s = " + format_number(c.solver.time_s) +
+                    ", which must be finite and non-negative");
+  for (const auto& [name, value] :
+       {std::pair{"solver/dt_s", c.solver.dt_s}, std::pair{"solver/initial_dt_s", c.solver.initial_dt_s}})
+    if (!(std::isfinite(value) && value > 0.0))
+      throw Hdf5Error(path + ": " + name + " = " + format_number(value) + ", which must be positive and finite");
   c.solver.steps = read_scalar<std::int64_t>(in, "solver/steps");
   c.solver.initial_max_neighbors = read_scalar<int>(in, "solver/initial_max_neighbors");
   read_array(in, "solver/domain_lo_m", c.solver.bounds.lo, {Dim});

@@ -238,7 +238,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
     } else {
       started.emplace(domain.partition(specimen.particles), solver_config, domain);
     }
-  } catch (const NumericalFault& fault) {  // the first time step (a checkpoint with non-finite values)
+  } catch (const NumericalFault& fault) {  // the first time step's bound (a particle outside the domain)
     throw NumericalFault(domain.first_message(fault.found_here, fault.what()), fault.step, fault.particle_id);
   }
   SolverT& solver = *started;
@@ -401,12 +401,15 @@ template <int Dim>
 std::optional<Checkpoint<Dim>> restart_checkpoint(const RunOptions& options) {
   if (options.restart_path.empty()) return std::nullopt;
   std::optional<Checkpoint<Dim>> restart;
+  std::string error;
   try {
     // Each process reads one block of rows.
     restart = read_checkpoint<Dim>(options.restart_path, world_rank(), world_ranks());
   } catch (const Hdf5Error& e) {
-    throw CaseError(e.what());
+    error = e.what();
   }
+  error = first_error_of_all(error);
+  if (!error.empty()) throw CaseError(error);
   const fs::path checkpoint_folder = fs::path(options.restart_path).parent_path();
   std::error_code ec;
   if (!fs::equivalent(options.output_dir, checkpoint_folder.empty() ? "." : checkpoint_folder, ec)) {

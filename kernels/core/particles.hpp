@@ -34,6 +34,7 @@ enum FieldFlag : unsigned {
   field_reordered = 1u << 1,     // permuted with its particle (cell-order sorting)
   field_halo = 1u << 2,          // read at neighbours: copied to ghost particles (MPI issue)
   field_migrated = 1u << 3,      // travels with a particle that moves to another rank (MPI issue)
+  field_positive = 1u << 4,      // > 0 for every particle of any state a run can reach
   // Whatever a run cannot continue without, carried wherever its particle goes.
   field_persistent = field_checkpointed | field_reordered | field_migrated,
 };
@@ -72,12 +73,15 @@ inline constexpr const char* stress_snapshot_name = Dim == 2 ? "stress_xx_yy_xy_
         "acceleration, m/s^2 (kick-drift-kick carries it into the next step)")                                        \
   FIELD(v_prescribed, double*, state, field_persistent, none, nullptr, 0,                                             \
         "boundary particles: normal (loading-axis) velocity, m/s")                                                    \
-  FIELD(mass, double*, state, field_persistent | field_halo, none, nullptr, 0, "kg (per unit thickness in 2-D: kg/m)") \
-  FIELD(rho, double*, state, field_persistent | field_halo, scalar, "density_kg_m3", 0, "density, kg/m^3")            \
+  FIELD(mass, double*, state, field_persistent | field_halo | field_positive, none, nullptr, 0,                       \
+        "kg (per unit thickness in 2-D: kg/m)")                                                                       \
+  FIELD(rho, double*, state, field_persistent | field_halo | field_positive, scalar, "density_kg_m3", 0,             \
+        "density, kg/m^3")                                                                                            \
   FIELD(drho, double*, scratch, 0, none, nullptr, 0, "density rate (R20), kg/m^3/s")                                  \
   FIELD(volume, double*, scratch, 0, none, nullptr, 0,                                                                \
         "m / rho, m^3 (m^2 in 2-D), of every row, ghosts too: pair pass 1 reads it per neighbour")                    \
-  FIELD(h, double*, state, field_persistent | field_halo, scalar, "smoothing_length_m", 0, "smoothing length, m")    \
+  FIELD(h, double*, state, field_persistent | field_halo | field_positive, scalar, "smoothing_length_m", 0,          \
+        "smoothing length, m")                                                                                        \
   FIELD(gradient_offset, double* [Dim], state, field_persistent | field_halo, none, nullptr, 0,                        \
         "c of the pair gradient grad_a W_ab + (c_a - c_b) W_ab at refinement interfaces (RF1), 1/m")               \
   FIELD(interface_gradient_sum, double* [Dim], scratch, 0, none, nullptr, 0,                                          \

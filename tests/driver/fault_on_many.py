@@ -8,7 +8,8 @@ the specimen's grown box within a few hundred steps, on the process that owns th
 right part, which finds the fault (RCB numbers its parts from the low side, so on many
 processes that is not rank 0, which prints the message). The copy is continued on 1 and on 2 processes (and on 4 when given): each must
 exit 3, print the fault (step, particle id) exactly once, and leave a blowup.h5 holding
-every particle; the folders must be identical (same_outputs.py).
+every particle; the folders must be identical (same_outputs.py). A checkpoint whose last
+row holds a negative density is refused at load on each process count (exit 2).
 Usage: fault_on_many.py MPIEXEC SPHFRAC CASES_DIR WORK_DIR SAME_OUTPUTS RANKS..."""
 import json
 import os
@@ -77,6 +78,27 @@ for ranks in rank_counts:
         expect(json.load(f)["stop_reason"] == "numerical fault", f"{label}: stop reason")
     folders.append(folder)
     print(f"{label}: exit {r.returncode}, {faults}")
+
+# A negative density in the file's last row, which on many processes only the last one
+# reads: every process count refuses the checkpoint at load alike (exit 2, one message
+# naming the dataset and the particle, no output folder).
+impossible = os.path.join(work, "checkpoint_with_a_negative_density.h5")
+shutil.copy(os.path.join(first, "checkpoint_00000200.h5"), impossible)
+with h5py.File(impossible, "r+") as f:
+    rho = f["solver/particles/rho"][()]
+    rho[-1] = -rho[-1]
+    f["solver/particles/rho"][...] = rho
+    last_id = int(f["solver/particles/id"][-1])
+for ranks in rank_counts:
+    folder = os.path.join(work, f"refused_np{ranks}")
+    r = mpirun(ranks, "--restart", impossible, "-o", folder)
+    label = f"negative density, {ranks} process(es)"
+    expect(r.returncode == 2, f"{label}: exit {r.returncode}, expected 2: {r.stdout[-1500:]}")
+    said = re.findall(r"solver/particles/rho holds -[0-9.e+]+, which must be positive "
+                      r"at particle id (\d+) \(row (\d+)\)", r.stdout)
+    expect(said == [(str(last_id), str(count - 1))], f"{label}: {said}, expected one message naming particle "
+           f"{last_id} (row {count - 1}): {r.stdout[-1500:]}")
+    expect(not os.path.exists(folder), f"{label}: the refused restart made its output folder")
 
 r = subprocess.run([sys.executable, same_outputs, *folders], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                    text=True)

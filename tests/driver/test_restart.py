@@ -10,6 +10,8 @@
    checkpoint in it finishes the run as if never killed.
 4. A format-4 checkpoint (the tag rewritten and gradient_offset, which format 5 added,
    removed, by h5py) restarts and finishes the run as the uninterrupted one.
+5. A checkpoint edited to hold a negative density, a zero h, a NaN, an infinite stress, an
+   unknown particle kind or a zero time step is refused at load (exit 2, naming it).
 Usage: test_restart.py SPHFRAC CASES_DIR WORK_DIR [--steps N] [BACKEND ...]
 (--steps: the run's length, 1200 by default, checkpoints every quarter of it; the
 sanitiser build passes 400. The platen speed scales as 1/steps^2: a short run lies mostly
@@ -191,5 +193,37 @@ with h5py.File(older, "r+") as f:
         del f[name]
 run("--restart", older, "-o", folder, "--force", "--no-plots")
 same_run(reference[backend], folder, "format 4 checkpoint restart", 1e-12)
+
+# 5. A checkpoint holding a state no run can reach is refused at load: exit 2, a message
+# naming the dataset, the value and the particle, and no output folder.
+source = os.path.join(reference[backend], f"checkpoint_{STEPS - EVERY:08d}.h5")
+with h5py.File(source) as f:
+    ids = f["solver/particles/id"][()]
+row = len(ids) // 3
+edits = [("solver/particles/rho", lambda a: -a, "-"), ("solver/particles/h", lambda a: 0.0 * a, "0"),
+         ("peak/particles/mass", lambda a: a * np.nan, "nan"), ("solver/particles/stress", lambda a: a + np.inf, "inf"),
+         ("solver/particles/kind", lambda a: a * 0 + 7, "7")]
+for name, change, shown in edits:
+    impossible = os.path.join(work, "impossible.h5")
+    shutil.copy(source, impossible)
+    with h5py.File(impossible, "r+") as f:
+        values = f[name][()]
+        values[row] = change(values[row])
+        f[name][...] = values
+    folder = os.path.join(work, "refused")
+    r = subprocess.run([sphfrac, "run", "--restart", impossible, "-o", folder, "--no-plots"], stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, text=True)
+    label = f"{name} edited to {shown}"
+    expect(r.returncode == 2, f"{label}: exit {r.returncode}, expected 2: {r.stdout[-800:]}")
+    expect(f"{name} holds {shown}" in r.stdout and f"at particle id {ids[row]} (row {row})" in r.stdout,
+           f"{label}: the message does not name the dataset, value and particle: {r.stdout[-800:]}")
+    expect(not os.path.exists(folder), f"{label}: the refused restart made its output folder")
+shutil.copy(source, impossible)
+with h5py.File(impossible, "r+") as f:
+    f["solver/dt_s"][...] = 0.0
+r = subprocess.run([sphfrac, "run", "--restart", impossible, "-o", folder, "--no-plots"], stdout=subprocess.PIPE,
+                   stderr=subprocess.STDOUT, text=True)
+expect(r.returncode == 2 and "solver/dt_s = 0, which must be positive" in r.stdout,
+       f"a zero time step: exit {r.returncode}: {r.stdout[-800:]}")
 
 finish("test_restart")

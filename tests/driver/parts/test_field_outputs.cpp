@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <type_traits>
@@ -37,17 +38,27 @@ std::string scratch_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("sphfrac_" + std::to_string(getpid()) + "_" + name)).string();
 }
 
+// Distinct values in every field but the kind, which a checkpoint must hold as a
+// ParticleKind: solid and boundary particles alternate.
+template <int Dim>
+void fill_loadable(const Particles<Kokkos::HostSpace, Dim>& p) {
+  fill_every_field(p);
+  for (int i = 0; i < p.n_owned; ++i) p.kind(i) = i % 2 == 0 ? kind_solid : kind_boundary;
+}
+
 // A solver state with a distinct value in every field, build positions and bounds.
 template <int Dim>
 SolverState<Dim> filled_state() {
   SolverState<Dim> state(n);
-  fill_every_field(state.particles);
+  fill_loadable(state.particles);
   for (int i = 0; i < n; ++i)
     for (int d = 0; d < Dim; ++d) state.positions_at_build(i, d) = 0.5 * i + 0.125 * d;
   for (int d = 0; d < Dim; ++d) {
     state.bounds.lo[d] = -1.0 - d;
     state.bounds.hi[d] = 2.0 + d;
   }
+  state.time_s = 3e-6;
+  state.dt_s = state.initial_dt_s = 1e-8;
   return state;
 }
 
@@ -56,7 +67,7 @@ TYPED_TEST(FieldOutputs, CheckpointRestoresExactlyTheCheckpointedFields) {
   using HostParticles = Particles<Kokkos::HostSpace, Dim>;
   const SolverState<Dim> state = filled_state<Dim>();
   HostParticles peak(n);
-  fill_every_field(peak);
+  fill_loadable(peak);
   const std::string path = scratch_path("checkpoint.h5");
   write_checkpoint(path, CaseSource{"registry", "text", {}}, state, peak, RunRecord{}, 0);
   const Checkpoint<Dim> back = read_checkpoint<Dim>(path);
@@ -86,8 +97,8 @@ TYPED_TEST(FieldOutputs, CheckpointReadInPartsGivesEachRowOnce) {
   using HostParticles = Particles<Kokkos::HostSpace, Dim>;
   const SolverState<Dim> state = filled_state<Dim>();
   HostParticles peak(n);
-  fill_every_field(peak);
-  for (int i = 0; i < n; ++i) peak.rho(i) = -1.0 - i;  // differs from the solver state
+  fill_loadable(peak);
+  for (int i = 0; i < n; ++i) peak.rho(i) = 1.0 + i;  // differs from the solver state
   const std::string path = scratch_path("checkpoint_parts.h5");
   write_checkpoint(path, CaseSource{"parts", "text", {}}, state, peak, RunRecord{}, 0);
   const Checkpoint<Dim> whole = read_checkpoint<Dim>(path);
@@ -102,7 +113,7 @@ TYPED_TEST(FieldOutputs, CheckpointReadInPartsGivesEachRowOnce) {
     for (int k = 0; k < rows; ++k) {
       const int i = next_row + k;
       EXPECT_EQ(block.solver.particles.id(k), whole.solver.particles.id(i));
-      EXPECT_EQ(block.peak_state.rho(k), -1.0 - i);
+      EXPECT_EQ(block.peak_state.rho(k), 1.0 + i);
       for (int d = 0; d < Dim; ++d) {
         EXPECT_EQ(block.solver.particles.x(k, d), whole.solver.particles.x(i, d));
         EXPECT_EQ(block.solver.positions_at_build(k, d), 0.5 * i + 0.125 * d);
@@ -115,6 +126,62 @@ TYPED_TEST(FieldOutputs, CheckpointReadInPartsGivesEachRowOnce) {
   EXPECT_EQ(next_row, n);
   EXPECT_THROW(read_checkpoint<Dim>(path, parts, parts), std::logic_error);
   std::filesystem::remove(path);
+}
+
+// A checkpoint holding what no run reaches is refused at load, naming the dataset and the
+// row: a NaN in any checkpointed real field of either state, a value <= 0 in any field
+// flagged positive, an unknown kind.
+TYPED_TEST(FieldOutputs, CheckpointWithAnImpossibleValueIsRefusedNamingDatasetAndRow) {
+  constexpr int Dim = TestFixture::dimension;
+  using HostParticles = Particles<Kokkos::HostSpace, Dim>;
+  const std::string path = scratch_path("impossible.h5");
+  constexpr int row = 4;
+  auto refusal = [&](const std::string& group, auto&& spoil) {
+    SolverState<Dim> state = filled_state<Dim>();
+    HostParticles peak(n);
+    fill_loadable(peak);
+    spoil(group == "solver" ? state.particles : peak);
+    write_checkpoint(path, CaseSource{"impossible", "text", {}}, state, peak, RunRecord{}, 0);
+    std::string message;
+    try {
+      read_checkpoint<Dim>(path);
+    } catch (const Hdf5Error& e) {
+      message = e.what();
+    }
+    std::filesystem::remove(path);
+    return message;
+  };
+  int spoiled = 0;
+  for (const std::string group : {"solver", "peak"}) {
+    for (int k = 0; k < HostParticles::field_count; ++k) {
+      const FieldInfo& info = HostParticles::field_info[k];
+      if (!info.has(field_checkpointed)) continue;
+      for (const double bad : {std::nan(""), 0.0, -2.5}) {
+        if (!std::isnan(bad) && !info.has(field_positive)) continue;
+        bool real = false;
+        const std::string message = refusal(group, [&](const HostParticles& p) {
+          int field = 0;
+          p.for_each_field([&](const FieldInfo&, auto& v) {
+            using T = typename std::decay_t<decltype(v)>::value_type;
+            if constexpr (std::is_floating_point_v<T>)
+              if (field == k) {
+                real = true;
+                v.data()[row * (v.span() / n) + v.span() / n - 1] = bad;  // the row's last component
+              }
+            ++field;
+          });
+        });
+        if (!real) continue;
+        ++spoiled;
+        EXPECT_NE(message.find(group + "/particles/" + info.name + " holds "), std::string::npos)
+            << info.name << " = " << bad << ": " << message;
+        EXPECT_NE(message.find("(row " + std::to_string(row) + ")"), std::string::npos) << message;
+      }
+    }
+    const std::string message = refusal(group, [&](const HostParticles& p) { p.kind(row) = 2; });
+    EXPECT_NE(message.find(group + "/particles/kind holds 2, not a particle kind"), std::string::npos) << message;
+  }
+  EXPECT_GE(spoiled, 2 * 20);  // every real checkpointed field of both states, mass, rho and h thrice
 }
 
 TYPED_TEST(FieldOutputs, SnapshotHoldsEverySnapshotFieldAndTheXdmfListsEachDataset) {
