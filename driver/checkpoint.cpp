@@ -20,16 +20,16 @@ namespace {
 // only value a run without that onset has).
 // 5: gradient_offset (refinement interfaces, RF1) added; an older one loads with it 0 (no
 // run before 5 had refinement).
-// The tag names the dimension: a checkpoint restarts only the solver of its own Dim.
-constexpr int kFormat = 5;
+// (kCheckpointFormat, checkpoint.hpp, is the one written.) The tag names the dimension: a
+// checkpoint restarts only the solver of its own Dim.
 template <int Dim>
-std::string format_tag(int version = kFormat) {
+std::string format_tag(int version = kCheckpointFormat) {
   return "sphfrac checkpoint " + std::to_string(version) + " (" + std::to_string(Dim) + "-D)";
 }
 // The version of a tag this build reads, or 0.
 template <int Dim>
 int format_version(const std::string& tag) {
-  for (int version = kFormat; version >= 3; --version)
+  for (int version = kCheckpointFormat; version >= 3; --version)
     if (tag == format_tag<Dim>(version)) return version;
   return Dim == 2 && tag == "sphfrac checkpoint 2 (2-D)" ? 2 : 0;
 }
@@ -210,6 +210,22 @@ RunRecord read_record(const Hdf5Reader& in) {
 }
 
 }  // namespace
+
+template <int Dim>
+std::string checkpointed_fields(int version) {
+  std::string fields;
+  const HostParticles<Dim> one(1);
+  for_each_particle_field(one, [&](const FieldInfo& info, auto& field, const std::vector<hsize_t>&) {
+    if (format_adding(info.name) > version) return;  // as read_particles reads that format
+    using Value = typename std::decay_t<decltype(field)>::value_type;
+    fields += (fields.empty() ? "" : " ") + std::string(info.name) + ":" +
+              (std::is_floating_point_v<Value> ? "real" : "integer") + std::to_string(8 * sizeof(Value)) + "x" +
+              std::to_string(field.span());
+  });
+  return fields;
+}
+template std::string checkpointed_fields<2>(int);
+template std::string checkpointed_fields<3>(int);
 
 std::string checkpoint_name(long step) {
   char name[64];

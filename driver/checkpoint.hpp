@@ -35,6 +35,18 @@ struct Checkpoint {
   long long particles_in_file = 0;
 };
 
+// The format this build writes (driver/checkpoint.cpp lists what each one added; it reads
+// every earlier one from 2 on). A change to the checkpointed fields needs a new format:
+// test_field_outputs' CheckpointFormat test holds each format's field list and fails until
+// the change has its own number.
+inline constexpr int kCheckpointFormat = 5;
+
+// The particle fields a Dim-D checkpoint of `version` holds as the reader reads it (a field
+// added by a later format keeps its initial value), in registry order, as "name:real64x2 ..."
+// (element type and bits, components per particle).
+template <int Dim>
+std::string checkpointed_fields(int version = kCheckpointFormat);
+
 // checkpoint_00001234.h5 for step 1234.
 std::string checkpoint_name(long step);
 

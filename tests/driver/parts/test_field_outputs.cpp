@@ -1,7 +1,8 @@
 // The files that iterate the particle field registry: a checkpoint restores every field
 // flagged checkpointed (and only those), a snapshot holds every field with a snapshot
 // form under its snapshot name, and the XDMF lists every dataset a snapshot holds. A
-// field added to the registry is covered here without touching this file. Each test runs in
+// field added to the registry is covered here without touching this file, except that a
+// checkpointed one needs a checkpoint format of its own (CheckpointFormat). Each test runs in
 // 2-D and 3-D: the writers are the same code for both.
 #include <gtest/gtest.h>
 
@@ -9,8 +10,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iterator>
+#include <map>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "checkpoint.hpp"
@@ -182,6 +186,41 @@ TYPED_TEST(FieldOutputs, CheckpointWithAnImpossibleValueIsRefusedNamingDatasetAn
     EXPECT_NE(message.find(group + "/particles/kind holds 2, not a particle kind"), std::string::npos) << message;
   }
   EXPECT_GE(spoiled, 2 * 20);  // every real checkpointed field of both states, mass, rho and h thrice
+}
+
+// The fields of each checkpoint format from 3 on, 2-D and 3-D, as the reader reads it: the
+// current one must be what the registry checkpoints. A checkpointed field added, removed or
+// reshaped fails here until it has a format of its own: kCheckpointFormat one higher, its
+// entry added below (the older ones kept, every entry different), and format_adding in
+// checkpoint.cpp told which format added a field, so that older files still load.
+TEST(CheckpointFormat, EachFormatHasItsOwnFieldsAndTheCurrentOneIsTheRegistrys) {
+  const std::string common = "id:integer32x1 kind:integer32x1 x:real64xD x_initial:real64xD v:real64xD a:real64xD "
+                             "v_prescribed:real64x1 mass:real64x1 rho:real64x1 h:real64x1 ";
+  const std::string records = "damage_root:real64x1 flaw_eps_min:real64x1 flaw_eps_max:real64x1 "
+                              "flaw_count:integer32x1 flaw_active:real64x1 tensile_crack_time:real64x1 "
+                              "shear_crack_time:real64x1 tensile_crack_step:integer64x1 shear_crack_step:integer64x1 "
+                              "crack_position:real64xD crack_principal_stress:real64x3";
+  // 4 added softening_onset (R47), 5 gradient_offset (RF1).
+  const std::map<int, std::string> formats = {
+      {3, common + "stress:real64xS plastic_multiplier:real64x1 " + records},
+      {4, common + "stress:real64xS plastic_multiplier:real64x1 softening_onset:real64x1 " + records},
+      {5, common + "gradient_offset:real64xD stress:real64xS plastic_multiplier:real64x1 softening_onset:real64x1 " +
+              records},
+  };
+  ASSERT_EQ(formats.rbegin()->first, kCheckpointFormat) << "the current format's fields are not listed here";
+  for (auto a = formats.begin(); a != formats.end(); ++a)
+    for (auto b = std::next(a); b != formats.end(); ++b)
+      EXPECT_NE(a->second, b->second) << "formats " << a->first << " and " << b->first << " hold the same fields";
+  auto in_dimension = [](std::string fields, int dim) {
+    for (const auto& [symbol, count] : {std::pair{"xD", dim}, std::pair{"xS", dim == 2 ? 4 : 6}})
+      for (size_t at = fields.find(symbol); at != std::string::npos; at = fields.find(symbol, at))
+        fields.replace(at, 2, "x" + std::to_string(count));
+    return fields;
+  };
+  for (const auto& [version, fields] : formats) {
+    EXPECT_EQ(checkpointed_fields<2>(version), in_dimension(fields, 2)) << "format " << version;
+    EXPECT_EQ(checkpointed_fields<3>(version), in_dimension(fields, 3)) << "format " << version;
+  }
 }
 
 TYPED_TEST(FieldOutputs, SnapshotHoldsEverySnapshotFieldAndTheXdmfListsEachDataset) {
