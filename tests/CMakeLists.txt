@@ -240,7 +240,6 @@ gtest_discover_tests(test_driver DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 set(_gypsum_asserted
     --assert check2_apparent_modulus
     --assert check9_intact_peak_between_yield_and_limit
-    --assert check9_half_platen_speed_moves_peak_below_5pct
     --assert check9_intact_fails_with_a_drop
     --assert check10a_beta30_first_tensile_crack_at_a_tip
     --assert check10a_beta45_first_tensile_crack_at_a_tip
@@ -266,7 +265,7 @@ add_test(NAME validation.gypsum_single_flaw
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/validate.py
                  --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation --jobs 2
                  ${_gypsum_asserted} ${_beta60_tips_asserted}
-                 --assert check9_intact_peak_vs_experiment
+                 --assert check9_intact_peak_vs_experiment --assert check9_half_platen_speed_moves_peak_below_5pct
                  --betas 30 45 60)
 set_tests_properties(validation.gypsum_single_flaw PROPERTIES LABELS validation TIMEOUT 2700
                      FIXTURES_SETUP gypsum_2mm ENVIRONMENT "OMP_PROC_BIND=false")
@@ -276,10 +275,12 @@ set_tests_properties(validation.gypsum_single_flaw PROPERTIES LABELS validation 
 # beta = 30 deg's kink). Asserted: the peaks of the intact, beta = 30, 45 and 60 deg specimens
 # move < 5 % (+1.1, -2.8, -1.4, +4.3 % with the nonlocal onset). Reported: the first tip cracks'
 # stress (-28, -14, +22 %) and the kinks (tests/validation/results/resolution_independence.md).
+# The half-speed intact run (check 9's rate criterion, the longest run here: about 680 s of
+# 760 s) is asserted at 2 mm above; REPORT.md has it at 2 and 1 mm.
 add_test(NAME validation.gypsum_1mm
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/validate.py
                  --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation_1mm --jobs 2
-                 --spacing 1e-3 --seeds 1 --betas 30 45 60
+                 --spacing 1e-3 --seeds 1 --betas 30 45 60 --no-half-speed
                  ${_gypsum_asserted} --assert check10c_beta30_kink_angle)
 set_tests_properties(validation.gypsum_1mm PROPERTIES LABELS validation TIMEOUT 2700
                      FIXTURES_SETUP gypsum_1mm ENVIRONMENT "OMP_PROC_BIND=false")
@@ -340,14 +341,14 @@ add_test(NAME validation.prism_3d
 set_tests_properties(validation.prism_3d PROPERTIES LABELS validation TIMEOUT 1800
                      ENVIRONMENT "OMP_PROC_BIND=false")
 
-# The 3-D Brazilian cylinder at the case's 1 mm, 4 layers long (about 5 minutes on 2 cores):
+# The 3-D Brazilian cylinder at the case's 1 mm, 4 layers long (about 3 minutes on 2 cores):
 # the full DP+GK model splits a flattened cylinder (2 alpha = 30 deg asked) along its loaded
 # diametral plane (1.4 deg, 0.0005 R, every layer), and the elastic + Grady-Kipp control splits
 # the round one. The full model on the round cylinder crushes under its flat platens first
 # (REPORT_3D.md), so it is not run here.
 add_test(NAME validation.cylinder_3d_split
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/validate.py
-                 --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation_cylinder_3d
+                 --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation_cylinder_3d --jobs 2
                  --groups cylinder_3d --cylinder-thickness 4e-3 --cylinder-variants elastic_gk flattened
                  --assert check12_3d_brazilian_cylinder_elastic_gk_cracks_along_loaded_diametral_plane
                  --assert check12_3d_brazilian_cylinder_flattened_cracks_along_loaded_diametral_plane)

@@ -469,11 +469,14 @@ def cylinder_3d_checks(args, check):
     cylinder_thickness = args.cylinder_thickness
     radius = 0.02
     volume = math.pi * radius ** 2 * cylinder_thickness
+    started = {name: start(args.sphfrac, "brazilian_cylinder_40_3d",
+                           os.path.join(args.out, "brazilian_cylinder_40_3d" + CYLINDER_VARIANTS[name][1]),
+                           [f"specimen.thickness_m={cylinder_thickness}"] + CYLINDER_VARIANTS[name][0])
+               for name in args.cylinder_variants}
     for name in args.cylinder_variants:
         overrides, suffix = CYLINDER_VARIANTS[name]
         variant = "brazilian_cylinder" + suffix
-        r = run(args.sphfrac, "brazilian_cylinder_40_3d", os.path.join(args.out, "brazilian_cylinder_40_3d" + suffix),
-                [f"specimen.thickness_m={cylinder_thickness}"] + overrides)
+        r = started[name].result()
         plane = main_crack_plane(r, radius)
         first = r["summary"]["first_tensile_crack"]
         sequence = disc_failure_sequence(r, radius)
@@ -588,6 +591,9 @@ def main():
     ap.add_argument("--no-intact", action="store_true",
                     help="skip the intact specimens (checks 2 and 9, the strength ratios and the beta = 90 "
                          "peak control): for the finest spacing, where they cost hours")
+    ap.add_argument("--no-half-speed", action="store_true",
+                    help="skip the intact specimen at half the platen speed (check 9's rate criterion), the "
+                         "longest run of a spacing")
     ap.add_argument("--jobs", type=int, default=1, help="runs at once, each on one thread (default 1: one run at "
                                                             "a time on Kokkos' default threads)")
     args = ap.parse_args()
@@ -613,16 +619,17 @@ def main():
         speed = args.platen_speed
         intact = intact_slow = None
         # Every run started first (the longest, at half speed, first of all), then read.
-        if not args.no_intact:
+        if not args.no_intact and not args.no_half_speed:
             intact_slow = start(args.sphfrac, "gypsum_intact", os.path.join(args.out, "intact_half_speed"),
                                 base + [f"loading.platen_speed_m_s={speed / 2}"])
+        if not args.no_intact:
             intact = start(args.sphfrac, "gypsum_intact", os.path.join(args.out, "intact"),
                            base + [f"loading.platen_speed_m_s={speed}"])
         flawed = {beta: [start(args.sphfrac, f"wong_flaw_{beta}", os.path.join(args.out, f"beta{beta}_seed{s}"),
                                base + [f"loading.platen_speed_m_s={speed}", f"material.seed={s}"])
                          for s in seeds] for beta in args.betas}
         if not args.no_intact:
-            intact, intact_slow = intact.result(), intact_slow.result()
+            intact = intact.result()
             modulus = intact["summary"]["apparent_modulus_Pa"]
             check("check2_apparent_modulus", [modulus], [abs(modulus / E_PLANE_STRAIN - 1) <= 0.05],
                   "E_app = E/(1-nu^2) = 6.21 GPa +-5% (frictionless platens)")
@@ -634,7 +641,8 @@ def main():
             drop = post_peak_drop(intact)
             check("check9_intact_fails_with_a_drop", [drop], [drop >= 0.20],
                   "axial stress falls >= 20% below the peak after it (softening, issue 12)")
-            slow_peak = intact_slow["summary"]["peak_axial_stress_Pa"]
+        if intact_slow:
+            slow_peak = intact_slow.result()["summary"]["peak_axial_stress_Pa"]
             check("check9_half_platen_speed_moves_peak_below_5pct", [slow_peak / peak],
                   [abs(slow_peak / peak - 1) < 0.05], "|peak(v/2)/peak(v) - 1| < 5%")
 
