@@ -100,9 +100,9 @@ long assign_weibull_flaws(const CaseConfig& config, Specimen<Dim>& specimen) {
   for (int i = 0; i < p.n_owned; ++i) {  // the solids among the rows built here (ids below solids)
     if (p.id(i) >= specimen.solids) continue;
     const FlawTriple& t = flaws.per_particle[p.id(i)];
-    p.flaw_eps_min(i) = t.eps_min;
-    p.flaw_eps_max(i) = t.eps_max;
-    p.flaw_count(i) = t.n_flaws;
+    p.flaw_eps_min(i) = t.flaw_eps_min;
+    p.flaw_eps_max(i) = t.flaw_eps_max;
+    p.flaw_count(i) = t.flaw_count;
   }
   return static_cast<long>(flaws.total_flaws);
 }

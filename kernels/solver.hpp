@@ -300,7 +300,7 @@ class Solver {
     hi = domain.global_max(hi);
     return lo == hi ? lo : 0.0;
   }
-  // The stresses at the end of the step of length dt (0: refresh the momentum rows only).
+  // The stresses at the end of the step of length dt (0: refresh the pair-term rows only).
   void update_stresses(double dt) {
     // kappa^p of the last step, the ghosts' refreshed after the drift.
     if (dt > 0.0 && nonlocal_onset())
@@ -313,7 +313,7 @@ class Solver {
                                             platen_travel_per_speed(time_ + dt));
   }
   void compute_forces() {
-    domain_.exchange_halo(particles_);  // the momentum rows the particle and platen passes wrote
+    domain_.exchange_halo(particles_);  // the pair-term rows the particle and platen passes wrote
     with_kernel<Dim>(config_.numerics.kernel, [&](auto kernel) {
       compute_accelerations<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.numerics, kernel);
     });

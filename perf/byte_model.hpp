@@ -52,11 +52,11 @@ struct ByteModels {
                                          once ? 16.0 + 8.0 + 16.0 : 4.0};
   // Reads the material state (stress + 44), kind, rho, drho, h (28), grad_v and the two
   // crack steps (16); writes the state (stress, kappa, damage root, active flaws), rho and
-  // the momentum row. The same for every material model.
+  // the pair-term row. The same for every material model.
   static constexpr ByteModel particle_pass{(F::stress + 44.0) + 28.0 + F::tensor + 16.0 + (F::stress + 32.0) +
                                                F::momentum_row,
                                            0.0};
-  // Pair loop: reads x, v, h, the momentum row and offsets. Gather: reads mass and offsets
+  // Pair loop: reads x, v, h, the pair-term row and offsets. Gather: reads mass and offsets
   // (12), writes a. Per entry: index and reverse index in both loops (16), the kernel
   // values read (where once) and the pair force written once per pair, the pair force read
   // by the gather.

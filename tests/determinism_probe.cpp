@@ -48,9 +48,9 @@ Particles<Kokkos::HostSpace, 2> initial_block(SolverConfig& config) {
   const std::vector<double> volumes(host.n_owned, dp * dp * 0.0254);
   const auto flaws = assign_flaws(volumes, 9.0, weibull_k_from_strength(3.2e6, 5.96e9, 9.0, host.n_owned * volumes[0]), 7);
   for (int k = 0; k < host.n_owned; ++k) {
-    host.flaw_eps_min(k) = flaws.per_particle[k].eps_min;
-    host.flaw_eps_max(k) = flaws.per_particle[k].eps_max;
-    host.flaw_count(k) = flaws.per_particle[k].n_flaws;
+    host.flaw_eps_min(k) = flaws.per_particle[k].flaw_eps_min;
+    host.flaw_eps_max(k) = flaws.per_particle[k].flaw_eps_max;
+    host.flaw_count(k) = flaws.per_particle[k].flaw_count;
   }
   return host;
 }

@@ -92,8 +92,8 @@ inline constexpr const char* stress_snapshot_name = Dim == 2 ? "stress_xx_yy_xy_
         stress_snapshot_name<Dim>, 0,                                                                                 \
         "undamaged stress, Pa")                                                                                       \
   FIELD(pair_terms, double* [pair_term_count<Dim>], scratch, field_halo, none, nullptr, 0,                            \
-        "the momentum pass's row, written by the particle and platen passes: sigma^D / rho^2 (R37), "                 \
-        "Gray's R (R40-41), c_l, rho")                                                                                \
+        "the row the momentum pass reads per neighbour, written by the particle and platen passes: "                  \
+        "sigma^D / rho^2 (R37), Gray's R (R40-41), c_l, rho")                                                         \
   FIELD(plastic_multiplier, double*, state, field_persistent | field_halo, scalar, "plastic_multiplier", 0,           \
         "accumulated kappa^p (R30)")                                                                                  \
   FIELD(softening_onset, double*, state, field_persistent, scalar, "softening_onset", 0,                              \

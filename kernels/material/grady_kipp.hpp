@@ -29,12 +29,12 @@ KOKKOS_INLINE_FUNCTION double local_tensile_strain(const Sym3& undamaged_stress,
 // (-24% at eps_(N)); this form matches k V eps^m to < 1% (test_weibull_flaws). The count is
 // therefore real-valued. Powers are of ratios to eps_max so eps^m cannot underflow.
 KOKKOS_INLINE_FUNCTION double active_flaws(double strain, double eps_min, double eps_max,
-                                           int n_flaws, double weibull_m) {
-  if (n_flaws <= 0 || !(strain > 0.0) || strain < eps_min) return 0.0;
-  if (strain >= eps_max) return n_flaws;
+                                           int flaw_count, double weibull_m) {
+  if (flaw_count <= 0 || !(strain > 0.0) || strain < eps_min) return 0.0;
+  if (strain >= eps_max) return flaw_count;
   const double low = pow_(eps_min / eps_max, weibull_m);
   const double fraction = (pow_(strain / eps_max, weibull_m) - low) / (1.0 - low);
-  return 1.0 + (n_flaws - 2) * fraction;
+  return 1.0 + (flaw_count - 2) * fraction;
 }
 
 // x^r for the small integer root exponent (exact for r = 1, and no pow round-off).
@@ -45,29 +45,29 @@ KOKKOS_INLINE_FUNCTION double int_power(double x, int r) {
 }
 
 // (R36) D <= min(1, n_act / n_tot), expressed on the root variable.
-KOKKOS_INLINE_FUNCTION double damage_cap(double n_active, int n_flaws) {
-  return n_flaws > 0 ? min_(1.0, n_active / n_flaws) : 0.0;
+KOKKOS_INLINE_FUNCTION double damage_cap(double flaw_active, int flaw_count) {
+  return flaw_count > 0 ? min_(1.0, flaw_active / flaw_count) : 0.0;
 }
-KOKKOS_INLINE_FUNCTION double damage_root_cap(double n_active, int n_flaws, int root_exponent) {
-  const double cap = damage_cap(n_active, n_flaws);
+KOKKOS_INLINE_FUNCTION double damage_root_cap(double flaw_active, int flaw_count, int root_exponent) {
+  const double cap = damage_cap(flaw_active, flaw_count);
   return cap >= 1.0 ? 1.0 : pow_(cap, 1.0 / root_exponent);
 }
 
 // (R35) d(D^{1/r})/dt = n_act^{1/r} c_g / R_s, forward Euler, then the R36 cap.
-KOKKOS_INLINE_FUNCTION double grow_damage_root(double damage_root, double n_active, int n_flaws,
+KOKKOS_INLINE_FUNCTION double grow_damage_root(double damage_root, double flaw_active, int flaw_count,
                                                int root_exponent, double crack_speed,
                                                double growth_length, double dt) {
-  if (!(n_active > 0.0)) return damage_root;
-  const double rate = pow_(n_active, 1.0 / root_exponent) * crack_speed / growth_length;
-  return min_(damage_root + dt * rate, damage_root_cap(n_active, n_flaws, root_exponent));
+  if (!(flaw_active > 0.0)) return damage_root;
+  const double rate = pow_(flaw_active, 1.0 / root_exponent) * crack_speed / growth_length;
+  return min_(damage_root + dt * rate, damage_root_cap(flaw_active, flaw_count, root_exponent));
 }
 
 // D from the root. A root held at its cap maps to the cap itself, so a saturated D is
 // exactly n_act / n_tot (e.g. 0.5) rather than (0.5^{1/3})^3.
-KOKKOS_INLINE_FUNCTION double damage_from_root(double damage_root, double n_active, int n_flaws,
+KOKKOS_INLINE_FUNCTION double damage_from_root(double damage_root, double flaw_active, int flaw_count,
                                                int root_exponent) {
-  if (damage_root >= damage_root_cap(n_active, n_flaws, root_exponent))
-    return damage_cap(n_active, n_flaws);
+  if (damage_root >= damage_root_cap(flaw_active, flaw_count, root_exponent))
+    return damage_cap(flaw_active, flaw_count);
   return int_power(damage_root, root_exponent);
 }
 

@@ -20,19 +20,21 @@ struct MaterialModel {
   bool degrade_cohesion = false;  // c <- (1 - D) c_0 in the yield strength
 };
 
+// One particle's constitutive state; each member is the particle field of its name
+// (stages/material_state_io.hpp loads and stores them).
 struct MaterialState {
   Sym3 stress;                      // undamaged (effective) stress sigma~
   double plastic_multiplier = 0.0;  // kappa^p (R30)
   double damage_root = 0.0;         // D^{1/r}, r = gk.root_exponent
-  double eps_min = 0.0, eps_max = 0.0;  // compact flaw triple (R32)
-  int n_flaws = 0;                      // n_tot
-  double n_active = 0.0;                // non-decreasing n_act (R34; real-valued, see there)
+  double flaw_eps_min = 0.0, flaw_eps_max = 0.0;  // compact flaw triple (R32)
+  int flaw_count = 0;                             // n_tot
+  double flaw_active = 0.0;                       // non-decreasing n_act (R34; real-valued, see there)
   double softening_onset = 0.0;  // kappa^p where a nonlocal onset began this particle's softening (0: not yet)
 };
 
 KOKKOS_INLINE_FUNCTION double damage_of(const MaterialModel& model, const MaterialState& state) {
   if (model.damage == Damage::none) return 0.0;
-  return damage_from_root(state.damage_root, state.n_active, state.n_flaws,
+  return damage_from_root(state.damage_root, state.flaw_active, state.flaw_count,
                           model.gk.root_exponent);
 }
 
@@ -57,11 +59,11 @@ KOKKOS_INLINE_FUNCTION void update_material(const MaterialModel& model, Material
 
   if (model.damage == Damage::grady_kipp) {
     const double strain = local_tensile_strain(state.stress, model.elastic.young_Pa);
-    const double n_now = active_flaws(strain, state.eps_min, state.eps_max, state.n_flaws,
+    const double n_now = active_flaws(strain, state.flaw_eps_min, state.flaw_eps_max, state.flaw_count,
                                       model.gk.weibull_m);
-    if (n_now > state.n_active) state.n_active = n_now;
+    if (n_now > state.flaw_active) state.flaw_active = n_now;
     const double crack_speed = model.gk.crack_speed_factor * model.elastic.p_wave_speed(density);
-    state.damage_root = grow_damage_root(state.damage_root, state.n_active, state.n_flaws,
+    state.damage_root = grow_damage_root(state.damage_root, state.flaw_active, state.flaw_count,
                                          model.gk.root_exponent, crack_speed,
                                          model.gk.growth_length_factor * smoothing_length, dt);
   }

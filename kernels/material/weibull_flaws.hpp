@@ -47,9 +47,9 @@ class Xoshiro256 {
 
 // Per-particle compact flaw record (R32): smallest and largest activation strain, count.
 struct FlawTriple {
-  double eps_min = 0.0;
-  double eps_max = 0.0;
-  int n_flaws = 0;
+  double flaw_eps_min = 0.0;
+  double flaw_eps_max = 0.0;
+  int flaw_count = 0;
 };
 
 struct FlawAssignment {
@@ -103,12 +103,12 @@ inline FlawAssignment assign_flaws(const std::vector<double>& volume_by_id, doub
         last);
     const double eps = flaw_activation_strain(j, weibull_k, total_volume, weibull_m);
     FlawTriple& t = out.per_particle[a];
-    if (t.n_flaws == 0) {
-      t.eps_min = eps;
+    if (t.flaw_count == 0) {
+      t.flaw_eps_min = eps;
       --uncovered;
     }
-    t.eps_max = eps;  // flaws arrive in increasing eps
-    ++t.n_flaws;
+    t.flaw_eps_max = eps;  // flaws arrive in increasing eps
+    ++t.flaw_count;
     out.total_flaws = j;
     if (owner_of_flaw) owner_of_flaw->push_back(static_cast<std::int32_t>(a));
   }

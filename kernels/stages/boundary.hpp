@@ -2,7 +2,7 @@
 // Rigid loading platens made of boundary particles (physics.md 2.13). Boundary particles
 // move with their prescribed velocity (the integrator does not kick them) and carry the
 // damaged stress of the nearest solid particle (Bui-style copy), written into their
-// momentum row, so the contact transmits load. Run after the particle pass.
+// pair-term row (pair_terms), so the contact transmits load. Run after the particle pass.
 // Frictionless contact: the copied shear traction on the platen's face is dropped and the
 // platen particle takes the tangential velocity of that solid particle, so the platen exerts
 // no shear. A face is flat (normal y) or, for the curved jaws of the ISRM Brazilian test, a

@@ -2,7 +2,7 @@
 // Particle pass: per solid particle, density update, constitutive update of the
 // undamaged stress (elasticity, plasticity, damage: R21-R36), its crack records, the
 // damaged stress (R37) and Gray's artificial stress (R38-R41), written straight into the
-// momentum pass's row. Boundary particles are the platen pass's (boundary.hpp).
+// pair-term row (pair_terms) the momentum pass reads. Boundary particles are the platen pass's (boundary.hpp).
 #include <cstdint>
 
 #include "core/particles.hpp"
@@ -16,16 +16,8 @@
 
 namespace sphfrac {
 
-template <int Dim, class P>
-KOKKOS_INLINE_FUNCTION void store_material_state(const P& p, int i, const MaterialState& s) {
-  store_sym<Dim>(p.stress, i, s.stress);
-  p.plastic_multiplier(i) = s.plastic_multiplier;
-  p.damage_root(i) = s.damage_root;
-  p.flaw_active(i) = s.n_active;
-}
-
 // The step that ends at time_s, step number `step`. dt = 0 leaves the state and the crack
-// records unchanged and only writes the momentum row.
+// records unchanged and only writes the pair-term row.
 struct ParticlePassStep {
   double dt_s;
   double time_s;

@@ -44,9 +44,9 @@ std::vector<PathRecord> run_paths(const MaterialModel& model, const std::vector<
       "test_grady_kipp::kernel_1", Kokkos::RangePolicy<Exec>(0, paths.size()), KOKKOS_LAMBDA(const int i) {
         // Flaws so weak that any real tension would activate them at once.
         MaterialState state;
-        state.eps_min = 1e-10;
-        state.eps_max = 1e-9;
-        state.n_flaws = 5;
+        state.flaw_eps_min = 1e-10;
+        state.flaw_eps_max = 1e-9;
+        state.flaw_count = 5;
         PathRecord record;
         const double dt = 1e-6;
         for (int step = 0; step < kPathSteps; ++step) {
@@ -66,7 +66,7 @@ std::vector<PathRecord> run_paths(const MaterialModel& model, const std::vector<
             const bool untouched = damaged.xx == state.stress.xx && damaged.yy == state.stress.yy &&
                                    damaged.zz == state.stress.zz && damaged.xy == state.stress.xy;
             if (state.damage_root != 0.0 || damage_of(model, state) != 0.0 ||
-                state.n_active != 0.0 || !untouched)
+                state.flaw_active != 0.0 || !untouched)
               ++record.damaged_compressive_steps;
           }
         }
@@ -100,7 +100,7 @@ struct HeldCase {
   MaterialState state;  // stress held constant (elastic, zero strain rate)
 };
 struct DamageSample {
-  double root, damage, n_active;
+  double root, damage, flaw_active;
 };
 
 constexpr int kHeldSteps = 4000;  // 4 us: full damage (1.6 us) before the unloading at 2 us
@@ -120,19 +120,19 @@ std::vector<DamageSample> run_held(const std::vector<HeldCase>& cases) {
           // The second half unloads to compression: active flaws must stay active.
           if (step == kHeldSteps / 2) state.stress = -1.0 * held;
           update_material(model, state, Sym3{}, Spin{}, kHeldDt, kDensity, kSmoothingLength);
-          history(i, step) = DamageSample{state.damage_root, damage_of(model, state), state.n_active};
+          history(i, step) = DamageSample{state.damage_root, damage_of(model, state), state.flaw_active};
         }
       });
   auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), history);
   return std::vector<DamageSample>(host.data(), host.data() + host.size());
 }
 
-HeldCase held_uniaxial_tension(double strain, double eps_min, double eps_max, int n_flaws) {
+HeldCase held_uniaxial_tension(double strain, double eps_min, double eps_max, int flaw_count) {
   HeldCase c{damage_model(Plasticity::none), MaterialState{}};
   c.state.stress.xx = strain * kYoung;
-  c.state.eps_min = eps_min;
-  c.state.eps_max = eps_max;
-  c.state.n_flaws = n_flaws;
+  c.state.flaw_eps_min = eps_min;
+  c.state.flaw_eps_max = eps_max;
+  c.state.flaw_count = flaw_count;
   return c;
 }
 
@@ -157,7 +157,7 @@ TYPED_TEST(GradyKipp, SingleFlawGrowthRateAndFullDamageTime) {
     int full_step = -1;
     for (int n = 0; n < kHeldSteps && full_step < 0; ++n) {
       const double t = (n + 1) * kHeldDt;
-      ASSERT_EQ(run[n].n_active, 1.0);
+      ASSERT_EQ(run[n].flaw_active, 1.0);
       if (run[n].damage == 1.0) {
         full_step = n;
       } else {
@@ -175,11 +175,11 @@ TYPED_TEST(GradyKipp, SingleFlawGrowthRateAndFullDamageTime) {
 TYPED_TEST(GradyKipp, DamageCappedAtActiveFraction) {
   // Four flaws, two already active; held at eps_min, where the strain alone would give one.
   HeldCase c = held_uniaxial_tension(1e-4, 1e-4, 3e-4, 4);
-  c.state.n_active = 2.0;
+  c.state.flaw_active = 2.0;
   const auto history = run_held<TypeParam>({c});
   double previous = 0.0;
   for (int n = 0; n < kHeldSteps; ++n) {
-    ASSERT_EQ(history[n].n_active, 2.0) << "step " << n;
+    ASSERT_EQ(history[n].flaw_active, 2.0) << "step " << n;
     ASSERT_LE(history[n].damage, 0.5);
     ASSERT_GE(history[n].damage, previous);
     previous = history[n].damage;

@@ -113,10 +113,10 @@ TYPED_TEST(MaterialUpdate, OptionsDispatch) {
   // Half damaged (one of two flaws active, root at its cap), stress just inside the intact
   // surface under mild compression.
   MaterialState state;
-  state.n_flaws = 2;
-  state.n_active = 1.0;
-  state.eps_min = 1e-4;
-  state.eps_max = 2e-4;
+  state.flaw_count = 2;
+  state.flaw_active = 1.0;
+  state.flaw_eps_min = 1e-4;
+  state.flaw_eps_max = 2e-4;
   state.damage_root = damage_root_cap(1, 2, model.gk.root_exponent);
   Xoshiro256 rng(17);
   const double mean = -5e6;

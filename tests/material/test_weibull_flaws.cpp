@@ -42,7 +42,7 @@ std::vector<double> compact_counts(const std::vector<FlawTriple>& triples, doubl
         "test_weibull_flaws::kernel_1", Kokkos::RangePolicy<Exec>(0, triples.size()),
         KOKKOS_LAMBDA(const int a, double& sum) {
           const FlawTriple t = d_triples(a);
-          sum += active_flaws(strain, t.eps_min, t.eps_max, t.n_flaws, m);
+          sum += active_flaws(strain, t.flaw_eps_min, t.flaw_eps_max, t.flaw_count, m);
         },
         total);
     counts.push_back(total);
@@ -68,17 +68,17 @@ TYPED_TEST(WeibullFlaws, StatisticsOfEqualVolumes) {
     for (std::int64_t j = 1; j <= n_f; ++j) {
       FlawTriple& t = from_owner[owner[j - 1]];
       const double eps = flaw_activation_strain(j, k, total_volume, m);
-      if (t.n_flaws++ == 0) t.eps_min = eps;
-      t.eps_max = eps;
+      if (t.flaw_count++ == 0) t.flaw_eps_min = eps;
+      t.flaw_eps_max = eps;
     }
     for (int a = 0; a < kParticles; ++a) {
-      ASSERT_GE(flaws.per_particle[a].n_flaws, 1) << "particle " << a;
-      ASSERT_EQ(flaws.per_particle[a].n_flaws, from_owner[a].n_flaws);
-      ASSERT_EQ(flaws.per_particle[a].eps_min, from_owner[a].eps_min);
-      ASSERT_EQ(flaws.per_particle[a].eps_max, from_owner[a].eps_max);
+      ASSERT_GE(flaws.per_particle[a].flaw_count, 1) << "particle " << a;
+      ASSERT_EQ(flaws.per_particle[a].flaw_count, from_owner[a].flaw_count);
+      ASSERT_EQ(flaws.per_particle[a].flaw_eps_min, from_owner[a].flaw_eps_min);
+      ASSERT_EQ(flaws.per_particle[a].flaw_eps_max, from_owner[a].flaw_eps_max);
     }
     // The last flaw is the one that covered the last empty particle.
-    EXPECT_EQ(from_owner[owner[n_f - 1]].n_flaws, 1);
+    EXPECT_EQ(from_owner[owner[n_f - 1]].flaw_count, 1);
     EXPECT_NEAR(double(n_f), n_ln_n, 0.10 * n_ln_n);
 
     // Cumulative count of thresholds <= eps against k V_tot eps^m at three order statistics.
@@ -118,11 +118,11 @@ TEST(WeibullFlawsHost, SameSeedSameFlawsOtherSeedOtherFlaws) {
   ASSERT_EQ(a.total_flaws, b.total_flaws);
   int differing = 0;
   for (int i = 0; i < kParticles; ++i) {
-    ASSERT_EQ(a.per_particle[i].eps_min, b.per_particle[i].eps_min);
-    ASSERT_EQ(a.per_particle[i].eps_max, b.per_particle[i].eps_max);
-    ASSERT_EQ(a.per_particle[i].n_flaws, b.per_particle[i].n_flaws);
-    differing += a.per_particle[i].n_flaws != c.per_particle[i].n_flaws ||
-                 a.per_particle[i].eps_min != c.per_particle[i].eps_min;
+    ASSERT_EQ(a.per_particle[i].flaw_eps_min, b.per_particle[i].flaw_eps_min);
+    ASSERT_EQ(a.per_particle[i].flaw_eps_max, b.per_particle[i].flaw_eps_max);
+    ASSERT_EQ(a.per_particle[i].flaw_count, b.per_particle[i].flaw_count);
+    differing += a.per_particle[i].flaw_count != c.per_particle[i].flaw_count ||
+                 a.per_particle[i].flaw_eps_min != c.per_particle[i].flaw_eps_min;
   }
   EXPECT_GT(differing, kParticles / 2);
 }
@@ -136,7 +136,7 @@ TEST(WeibullFlawsHost, UnequalVolumesDrawProportionally) {
   std::int64_t on_large = 0;
   for (const auto a : owner) on_large += a % 2;
   EXPECT_NEAR(double(on_large) / flaws.total_flaws, 0.75, 0.005);
-  for (int i = 0; i < kParticles; ++i) ASSERT_GE(flaws.per_particle[i].n_flaws, 1);
+  for (int i = 0; i < kParticles; ++i) ASSERT_GE(flaws.per_particle[i].flaw_count, 1);
   EXPECT_THROW(assign_flaws({1.0, 0.0}, 6.0, 1.0, 1), std::invalid_argument);
 }
 

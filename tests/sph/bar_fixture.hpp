@@ -40,9 +40,9 @@ inline Particles<Kokkos::HostSpace, 2> bar_between_platens(double separation_spe
   const double k_weibull = weibull_k_from_strength(3.2e6, young, 9.0, solid.n_owned * dp * dp * thickness);
   const FlawAssignment flaws = assign_flaws(volumes, 9.0, k_weibull, 2024);
   for (int q = 0; q < solid.n_owned; ++q) {
-    p.flaw_eps_min(q) = flaws.per_particle[q].eps_min;
-    p.flaw_eps_max(q) = flaws.per_particle[q].eps_max;
-    p.flaw_count(q) = flaws.per_particle[q].n_flaws;
+    p.flaw_eps_min(q) = flaws.per_particle[q].flaw_eps_min;
+    p.flaw_eps_max(q) = flaws.per_particle[q].flaw_eps_max;
+    p.flaw_count(q) = flaws.per_particle[q].flaw_count;
   }
   return p;
 }

@@ -22,7 +22,7 @@ namespace {
 using HostParticles = Particles<Kokkos::HostSpace, 2>;
 constexpr double dp = 1e-3, rho0 = 1600.0, p_wave_modulus = 6e9;
 
-// A jittered block with random velocities and momentum rows (every field a pair pass reads).
+// A jittered block with random velocities and pair-term rows (every field a pair pass reads).
 HostParticles random_block() {
   auto p = testing::square_lattice(24, 16, dp, 1.3, rho0);
   testing::jitter(p, 0.3 * dp, 3);

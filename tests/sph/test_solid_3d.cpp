@@ -311,9 +311,9 @@ void load_initial_state(Particles<HostSpace, Dim>& p, const Sym3& stress,
   for (int i = 0; i < p.n_owned; ++i) {
     store_sym<Dim>(p.stress, i, stress);
     const FlawTriple& f = flaws_by_block_id[p.id(i) % flaws_by_block_id.size()];
-    p.flaw_eps_min(i) = f.eps_min;
-    p.flaw_eps_max(i) = f.eps_max;
-    p.flaw_count(i) = f.n_flaws;
+    p.flaw_eps_min(i) = f.flaw_eps_min;
+    p.flaw_eps_max(i) = f.flaw_eps_max;
+    p.flaw_count(i) = f.flaw_count;
   }
 }
 
