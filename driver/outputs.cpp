@@ -27,21 +27,11 @@ struct SnapshotDataset {
 // Columns a field takes in a snapshot: spatial vectors have 3 (2-D ones padded) for ParaView.
 template <class View>
 int snapshot_columns(const View& v, SnapshotForm form) {
-  if (form == SnapshotForm::spatial_vector) return 3;
-  int columns = 1;
-  for (unsigned r = 1; r < View::rank; ++r) columns *= static_cast<int>(v.extent(r));
-  return columns;
+  return form == SnapshotForm::spatial_vector ? 3 : row_components(v);
 }
 template <class View>
 double snapshot_value(const View& v, int i, int c) {
-  if constexpr (View::rank == 1) {
-    return static_cast<double>(v(i));
-  } else if constexpr (View::rank == 2) {
-    return c < static_cast<int>(v.extent(1)) ? static_cast<double>(v(i, c)) : 0.0;  // padding
-  } else {
-    const int e2 = static_cast<int>(v.extent(2));
-    return static_cast<double>(v(i, c / e2, c % e2));
-  }
+  return c < row_components(v) ? static_cast<double>(row_component(v, i, c)) : 0.0;  // padding
 }
 const char* attribute_type(SnapshotForm form, int columns) {
   if (form == SnapshotForm::scalar) return "Scalar";

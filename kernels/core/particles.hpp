@@ -201,6 +201,22 @@ struct Particles {
   }
 };
 
+// The one walk over a row of a particle field (rank 1 to 3) that packing, row copies,
+// reordering and snapshots share: its components in row-major order, k = 0 .. count - 1.
+template <class View>
+KOKKOS_INLINE_FUNCTION int row_components(const View& v) {
+  static_assert(View::rank >= 1 && View::rank <= 3, "particle fields have rank 1 to 3");
+  if constexpr (View::rank == 1) return 1;
+  else if constexpr (View::rank == 2) return static_cast<int>(v.extent(1));
+  else return static_cast<int>(v.extent(1) * v.extent(2));
+}
+template <class View>
+KOKKOS_INLINE_FUNCTION typename View::reference_type row_component(const View& v, int row, int k) {
+  if constexpr (View::rank == 1) return v(row);
+  else if constexpr (View::rank == 2) return v(row, k);
+  else return v(row, k / static_cast<int>(v.extent(2)), k % static_cast<int>(v.extent(2)));
+}
+
 // deep_copy for views of equal extents in any two memory spaces. Host views are
 // LayoutRight and CUDA views LayoutLeft, and Kokkos copies between spaces only bytewise,
 // so a multi-column field is first reordered into the destination's layout where it lies.

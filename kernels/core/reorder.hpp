@@ -9,24 +9,10 @@ namespace sphfrac {
 template <class ExecSpace, class View, class Order>
 void gather_rows(const View& dst, const View& src, const Order& order) {
   const int n = static_cast<int>(src.extent(0));
-  if constexpr (View::rank == 1) {
-    Kokkos::parallel_for(
-        "sphfrac::reorder::rank1", Kokkos::RangePolicy<ExecSpace>(0, n),
-        KOKKOS_LAMBDA(int i) { dst(i) = src(order(i)); });
-  } else if constexpr (View::rank == 2) {
-    Kokkos::parallel_for(
-        "sphfrac::reorder::rank2", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
-          for (int c = 0; c < static_cast<int>(src.extent(1)); ++c) dst(i, c) = src(order(i), c);
-        });
-  } else {
-    static_assert(View::rank == 3, "particle fields have rank 1 to 3");
-    Kokkos::parallel_for(
-        "sphfrac::reorder::rank3", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
-          for (int c = 0; c < static_cast<int>(src.extent(1)); ++c)
-            for (int e = 0; e < static_cast<int>(src.extent(2)); ++e)
-              dst(i, c, e) = src(order(i), c, e);
-        });
-  }
+  Kokkos::parallel_for(
+      "sphfrac::reorder::rows", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+        for (int k = 0; k < row_components(src); ++k) row_component(dst, i, k) = row_component(src, order(i), k);
+      });
 }
 
 template <class ExecSpace, int Dim>

@@ -396,15 +396,7 @@ class MpiDomain {
   template <unsigned Required, class Dst, class Src>
   KOKKOS_INLINE_FUNCTION static void copy_row_of(const Dst& dst, const Src& src, int to, int from) {
     dst.template for_each_flagged_field_with<Required>(src, [&](const auto& out, const auto& in) {
-      using View = std::decay_t<decltype(out)>;
-      if constexpr (View::rank == 1) {
-        out(to) = in(from);
-      } else if constexpr (View::rank == 2) {
-        for (int c = 0; c < static_cast<int>(out.extent(1)); ++c) out(to, c) = in(from, c);
-      } else {
-        for (int c = 0; c < static_cast<int>(out.extent(1)); ++c)
-          for (int e = 0; e < static_cast<int>(out.extent(2)); ++e) out(to, c, e) = in(from, c, e);
-      }
+      for (int k = 0; k < row_components(out); ++k) row_component(out, to, k) = row_component(in, from, k);
     });
   }
 

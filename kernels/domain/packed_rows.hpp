@@ -15,10 +15,7 @@ template <class MemorySpace, int Dim>
 int packed_row_width(const Particles<MemorySpace, Dim>& p, unsigned required) {
   int width = 0;
   p.for_each_field([&](const FieldInfo& info, const auto& field) {
-    if (!info.has(required)) return;
-    int components = 1;
-    for (unsigned r = 1; r < std::decay_t<decltype(field)>::rank; ++r) components *= static_cast<int>(field.extent(r));
-    width += components;
+    if (info.has(required)) width += row_components(field);
   });
   return width;
 }
@@ -28,16 +25,8 @@ template <unsigned Required, class ParticlesT, class Buffer>
 KOKKOS_INLINE_FUNCTION void pack_row(const ParticlesT& p, int row, const Buffer& buffer, int slot) {
   int col = 0;
   p.template for_each_flagged_field<Required>([&](const auto& field) {
-    using View = std::decay_t<decltype(field)>;
-    if constexpr (View::rank == 1) {
-      buffer(slot, col++) = static_cast<double>(field(row));
-    } else if constexpr (View::rank == 2) {
-      for (int c = 0; c < static_cast<int>(field.extent(1)); ++c) buffer(slot, col++) = static_cast<double>(field(row, c));
-    } else {
-      for (int c = 0; c < static_cast<int>(field.extent(1)); ++c)
-        for (int e = 0; e < static_cast<int>(field.extent(2)); ++e)
-          buffer(slot, col++) = static_cast<double>(field(row, c, e));
-    }
+    for (int k = 0; k < row_components(field); ++k)
+      buffer(slot, col++) = static_cast<double>(row_component(field, row, k));
   });
 }
 
@@ -46,17 +35,8 @@ template <unsigned Required, class ParticlesT, class Buffer>
 KOKKOS_INLINE_FUNCTION void unpack_row(const ParticlesT& p, int row, const Buffer& buffer, int slot) {
   int col = 0;
   p.template for_each_flagged_field<Required>([&](const auto& field) {
-    using View = std::decay_t<decltype(field)>;
-    using T = typename View::non_const_value_type;
-    if constexpr (View::rank == 1) {
-      field(row) = static_cast<T>(buffer(slot, col++));
-    } else if constexpr (View::rank == 2) {
-      for (int c = 0; c < static_cast<int>(field.extent(1)); ++c) field(row, c) = static_cast<T>(buffer(slot, col++));
-    } else {
-      for (int c = 0; c < static_cast<int>(field.extent(1)); ++c)
-        for (int e = 0; e < static_cast<int>(field.extent(2)); ++e)
-          field(row, c, e) = static_cast<T>(buffer(slot, col++));
-    }
+    using T = typename std::decay_t<decltype(field)>::non_const_value_type;
+    for (int k = 0; k < row_components(field); ++k) row_component(field, row, k) = static_cast<T>(buffer(slot, col++));
   });
 }
 

@@ -67,15 +67,7 @@ struct ImageCodes {
 // Row `to` of a field becomes a copy of row `from`.
 template <class View>
 KOKKOS_INLINE_FUNCTION void copy_row(const View& field, int to, int from) {
-  if constexpr (View::rank == 1) {
-    field(to) = field(from);
-  } else if constexpr (View::rank == 2) {
-    for (int c = 0; c < static_cast<int>(field.extent(1)); ++c) field(to, c) = field(from, c);
-  } else {
-    static_assert(View::rank == 3, "particle fields have rank 1 to 3");
-    for (int c = 0; c < static_cast<int>(field.extent(1)); ++c)
-      for (int e = 0; e < static_cast<int>(field.extent(2)); ++e) field(to, c, e) = field(from, c, e);
-  }
+  for (int k = 0; k < row_components(field); ++k) row_component(field, to, k) = row_component(field, from, k);
 }
 
 template <class ExecSpace, int Dim>
