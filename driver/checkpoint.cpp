@@ -84,9 +84,9 @@ hsize_t particle_count(const Hdf5Reader& in, const std::string& group) {
 template <int Dim>
 void refuse_impossible_values(const Hdf5Reader& in, const std::string& group, const HostParticles<Dim>& p,
                               const RowSlab& rows) {
-  auto refuse = [&](const char* field, size_t row, const std::string& what) {
-    throw Hdf5Error(in.path() + ": " + group + "/" + field + " holds " + what + " at particle id " +
-                    std::to_string(p.id(row)) + " (row " + std::to_string(rows.first + row) + ")");
+  auto refuse = [&](const char* field, size_t row, const std::string& value, const std::string& why) {
+    throw Hdf5Error(in.path() + ": " + group + "/" + field + " holds " + value + " at particle id " +
+                    std::to_string(p.id(row)) + " (row " + std::to_string(rows.first + row) + ")" + why);
   };
   for_each_particle_field(p, [&](const FieldInfo& info, auto& field, const std::vector<hsize_t>&) {
     if constexpr (std::is_floating_point_v<typename std::decay_t<decltype(field)>::value_type>) {
@@ -94,17 +94,17 @@ void refuse_impossible_values(const Hdf5Reader& in, const std::string& group, co
       const size_t per_row = field.size() / field.extent(0);
       for (size_t k = 0; k < field.size(); ++k) {
         const double value = field.data()[k];
-        if (!std::isfinite(value)) refuse(info.name, k / per_row, format_number(value));
+        if (!std::isfinite(value)) refuse(info.name, k / per_row, format_number(value), "");
         if (info.has(field_positive) && !(value > 0.0))
-          refuse(info.name, k / per_row, format_number(value) + ", which must be positive");
+          refuse(info.name, k / per_row, format_number(value), ", which must be positive");
       }
     }
   });
   for (int i = 0; i < p.n_owned; ++i)
     if (p.kind(i) != kind_solid && p.kind(i) != kind_boundary)
-      refuse("kind", i,
-             std::to_string(p.kind(i)) + ", not a particle kind (" + std::to_string(kind_solid) + " solid, " +
-                 std::to_string(kind_boundary) + " boundary)");
+      refuse("kind", i, std::to_string(p.kind(i)),
+             ", not a particle kind (" + std::to_string(kind_solid) + " solid, " + std::to_string(kind_boundary) +
+                 " boundary)");
 }
 
 // Rows [rows.first, rows.first + rows.count) of the group's rows.total particles.

@@ -94,8 +94,8 @@ for ranks in rank_counts:
     r = mpirun(ranks, "--restart", impossible, "-o", folder)
     label = f"negative density, {ranks} process(es)"
     expect(r.returncode == 2, f"{label}: exit {r.returncode}, expected 2: {r.stdout[-1500:]}")
-    said = re.findall(r"solver/particles/rho holds -[0-9.e+]+, which must be positive "
-                      r"at particle id (\d+) \(row (\d+)\)", r.stdout)
+    said = re.findall(r"solver/particles/rho holds -[0-9.e+]+ at particle id (\d+) \(row (\d+)\), "
+                      r"which must be positive", r.stdout)
     expect(said == [(str(last_id), str(count - 1))], f"{label}: {said}, expected one message naming particle "
            f"{last_id} (row {count - 1}): {r.stdout[-1500:]}")
     expect(not os.path.exists(folder), f"{label}: the refused restart made its output folder")

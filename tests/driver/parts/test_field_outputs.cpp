@@ -183,7 +183,8 @@ TYPED_TEST(FieldOutputs, CheckpointWithAnImpossibleValueIsRefusedNamingDatasetAn
       }
     }
     const std::string message = refusal(group, [&](const HostParticles& p) { p.kind(row) = 2; });
-    EXPECT_NE(message.find(group + "/particles/kind holds 2, not a particle kind"), std::string::npos) << message;
+    EXPECT_NE(message.find(group + "/particles/kind holds 2 at particle id"), std::string::npos) << message;
+    EXPECT_NE(message.find("(row " + std::to_string(row) + "), not a particle kind"), std::string::npos) << message;
   }
   EXPECT_GE(spoiled, 2 * 20);  // every real checkpointed field of both states, mass, rho and h thrice
 }
