@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 
 #include "core/readable_number.hpp"
 #include "core/row_block.hpp"
@@ -330,8 +331,9 @@ Checkpoint<Dim> read_checkpoint(const std::string& path, int part, int parts) {
   if (!(std::isfinite(c.solver.time_s) && c.solver.time_s >= 0.0))
     throw Hdf5Error(path + ": solver/time_s = " + format_number(c.solver.time_s) +
                     ", which must be finite and non-negative");
-  for (const auto& [name, value] :
-       {std::pair{"solver/dt_s", c.solver.dt_s}, std::pair{"solver/initial_dt_s", c.solver.initial_dt_s}})
+  const std::pair<const char*, double> time_steps[] = {{"solver/dt_s", c.solver.dt_s},
+                                                       {"solver/initial_dt_s", c.solver.initial_dt_s}};
+  for (const auto& [name, value] : time_steps)
     if (!(std::isfinite(value) && value > 0.0))
       throw Hdf5Error(path + ": " + name + " = " + format_number(value) + ", which must be positive and finite");
   c.solver.steps = read_scalar<std::int64_t>(in, "solver/steps");
