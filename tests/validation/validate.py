@@ -642,7 +642,8 @@ def main():
             check("check9_intact_fails_with_a_drop", [drop], [drop >= 0.20],
                   "axial stress falls >= 20% below the peak after it (softening, issue 12)")
         if intact_slow:
-            slow_peak = intact_slow.result()["summary"]["peak_axial_stress_Pa"]
+            intact_slow = intact_slow.result()
+            slow_peak = intact_slow["summary"]["peak_axial_stress_Pa"]
             check("check9_half_platen_speed_moves_peak_below_5pct", [slow_peak / peak],
                   [abs(slow_peak / peak - 1) < 0.05], "|peak(v/2)/peak(v) - 1| < 5%")
 
