@@ -4,7 +4,6 @@
 #ifdef SPHFRAC_MPI
 #include <mpi.h>
 #endif
-#include <string>
 
 namespace sphfrac {
 
@@ -22,27 +21,6 @@ inline int world_ranks() {
   MPI_Comm_size(MPI_COMM_WORLD, &n);
 #endif
   return n;
-}
-
-// On every process, the message of the lowest-ranked process that has one ("" if none):
-// an error only some processes meet (a bad row in their block of a file) stops all alike.
-inline std::string first_error_of_all(const std::string& local) {
-#ifdef SPHFRAC_MPI
-  const int ranks = world_ranks();
-  if (ranks == 1) return local;
-  const int mine = local.empty() ? ranks : world_rank();
-  int first = ranks;
-  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-  if (first == ranks) return "";
-  std::string message = local;
-  int length = static_cast<int>(message.size());
-  MPI_Bcast(&length, 1, MPI_INT, first, MPI_COMM_WORLD);
-  message.resize(static_cast<size_t>(length));
-  MPI_Bcast(message.data(), length, MPI_CHAR, first, MPI_COMM_WORLD);
-  return message;
-#else
-  return local;
-#endif
 }
 
 class MpiSession {

@@ -408,7 +408,10 @@ std::optional<Checkpoint<Dim>> restart_checkpoint(const RunOptions& options) {
   } catch (const Hdf5Error& e) {
     error = e.what();
   }
-  error = first_error_of_all(error);
+#ifdef SPHFRAC_MPI
+  // Each process reads its own block, so an impossible row may stop only some of them.
+  error = lowest_ranked_message(MPI_COMM_WORLD, !error.empty(), error);
+#endif
   if (!error.empty()) throw CaseError(error);
   const fs::path checkpoint_folder = fs::path(options.restart_path).parent_path();
   std::error_code ec;

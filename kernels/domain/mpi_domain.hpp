@@ -67,6 +67,23 @@ inline void check_zoltan(int code, const char* call) {
     throw std::runtime_error(std::string("Zoltan: ") + call + " failed with code " + std::to_string(code));
 }
 
+// On every process of comm, the message of the lowest-ranked process that has one ("" if
+// none): what stops all processes alike when only some found a reason to.
+inline std::string lowest_ranked_message(MPI_Comm comm, bool has, const std::string& message) {
+  int rank = 0, ranks = 1;
+  check_mpi(MPI_Comm_rank(comm, &rank), "MPI_Comm_rank");
+  check_mpi(MPI_Comm_size(comm, &ranks), "MPI_Comm_size");
+  const int mine = has ? rank : ranks;
+  int sender = ranks;
+  check_mpi(MPI_Allreduce(&mine, &sender, 1, MPI_INT, MPI_MIN, comm), "MPI_Allreduce");
+  if (sender == ranks) return "";
+  int length = static_cast<int>(message.size());
+  check_mpi(MPI_Bcast(&length, 1, MPI_INT, sender, comm), "MPI_Bcast");
+  std::string text = rank == sender ? message : std::string(static_cast<size_t>(length), '\0');
+  check_mpi(MPI_Bcast(text.data(), length, MPI_CHAR, sender, comm), "MPI_Bcast");
+  return text;
+}
+
 // Rows of one message plan: rows(k) for k in [offset[r], offset[r + 1]) go to rank r.
 struct MessagePlan {
   std::vector<int> offset;  // ranks + 1
@@ -291,13 +308,7 @@ class MpiDomain {
   }
   // On every process, the message of the lowest rank that has one (`has`); "" if none has.
   std::string first_message(bool has, const std::string& message) const {
-    const int sender = global_min(has ? rank_ : ranks_);
-    if (sender == ranks_) return "";
-    int length = static_cast<int>(message.size());
-    check_mpi(MPI_Bcast(&length, 1, MPI_INT, sender, comm_), "MPI_Bcast");
-    std::string text = rank_ == sender ? message : std::string(static_cast<size_t>(length), '\0');
-    check_mpi(MPI_Bcast(text.data(), length, MPI_CHAR, sender, comm_), "MPI_Bcast");
-    return text;
+    return lowest_ranked_message(comm_, has, message);
   }
 
   // The owned rows of every process regrouped: row i goes to rank destination(i), which
