@@ -13,9 +13,10 @@ endif()
 
 # Specimen building, the experiments (experiments/), crack analysis and output files: the
 # driver's parts that tests use too.
+# Every experiments/*.cpp is one: adding an experiment needs no line here.
+file(GLOB _experiments CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/*.cpp)
 add_library(sphfrac_driver_parts STATIC specimen.cpp refinement.cpp gradient_offsets.cpp model_setup.cpp outputs.cpp crack_analysis.cpp
-            atomic_file.cpp hdf5_io.cpp checkpoint.cpp run_summary.cpp
-            experiments/experiment.cpp experiments/uniaxial_compression.cpp experiments/brazilian_disc.cpp)
+            atomic_file.cpp hdf5_io.cpp checkpoint.cpp run_summary.cpp ${_experiments})
 target_include_directories(sphfrac_driver_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sphfrac_driver_parts PUBLIC sphfrac_case sphfrac_kernels_headers HDF5::HDF5
                       PRIVATE sphfrac_eigen sphfrac_warnings)

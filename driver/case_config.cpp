@@ -31,8 +31,8 @@ constexpr double kDefaultUcs_Pa = 34.5e6;
 constexpr double kMaxCrackBandSofteningOverShear = 0.75;
 constexpr double kDefaultTensileStrength_Pa = 3.2e6;
 
-const std::array<std::string_view, 6> kSectionNames = {"specimen", "material", "sph",
-                                                       "loading",  "run",      "output"};
+const std::array<std::string_view, 7> kSectionNames = {"specimen", "material", "sph",       "loading",
+                                                       "run",      "output",   "experiment"};
 constexpr std::string_view kFlawsKey = "flaws";
 constexpr std::string_view kRefinementKey = "refinement";
 // The arrays of tables a case may hold; an override names an entry as key[i].
@@ -850,6 +850,26 @@ OutputConfig read_output(const toml::table& table, const CaseContext& context) {
   return o;
 }
 
+// The experiment's kind and its numbers, as they stand: the experiment checks them.
+ExperimentConfig read_experiment(const toml::table& table, const CaseContext& context) {
+  ExperimentConfig e;
+  for (const auto& [key, node] : table) {
+    const std::string name = "experiment." + std::string(key.str());
+    if (key.str() == "kind") {
+      const auto* text = node.as_string();
+      if (text == nullptr) context.fail(name, name + " must be a string, got " + std::string(type_name(node)));
+      e.kind = text->get();
+      continue;
+    }
+    const double value = node.is_integer()          ? static_cast<double>(node.as_integer()->get())
+                         : node.is_floating_point() ? node.as_floating_point()->get()
+                                                    : NAN;
+    if (!std::isfinite(value)) context.fail(name, name + " must be a finite number, got " + std::string(type_name(node)));
+    e.numbers[std::string(key.str())] = value;
+  }
+  return e;
+}
+
 toml::table parse_toml(std::string_view text, const std::string& source_name,
                        const CaseContext& context) {
   try {
@@ -943,6 +963,7 @@ CaseConfig read_case(std::string_view toml_text, const std::vector<std::string>&
   reject_unknown_sections(root, context);
   CaseConfig config;
   config.specimen = read_specimen(section_table(root, "specimen", context), context);
+  config.experiment = read_experiment(section_table(root, "experiment", context), context);
   config.flaws = read_flaws(root, config.specimen, context);
   config.material = read_material(section_table(root, "material", context), config.specimen, context);
   config.sph = read_sph(section_table(root, "sph", context), context);

@@ -5,6 +5,7 @@
 // these fields onto the kernels' parameter structs.
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -193,8 +194,17 @@ struct OutputConfig {
   bool write_png = true;
 };
 
+// [experiment]: which test the run is (kind; empty: the specimen's shape decides) and that
+// experiment's own keys, numbers in SI units, which the experiment reads and checks itself
+// (driver/experiments: make_experiment names the kinds).
+struct ExperimentConfig {
+  std::string kind;
+  std::map<std::string, double> numbers;
+};
+
 struct CaseConfig {
   SpecimenConfig specimen;
+  ExperimentConfig experiment;
   std::vector<FlawConfig> flaws;
   std::vector<RefinementConfig> refinements;
   MaterialConfig material;

@@ -21,6 +21,9 @@ namespace {
 // only value a run without that onset has).
 // 5: gradient_offset (refinement interfaces, RF1) added; an older one loads with it 0 (no
 // run before 5 had refinement).
+// 6: the history names its columns (history/columns: the experiment's) and the peak is a
+// history row (peak/row); an older one's history is read by the compression experiments'
+// fixed column names and its peak from the row of peak/step.
 // (kCheckpointFormat, checkpoint.hpp, is the one written.) The tag names the dimension: a
 // checkpoint restarts only the solver of its own Dim.
 template <int Dim>
@@ -139,16 +142,18 @@ CaseSource read_source(const Hdf5Reader& in) {
 }
 
 void write_record(hid_t file, const RunRecord& r) {
-  const hsize_t rows = r.history.size();
+  const History& h = r.history;
+  const hsize_t rows = h.rows();
   write_scalar<std::int64_t>(file, "history/rows", static_cast<std::int64_t>(rows));
+  write_strings(file, "history/columns", h.columns());
   if (rows > 0) {
     std::vector<double> column(rows);
-    for (const auto& [name, member] : history_columns()) {
-      for (hsize_t k = 0; k < rows; ++k) column[k] = r.history[k].*member;
-      write_array(file, std::string("history/") + name, column.data(), {rows});
+    for (size_t c = 0; c < h.columns().size(); ++c) {
+      for (hsize_t k = 0; k < rows; ++k) column[k] = h.value(k, static_cast<int>(c));
+      write_array(file, "history/" + h.columns()[c], column.data(), {rows});
     }
     std::vector<std::int64_t> steps(rows);
-    for (hsize_t k = 0; k < rows; ++k) steps[k] = r.history[k].step;
+    for (hsize_t k = 0; k < rows; ++k) steps[k] = h.step(k);
     write_array(file, "history/step", steps.data(), {rows});
   }
   const hsize_t shots = r.snapshots.size();
@@ -169,27 +174,36 @@ void write_record(hid_t file, const RunRecord& r) {
     write_array(file, "snapshots/particles", particles.data(), {shots});
     write_strings(file, "snapshots/files", files);
   }
-  write_scalar(file, "peak/stress_Pa", r.peak_stress_Pa);
-  write_scalar(file, "peak/strain", r.strain_at_peak);
-  write_scalar(file, "peak/time_s", r.peak_time_s);
-  write_scalar<std::int64_t>(file, "peak/step", r.peak_step);
+  write_scalar<std::int64_t>(file, "peak/row", r.peak_row);
 }
 
+// The history columns of formats 2 to 5 (the compression experiments' record), which named
+// no columns; each is read if the file has it.
+const char* const columns_before_format_6[] = {"time_s",           "axial_strain",     "gauge_axial_strain",
+                                                "axial_stress_Pa",  "platen_force_N",   "kinetic_energy_J",
+                                                "damaged_fraction", "plastic_fraction", "dt_s",
+                                                "contact_half_width_m"};
+
 RunRecord read_record(const Hdf5Reader& in) {
-  RunRecord r;
   const auto rows = static_cast<hsize_t>(read_scalar<std::int64_t>(in, "history/rows"));
-  r.history.resize(rows);
+  std::vector<std::string> names;
+  if (in.has("history/columns/count")) {
+    names = read_strings(in, "history/columns");
+  } else {
+    for (const char* name : columns_before_format_6)
+      if (rows == 0 || in.has(std::string("history/") + name)) names.emplace_back(name);
+  }
+  RunRecord r;
+  r.history = History(names);
   if (rows > 0) {
-    std::vector<double> column(rows);
-    for (const auto& [name, member] : history_columns()) {
-      // A column added since the checkpoint was written (contact_half_width_m) stays 0.
-      if (!in.has(std::string("history/") + name)) continue;
-      read_array(in, std::string("history/") + name, column.data(), {rows});
-      for (hsize_t k = 0; k < rows; ++k) r.history[k].*member = column[k];
+    std::vector<double> values(rows * names.size()), column(rows);
+    for (size_t c = 0; c < names.size(); ++c) {
+      read_array(in, "history/" + names[c], column.data(), {rows});
+      for (hsize_t k = 0; k < rows; ++k) values[k * names.size() + c] = column[k];
     }
     std::vector<std::int64_t> steps(rows);
     read_array(in, "history/step", steps.data(), {rows});
-    for (hsize_t k = 0; k < rows; ++k) r.history[k].step = steps[k];
+    for (hsize_t k = 0; k < rows; ++k) r.history.append(steps[k], values.data() + k * names.size());
   }
   const auto shots = static_cast<hsize_t>(read_scalar<std::int64_t>(in, "snapshots/count"));
   if (shots > 0) {
@@ -203,10 +217,15 @@ RunRecord read_record(const Hdf5Reader& in) {
     if (files.size() != shots) throw Hdf5Error(in.path() + ": snapshots/files does not match snapshots/count");
     for (hsize_t k = 0; k < shots; ++k) r.snapshots.push_back({files[k], times[k], steps[k], particles[k]});
   }
-  r.peak_stress_Pa = read_scalar<double>(in, "peak/stress_Pa");
-  r.strain_at_peak = read_scalar<double>(in, "peak/strain");
-  r.peak_time_s = read_scalar<double>(in, "peak/time_s");
-  r.peak_step = read_scalar<std::int64_t>(in, "peak/step");
+  if (in.has("peak/row")) {
+    r.peak_row = read_scalar<std::int64_t>(in, "peak/row");
+  } else if (read_scalar<double>(in, "peak/stress_Pa") > 0.0) {  // before format 6: the peak row's step
+    const long step = read_scalar<std::int64_t>(in, "peak/step");
+    for (hsize_t k = 0; k < rows; ++k)
+      if (r.history.step(k) == step) r.peak_row = static_cast<long>(k);
+  }
+  if (r.peak_row < -1 || r.peak_row >= static_cast<long>(rows))
+    throw Hdf5Error(in.path() + ": peak/row " + std::to_string(r.peak_row) + " is not a history row");
   return r;
 }
 

@@ -39,7 +39,7 @@ struct Checkpoint {
 // every earlier one from 2 on). A change to the checkpointed fields needs a new format:
 // test_field_outputs' CheckpointFormat test holds each format's field list and fails until
 // the change has its own number.
-inline constexpr int kCheckpointFormat = 5;
+inline constexpr int kCheckpointFormat = 6;
 
 // The particle fields a Dim-D checkpoint of `version` holds as the reader reads it (a field
 // added by a later format keeps its initial value), in registry order, as "name:real64x2 ..."

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Pictures of a sphfrac run: the stress-strain curve; damage and plastic-multiplier maps
+"""Pictures of a sphfrac run: the stress-strain curve (or the curve of the two history columns
+an experiment names in summary.json's history_plot); damage and plastic-multiplier maps
 at peak stress and at the end (current positions); and crack maps on the reference
 (initial) positions, coloured by the time each particle cracked and by its crack type (and,
 with refinement zones, the crack types around the zones, close up).
@@ -25,20 +26,31 @@ CRACK_TYPES = ["none", "tensile", "shear", "shear, then tensile"]
 CRACK_COLOURS = ["#f2f2f2", "#d62728", "#1f77b4", "#9467bd"]
 
 
-def stress_strain(outdir):
-    strain, stress = [], []
+def history_curve(outdir, summary):
+    """The compression tests' stress-strain curve (stress_strain.png), or the two history
+    columns another experiment names in summary.json's history_plot (history.png)."""
+    columns = summary.get("history_plot")
+    x_name, y_name = columns or ("axial_strain", "axial_stress_Pa")
+    x, y = [], []
     with open(os.path.join(outdir, "history.csv")) as f:
         for row in csv.DictReader(f):
-            strain.append(100.0 * float(row["axial_strain"]))
-            stress.append(float(row["axial_stress_Pa"]) / 1e6)
+            x.append(float(row[x_name]))
+            y.append(float(row[y_name]))
     fig, ax = plt.subplots(figsize=(5, 4))
-    ax.plot(strain, stress, "k-")
-    ax.set_xlabel("axial strain (%)")
-    ax.set_ylabel("axial stress (MPa, compression +)")
+    if columns:
+        ax.plot(x, y, "k-")
+        ax.set_xlabel(x_name)
+        ax.set_ylabel(y_name)
+        png = "history.png"
+    else:
+        ax.plot([100.0 * v for v in x], [v / 1e6 for v in y], "k-")
+        ax.set_xlabel("axial strain (%)")
+        ax.set_ylabel("axial stress (MPa, compression +)")
+        png = "stress_strain.png"
     ax.set_title(os.path.basename(os.path.normpath(outdir)))
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    fig.savefig(os.path.join(outdir, "stress_strain.png"), dpi=120)
+    fig.savefig(os.path.join(outdir, png), dpi=120)
     plt.close(fig)
 
 
@@ -66,9 +78,11 @@ def cell_map(summary, x, y, spacing, values, png, label, cmap, vmin=None, vmax=N
     """Particles as filled square cells of their own spacing (mm), flaw outlines on top;
     window (x0, x1, y0, y1, mm) draws only that part."""
     dp = summary["particle_spacing_m"] * 1e3
-    fig, ax = plt.subplots(figsize=(3.8, 6.2) if window is None else (5.0, 4.2))
     pad = 2 * dp
     x0, x1, y0, y1 = window or (x.min() - pad, x.max() + pad, y.min() - pad, y.max() + pad)
+    wide = window is None and x1 - x0 > y1 - y0  # a beam
+    fig, ax = plt.subplots(figsize=(5.0, 4.2) if window else ((8.0, 2.0 + 6.0 * (y1 - y0) / (x1 - x0)) if wide
+                                                             else (3.8, 6.2)))
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.set_aspect("equal")
@@ -151,7 +165,7 @@ def crack_maps(summary, snapshot, outdir):
 def main(outdir):
     with open(os.path.join(outdir, "summary.json")) as f:
         summary = json.load(f)
-    stress_strain(outdir)
+    history_curve(outdir, summary)
     snapshots = sorted(glob.glob(os.path.join(outdir, "snapshot_*.h5")))
     for name, path in (("peak", os.path.join(outdir, "peak.h5")),
                        ("final", snapshots[-1] if snapshots else None)):

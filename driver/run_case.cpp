@@ -179,19 +179,28 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 // The progress line at history rows: rewritten in place on a terminal, every 10 s into a log.
+// It shows the experiment's own columns, how far the run is along its stop rules and an
+// estimate of the time left from the pace since this run started.
 class ProgressLine {
  public:
   ProgressLine(std::chrono::steady_clock::time_point start, long first_step, int particles)
       : start_(start), first_step_(first_step), particles_(particles) {}
 
-  void report(const HistoryRow& row) {
+  void report(const Experiment& experiment, const History& history, double stop_fraction) {
     const double wall = seconds_since(start_);
+    if (!first_fraction_) first_fraction_ = stop_fraction;
     if (!terminal_ && wall - last_report_s_ <= 10.0) return;
     last_report_s_ = wall;
+    const size_t row = history.rows() - 1;
+    const long step = history.step(row);
     std::ostringstream line;
-    line << "step " << row.step << "  t = " << row.time_s << " s  strain = " << row.axial_strain
-         << "  stress = " << row.axial_stress_Pa / 1e6 << " MPa  "
-         << (wall > 0 ? (row.step - first_step_) * double(particles_) / wall : 0.0) << " particle-steps/s";
+    line << "step " << step << "  t = " << history.time_s(row) << " s  " << experiment.progress_text(history, row)
+         << "  " << (wall > 0 ? (step - first_step_) * double(particles_) / wall : 0.0) << " particle-steps/s";
+    if (stop_fraction > 0.0) {
+      line << "  " << static_cast<int>(100.0 * stop_fraction) << " % of the stop rule";
+      const double done = stop_fraction - *first_fraction_;
+      if (done > 0.0 && wall > 0.0) line << ", about " << format_number(wall * (1.0 - stop_fraction) / done) << " s left";
+    }
     if (terminal_) std::cout << "\r" << line.str() << "   " << std::flush;
     else std::cout << line.str() << std::endl;
   }
@@ -207,7 +216,17 @@ class ProgressLine {
   long first_step_;
   int particles_;
   double last_report_s_ = 0.0;
+  std::optional<double> first_fraction_;  // at this run's first row
 };
+
+// How far a run is along the case's step and time limits, 0 to 1 (the experiment's own
+// rules are in its StopState).
+double limit_fraction(const RunConfig& run, long steps, double time_s) {
+  double fraction = 0.0;
+  if (run.max_steps && *run.max_steps > 0) fraction = std::max(fraction, double(steps) / double(*run.max_steps));
+  if (run.end_time_s && *run.end_time_s > 0.0) fraction = std::max(fraction, time_s / *run.end_time_s);
+  return std::min(fraction, 1.0);
+}
 
 template <class ExecSpace, int Dim>
 int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& specimen, const Experiment& experiment,
@@ -260,6 +279,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
         << g.largest_anchored_change << std::endl;
 
   RunRecord record = restart ? restart->record : RunRecord{};
+  record.history = restart ? experiment.adopt(restart->record.history) : experiment.empty_history();
   auto& history = record.history;
   auto& snapshots = record.snapshots;
   // Host buffers allocated once: no allocation in the loop (in MPI builds the owned rows
@@ -318,6 +338,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   // and peak.h5 the initial state.
   if (!restart) keep_peak_state();
   ProgressLine progress(t_start, first_step, specimen.particles_total);
+  std::vector<double> row(history.columns().size());  // the next history row
 
   const auto& run = config.run;
   const long history_every = config.output.history_every_steps;
@@ -328,17 +349,22 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   for (;;) {
     // A restarted run finds the row, snapshot and checkpoint of its first step recorded.
     const bool history_step = solver.steps() % history_every == 0;
-    if (history_step && (history.empty() || history.back().step != solver.steps())) {
+    const bool new_row = history_step && (history.empty() || history.step(history.rows() - 1) != solver.steps());
+    if (new_row) {
       const double t = solver.time();
       const SolverClock clock{t, solver.steps(), solver.dt(), solver.platen_travel_per_speed(t)};
-      const HistoryRow row = experiment.observe(solver.diagnostics(experiment.gauge_half_length_m()), clock);
-      history.push_back(row);
+      experiment.observe(solver.measure(experiment.measurements()), clock, row.data());
+      history.append(solver.steps(), row.data());
       // peak.h5 and the checkpoints read only checkpointed fields: the scratch stays behind.
-      if (experiment.track_peak(row, record)) keep_peak_state();
-      if (root) progress.report(row);
+      if (experiment.track_peak(record)) keep_peak_state();
     }
-    if (history_step)  // this step's row is the last one now
-      if (const char* reason = experiment.stop_reason(history.back(), record)) stop_reason = reason;
+    if (history_step) {  // this step's row is the last one now
+      const StopState stop = experiment.stop_state(record);
+      if (stop.reason) stop_reason = stop.reason;
+      if (new_row && root)
+        progress.report(experiment, history,
+                        std::max(stop.fraction, limit_fraction(run, solver.steps(), solver.time())));
+    }
     if (run.end_time_s && solver.time() >= *run.end_time_s) stop_reason = "end time reached";
     if (run.max_steps && solver.steps() >= *run.max_steps) stop_reason = "step limit reached";
     if (!stop_reason.empty()) break;
@@ -366,25 +392,23 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   }
   if (root) progress.finish();
   const double wall_s = seconds_since(t_start);
-  write_whole_snapshot(solver.domain(), folder + "/peak.h5", create_host_copy(peak_state), model, record.peak_time_s,
-                       record.peak_step);
+  write_whole_snapshot(solver.domain(), folder + "/peak.h5", create_host_copy(peak_state), model, record.peak_time_s(),
+                       record.peak_step());
   // After a fault, blowup.h5 holds the last state and the last checkpoint stays the one to restart from.
   if (exit_code != 3) {
     snapshot();
     checkpoint();
   }
   const auto& cracked = cracked_particles(solver.domain(), local_rows(), gathered);
-  auto summary_fields = experiment.summary_fields(record);
-  for (auto& field : domain_fields(solver.domain(), solver.steps() - first_step, solver.particles().n_owned,
-                                   solver.neighbors().list().total))
-    summary_fields.push_back(field);
+  const SummaryFields run_fields = domain_fields(solver.domain(), solver.steps() - first_step,
+                                                solver.particles().n_owned, solver.neighbors().list().total);
   if (!root) return exit_code;
-  write_text_atomically(folder + "/history.csv", history_csv(experiment, history));
+  write_text_atomically(folder + "/history.csv", experiment.history_csv(history));
   const RunTally tally{backend, ExecSpace().concurrency(), flaws, solver.steps(), first_step, restart != nullptr,
                        wall_s, solver.initial_dt(), stop_reason};
-  write_run_summary(folder, config, specimen, tally, record, summary_fields, cracked);
-  std::cout << "sphfrac: " << stop_reason << " after " << solver.steps() << " steps, " << wall_s
-            << " s; peak axial stress " << record.peak_stress_Pa / 1e6 << " MPa at strain " << record.strain_at_peak
+  write_run_summary(folder, config, specimen, tally, record, experiment, run_fields, cracked);
+  std::cout << "sphfrac: " << stop_reason << " after " << solver.steps() << " steps, " << wall_s << " s; peak at "
+            << experiment.progress_text(record.history, std::max(record.peak_row, 0L))
             << "\nsphfrac: outputs in " << folder << std::endl;  // before the plot script prints
   if (!options.plot_script.empty() && exit_code != 3) {
     const std::string cmd = "/usr/bin/python3 '" + options.plot_script + "' '" + folder + "'";
@@ -440,13 +464,13 @@ int run_in_dimension(const CaseConfig& config, const RunOptions& options) {
   if (restart && restart->particles_in_file != specimen.particles_total)
     throw CaseError("the checkpoint holds " + std::to_string(restart->particles_in_file) +
                     " particles but its case (specimen.*, flaws) builds " + std::to_string(specimen.particles_total));
+  const std::unique_ptr<Experiment> experiment = make_experiment(config, specimen);  // checks its keys
   std::error_code ec;  // under a regular file, read-only, ...: bad input, before any step
   fs::create_directories(options.output_dir, ec);
   if (ec) throw CaseError("cannot create output folder " + options.output_dir + ": " + ec.message());
   if (world_rank() == 0)
     if (const int removed = remove_stale_staging_files(options.output_dir))
       std::cout << "sphfrac: removed " << removed << " unfinished file(s) left by an earlier run\n";
-  const std::unique_ptr<Experiment> experiment = make_experiment(config, specimen);
   int code = 0;
   with_backend(backend, [&](auto exec) {
     code = run_on<decltype(exec), Dim>(config, options, specimen, *experiment, backend, restart ? &*restart : nullptr);

@@ -2,41 +2,57 @@
 // What the driver records of a run besides the solver state: the history rows, the
 // snapshots written so far and the peak. Checkpoints carry it, so a restarted run writes
 // the same history, XDMF and summary as an uninterrupted one.
-#include <utility>
+#include <string>
 #include <vector>
 
 #include "outputs.hpp"
 
 namespace sphfrac {
 
-struct HistoryRow {
-  double time_s = 0, axial_strain = 0, gauge_axial_strain = 0, axial_stress_Pa = 0, platen_force_N = 0;
-  double kinetic_energy_J = 0, damaged_fraction = 0, plastic_fraction = 0, dt_s = 0;
-  double contact_half_width_m = 0;  // the platens' contact, Diagnostics::contact_half_width
-  long step = 0;
+// The history: one row per history step, real-valued columns by name (the experiment's;
+// the first is always time_s) and each row's step.
+class History {
+ public:
+  History() = default;
+  explicit History(std::vector<std::string> columns) : columns_(std::move(columns)) {}
+
+  const std::vector<std::string>& columns() const { return columns_; }
+  // The column's index; -1 if the history has none of that name.
+  int column(const std::string& name) const {
+    for (size_t c = 0; c < columns_.size(); ++c)
+      if (columns_[c] == name) return static_cast<int>(c);
+    return -1;
+  }
+  size_t rows() const { return steps_.size(); }
+  bool empty() const { return steps_.empty(); }
+  long step(size_t row) const { return steps_[row]; }
+  double value(size_t row, int column) const { return values_[row * columns_.size() + column]; }
+  double time_s(size_t row) const { return value(row, 0); }
+  // A row's values in column order.
+  const double* row(size_t row) const { return values_.data() + row * columns_.size(); }
+
+  // Appends a row of columns().size() values.
+  void append(long step, const double* values) {
+    steps_.push_back(step);
+    values_.insert(values_.end(), values, values + columns_.size());
+  }
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<long> steps_;
+  std::vector<double> values_;  // row by row
 };
 
-// The real-valued history columns, by name (checkpoints store one dataset per column).
-inline const std::vector<std::pair<const char*, double HistoryRow::*>>& history_columns() {
-  static const std::vector<std::pair<const char*, double HistoryRow::*>> columns = {
-      {"time_s", &HistoryRow::time_s},
-      {"axial_strain", &HistoryRow::axial_strain},
-      {"gauge_axial_strain", &HistoryRow::gauge_axial_strain},
-      {"axial_stress_Pa", &HistoryRow::axial_stress_Pa},
-      {"platen_force_N", &HistoryRow::platen_force_N},
-      {"kinetic_energy_J", &HistoryRow::kinetic_energy_J},
-      {"damaged_fraction", &HistoryRow::damaged_fraction},
-      {"plastic_fraction", &HistoryRow::plastic_fraction},
-      {"dt_s", &HistoryRow::dt_s},
-      {"contact_half_width_m", &HistoryRow::contact_half_width_m}};
-  return columns;
-}
-
 struct RunRecord {
-  std::vector<HistoryRow> history;
+  History history;
   std::vector<SnapshotInfo> snapshots;
-  double peak_stress_Pa = 0.0, strain_at_peak = 0.0, peak_time_s = 0.0;
-  long peak_step = 0;
+  long peak_row = -1;  // the history row of the experiment's peak; -1 before a positive one
+
+  // The peak row's time and step; 0 before a peak (peak.h5 is then the initial state).
+  double peak_time_s() const { return peak_row < 0 ? 0.0 : history.time_s(peak_row); }
+  long peak_step() const { return peak_row < 0 ? 0 : history.step(peak_row); }
+  // The peak row's value of a column; 0 before a peak.
+  double at_peak(int column) const { return peak_row < 0 ? 0.0 : history.value(peak_row, column); }
 };
 
 }  // namespace sphfrac

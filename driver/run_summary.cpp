@@ -11,16 +11,17 @@
 namespace sphfrac {
 namespace {
 
-// Axial stress at time t, interpolated in the history.
-double stress_at_time(const std::vector<HistoryRow>& history, double t) {
+// A history column's value at time t, interpolated.
+double value_at_time(const History& history, int column, double t) {
   if (history.empty()) return NAN;
-  for (size_t k = 1; k < history.size(); ++k)
-    if (history[k].time_s >= t) {
-      const auto &a = history[k - 1], &b = history[k];
-      const double w = b.time_s > a.time_s ? (t - a.time_s) / (b.time_s - a.time_s) : 1.0;
-      return a.axial_stress_Pa + w * (b.axial_stress_Pa - a.axial_stress_Pa);
+  for (size_t k = 1; k < history.rows(); ++k)
+    if (history.time_s(k) >= t) {
+      const double ta = history.time_s(k - 1), tb = history.time_s(k);
+      const double a = history.value(k - 1, column), b = history.value(k, column);
+      const double w = tb > ta ? (t - ta) / (tb - ta) : 1.0;
+      return a + w * (b - a);
     }
-  return history.back().axial_stress_Pa;
+  return history.value(history.rows() - 1, column);
 }
 
 // The open flaws' geometry (for pictures and analysis scripts).
@@ -85,11 +86,11 @@ std::vector<std::pair<std::string, std::string>> strain_rate_fields(const CaseCo
 
 template <int Dim>
 void write_run_summary(const std::string& folder, const CaseConfig& config, const SpecimenLayout& specimen,
-                       const RunTally& tally, const RunRecord& record,
-                       const std::vector<std::pair<std::string, std::string>>& experiment_fields,
-                       const Particles<Kokkos::HostSpace, Dim>& cracked) {
+                       const RunTally& tally, const RunRecord& record, const Experiment& experiment,
+                       const SummaryFields& run_fields, const Particles<Kokkos::HostSpace, Dim>& cracked) {
+  const int loading_stress = experiment.peak_column();
   const CrackSet cracks = find_cracks(crack_records(cracked, config.sph.h_over_dp), config.flaws, specimen.spacing_m, Dim,
-                                      [&](double t) { return stress_at_time(record.history, t); });
+                                      [&](double t) { return value_at_time(record.history, loading_stress, t); });
   write_text_atomically(folder + "/cracks.json", cracks_json(cracks));
   const long steps_run = tally.steps - tally.first_step;
   std::vector<std::pair<std::string, std::string>> fields = {
@@ -117,22 +118,20 @@ void write_run_summary(const std::string& folder, const CaseConfig& config, cons
       {"restarted_at_step", tally.restarted ? std::to_string(tally.first_step) : "null"},
       {"particle_steps_per_s", json_number(steps_run * double(specimen.particles_total) / tally.wall_s)},
       {"stop_reason", json_string(tally.stop_reason)},
-      {"peak_axial_stress_Pa", json_number(record.peak_stress_Pa)},
-      {"strain_at_peak", json_number(record.strain_at_peak)},
   };
-  const auto rate_fields = strain_rate_fields<Dim>(config, specimen);
-  fields.insert(fields.end(), rate_fields.begin(), rate_fields.end());
-  fields.insert(fields.end(), experiment_fields.begin(), experiment_fields.end());
+  for (const auto& more : {experiment.peak_fields(record), strain_rate_fields<Dim>(config, specimen),
+                           experiment.summary_fields(record), run_fields})
+    fields.insert(fields.end(), more.begin(), more.end());
   const auto crack_fields = crack_summary_fields(cracks);
   fields.insert(fields.end(), crack_fields.begin(), crack_fields.end());
   write_text_atomically(folder + "/summary.json", json_object(fields) + "\n");
 }
 
 template void write_run_summary<2>(const std::string&, const CaseConfig&, const SpecimenLayout&, const RunTally&,
-                                   const RunRecord&, const std::vector<std::pair<std::string, std::string>>&,
+                                   const RunRecord&, const Experiment&, const SummaryFields&,
                                    const Particles<Kokkos::HostSpace, 2>&);
 template void write_run_summary<3>(const std::string&, const CaseConfig&, const SpecimenLayout&, const RunTally&,
-                                   const RunRecord&, const std::vector<std::pair<std::string, std::string>>&,
+                                   const RunRecord&, const Experiment&, const SummaryFields&,
                                    const Particles<Kokkos::HostSpace, 3>&);
 
 }  // namespace sphfrac

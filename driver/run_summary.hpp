@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "case_config.hpp"
+#include "experiments/experiment.hpp"
 #include "run_record.hpp"
 #include "specimen.hpp"
 
@@ -25,13 +26,14 @@ struct RunTally {
   std::string stop_reason;
 };
 
-// Writes cracks.json and summary.json into folder. cracked: the particles at the end whose
-// crack records the analysis reads (host copy; the others may be left out);
-// experiment_fields: JSON text by key, placed after the peak.
+// Writes cracks.json and summary.json into folder: the run's fields, the experiment's peak
+// fields, the strain rates, the experiment's fields, run_fields (the domain's) and the
+// crack summary. cracked: the particles at the end whose crack records the analysis reads
+// (host copy; the others may be left out); each crack reports the experiment's peak column
+// (the loading stress) at its time.
 template <int Dim>
 void write_run_summary(const std::string& folder, const CaseConfig& config, const SpecimenLayout& specimen,
-                       const RunTally& tally, const RunRecord& record,
-                       const std::vector<std::pair<std::string, std::string>>& experiment_fields,
-                       const Particles<Kokkos::HostSpace, Dim>& cracked);
+                       const RunTally& tally, const RunRecord& record, const Experiment& experiment,
+                       const SummaryFields& run_fields, const Particles<Kokkos::HostSpace, Dim>& cracked);
 
 }  // namespace sphfrac

@@ -6,6 +6,7 @@
 
 #include "core/row_block.hpp"
 #include "core/vocabulary.hpp"
+#include "experiments/experiment.hpp"
 #include "refinement.hpp"
 
 namespace sphfrac {
@@ -162,8 +163,8 @@ Specimen<Dim> build_lattice_specimen(const CaseConfig& config, int part, int par
 
   // Platens: rows of boundary particles continuing the lattice one row spacing beyond the
   // highest and lowest solid rows (the same gap at both), a little wider (and in 3-D
-  // thicker) than the specimen so lateral expansion stays under them, or loading strips of
-  // a given width. Curved jaws: rows on arcs about the jaw's axis, the face one row spacing
+  // thicker) than the specimen so lateral expansion stays under them, or the sites the
+  // experiment keeps (loading strips of a given width; a beam's pin and supports). Curved jaws: rows on arcs about the jaw's axis, the face one row spacing
   // beyond the highest solid row on the loading axis, particles a spacing apart along each
   // arc (symmetric about the axis), the bottom jaw the top one's point image.
   const int rows = config.loading.platen_rows;
@@ -176,9 +177,11 @@ Specimen<Dim> build_lattice_specimen(const CaseConfig& config, int part, int par
   const double jaw_half_chord = 0.5 * config.loading.platen_width_m.value_or(radius);
   std::vector<Site> platen;
   std::vector<double> platen_speed;
+  const PlatenSites kept = platen_sites_of(config);  // the experiment's loading
   auto add_platen_site = [&](Site q, int side) {
     platen.push_back(q);
-    platen_speed.push_back(side == 0 ? -config.loading.platen_speed_m_s : config.loading.platen_speed_m_s);
+    const double v = config.loading.platen_speed_m_s;
+    platen_speed.push_back(side == 0 ? -v : (kept.bottom_at_rest ? 0.0 : v));
   };
   for (int side = 0; side < 2; ++side)
     for (int r = 0; r < rows; ++r)
@@ -197,8 +200,7 @@ Specimen<Dim> build_lattice_specimen(const CaseConfig& config, int part, int par
         for (int i = -margin; i < lattice.nx + margin; ++i) {
           const int j = side == 0 ? top_index + 1 + r : bottom_index - 1 - r;
           const Site q = lattice.site(i, j, k);
-          if (config.loading.platen_width_m && std::abs(q.x) > 0.5 * *config.loading.platen_width_m) continue;
-          add_platen_site(q, side);
+          if (kept.keeps(q.x, side == 0)) add_platen_site(q, side);
         }
       }
 

@@ -15,7 +15,7 @@
 #include "core/reorder.hpp"
 #include "neighbors/neighbor_list.hpp"
 #include "stages/boundary.hpp"
-#include "stages/diagnostics.hpp"
+#include "stages/measurements.hpp"
 #include "stages/integrator.hpp"
 #include "stages/pair_kernels.hpp"
 #include "stages/pair_pass_momentum.hpp"
@@ -155,10 +155,9 @@ class Solver {
       fault(-1, "time step collapsed to " + format_number(dt_) + " s (initially " + format_number(initial_dt_) + " s)");
   }
 
-  // Reductions for the history: platen forces, energy, crack fractions, strain gauge over
-  // |initial position along the loading axis| < gauge_half_length_m (a host sync).
-  Diagnostics diagnostics(double gauge_half_length_m = 0.0) const {
-    return compute_diagnostics<ExecSpace, Dim>(exec_, particles_, domain_, gauge_half_length_m);
+  // The history's reductions an experiment declares (stages/measurements.hpp; a host sync).
+  MeasuredValues measure(const MeasurementList& list) const {
+    return sphfrac::measure<ExecSpace, Dim>(exec_, particles_, domain_, list);
   }
 
   // Platen displacement per unit prescribed speed up to time t (integral of the ramp).

@@ -1,7 +1,7 @@
 #include "uniaxial_compression.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "outputs.hpp"
 
@@ -11,88 +11,116 @@ namespace {
 // Apparent modulus: least-squares slope of stress against strain over the rising branch
 // between 10% and 50% of the peak (a fit, not a two-point secant, so residual stress-wave
 // ringing averages out). NaN with fewer than three rows there.
-double apparent_modulus(const RunRecord& record, double HistoryRow::*strain) {
-  const double peak_stress = record.peak_stress_Pa;
+double apparent_modulus(const RunRecord& record, int strain_column, int platen_strain_column, int stress_column) {
+  const History& h = record.history;
+  const double peak_stress = record.at_peak(stress_column), strain_at_peak = record.at_peak(platen_strain_column);
   double n = 0, se = 0, ss = 0, see = 0, ses = 0;
-  for (const auto& r : record.history) {
-    if (r.axial_strain > record.strain_at_peak) break;
-    if (r.axial_stress_Pa < 0.1 * peak_stress || r.axial_stress_Pa > 0.5 * peak_stress) continue;
+  for (size_t r = 0; r < h.rows(); ++r) {
+    if (h.value(r, platen_strain_column) > strain_at_peak) break;
+    const double stress = h.value(r, stress_column), strain = h.value(r, strain_column);
+    if (stress < 0.1 * peak_stress || stress > 0.5 * peak_stress) continue;
     n += 1;
-    se += r.*strain;
-    ss += r.axial_stress_Pa;
-    see += r.*strain * r.*strain;
-    ses += r.*strain * r.axial_stress_Pa;
+    se += strain;
+    ss += stress;
+    see += strain * strain;
+    ses += strain * stress;
   }
   return n >= 3 && n * see - se * se > 0.0 ? (n * ses - se * ss) / (n * see - se * se) : NAN;
+}
+
+Measurement of(Selection who, Factor a, Factor b = {}, Factor c = {}, int factors = 1) {
+  Measurement m;
+  m.selection = who;
+  m.factors[0] = a, m.factors[1] = b, m.factors[2] = c;
+  m.factor_count = factors;
+  return m;
 }
 
 }  // namespace
 
 UniaxialCompression::UniaxialCompression(const CaseConfig& config, const SpecimenLayout& specimen)
-    : loaded_width_m_(specimen.loaded_width_m),
+    : Experiment(config.run.stop_after_peak_fraction),
+      loaded_width_m_(specimen.loaded_width_m),
       loaded_height_m_(specimen.loaded_height_m),
       loaded_depth_m_(specimen.loaded_depth_m),
       specimen_totals_per_solver_total_(specimen.specimen_totals_per_solver_total),
       platen_speed_m_s_(config.loading.platen_speed_m_s),
-      target_axial_strain_(config.run.target_axial_strain),
-      stop_after_peak_fraction_(config.run.stop_after_peak_fraction) {}
+      target_axial_strain_(config.run.target_axial_strain) {
+  ExperimentKeys(config).finish();  // it has no keys of its own
+  constexpr int y = loading_axis<2>;  // y, in 2-D and 3-D alike
+  const Factor force{Quantity::force, y}, y0{Quantity::initial_position, y}, u{Quantity::displacement, y};
+  top_force_ = measure(of(Selection::rigid_moving_down, force));
+  bottom_force_ = measure(of(Selection::rigid_moving_up, force));
+  kinetic_energy_ = measure(of(Selection::solids, {Quantity::kinetic_energy}));
+  // Strain gauge: sums for the least-squares slope of loading-axis displacement against
+  // initial position, over the solids of the specimen's central third (as strain gauges
+  // would measure).
+  Measurement gauge = of(Selection::solids, {Quantity::one});
+  gauge.box_low[y] = -loaded_height_m_ / 6.0;
+  gauge.box_high[y] = loaded_height_m_ / 6.0;
+  auto gauge_of = [&](Factor a, Factor b, int factors) {
+    Measurement m = gauge;
+    m.factors[0] = a, m.factors[1] = b;
+    m.factor_count = factors;
+    return measure(m);
+  };
+  gauge_n_ = gauge_of({Quantity::one}, {}, 1);
+  gauge_y_ = gauge_of(y0, {}, 1);
+  gauge_yy_ = gauge_of(y0, y0, 2);
+  gauge_u_ = gauge_of(u, {}, 1);
+  gauge_yu_ = gauge_of(y0, u, 2);
+  solids_ = measure(of(Selection::solids, {Quantity::one}));
+  cracked_ = measure(of(Selection::solids, {Quantity::tensile_crack}));
+  plastic_ = measure(of(Selection::solids, {Quantity::plastic}));
 
-// The specimen's central third, as strain gauges would measure.
-double UniaxialCompression::gauge_half_length_m() const { return loaded_height_m_ / 6.0; }
+  axial_strain_ = add_column("axial_strain", ColumnFormat::scientific9);
+  gauge_axial_strain_ = add_column("gauge_axial_strain", ColumnFormat::scientific9);
+  axial_stress_ = add_column("axial_stress_Pa", ColumnFormat::scientific9);
+  platen_force_ = add_column("platen_force_N", ColumnFormat::scientific9);
+  kinetic_energy_column_ = add_column("kinetic_energy_J", ColumnFormat::scientific9);
+  damaged_fraction_ = add_column("damaged_fraction", ColumnFormat::fixed6);
+  plastic_fraction_ = add_column("plastic_fraction", ColumnFormat::fixed6);
+  dt_ = add_column("dt_s", ColumnFormat::scientific6);
+  set_peak_column(axial_stress_);
+  add_progress("strain", axial_strain_, 1.0, "");
+  add_progress("stress", axial_stress_, 1e-6, "MPa");
+}
 
-HistoryRow UniaxialCompression::observe(const Diagnostics& d, const SolverClock& clock) const {
-  HistoryRow row;
-  row.time_s = clock.time_s;
-  row.step = clock.step;
+void UniaxialCompression::observe(const MeasuredValues& values, const SolverClock& clock, double* row) const {
+  const double* v = values.value;
+  row[0] = clock.time_s;
   // Both platens move, each at the platen speed.
-  row.axial_strain = 2.0 * platen_speed_m_s_ * clock.platen_travel_per_speed_s / loaded_height_m_;
-  row.gauge_axial_strain = d.gauge_strain();
+  row[axial_strain_] = 2.0 * platen_speed_m_s_ * clock.platen_travel_per_speed_s / loaded_height_m_;
+  // Axial strain over the gauge (compression positive); 0 without gauge particles.
+  const double det = v[gauge_n_] * v[gauge_yy_] - v[gauge_y_] * v[gauge_y_];
+  row[gauge_axial_strain_] =
+      det > 0.0 ? (v[gauge_y_] * v[gauge_u_] - v[gauge_n_] * v[gauge_yu_]) / det : 0.0;
   // Compression positive: the solid pushes the top platen up and the bottom one down.
-  row.axial_stress_Pa = 0.5 * (d.top_platen_force - d.bottom_platen_force) / (loaded_width_m_ * loaded_depth_m_);
-  row.platen_force_N = d.top_platen_force * specimen_totals_per_solver_total_;
-  row.kinetic_energy_J = d.kinetic_energy * specimen_totals_per_solver_total_;
-  row.damaged_fraction = d.solids ? double(d.cracked) / d.solids : 0.0;
-  row.plastic_fraction = d.solids ? double(d.plastic) / d.solids : 0.0;
-  row.dt_s = clock.dt_s;
-  row.contact_half_width_m = d.contact_half_width();
-  return row;
+  row[axial_stress_] = 0.5 * (v[top_force_] - v[bottom_force_]) / (loaded_width_m_ * loaded_depth_m_);
+  row[platen_force_] = v[top_force_] * specimen_totals_per_solver_total_;
+  row[kinetic_energy_column_] = v[kinetic_energy_] * specimen_totals_per_solver_total_;
+  const double solids = v[solids_];
+  row[damaged_fraction_] = solids > 0.0 ? v[cracked_] / solids : 0.0;
+  row[plastic_fraction_] = solids > 0.0 ? v[plastic_] / solids : 0.0;
+  row[dt_] = clock.dt_s;
 }
 
-bool UniaxialCompression::track_peak(const HistoryRow& row, RunRecord& record) const {
-  const bool new_peak = row.axial_stress_Pa > record.peak_stress_Pa;
-  if (new_peak) {
-    record.peak_stress_Pa = row.axial_stress_Pa;
-    record.strain_at_peak = row.axial_strain;
-    record.peak_time_s = row.time_s;
-    record.peak_step = row.step;
+StopState UniaxialCompression::stop_state(const RunRecord& record) const {
+  StopState state = post_peak_stop(record);
+  if (target_axial_strain_) {
+    const double strain = record.history.value(record.history.rows() - 1, axial_strain_);
+    if (strain >= *target_axial_strain_) return {"target axial strain reached", 1.0};
+    state.fraction = std::max(state.fraction, strain / *target_axial_strain_);
   }
-  return new_peak;
+  return state;
 }
 
-const char* UniaxialCompression::stop_reason(const HistoryRow& row, const RunRecord& record) const {
-  if (target_axial_strain_ && row.axial_strain >= *target_axial_strain_) return "target axial strain reached";
-  const double peak_stress = record.peak_stress_Pa;
-  if (stop_after_peak_fraction_ && peak_stress > 0.0 && row.axial_strain > record.strain_at_peak &&
-      row.axial_stress_Pa < *stop_after_peak_fraction_ * peak_stress)
-    return "stress fell below the post-peak fraction";
-  return nullptr;
+SummaryFields UniaxialCompression::peak_fields(const RunRecord& record) const {
+  return {{"peak_axial_stress_Pa", json_number(record.at_peak(axial_stress_))},
+          {"strain_at_peak", json_number(record.at_peak(axial_strain_))}};
 }
 
-std::string UniaxialCompression::csv_header() const {
-  return "time_s,step,axial_strain,gauge_axial_strain,axial_stress_Pa,platen_force_N,kinetic_energy_J,"
-         "damaged_fraction,plastic_fraction,dt_s";
-}
-
-std::string UniaxialCompression::csv_row(const HistoryRow& r) const {
-  char line[512];
-  std::snprintf(line, sizeof line, "%.9e,%ld,%.9e,%.9e,%.9e,%.9e,%.9e,%.6f,%.6f,%.6e", r.time_s, r.step,
-                r.axial_strain, r.gauge_axial_strain, r.axial_stress_Pa, r.platen_force_N, r.kinetic_energy_J,
-                r.damaged_fraction, r.plastic_fraction, r.dt_s);
-  return line;
-}
-
-std::vector<std::pair<std::string, std::string>> UniaxialCompression::summary_fields(
-    const RunRecord& record) const {
+SummaryFields UniaxialCompression::summary_fields(const RunRecord& record) const {
   auto fields = apparent_modulus_fields(record);
   fields.emplace_back("brazilian_tensile_strength_Pa", "null");
   return fields;
@@ -100,10 +128,10 @@ std::vector<std::pair<std::string, std::string>> UniaxialCompression::summary_fi
 
 // The gauge strain is measured as strain gauges would; the platen strain also holds the
 // platen-contact compliance.
-std::vector<std::pair<std::string, std::string>> UniaxialCompression::apparent_modulus_fields(
-    const RunRecord& record) const {
-  return {{"apparent_modulus_Pa", json_number(apparent_modulus(record, &HistoryRow::gauge_axial_strain))},
-          {"apparent_modulus_platen_Pa", json_number(apparent_modulus(record, &HistoryRow::axial_strain))}};
+SummaryFields UniaxialCompression::apparent_modulus_fields(const RunRecord& record) const {
+  return {{"apparent_modulus_Pa", json_number(apparent_modulus(record, gauge_axial_strain_, axial_strain_, axial_stress_))},
+          {"apparent_modulus_platen_Pa",
+           json_number(apparent_modulus(record, axial_strain_, axial_strain_, axial_stress_))}};
 }
 
 }  // namespace sphfrac

@@ -12,21 +12,28 @@ class UniaxialCompression : public Experiment {
  public:
   UniaxialCompression(const CaseConfig& config, const SpecimenLayout& specimen);
 
-  double gauge_half_length_m() const override;
-  HistoryRow observe(const Diagnostics& d, const SolverClock& clock) const override;
-  bool track_peak(const HistoryRow& row, RunRecord& record) const override;
-  const char* stop_reason(const HistoryRow& row, const RunRecord& record) const override;
-  std::string csv_header() const override;
-  std::string csv_row(const HistoryRow& row) const override;
+  void observe(const MeasuredValues& values, const SolverClock& clock, double* row) const override;
+  StopState stop_state(const RunRecord& record) const override;
+  // The peak axial stress and the platen strain at it.
+  SummaryFields peak_fields(const RunRecord& record) const override;
   // The apparent modulus fields; no Brazilian strength.
-  std::vector<std::pair<std::string, std::string>> summary_fields(const RunRecord& record) const override;
+  SummaryFields summary_fields(const RunRecord& record) const override;
 
+ protected:
   // apparent_modulus_Pa (gauge strain) and apparent_modulus_platen_Pa (platen strain).
-  std::vector<std::pair<std::string, std::string>> apparent_modulus_fields(const RunRecord& record) const;
+  SummaryFields apparent_modulus_fields(const RunRecord& record) const;
+  int axial_stress_column() const { return axial_stress_; }
+  int top_force_, bottom_force_;  // measurements: each platen's loading-axis force
 
  private:
   double loaded_width_m_, loaded_height_m_, loaded_depth_m_, specimen_totals_per_solver_total_, platen_speed_m_s_;
-  std::optional<double> target_axial_strain_, stop_after_peak_fraction_;
+  std::optional<double> target_axial_strain_;
+  // Measurements.
+  int kinetic_energy_, gauge_n_, gauge_y_, gauge_yy_, gauge_u_, gauge_yu_, solids_, cracked_,
+      plastic_;
+  // History columns.
+  int axial_strain_, gauge_axial_strain_, axial_stress_, platen_force_, kinetic_energy_column_, damaged_fraction_,
+      plastic_fraction_, dt_;
 };
 
 }  // namespace sphfrac

@@ -17,7 +17,7 @@
 //    host, MPI, one copy back, unpack; built with SPHFRAC_MPI_DEVICE_BUFFERS (CMake option
 //    of that name, for a CUDA-aware MPI), MPI reads and writes the device buffers.
 //  - Reductions: MPI_Allreduce (min and max are exact; the history's sums are fixed-point
-//    integers, stages/diagnostics.hpp), so results do not depend on the rank count.
+//    integers, stages/measurements.hpp), so results do not depend on the rank count.
 //  - Re-balancing: at a neighbour rebuild, when the most work one process owns over the
 //    mean passes a threshold (set_rebalance_imbalance), Zoltan cuts new boxes from the
 //    particles where they are now, and they migrate to them.

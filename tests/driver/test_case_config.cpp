@@ -52,7 +52,8 @@ const std::vector<std::string> kShippedCases = {"gypsum_intact", "wong_flaw_0", 
                                                 "brazilian_disc_40", "brazilian_disc_54", "brazilian_flattened_40",
                                                 "brazilian_flattened_54", "brazilian_jaws_40", "brazilian_jaws_54",
                                                 "elastic_block", "wong_flaw_45_3d", "brazilian_cylinder_40_3d",
-                                                "brazilian_flattened_40_3d", "brazilian_jaws_40_3d", "wong_flaw_45_refined"};
+                                                "brazilian_flattened_40_3d", "brazilian_jaws_40_3d", "wong_flaw_45_refined",
+                                                "three_point_bending", "three_point_bending_3d"};
 
 TEST(ShippedCases, EveryCaseParsesAndIsNamedAfterItsFile) {
   for (const std::string& name : kShippedCases) {
@@ -128,6 +129,7 @@ TEST(ShippedCases, ReadmesStateTheGypsumCasesLoadingAndStops) {
     SCOPED_TRACE(name);
     const CaseConfig config = load_case(kCasesDir + "/" + name + ".toml", {});
     if (is_disc(config.specimen.shape)) continue;  // loaded slower, stops at half
+    if (!config.experiment.kind.empty()) continue;  // not compression (the beams)
     EXPECT_EQ(config.loading.platen_speed_m_s, reference.loading.platen_speed_m_s);
     EXPECT_EQ(config.run.stop_after_peak_fraction, reference.run.stop_after_peak_fraction);
     EXPECT_EQ(config.run.target_axial_strain, reference.run.target_axial_strain);

@@ -8,8 +8,9 @@
 2. SIGTERM writes a final checkpoint from which the run finishes as if never stopped.
 3. SIGKILL at random moments leaves a folder whose every file opens, and the newest
    checkpoint in it finishes the run as if never killed.
-4. A format-4 checkpoint (the tag rewritten and gradient_offset, which format 5 added,
-   removed, by h5py) restarts and finishes the run as the uninterrupted one.
+4. A format-4 checkpoint (the tag rewritten, gradient_offset, which format 5 added, removed
+   and the record laid out as before format 6, by h5py) restarts and finishes the run as the
+   uninterrupted one.
 5. A checkpoint edited to hold a negative density, a zero h, a NaN, an infinite stress, an
    unknown particle kind or a zero time step is refused at load (exit 2, naming it).
 Usage: test_restart.py SPHFRAC CASES_DIR WORK_DIR [--steps N] [BACKEND ...]
@@ -175,15 +176,28 @@ for attempt in range(3):
 # 4. Format 4 lacks gradient_offset (format 5: the refinement interfaces, RF1). A run without
 # refinement holds 0 in it, the value the reader gives a field its file lacks. (Format 3 also
 # lacks softening_onset, which this case's nonlocal onset sets, so it would not finish the same.)
+# Before format 6 the history named no columns (the compression experiments' fixed ones, with
+# contact_half_width_m) and the peak was its stress, strain, time and step, not a row.
 folder = os.path.join(work, "format_4")
 os.makedirs(folder)
 older = os.path.join(folder, "format_4.h5")
 shutil.copy(os.path.join(reference[backend], f"checkpoint_{STEPS - EVERY:08d}.h5"), older)
 with h5py.File(older, "r+") as f:
     tag = f["format"][()].decode()
-    expect(tag.startswith("sphfrac checkpoint 5 ("), f"the checkpoint's format is {tag!r}, expected 5")
+    expect(tag.startswith("sphfrac checkpoint 6 ("), f"the checkpoint's format is {tag!r}, expected 6")
     del f["format"]  # written anew: h5py would null-terminate the file's fixed-length string
-    f["format"] = np.bytes_(tag.replace(" 5 (", " 4 ("))
+    f["format"] = np.bytes_(tag.replace(" 6 (", " 4 ("))
+    names = [f[f"history/columns/{k}"][()].decode() for k in range(int(f["history/columns/count"][()]))]
+    expect(names[0] == "time_s" and "axial_stress_Pa" in names, f"history columns {names}")
+    del f["history/columns"]
+    rows = int(f["history/rows"][()])
+    f["history/contact_half_width_m"] = np.zeros(rows)
+    row = int(f["peak/row"][()])
+    expect(0 <= row < rows, f"peak/row {row} of {rows} rows")
+    del f["peak/row"]
+    for key, column in (("stress_Pa", "axial_stress_Pa"), ("strain", "axial_strain"), ("time_s", "time_s")):
+        f[f"peak/{key}"] = np.float64(f[f"history/{column}"][row])
+    f["peak/step"] = np.int64(f["history/step"][row])
     offsets = []
     f.visititems(lambda name, obj: offsets.append(name)
                  if isinstance(obj, h5py.Dataset) and name.endswith("/gradient_offset") else None)

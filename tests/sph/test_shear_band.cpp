@@ -124,11 +124,16 @@ BandResult compress_until_the_band_forms(double dp_m, bool crack_band) {
   // its length. A band that keeps sliding widens slowly (particles shear past each other),
   // which is not the energy of forming it; the safety stop is 2 % shortening.
   double peak = 0.0, through_at = -1.0;
+  MeasurementList top_platen_force;
+  Measurement force;
+  force.selection = Selection::rigid_moving_down;
+  force.factors[0] = {Quantity::force, 1};
+  top_platen_force.add(force);
   auto shortening = [&] { return 2.0 * kPlatenSpeed * solver.time(); };
   while (shortening() < 0.02 * kHeight && !(through_at >= 0.0 && shortening() >= through_at + kSettlingShortening)) {
     solver.step();
     if (solver.steps() % 100 != 0) continue;
-    const double stress = solver.diagnostics().top_platen_force / kWidth;
+    const double stress = solver.measure(top_platen_force).value[0] / kWidth;
     peak = std::max(peak, stress);
     if (through_at < 0.0 && stress < kThroughFraction * peak) through_at = shortening();
   }

@@ -201,26 +201,34 @@ TEST(CheckpointFormat, EachFormatHasItsOwnFieldsAndTheCurrentOneIsTheRegistrys) 
                               "flaw_count:integer32x1 flaw_active:real64x1 tensile_crack_time:real64x1 "
                               "shear_crack_time:real64x1 tensile_crack_step:integer64x1 shear_crack_step:integer64x1 "
                               "crack_position:real64xD crack_principal_stress:real64x3";
-  // 4 added softening_onset (R47), 5 gradient_offset (RF1).
-  const std::map<int, std::string> formats = {
-      {3, common + "stress:real64xS plastic_multiplier:real64x1 " + records},
-      {4, common + "stress:real64xS plastic_multiplier:real64x1 softening_onset:real64x1 " + records},
-      {5, common + "gradient_offset:real64xD stress:real64xS plastic_multiplier:real64x1 softening_onset:real64x1 " +
-              records},
+  // 4 added softening_onset (R47), 5 gradient_offset (RF1); 6 changed the record only (the
+  // history's columns named, the peak a history row), which test_restart.py reads back.
+  const std::string fields_since_5 =
+      common + "gradient_offset:real64xD stress:real64xS plastic_multiplier:real64x1 softening_onset:real64x1 " + records;
+  struct Format {
+    std::string fields, record;
+  };
+  const std::map<int, Format> formats = {
+      {3, {common + "stress:real64xS plastic_multiplier:real64x1 " + records, "fixed history columns"}},
+      {4, {common + "stress:real64xS plastic_multiplier:real64x1 softening_onset:real64x1 " + records,
+           "fixed history columns"}},
+      {5, {fields_since_5, "fixed history columns"}},
+      {6, {fields_since_5, "named history columns, peak row"}},
   };
   ASSERT_EQ(formats.rbegin()->first, kCheckpointFormat) << "the current format's fields are not listed here";
   for (auto a = formats.begin(); a != formats.end(); ++a)
     for (auto b = std::next(a); b != formats.end(); ++b)
-      EXPECT_NE(a->second, b->second) << "formats " << a->first << " and " << b->first << " hold the same fields";
+      EXPECT_NE(a->second.fields + a->second.record, b->second.fields + b->second.record)
+          << "formats " << a->first << " and " << b->first << " hold the same";
   auto in_dimension = [](std::string fields, int dim) {
     for (const auto& [symbol, count] : {std::pair{"xD", dim}, std::pair{"xS", dim == 2 ? 4 : 6}})
       for (size_t at = fields.find(symbol); at != std::string::npos; at = fields.find(symbol, at))
         fields.replace(at, 2, "x" + std::to_string(count));
     return fields;
   };
-  for (const auto& [version, fields] : formats) {
-    EXPECT_EQ(checkpointed_fields<2>(version), in_dimension(fields, 2)) << "format " << version;
-    EXPECT_EQ(checkpointed_fields<3>(version), in_dimension(fields, 3)) << "format " << version;
+  for (const auto& [version, format] : formats) {
+    EXPECT_EQ(checkpointed_fields<2>(version), in_dimension(format.fields, 2)) << "format " << version;
+    EXPECT_EQ(checkpointed_fields<3>(version), in_dimension(format.fields, 3)) << "format " << version;
   }
 }
 
