@@ -398,10 +398,11 @@ set_tests_properties(verification.refined_block PROPERTIES LABELS validation
                      TIMEOUT 600 ENVIRONMENT "OMP_PROC_BIND=false")
 
 # The notched three-point-bending beam (physics.md check 16) at 2 mm: the crack starts at the
-# notch tip and runs up the ligament, the test runs to failure, G_F and K_Ic as recomputed from
-# history.csv (tests/validation/results/three_point_bending.json: three spacings).
+# notch tip and runs up the ligament, the beam softens, G_F and K_Ic as recomputed from
+# history.csv; the elastic beam's deflection and crack-mouth compliances against the
+# continuum's (tests/validation/results/three_point_bending.json: three spacings).
 add_test(NAME validation.three_point_bending_2mm
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/three_point_bending.py
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/three_point_bending.py --jobs 2
                  --sphfrac $<TARGET_FILE:sphfrac> --out ${CMAKE_BINARY_DIR}/validation/three_point_bending)
 set_tests_properties(validation.three_point_bending_2mm PROPERTIES LABELS validation
                      TIMEOUT 600 ENVIRONMENT "OMP_PROC_BIND=false")

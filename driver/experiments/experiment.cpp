@@ -54,6 +54,35 @@ StopState Experiment::post_peak_stop(const RunRecord& record) const {
 
 StopState Experiment::stop_state(const RunRecord& record) const { return post_peak_stop(record); }
 
+void Experiment::add_state_columns(double totals_per_solver_total) {
+  StateColumns c;
+  Measurement solids;
+  solids.factors[0] = {Quantity::kinetic_energy};
+  c.kinetic_energy = measure(solids);
+  solids.factors[0] = {Quantity::one};
+  c.solids = measure(solids);
+  solids.factors[0] = {Quantity::tensile_crack};
+  c.cracked = measure(solids);
+  solids.factors[0] = {Quantity::plastic};
+  c.plastic = measure(solids);
+  c.kinetic_energy_column = add_column("kinetic_energy_J", ColumnFormat::scientific9);
+  c.damaged_fraction = add_column("damaged_fraction", ColumnFormat::fixed6);
+  c.plastic_fraction = add_column("plastic_fraction", ColumnFormat::fixed6);
+  c.dt = add_column("dt_s", ColumnFormat::scientific6);
+  c.totals_per_solver_total = totals_per_solver_total;
+  state_ = c;
+}
+
+void Experiment::observe_state(const MeasuredValues& values, const SolverClock& clock, double* row) const {
+  const StateColumns& c = *state_;
+  const double* v = values.value;
+  row[c.kinetic_energy_column] = v[c.kinetic_energy] * c.totals_per_solver_total;
+  const double solids = v[c.solids];
+  row[c.damaged_fraction] = solids > 0.0 ? v[c.cracked] / solids : 0.0;
+  row[c.plastic_fraction] = solids > 0.0 ? v[c.plastic] / solids : 0.0;
+  row[c.dt] = clock.dt_s;
+}
+
 namespace {
 
 void append_value(std::string& line, double v, ColumnFormat format) {

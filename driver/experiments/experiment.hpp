@@ -83,6 +83,11 @@ class Experiment {
   void add_progress(const std::string& label, int column, double scale, const std::string& unit);
   // The post-peak stop of the case's run.stop_after_peak_fraction on the peak column.
   StopState post_peak_stop(const RunRecord& record) const;
+  // The specimen's state, after the experiment's own columns: kinetic_energy_J of the solids
+  // (the solver's times totals_per_solver_total: the thickness in 2-D), damaged_fraction,
+  // plastic_fraction (of the solids with a tensile crack, with kappa^p > 0) and dt_s.
+  void add_state_columns(double totals_per_solver_total);
+  void observe_state(const MeasuredValues& values, const SolverClock& clock, double* row) const;
 
  private:
   struct CsvColumn {
@@ -103,6 +108,12 @@ class Experiment {
   std::vector<ProgressColumn> progress_;
   int peak_column_ = -1;
   std::optional<double> stop_after_peak_fraction_;
+  struct StateColumns {
+    int kinetic_energy, solids, cracked, plastic;                         // measurements
+    int kinetic_energy_column, damaged_fraction, plastic_fraction, dt;  // history columns
+    double totals_per_solver_total;
+  };
+  std::optional<StateColumns> state_;
 };
 
 // The experiment of the case: [experiment] kind, or by default the specimen's (a disc gets

@@ -1,6 +1,7 @@
 #include "three_point_bending.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "outputs.hpp"
 
@@ -25,12 +26,12 @@ BeamKeys beam_keys(const CaseConfig& config) {
   return b;
 }
 
-// Sums of u_x and of 1 over the solids in a box beside the notch's mouth.
-Measurement mouth_side(double x_low, double x_high, double y_high, Quantity q) {
+// A sum of q (along axis) over the solids in a box of x and y.
+Measurement in_box(Quantity q, int axis, double x_low, double x_high, double y_low, double y_high) {
   Measurement m;
-  m.factors[0] = {q, 0};
+  m.factors[0] = {q, axis};
   m.box_low[0] = x_low, m.box_high[0] = x_high;
-  m.box_high[1] = y_high;
+  m.box_low[1] = y_low, m.box_high[1] = y_high;
   return m;
 }
 
@@ -81,34 +82,33 @@ ThreePointBending::ThreePointBending(const CaseConfig& config, const SpecimenLay
   };
   pin_force_ = force_on(Selection::rigid_moving_down);
   support_force_ = force_on(Selection::rigid_at_rest);
-  Measurement energy;
-  energy.factors[0] = {Quantity::kinetic_energy};
-  kinetic_energy_ = measure(energy);
   // The crack mouth: the lowest row's solids within two spacings of either notch face.
   const double face = 0.5 * std::max(notch.aperture_m, 0.5 * dp), mouth_top = bottom + dp;
-  mouth_left_u_ = measure(mouth_side(-face - 2.0 * dp, -face, mouth_top, Quantity::displacement));
-  mouth_left_n_ = measure(mouth_side(-face - 2.0 * dp, -face, mouth_top, Quantity::one));
-  mouth_right_u_ = measure(mouth_side(face, face + 2.0 * dp, mouth_top, Quantity::displacement));
-  mouth_right_n_ = measure(mouth_side(face, face + 2.0 * dp, mouth_top, Quantity::one));
-  Measurement count;
-  solids_ = measure(count);
-  count.factors[0] = {Quantity::tensile_crack};
-  cracked_ = measure(count);
-  count.factors[0] = {Quantity::plastic};
-  plastic_ = measure(count);
+  constexpr double below = -std::numeric_limits<double>::infinity();
+  mouth_left_u_ = measure(in_box(Quantity::displacement, 0, -face - 2.0 * dp, -face, below, mouth_top));
+  mouth_left_n_ = measure(in_box(Quantity::one, 0, -face - 2.0 * dp, -face, below, mouth_top));
+  mouth_right_u_ = measure(in_box(Quantity::displacement, 0, face, face + 2.0 * dp, below, mouth_top));
+  mouth_right_n_ = measure(in_box(Quantity::one, 0, face, face + 2.0 * dp, below, mouth_top));
+  // The yoke: the rows within 0.75 spacings of a quarter depth below the top face, at
+  // mid-span and over each support (above the notch, and clear of the contacts).
+  const double yoke_y = 0.25 * depth_m_, reach = 0.75 * dp;
+  const double yoke_x[3] = {0.0, -0.5 * span_m_, 0.5 * span_m_};
+  for (int k = 0; k < 3; ++k) {
+    const double x0 = yoke_x[k] - reach, x1 = yoke_x[k] + reach, y0 = yoke_y - reach, y1 = yoke_y + reach;
+    yoke_u_[k] = measure(in_box(Quantity::displacement, y, x0, x1, y0, y1));
+    yoke_n_[k] = measure(in_box(Quantity::one, y, x0, x1, y0, y1));
+  }
 
   displacement_ = add_column("load_point_displacement_m", ColumnFormat::scientific9);
+  deflection_ = add_column("deflection_m", ColumnFormat::scientific9);
   load_ = add_column("load_N", ColumnFormat::scientific9);
   flexural_stress_ = add_column("flexural_stress_Pa", ColumnFormat::scientific9);
   mouth_opening_ = add_column("crack_mouth_opening_m", ColumnFormat::scientific9);
-  kinetic_energy_column_ = add_column("kinetic_energy_J", ColumnFormat::scientific9);
-  damaged_fraction_ = add_column("damaged_fraction", ColumnFormat::fixed6);
-  plastic_fraction_ = add_column("plastic_fraction", ColumnFormat::fixed6);
-  dt_ = add_column("dt_s", ColumnFormat::scientific6);
+  add_state_columns(specimen_totals_per_solver_total_);
   // The flexural stress is the load's multiple: its peak is the peak load, and the crack
   // analysis reports it at each crack.
   set_peak_column(flexural_stress_);
-  add_progress("displacement", displacement_, 1e3, "mm");
+  add_progress("deflection", deflection_, 1e3, "mm");
   add_progress("load", load_, 1.0, "N");
   add_progress("CMOD", mouth_opening_, 1e3, "mm");
 }
@@ -117,6 +117,8 @@ void ThreePointBending::observe(const MeasuredValues& values, const SolverClock&
   const double* v = values.value;
   row[0] = clock.time_s;
   row[displacement_] = pin_speed_m_s_ * clock.platen_travel_per_speed_s;  // the supports stay put
+  auto mean_u = [&](int k) { return v[yoke_n_[k]] > 0.0 ? v[yoke_u_[k]] / v[yoke_n_[k]] : NAN; };
+  row[deflection_] = 0.5 * (mean_u(1) + mean_u(2)) - mean_u(0);  // downward positive
   // The solid pushes the pin up and the supports down: the mean of the two reactions.
   const double load = 0.5 * (v[pin_force_] - v[support_force_]) * specimen_totals_per_solver_total_;
   row[load_] = load;
@@ -124,11 +126,7 @@ void ThreePointBending::observe(const MeasuredValues& values, const SolverClock&
   row[flexural_stress_] = 1.5 * load * span_m_ / (thickness_m_ * depth_m_ * depth_m_);
   const bool both_sides = v[mouth_left_n_] > 0.0 && v[mouth_right_n_] > 0.0;
   row[mouth_opening_] = both_sides ? v[mouth_right_u_] / v[mouth_right_n_] - v[mouth_left_u_] / v[mouth_left_n_] : NAN;
-  row[kinetic_energy_column_] = v[kinetic_energy_] * specimen_totals_per_solver_total_;
-  const double solids = v[solids_];
-  row[damaged_fraction_] = solids > 0.0 ? v[cracked_] / solids : 0.0;
-  row[plastic_fraction_] = solids > 0.0 ? v[plastic_] / solids : 0.0;
-  row[dt_] = clock.dt_s;
+  observe_state(values, clock, row);
 }
 
 SummaryFields ThreePointBending::peak_fields(const RunRecord&) const {
@@ -137,11 +135,16 @@ SummaryFields ThreePointBending::peak_fields(const RunRecord&) const {
 
 SummaryFields ThreePointBending::summary_fields(const RunRecord& record) const {
   const History& h = record.history;
-  // (RILEM 50-FMC) The work of fracture: the area under the load-displacement curve to the
-  // end of the test, over the ligament's area (no self-weight here).
-  double work = 0.0;
-  for (size_t r = 1; r < h.rows(); ++r)
-    work += 0.5 * (h.value(r, load_) + h.value(r - 1, load_)) * (h.value(r, displacement_) - h.value(r - 1, displacement_));
+  // (RILEM 50-FMC) The work of fracture: the area under the load-deflection curve to the end
+  // of the test, over the ligament's area (no self-weight here); also under the load-point
+  // displacement, which adds what the contacts' indentation dissipates.
+  auto work_along = [&](int displacement) {
+    double work = 0.0;
+    for (size_t r = 1; r < h.rows(); ++r)
+      work += 0.5 * (h.value(r, load_) + h.value(r - 1, load_)) * (h.value(r, displacement) - h.value(r - 1, displacement));
+    return work;
+  };
+  const double work = work_along(deflection_), work_load_point = work_along(displacement_);
   const double ligament_area = (depth_m_ - notch_depth_m_) * thickness_m_;
   const double peak_load = record.at_peak(load_);
   const double last_load = h.empty() ? NAN : h.value(h.rows() - 1, load_);
@@ -149,17 +152,19 @@ SummaryFields ThreePointBending::summary_fields(const RunRecord& record) const {
       peak_load * span_m_ / (thickness_m_ * std::pow(depth_m_, 1.5)) * bending_geometry_factor(notch_depth_m_ / depth_m_);
   return {{"peak_load_N", json_number(peak_load)},
           {"load_point_displacement_at_peak_m", json_number(record.at_peak(displacement_))},
+          {"deflection_at_peak_m", json_number(record.at_peak(deflection_))},
           {"flexural_stress_at_peak_Pa", json_number(record.at_peak(flexural_stress_))},
           {"crack_mouth_opening_at_peak_m", json_number(record.at_peak(mouth_opening_))},
           {"final_load_over_peak", json_number(peak_load > 0.0 ? last_load / peak_load : NAN)},
           {"work_of_fracture_J", json_number(work)},
+          {"work_of_fracture_load_point_J", json_number(work_load_point)},
           {"ligament_area_m2", json_number(ligament_area)},
           {"fracture_energy_J_m2", json_number(work / ligament_area)},
           {"fracture_toughness_Pa_sqrt_m", json_number(k_ic)},
           {"span_m", json_number(span_m_)},
           {"depth_m", json_number(depth_m_)},
           {"notch_depth_m", json_number(notch_depth_m_)},
-          {"history_plot", "[\"load_point_displacement_m\", \"load_N\"]"}};
+          {"history_plot", "[\"deflection_m\", \"load_N\"]"}};
 }
 
 }  // namespace sphfrac

@@ -3,9 +3,10 @@
 // rectangular beam with a notch up from the middle of its lower face (the case's one flaw,
 // vertical), resting on two supports at +-span/2 (platen sites at rest under the beam) and
 // loaded at mid-span by a pin (platen sites above it moving down at the platen speed). It
-// records the load, the load-point displacement and the crack-mouth opening (the notch's
-// faces at the lower face), and reports the work of fracture over the ligament (G_F) and
-// K_Ic from the peak load. Its keys ([experiment], SI units):
+// records the load, the load-point displacement, the beam's deflection (mid-span against
+// the supports at a quarter depth from the top, as a yoke measures it: without the contacts'
+// indentation) and the crack-mouth opening (the notch's faces at the lower face), and
+// reports the work of fracture over the ligament (G_F) and K_Ic from the peak load. Its keys ([experiment], SI units):
 //   kind = "three_point_bending"
 //   span_m           distance between the supports (required; 4 x depth for ASTM E399's K_Ic)
 //   support_width_m  width of each support (default 2 mm)
@@ -38,11 +39,10 @@ class ThreePointBending final : public Experiment {
  private:
   double span_m_, depth_m_, notch_depth_m_, thickness_m_, specimen_totals_per_solver_total_, pin_speed_m_s_;
   // Measurements.
-  int pin_force_, support_force_, kinetic_energy_, mouth_left_u_, mouth_left_n_, mouth_right_u_, mouth_right_n_,
-      solids_, cracked_, plastic_;
+  int pin_force_, support_force_, mouth_left_u_, mouth_left_n_, mouth_right_u_, mouth_right_n_;
+  int yoke_u_[3], yoke_n_[3];  // sums of u_y and counts at mid-span and over each support
   // History columns.
-  int displacement_, load_, flexural_stress_, mouth_opening_, kinetic_energy_column_, damaged_fraction_,
-      plastic_fraction_, dt_;
+  int displacement_, deflection_, load_, flexural_stress_, mouth_opening_;
 };
 
 }  // namespace sphfrac

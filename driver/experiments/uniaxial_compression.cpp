@@ -28,11 +28,11 @@ double apparent_modulus(const RunRecord& record, int strain_column, int platen_s
   return n >= 3 && n * see - se * se > 0.0 ? (n * ses - se * ss) / (n * see - se * se) : NAN;
 }
 
-Measurement of(Selection who, Factor a, Factor b = {}, Factor c = {}, int factors = 1) {
+// A sum of one factor over a selection.
+Measurement of(Selection who, Factor a) {
   Measurement m;
   m.selection = who;
-  m.factors[0] = a, m.factors[1] = b, m.factors[2] = c;
-  m.factor_count = factors;
+  m.factors[0] = a;
   return m;
 }
 
@@ -51,7 +51,6 @@ UniaxialCompression::UniaxialCompression(const CaseConfig& config, const Specime
   const Factor force{Quantity::force, y}, y0{Quantity::initial_position, y}, u{Quantity::displacement, y};
   top_force_ = measure(of(Selection::rigid_moving_down, force));
   bottom_force_ = measure(of(Selection::rigid_moving_up, force));
-  kinetic_energy_ = measure(of(Selection::solids, {Quantity::kinetic_energy}));
   // Strain gauge: sums for the least-squares slope of loading-axis displacement against
   // initial position, over the solids of the specimen's central third (as strain gauges
   // would measure).
@@ -69,18 +68,12 @@ UniaxialCompression::UniaxialCompression(const CaseConfig& config, const Specime
   gauge_yy_ = gauge_of(y0, y0, 2);
   gauge_u_ = gauge_of(u, {}, 1);
   gauge_yu_ = gauge_of(y0, u, 2);
-  solids_ = measure(of(Selection::solids, {Quantity::one}));
-  cracked_ = measure(of(Selection::solids, {Quantity::tensile_crack}));
-  plastic_ = measure(of(Selection::solids, {Quantity::plastic}));
 
   axial_strain_ = add_column("axial_strain", ColumnFormat::scientific9);
   gauge_axial_strain_ = add_column("gauge_axial_strain", ColumnFormat::scientific9);
   axial_stress_ = add_column("axial_stress_Pa", ColumnFormat::scientific9);
   platen_force_ = add_column("platen_force_N", ColumnFormat::scientific9);
-  kinetic_energy_column_ = add_column("kinetic_energy_J", ColumnFormat::scientific9);
-  damaged_fraction_ = add_column("damaged_fraction", ColumnFormat::fixed6);
-  plastic_fraction_ = add_column("plastic_fraction", ColumnFormat::fixed6);
-  dt_ = add_column("dt_s", ColumnFormat::scientific6);
+  add_state_columns(specimen_totals_per_solver_total_);
   set_peak_column(axial_stress_);
   add_progress("strain", axial_strain_, 1.0, "");
   add_progress("stress", axial_stress_, 1e-6, "MPa");
@@ -98,11 +91,7 @@ void UniaxialCompression::observe(const MeasuredValues& values, const SolverCloc
   // Compression positive: the solid pushes the top platen up and the bottom one down.
   row[axial_stress_] = 0.5 * (v[top_force_] - v[bottom_force_]) / (loaded_width_m_ * loaded_depth_m_);
   row[platen_force_] = v[top_force_] * specimen_totals_per_solver_total_;
-  row[kinetic_energy_column_] = v[kinetic_energy_] * specimen_totals_per_solver_total_;
-  const double solids = v[solids_];
-  row[damaged_fraction_] = solids > 0.0 ? v[cracked_] / solids : 0.0;
-  row[plastic_fraction_] = solids > 0.0 ? v[plastic_] / solids : 0.0;
-  row[dt_] = clock.dt_s;
+  observe_state(values, clock, row);
 }
 
 StopState UniaxialCompression::stop_state(const RunRecord& record) const {

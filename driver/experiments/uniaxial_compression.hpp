@@ -29,11 +29,9 @@ class UniaxialCompression : public Experiment {
   double loaded_width_m_, loaded_height_m_, loaded_depth_m_, specimen_totals_per_solver_total_, platen_speed_m_s_;
   std::optional<double> target_axial_strain_;
   // Measurements.
-  int kinetic_energy_, gauge_n_, gauge_y_, gauge_yy_, gauge_u_, gauge_yu_, solids_, cracked_,
-      plastic_;
+  int gauge_n_, gauge_y_, gauge_yy_, gauge_u_, gauge_yu_;
   // History columns.
-  int axial_strain_, gauge_axial_strain_, axial_stress_, platen_force_, kinetic_energy_column_, damaged_fraction_,
-      plastic_fraction_, dt_;
+  int axial_strain_, gauge_axial_strain_, axial_stress_, platen_force_;
 };
 
 }  // namespace sphfrac

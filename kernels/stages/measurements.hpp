@@ -50,14 +50,14 @@ struct Measurement {
 };
 
 // The measurements of a run, a fixed number at most so a kernel captures them by value.
-inline constexpr int max_measurements = 16;
+inline constexpr int max_measurements = 24;
 struct MeasurementList {
   Measurement entries[max_measurements] = {};
   int count = 0;
 
   // Adds a measurement; its index in the results.
   int add(const Measurement& m) {
-    if (count == max_measurements) throw std::logic_error("an experiment declares more than 16 measurements");
+    if (count == max_measurements) throw std::logic_error("an experiment declares more than 24 measurements");
     if (m.factor_count < 1 || m.factor_count > Measurement::max_factors)
       throw std::logic_error("a measurement has 1 to 3 factors");
     entries[count] = m;

@@ -272,16 +272,17 @@ def bending_section():
     with open(path) as f:
         result = json.load(f)
     rows = [[f"{r['spacing_m'] * 1e3:g} mm", str(r["particles"]), f"{r['peak_load_N']:.1f}",
-             f"{r['load_point_displacement_at_peak_m'] * 1e3:.3f}", f"{r['crack_mouth_opening_at_peak_m'] * 1e3:.3f}",
+             f"{r['deflection_at_peak_m'] * 1e3:.3f}", f"{r['crack_mouth_opening_at_peak_m'] * 1e3:.3f}",
              f"{r['fracture_energy_J_m2']:.1f}", f"{r['fracture_toughness_Pa_sqrt_m'] / 1e6:.3f}",
              f"{r['crack_reach_of_ligament']:.2f}", f"{r['final_load_over_peak']:.3f}"] for r in result["runs"]]
     return ["## Check 16: notched three-point-bending beam", "",
             "`cases/three_point_bending.toml` (span 160 mm, depth 40 mm, notch 20 mm; the shipped gypsum) by "
-            "`tests/validation/three_point_bending.py`: G_F is the work of fracture over the ligament (RILEM "
-            "50-FMC), K_Ic the ASTM E399 value at the peak load. Check 16's bar: the same G_F at three "
+            "`tests/validation/three_point_bending.py`: G_F is the work of fracture (load against the mid-span "
+            "deflection relative to the supports) over the ligament (RILEM 50-FMC), K_Ic the ASTM E399 value at "
+            "the peak load. Check 16's bar: the same G_F at three "
             f"spacings to ±10 %; spread here {100 * result['fracture_energy_spread']:.1f} %. "
-            "[Load–displacement](figures/three_point_bending_load_displacement.png).", "",
-            *table(["spacing", "particles", "peak load N", "displacement at peak mm", "CMOD at peak mm", "G_F J/m²",
+            "[Load–deflection](figures/three_point_bending_load_deflection.png).", "",
+            *table(["spacing", "particles", "peak load N", "deflection at peak mm", "CMOD at peak mm", "G_F J/m²",
                     "K_Ic MPa√m", "crack reach (ligament)", "final load / peak"], rows), ""]
 
 
