@@ -283,7 +283,12 @@ def bending_section():
             f"spacings to ±10 %; spread here {100 * result['fracture_energy_spread']:.1f} %. "
             "[Load–deflection](figures/three_point_bending_load_deflection.png).", "",
             *table(["spacing", "particles", "peak load N", "deflection at peak mm", "CMOD at peak mm", "G_F J/m²",
-                    "K_Ic MPa√m", "crack reach (ligament)", "final load / peak"], rows), ""]
+                    "K_Ic MPa√m", "crack reach (ligament)", "final load / peak"], rows), "",
+            "The same beam elastic, compliance over the continuum's (deflection: beam theory with shear plus "
+            "the notch by Castigliano from ASTM E399's factor; crack-mouth opening: Tada's V1): " +
+            "; ".join(f"{e['spacing_m'] * 1e3:g} mm: deflection {e['deflection_compliance_over_continuum']:.3f}, "
+                      f"CMOD {e['crack_mouth_opening_compliance_over_continuum']:.3f}" for e in result["elastic"]) + ".",
+            ""]
 
 
 def fmt_ms(v):

@@ -126,7 +126,7 @@ def judge(spacing, summary, cracks, history, reference, fail):
     if abs(g_f / summary["fracture_energy_J_m2"] - 1) > 1e-6:
         fail(f"{label}: G_F {summary['fracture_energy_J_m2']} in summary.json, {g_f} from history.csv")
     k_ic = summary["peak_load_N"] * span / (thickness * depth ** 1.5) * srawley(notch / depth)
-    if abs(k_ic / summary["fracture_toughness_Pa_sqrt_m"] - 1) > 1e-9:
+    if abs(k_ic / summary["fracture_toughness_Pa_sqrt_m"] - 1) > 1e-8:  # summary.json prints 9 digits
         fail(f"{label}: K_Ic {summary['fracture_toughness_Pa_sqrt_m']} in summary.json, {k_ic} by ASTM E399")
     return {"spacing_m": dp, "particles": summary["particles"], "steps": summary["steps"], "wall_s": summary["wall_s"],
             "peak_load_N": summary["peak_load_N"],
