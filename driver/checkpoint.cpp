@@ -371,7 +371,7 @@ template void write_checkpoint<3>(const std::string&, const CaseSource&, const S
 template Checkpoint<2> read_checkpoint<2>(const std::string&, int, int);
 template Checkpoint<3> read_checkpoint<3>(const std::string&, int, int);
 
-void prune_checkpoints(const std::string& folder, int keep) {
+void prune_checkpoints(const std::string& folder, int keep, long newest_step) {
   namespace fs = std::filesystem;
   std::vector<std::pair<long, fs::path>> found;
   std::error_code ec;
@@ -379,7 +379,8 @@ void prune_checkpoints(const std::string& folder, int keep) {
     long step = 0;
     char tail = 0;
     const std::string name = entry.path().filename().string();
-    if (std::sscanf(name.c_str(), "checkpoint_%ld.h%c", &step, &tail) == 2 && name == checkpoint_name(step))
+    if (std::sscanf(name.c_str(), "checkpoint_%ld.h%c", &step, &tail) == 2 && name == checkpoint_name(step) &&
+        step <= newest_step)
       found.emplace_back(step, entry.path());
   }
   std::sort(found.begin(), found.end());

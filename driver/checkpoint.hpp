@@ -75,7 +75,9 @@ CaseSource read_checkpoint_case(const std::string& path);
 template <int Dim>
 Checkpoint<Dim> read_checkpoint(const std::string& path, int part = 0, int parts = 1);
 
-// Deletes all but the newest `keep` checkpoint_*.h5 files in folder (by step).
-void prune_checkpoints(const std::string& folder, int keep);
+// Deletes all but the newest `keep` checkpoint_*.h5 files in folder (by step) up to
+// newest_step, the one just written: a later step's file is another run's (a folder reused
+// with --force) and neither counts nor goes, so it cannot push out this run's newest.
+void prune_checkpoints(const std::string& folder, int keep, long newest_step);
 
 }  // namespace sphfrac

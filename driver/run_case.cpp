@@ -324,7 +324,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
       write_checkpoint(folder + "/" + checkpoint_name(solver.steps()), options.source, checkpoint_state, peak_host,
                        record, flaws);
     }
-    if (root) prune_checkpoints(folder, static_cast<int>(config.output.checkpoints_kept));
+    if (root) prune_checkpoints(folder, static_cast<int>(config.output.checkpoints_kept), solver.steps());
     last_checkpoint_step = solver.steps();
   };
   // The peak state of this process's owned rows (their number changes with migration).

@@ -8,8 +8,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iterator>
 #include <map>
 #include <string>
@@ -187,6 +189,24 @@ TYPED_TEST(FieldOutputs, CheckpointWithAnImpossibleValueIsRefusedNamingDatasetAn
     EXPECT_NE(message.find("(row " + std::to_string(row) + "), not a particle kind"), std::string::npos) << message;
   }
   EXPECT_GE(spoiled, 2 * 20);  // every real checkpointed field of both states, mass, rho and h thrice
+}
+
+// Pruning keeps the newest checkpoints up to the one just written; a later step's file (another
+// run's, in a folder reused with --force) neither counts nor goes, so this run's newest stays.
+TEST(CheckpointFiles, PruningKeepsTheNewestUpToTheStepJustWritten) {
+  namespace fs = std::filesystem;
+  const fs::path folder = scratch_path("prune");
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  for (const long step : {1000L, 2000L, 3000L, 20000L, 20300L}) std::ofstream(folder / checkpoint_name(step)) << "x";
+  std::ofstream(folder / "checkpoint_notes.h5") << "x";  // not a checkpoint's name
+  prune_checkpoints(folder.string(), 2, 3000);
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(folder)) left.push_back(entry.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"checkpoint_00002000.h5", "checkpoint_00003000.h5", "checkpoint_00020000.h5",
+                                            "checkpoint_00020300.h5", "checkpoint_notes.h5"}));
+  fs::remove_all(folder);
 }
 
 // The fields of each checkpoint format from 3 on, 2-D and 3-D, as the reader reads it: the
