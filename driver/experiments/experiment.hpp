@@ -67,8 +67,9 @@ class Experiment {
   History adopt(const History& from_checkpoint) const;
 
   // summary.json's peak fields (after the run's own) and the experiment's fields (after the
-  // strain rates). Every summary has the same keys, null where an experiment does not
-  // measure one, so scripts read any run's summary alike.
+  // strain rates). Every experiment writes peak_axial_stress_Pa and strain_at_peak (null
+  // where it measures no compression), so scripts read any run's peak alike; the rest are
+  // its own (the compression tests share theirs, the beam has its fracture fields).
   virtual SummaryFields peak_fields(const RunRecord& record) const = 0;
   virtual SummaryFields summary_fields(const RunRecord& record) const = 0;
 
