@@ -56,15 +56,10 @@ StopState Experiment::stop_state(const RunRecord& record) const { return post_pe
 
 void Experiment::add_state_columns(double totals_per_solver_total) {
   StateColumns c;
-  Measurement solids;
-  solids.factors[0] = {Quantity::kinetic_energy};
-  c.kinetic_energy = measure(solids);
-  solids.factors[0] = {Quantity::one};
-  c.solids = measure(solids);
-  solids.factors[0] = {Quantity::tensile_crack};
-  c.cracked = measure(solids);
-  solids.factors[0] = {Quantity::plastic};
-  c.plastic = measure(solids);
+  c.kinetic_energy = measure(sum_of({Quantity::kinetic_energy}));
+  c.solids = measure(sum_of({Quantity::one}));
+  c.cracked = measure(sum_of({Quantity::tensile_crack}));
+  c.plastic = measure(sum_of({Quantity::plastic}));
   c.kinetic_energy_column = add_column("kinetic_energy_J", ColumnFormat::scientific9);
   c.damaged_fraction = add_column("damaged_fraction", ColumnFormat::fixed6);
   c.plastic_fraction = add_column("plastic_fraction", ColumnFormat::fixed6);
@@ -103,7 +98,7 @@ std::string Experiment::history_csv(const History& history) const {
     std::snprintf(first, sizeof first, "%.9e,%ld", history.time_s(r), history.step(r));
     std::string line = first;
     for (const auto& c : csv_columns_)
-      append_value(line, c.factor == 1.0 ? history.value(r, c.column) : c.factor * history.value(r, c.column), c.format);
+      append_value(line, c.factor * history.value(r, c.column), c.format);  // x * 1 is x, bit for bit
     csv += line + "\n";
   }
   return csv;

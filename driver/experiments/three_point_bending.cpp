@@ -28,8 +28,7 @@ BeamKeys beam_keys(const CaseConfig& config) {
 
 // A sum of q (along axis) over the solids in a box of x and y.
 Measurement in_box(Quantity q, int axis, double x_low, double x_high, double y_low, double y_high) {
-  Measurement m;
-  m.factors[0] = {q, axis};
+  Measurement m = sum_of({q, axis});
   m.box_low[0] = x_low, m.box_high[0] = x_high;
   m.box_low[1] = y_low, m.box_high[1] = y_high;
   return m;
@@ -74,14 +73,8 @@ ThreePointBending::ThreePointBending(const CaseConfig& config, const SpecimenLay
                     "beam's lower face (center_y_m - length_m / 2 <= -height_m / 2 + the spacing)");
   notch_depth_m_ = notch.center_y_m + 0.5 * notch.length_m - bottom;
   constexpr int y = loading_axis<2>;
-  auto force_on = [&](Selection who) {
-    Measurement m;
-    m.selection = who;
-    m.factors[0] = {Quantity::force, y};
-    return measure(m);
-  };
-  pin_force_ = force_on(Selection::rigid_moving_down);
-  support_force_ = force_on(Selection::rigid_at_rest);
+  pin_force_ = measure(sum_of({Quantity::force, y}, Selection::rigid_moving_down));
+  support_force_ = measure(sum_of({Quantity::force, y}, Selection::rigid_at_rest));
   // The crack mouth: the lowest row's solids within two spacings of either notch face.
   const double face = 0.5 * std::max(notch.aperture_m, 0.5 * dp), mouth_top = bottom + dp;
   constexpr double below = -std::numeric_limits<double>::infinity();

@@ -28,14 +28,6 @@ double apparent_modulus(const RunRecord& record, int strain_column, int platen_s
   return n >= 3 && n * see - se * se > 0.0 ? (n * ses - se * ss) / (n * see - se * se) : NAN;
 }
 
-// A sum of one factor over a selection.
-Measurement of(Selection who, Factor a) {
-  Measurement m;
-  m.selection = who;
-  m.factors[0] = a;
-  return m;
-}
-
 }  // namespace
 
 UniaxialCompression::UniaxialCompression(const CaseConfig& config, const SpecimenLayout& specimen)
@@ -49,12 +41,12 @@ UniaxialCompression::UniaxialCompression(const CaseConfig& config, const Specime
   ExperimentKeys(config).finish();  // it has no keys of its own
   constexpr int y = loading_axis<2>;  // y, in 2-D and 3-D alike
   const Factor force{Quantity::force, y}, y0{Quantity::initial_position, y}, u{Quantity::displacement, y};
-  top_force_ = measure(of(Selection::rigid_moving_down, force));
-  bottom_force_ = measure(of(Selection::rigid_moving_up, force));
+  top_force_ = measure(sum_of(force, Selection::rigid_moving_down));
+  bottom_force_ = measure(sum_of(force, Selection::rigid_moving_up));
   // Strain gauge: sums for the least-squares slope of loading-axis displacement against
   // initial position, over the solids of the specimen's central third (as strain gauges
   // would measure).
-  Measurement gauge = of(Selection::solids, {Quantity::one});
+  Measurement gauge = sum_of({Quantity::one});
   gauge.box_low[y] = -loaded_height_m_ / 6.0;
   gauge.box_high[y] = loaded_height_m_ / 6.0;
   auto gauge_of = [&](Factor a, Factor b, int factors) {

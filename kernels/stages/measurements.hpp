@@ -49,6 +49,14 @@ struct Measurement {
                         std::numeric_limits<double>::infinity()};
 };
 
+// The sum of one factor over the selected particles, anywhere (the common measurement).
+inline Measurement sum_of(Factor f, Selection who = Selection::solids) {
+  Measurement m;
+  m.selection = who;
+  m.factors[0] = f;
+  return m;
+}
+
 // The measurements of a run, a fixed number at most so a kernel captures them by value.
 inline constexpr int max_measurements = 24;
 struct MeasurementList {
