@@ -290,25 +290,25 @@ void write_checkpoint(const std::string& path, const CaseSource& source, const S
   image.save_atomically(path);
 }
 
-#ifdef SPHFRAC_MPI
 template <int Dim>
-void write_checkpoint_collectively(const std::string& path, MPI_Comm comm, const CaseSource& source,
+void write_checkpoint_collectively(const std::string& path, FileWriters writers, const CaseSource& source,
                                    const SolverState<Dim>& solver, const HostParticles<Dim>& peak_state,
                                    long long first, long long total, const RunRecord& record, long flaws) {
   const int n = solver.particles.n_owned;
   if (peak_state.n_owned != n || static_cast<int>(solver.positions_at_build.extent(0)) != n)
     throw std::logic_error("checkpoint: the solver, its build positions and the peak state differ in size");
-  ParallelHdf5File file(path, comm);
+  SharedHdf5File file(path, writers);
   write_checkpoint_rows(file.file(),
                         {static_cast<hsize_t>(first), static_cast<hsize_t>(n), static_cast<hsize_t>(total)}, source,
                         solver, peak_state, record, flaws);
   file.finish();
 }
-template void write_checkpoint_collectively<2>(const std::string&, MPI_Comm, const CaseSource&, const SolverState<2>&,
-                                               const HostParticles<2>&, long long, long long, const RunRecord&, long);
-template void write_checkpoint_collectively<3>(const std::string&, MPI_Comm, const CaseSource&, const SolverState<3>&,
-                                               const HostParticles<3>&, long long, long long, const RunRecord&, long);
-#endif
+template void write_checkpoint_collectively<2>(const std::string&, FileWriters, const CaseSource&,
+                                               const SolverState<2>&, const HostParticles<2>&, long long, long long,
+                                               const RunRecord&, long);
+template void write_checkpoint_collectively<3>(const std::string&, FileWriters, const CaseSource&,
+                                               const SolverState<3>&, const HostParticles<3>&, long long, long long,
+                                               const RunRecord&, long);
 
 CaseSource read_checkpoint_case(const std::string& path) {
   const Hdf5Reader in(path);

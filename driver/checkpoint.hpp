@@ -1,16 +1,13 @@
 #pragma once
 // Checkpoints (HDF5): the case a run came from, the complete solver state (every particle
-// field the registry flags checkpointed, flaws, damage and kappa^p included, in the
-// solver's order, plus the positions of the last neighbour build), the state at peak stress and the driver's record. Random
-// flaws are drawn once at set-up from the seed and the particle identity, so the flaw
-// fields are the whole random state. `sphfrac run --restart FILE` continues from one.
+// field the registry flags checkpointed, flaws, damage and kappa^p included, in id order
+// as a run writes them, plus the positions of the last neighbour build), the state at peak
+// stress and the driver's record. Random flaws are drawn once at set-up from the seed and
+// the particle identity, so the flaw fields are the whole random state. `sphfrac run --restart FILE` continues from one.
 #include <string>
 #include <vector>
 
-#ifdef SPHFRAC_MPI
-#include <mpi.h>
-#endif
-
+#include "hdf5_io.hpp"
 #include "run_record.hpp"
 #include "solver.hpp"
 
@@ -55,16 +52,14 @@ template <int Dim>
 void write_checkpoint(const std::string& path, const CaseSource& source, const SolverState<Dim>& solver,
                       const Particles<Kokkos::HostSpace, Dim>& peak_state, const RunRecord& record, long flaws);
 
-#ifdef SPHFRAC_MPI
-// The same file written collectively by every process of comm (parallel HDF5): each passes
-// its block of the ids first .. first + n - 1 of `total`, in order (MpiDomain::id_block),
-// for the solver state (build positions included) and the peak state alike; the record and
-// the case are rank 0's.
+// The same file written by every process of `writers` together: each passes its block of
+// the ids first .. first + n - 1 of `total`, in order (a domain's id_block), for the solver
+// state (build positions included) and the peak state alike; the record and the case are
+// rank 0's.
 template <int Dim>
-void write_checkpoint_collectively(const std::string& path, MPI_Comm comm, const CaseSource& source,
+void write_checkpoint_collectively(const std::string& path, FileWriters writers, const CaseSource& source,
                                    const SolverState<Dim>& solver, const Particles<Kokkos::HostSpace, Dim>& peak_state,
                                    long long first, long long total, const RunRecord& record, long flaws);
-#endif
 
 // The case a checkpoint of either dimension was made from (its case decides the Dim to
 // read the rest with). Both throw Hdf5Error naming the file and what is missing or malformed.

@@ -166,6 +166,16 @@ void ParallelHdf5File::finish() {
 }
 #endif
 
+#ifdef SPHFRAC_MPI
+SharedHdf5File::SharedHdf5File(const std::string& path, FileWriters writers) : file_(path, writers) {}
+hid_t SharedHdf5File::file() const { return file_.file(); }
+void SharedHdf5File::finish() { file_.finish(); }
+#else
+SharedHdf5File::SharedHdf5File(const std::string& path, FileWriters) : path_(path) {}
+hid_t SharedHdf5File::file() const { return image_.file(); }
+void SharedHdf5File::finish() { image_.save_atomically(path_); }
+#endif
+
 Hdf5Reader::Hdf5Reader(const std::string& path) : path_(path) {
   H5E_BEGIN_TRY { file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT); }
   H5E_END_TRY;

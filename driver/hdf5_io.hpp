@@ -55,6 +55,32 @@ class ParallelHdf5File {
 };
 #endif
 
+// The processes that write one file together, each its block of rows (RowSlab): the
+// communicator in MPI builds, the one process in others.
+#ifdef SPHFRAC_MPI
+using FileWriters = MPI_Comm;
+#else
+struct FileWriters {};
+#endif
+
+// A file its FileWriters write together: through parallel HDF5 in MPI builds
+// (ParallelHdf5File), else built in memory and written whole (Hdf5Image); complete under
+// its name once finish() returns.
+class SharedHdf5File {
+ public:
+  SharedHdf5File(const std::string& path, FileWriters writers);
+  hid_t file() const;
+  void finish();
+
+ private:
+#ifdef SPHFRAC_MPI
+  ParallelHdf5File file_;
+#else
+  std::string path_;
+  Hdf5Image image_;
+#endif
+};
+
 // An HDF5 file opened read-only.
 class Hdf5Reader {
  public:

@@ -121,22 +121,20 @@ void write_snapshot(const std::string& path, const HostParticles<Dim>& p, const 
   image.save_atomically(path);
 }
 
-#ifdef SPHFRAC_MPI
 template <int Dim>
-void write_snapshot_collectively(const std::string& path, MPI_Comm comm, const HostParticles<Dim>& block,
+void write_snapshot_collectively(const std::string& path, FileWriters writers, const HostParticles<Dim>& block,
                                  long long first, long long total, const MaterialModel& model, double time_s,
                                  long step) {
-  ParallelHdf5File file(path, comm);
+  SharedHdf5File file(path, writers);
   write_snapshot_rows(file.file(), block,
                       {static_cast<hsize_t>(first), static_cast<hsize_t>(block.n_owned), static_cast<hsize_t>(total)},
                       model, time_s, step);
   file.finish();
 }
-template void write_snapshot_collectively<2>(const std::string&, MPI_Comm, const HostParticles<2>&, long long,
+template void write_snapshot_collectively<2>(const std::string&, FileWriters, const HostParticles<2>&, long long,
                                              long long, const MaterialModel&, double, long);
-template void write_snapshot_collectively<3>(const std::string&, MPI_Comm, const HostParticles<3>&, long long,
+template void write_snapshot_collectively<3>(const std::string&, FileWriters, const HostParticles<3>&, long long,
                                              long long, const MaterialModel&, double, long);
-#endif
 
 template <int Dim>
 std::string xdmf_for(const std::vector<SnapshotInfo>& snapshots) {

@@ -6,9 +6,7 @@
 #include <vector>
 
 #include "atomic_file.hpp"
-#ifdef SPHFRAC_MPI
-#include <mpi.h>
-#endif
+#include "hdf5_io.hpp"
 #include "core/particles.hpp"
 #include "material/material_model.hpp"
 #include "stages/material_state_io.hpp"
@@ -28,15 +26,13 @@ template <int Dim>
 void write_snapshot(const std::string& path, const Particles<Kokkos::HostSpace, Dim>& p,
                     const MaterialModel& model, double time_s, long step);
 
-#ifdef SPHFRAC_MPI
-// The same file written collectively by every process of comm (parallel HDF5): each passes
-// its block of the ids first .. first + block.n_owned - 1 of `total`, in order (what
-// MpiDomain::id_block gives, and checks).
+// The same file written by every process of `writers` together: each passes its block of
+// the ids first .. first + block.n_owned - 1 of `total`, in order (what a domain's id_block
+// gives, and checks).
 template <int Dim>
-void write_snapshot_collectively(const std::string& path, MPI_Comm comm, const Particles<Kokkos::HostSpace, Dim>& block,
-                                 long long first, long long total, const MaterialModel& model, double time_s,
-                                 long step);
-#endif
+void write_snapshot_collectively(const std::string& path, FileWriters writers,
+                                 const Particles<Kokkos::HostSpace, Dim>& block, long long first, long long total,
+                                 const MaterialModel& model, double time_s, long step);
 
 // XDMF time series over the complete snapshots, for ParaView.
 template <int Dim>

@@ -31,36 +31,36 @@
 namespace sphfrac {
 namespace {
 
-// What the crack analysis at the end reads: the particles with a crack record of every
-// process on rank 0 (none elsewhere), in id order on many processes; on one process all
-// of them (the analysis picks the cracked ones itself).
+// The processes that write the run's files together.
 template <class ExecSpace, int Dim>
-const Particles<Kokkos::HostSpace, Dim>& cracked_particles(const SerialDomain<ExecSpace, Dim>&,
-                                                           const Particles<Kokkos::HostSpace, Dim>& local,
-                                                           Particles<Kokkos::HostSpace, Dim>&) {
-  return local;
+FileWriters file_writers(const SerialDomain<ExecSpace, Dim>&) {
+  return {};
 }
 #ifdef SPHFRAC_MPI
 template <class ExecSpace, int Dim>
-const Particles<Kokkos::HostSpace, Dim>& cracked_particles(const MpiDomain<ExecSpace, Dim>& domain,
-                                                           const Particles<Kokkos::HostSpace, Dim>& local,
-                                                           Particles<Kokkos::HostSpace, Dim>& gathered) {
+FileWriters file_writers(const MpiDomain<ExecSpace, Dim>& domain) {
+  return domain.comm();
+}
+#endif
+
+// What the crack analysis at the end reads: the particles with a crack record of every
+// process on rank 0 (none elsewhere), in id order on any number of processes.
+template <class Domain, int Dim>
+Particles<Kokkos::HostSpace, Dim> cracked_particles(const Domain& domain, const Particles<Kokkos::HostSpace, Dim>& local) {
   std::vector<int> rows;
   for (int i = 0; i < local.n_owned; ++i)
     if (has_crack_record(local, i)) rows.push_back(i);
   Particles<Kokkos::HostSpace, Dim> cracked(static_cast<int>(rows.size()));
-  for (size_t k = 0; k < rows.size(); ++k)
-    MpiDomain<ExecSpace, Dim>::template copy_row_of<0>(cracked, local, static_cast<int>(k), rows[k]);
-  gathered = domain.template gather_by_id<0>(cracked);  // id order on any number of processes
-  return gathered;
+  for (size_t k = 0; k < rows.size(); ++k) copy_row_of<0>(cracked, local, static_cast<int>(k), rows[k]);
+  return domain.template gather_by_id<0>(cracked);
 }
 // Build positions (n x Dim) as columns that travel with their particles, and back.
-template <class ExecSpace, int Dim>
-typename MpiDomain<ExecSpace, Dim>::HostTable as_columns(const Kokkos::View<double* [Dim], Kokkos::HostSpace>& x) {
-  return typename MpiDomain<ExecSpace, Dim>::HostTable(x.data(), x.extent(0), Dim);  // the same memory
+template <int Dim>
+HostTable as_columns(const Kokkos::View<double* [Dim], Kokkos::HostSpace>& x) {
+  return HostTable(x.data(), x.extent(0), Dim);  // the same memory
 }
-template <int Dim, class Table>
-Kokkos::View<double* [Dim], Kokkos::HostSpace> positions_of(const Table& columns, int n) {
+template <int Dim>
+Kokkos::View<double* [Dim], Kokkos::HostSpace> positions_of(const HostTable& columns, int n) {
   Kokkos::View<double* [Dim], Kokkos::HostSpace> x("positions_at_build", n);
   for (int i = 0; i < n; ++i)
     for (int d = 0; d < Dim; ++d) x(i, d) = columns(i, d);
@@ -74,58 +74,61 @@ void copy_solver_scalars(SolverState<Dim>& to, const SolverState<Dim>& from) {
   to.bounds = from.bounds;
 }
 // This process's share of a saved solver state, from the block of rows of the checkpoint
-// it read (every process a different one): Zoltan cuts the boxes from all blocks' positions
-// of the last neighbour build, and each row goes to the owner of that position with it,
-// so the rebuild the restarted solver makes from them moves no particle, as in the saved run.
-template <class ExecSpace, int Dim>
-SolverState<Dim> share_of(MpiDomain<ExecSpace, Dim>& domain, const SolverState<Dim>& block) {
+// it read (every process a different one): on many processes Zoltan cuts the boxes from all
+// blocks' positions of the last neighbour build, and each row goes to the owner of that
+// position with it, so the rebuild the restarted solver makes from them moves no particle,
+// as in the saved run.
+template <class Domain, int Dim>
+SolverState<Dim> share_of(Domain& domain, const SolverState<Dim>& block) {
   const auto& built = block.positions_at_build;
-  auto mine =
-      domain.template partition_at<field_checkpointed>(block.particles, built, as_columns<ExecSpace, Dim>(built));
+  auto mine = domain.template partition_at<field_checkpointed>(block.particles, built, as_columns<Dim>(built));
   SolverState<Dim> share;
   share.particles = std::move(mine.rows);
   share.positions_at_build = positions_of<Dim>(mine.extra, share.particles.n_owned);
   copy_solver_scalars(share, block);
   return share;
 }
-// A snapshot of the whole state from this process's rows, written collectively: each
-// process its block of ids (parallel HDF5), so the file is in id order on any number.
-template <class ExecSpace, int Dim>
-void write_whole_snapshot(const MpiDomain<ExecSpace, Dim>& domain, const std::string& path,
-                          const Particles<Kokkos::HostSpace, Dim>& local, const MaterialModel& model, double time_s,
-                          long step) {
+// A snapshot of the whole state from this process's rows: each process writes its block of
+// ids, so the file is in id order on any number of processes.
+template <class Domain, int Dim>
+void write_whole_snapshot(const Domain& domain, const std::string& path, const Particles<Kokkos::HostSpace, Dim>& local,
+                          const MaterialModel& model, double time_s, long step) {
   const auto block = domain.template id_block<0>(local);
-  write_snapshot_collectively(path, domain.comm(), block.rows, block.first, block.total, model, time_s, step);
+  write_snapshot_collectively(path, file_writers(domain), block.rows, block.first, block.total, model, time_s, step);
 }
-// A checkpoint of the whole solver state from this process's share, written collectively:
-// each process its block of ids (parallel HDF5) of the checkpointed fields, of the
-// positions of the last build (travelling with their particles) and of the peak state, so
-// the file is in id order on any number of processes.
-template <class ExecSpace, int Dim>
-void write_whole_checkpoint(const MpiDomain<ExecSpace, Dim>& domain, const std::string& path,
-                            const CaseSource& source, const SolverState<Dim>& local,
-                            const Particles<Kokkos::HostSpace, Dim>& peak_local, const RunRecord& record, long flaws) {
-  auto particles =
-      domain.template id_block<field_checkpointed>(local.particles, as_columns<ExecSpace, Dim>(local.positions_at_build));
+// A checkpoint of the whole solver state from this process's share: each process writes
+// its block of ids of the checkpointed fields, of the positions of the last build
+// (travelling with their particles) and of the peak state, so the file is in id order on
+// any number of processes.
+template <class Domain, int Dim>
+void write_whole_checkpoint(const Domain& domain, const std::string& path, const CaseSource& source,
+                            const SolverState<Dim>& local, const Particles<Kokkos::HostSpace, Dim>& peak_local,
+                            const RunRecord& record, long flaws) {
+  auto particles = domain.template id_block<field_checkpointed>(local.particles, as_columns<Dim>(local.positions_at_build));
   const auto peak = domain.template id_block<field_checkpointed>(peak_local);
   SolverState<Dim> block;
   block.particles = std::move(particles.rows);
   block.positions_at_build = positions_of<Dim>(particles.extra, block.particles.n_owned);
   copy_solver_scalars(block, local);
-  write_checkpoint_collectively(path, domain.comm(), source, block, peak.rows, particles.first, particles.total, record,
-                                flaws);
+  write_checkpoint_collectively(path, file_writers(domain), source, block, peak.rows, particles.first, particles.total,
+                                record, flaws);
 }
 
+#ifdef SPHFRAC_MPI
 // What the run's processes and halo exchanges were, for summary.json: the largest per
-// process of the ghosts, the bytes sent and the exchange time per step (in all, and its
-// pack, MPI and unpack parts: MpiDomain::HaloCost), and each process's owned particles
-// and listed pairs (the particle pass's and the pair passes' work) at the last neighbour
-// build.
+// process of the ghosts, the bytes sent per step (and per ghost row and step, over all
+// processes), the exchange time per step (in all, and its pack, MPI and unpack parts:
+// MpiDomain::HaloCost), and each process's owned particles and listed pairs (the particle
+// pass's and the pair passes' work) at the last neighbour build; nothing on one process.
 template <class ExecSpace, int Dim>
 std::vector<std::pair<std::string, std::string>> domain_fields(const MpiDomain<ExecSpace, Dim>& d, long steps,
                                                                long long owned, long long listed_pairs) {
   const auto& cost = d.halo_cost();
   const double per_step = steps > 0 ? 1.0 / steps : 0.0;
+  // Over all processes: the bytes sent per ghost row sent, times the exchanges per step.
+  const double rows_sent = d.global_sum(static_cast<double>(cost.rows_sent));
+  const double bytes_per_ghost_per_step =
+      rows_sent > 0 ? d.global_sum(cost.bytes_sent) / rows_sent * cost.exchanges * per_step : 0.0;
   auto list = [&](long long local) {
     std::string text;
     for (const long long v : d.all_gathered(local)) text += (text.empty() ? "[" : ", ") + std::to_string(v);
@@ -139,6 +142,7 @@ std::vector<std::pair<std::string, std::string>> domain_fields(const MpiDomain<E
           {"halo", "{\"ghosts_max\": " + std::to_string(d.global_max(d.ghosts())) +
                        ", \"exchanges_per_step\": " + format_number(cost.exchanges * per_step) +
                        ", \"bytes_sent_per_step_max\": " + format_number(d.global_max(cost.bytes_sent) * per_step) +
+                       ", \"bytes_per_ghost_per_step\": " + format_number(bytes_per_ghost_per_step) +
                        ", \"seconds_per_step_max\": " + format_number(d.global_max(cost.seconds()) * per_step) +
                        ", \"pack_seconds_per_step_max\": " + format_number(d.global_max(cost.pack_seconds) * per_step) +
                        ", \"mpi_seconds_per_step_max\": " + format_number(d.global_max(cost.mpi_seconds) * per_step) +
@@ -151,16 +155,6 @@ template <class ExecSpace, int Dim>
 std::vector<std::pair<std::string, std::string>> domain_fields(const SerialDomain<ExecSpace, Dim>&, long, long long,
                                                                long long) {
   return {};
-}
-template <class ExecSpace, int Dim>
-SolverState<Dim> share_of(SerialDomain<ExecSpace, Dim>&, const SolverState<Dim>& all) {
-  return all;
-}
-template <class ExecSpace, int Dim>
-void write_whole_snapshot(const SerialDomain<ExecSpace, Dim>&, const std::string& path,
-                          const Particles<Kokkos::HostSpace, Dim>& local, const MaterialModel& model, double time_s,
-                          long step) {
-  write_snapshot(path, local, model, time_s, step);
 }
 
 namespace fs = std::filesystem;
@@ -228,6 +222,123 @@ double limit_fraction(const RunConfig& run, long steps, double time_s) {
   return std::min(fraction, 1.0);
 }
 
+// The files a run writes as it goes: snapshots (and the XDMF list of them), checkpoints,
+// the state at the peak (kept on the device, written as peak.h5 at the end) and the state
+// at a fault. Every process calls each at the same step and writes its block of ids.
+template <class SolverT, int Dim>
+class RunFiles {
+ public:
+  using DeviceParticles = Particles<typename SolverT::memory_space, Dim>;
+  using HostParticles = Particles<Kokkos::HostSpace, Dim>;
+
+  RunFiles(const CaseConfig& config, const RunOptions& options, const SolverT& solver, RunRecord& record,
+           const Checkpoint<Dim>* restart, long flaws, int particles_total)
+      : config_(config), options_(options), solver_(solver), record_(record), flaws_(flaws),
+        particles_total_(particles_total), folder_(options.output_dir),
+        root_(solver.domain().rank() == 0),
+        host_(create_host_copy(solver.particles())),
+        last_checkpoint_step_(restart ? solver.steps() : -1) {
+    // A restart's peak state (the block of rows this process read) stays until a new peak;
+    // until a first peak (a history row with positive stress) peak.h5 is the initial state.
+    if (restart) peak_state_ = create_device_copy<typename SolverT::memory_space>(restart->peak_state);
+    else keep_peak_state();
+  }
+
+  // This process's rows on the host (the buffer is allocated once, and again only when the
+  // rows outgrow it; each file written sorts or regroups them by id, at its cadence only).
+  const HostParticles& local_rows() {
+    const auto& p = solver_.particles();
+    if (host_.capacity() != p.capacity()) host_ = HostParticles(p.capacity());
+    host_.n_owned = p.n_owned;
+    host_.n_total = p.n_total;
+    copy_fields(host_, p);
+    return host_;
+  }
+  void snapshot() {
+    auto& snapshots = record_.snapshots;
+    if (!snapshots.empty() && snapshots.back().step == solver_.steps()) return;  // already written
+    const std::string name = snapshot_name(solver_.steps());
+    write_whole_snapshot(solver_.domain(), folder_ + "/" + name, local_rows(), model(), solver_.time(), solver_.steps());
+    // Every process keeps the same record (the already-written test above must agree).
+    snapshots.push_back({name, solver_.time(), solver_.steps(), particles_total_});
+    if (root_) write_text_atomically(folder_ + "/particles.xdmf", xdmf_for<Dim>(snapshots));
+  }
+  void checkpoint() {
+    if (solver_.steps() == last_checkpoint_step_) return;
+    SolverState<Dim> local(solver_.particles().n_owned);
+    solver_.save_state(local);
+    write_whole_checkpoint(solver_.domain(), folder_ + "/" + checkpoint_name(solver_.steps()), options_.source, local,
+                           create_host_copy(peak_state_), record_, flaws_);
+    if (root_) prune_checkpoints(folder_, static_cast<int>(config_.output.checkpoints_kept), solver_.steps());
+    last_checkpoint_step_ = solver_.steps();
+  }
+  // The peak state of this process's owned rows (their number changes with migration);
+  // only checkpointed fields: peak.h5 and the checkpoints read no scratch.
+  void keep_peak_state() {
+    const auto& p = solver_.particles();
+    if (peak_state_.capacity() < p.n_owned) peak_state_ = DeviceParticles(p.capacity());
+    peak_state_.n_owned = peak_state_.n_total = p.n_owned;
+    copy_leading_rows(peak_state_, p, p.n_owned, field_checkpointed);
+  }
+  void peak() {
+    write_whole_snapshot(solver_.domain(), folder_ + "/peak.h5", create_host_copy(peak_state_), model(),
+                         record_.peak_time_s(), record_.peak_step());
+  }
+  // The state at a fault; the last checkpoint stays the one to restart from.
+  void blowup() {
+    write_whole_snapshot(solver_.domain(), folder_ + "/blowup.h5", local_rows(), model(), solver_.time(),
+                         solver_.steps());
+  }
+
+ private:
+  const MaterialModel& model() const { return solver_.config().material; }
+
+  const CaseConfig& config_;
+  const RunOptions& options_;
+  const SolverT& solver_;
+  RunRecord& record_;
+  const long flaws_;
+  const int particles_total_;
+  const std::string folder_;
+  const bool root_;
+  HostParticles host_;
+  DeviceParticles peak_state_;
+  long last_checkpoint_step_;
+};
+
+// The solver on this process's share of the specimen or of a restart's state; a fault in
+// the first time step's bound (a particle outside the domain) names the lowest process's.
+template <class SolverT, class Domain, int Dim>
+void start_solver(std::optional<SolverT>& solver, Domain& domain, const Specimen<Dim>& specimen,
+                  const Checkpoint<Dim>* restart, const SolverConfig& solver_config) {
+  try {
+    if (restart) solver.emplace(share_of(domain, restart->solver), solver_config, domain);
+    else solver.emplace(domain.partition(specimen.particles), solver_config, domain);
+  } catch (const NumericalFault& fault) {
+    throw NumericalFault(domain.first_message(fault.found_here, fault.what()), fault.step, fault.particle_id);
+  }
+}
+
+// What the run is, on rank 0's standard output.
+template <class SolverT, int Dim>
+void announce(const CaseConfig& config, const Specimen<Dim>& specimen, const SolverT& solver, const std::string& backend,
+              long flaws, bool restarted) {
+  const auto& domain = solver.domain();
+  if (domain.rank() != 0) return;
+  if (restarted) std::cout << "sphfrac: restarting at step " << solver.steps() << " (t = " << solver.time() << " s)\n";
+  std::cout << "sphfrac: case " << config.name << " on " << backend << " ("
+            << typename SolverT::execution_space().concurrency() << " threads"
+            << (domain.ranks() > 1 ? " on each of " + std::to_string(domain.ranks()) + " processes" : std::string())
+            << "): " << specimen.solids << " solid + " << specimen.particles_total - specimen.solids
+            << " platen particles, " << flaws << " Weibull flaws, dt = " << solver.dt() << " s" << std::endl;
+  if (const auto& g = specimen.gradient_offsets; g.unknowns > 0)
+    std::cout << "sphfrac: refinement: finest spacing " << specimen.finest_spacing_m
+              << " m; interface gradient offsets at " << g.unknowns << " particles: largest |sum V grad W| h "
+              << g.largest_before << " -> " << g.largest_after << " (" << g.iterations
+              << " CG iterations), anchored particles' sums changed by at most " << g.largest_anchored_change
+              << std::endl;
+}
+
 template <class ExecSpace, int Dim>
 int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& specimen, const Experiment& experiment,
            const std::string& backend, const Checkpoint<Dim>* restart) {
@@ -237,106 +348,25 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   const auto t_start = std::chrono::steady_clock::now();
   using DomainT = ProcessDomain<ExecSpace, Dim>;
   using SolverT = Solver<ExecSpace, Dim, DomainT>;
+  // Set before the domain is copied into the solver: each process built a block of the
+  // specimen's ids, or read a block of a checkpoint's rows (of any number of processes).
   DomainT domain;
-  const bool root = domain.rank() == 0, many = domain.ranks() > 1;
-  // MPI builds write snapshots and checkpoints collectively (parallel HDF5, id order) on
-  // any number of processes, one included.
-  constexpr bool collective_files = !std::is_same_v<DomainT, SerialDomain<ExecSpace, Dim>>;
-  // Partitioned before the domain is copied into the solver: each process built a block of
-  // the specimen's ids, or read a block of a checkpoint's rows (of any number of processes).
-  if constexpr (collective_files) {
-    domain.set_rebalance_imbalance(config.run.rebalance_imbalance);
-    if (config.run.work_weighted_partition)
-      domain.weigh_by_listed_pairs(kernel_support_over_h(solver_config.numerics.kernel), solver_config.skin_m);
-  }
+  domain.set_rebalance_imbalance(config.run.rebalance_imbalance);
+  if (config.run.work_weighted_partition)
+    domain.weigh_by_listed_pairs(kernel_support_over_h(solver_config.numerics.kernel), solver_config.skin_m);
   std::optional<SolverT> started;
-  try {
-    if (restart) {
-      const SolverState<Dim> share = share_of(domain, restart->solver);
-      started.emplace(share, solver_config, domain);
-    } else {
-      started.emplace(domain.partition(specimen.particles), solver_config, domain);
-    }
-  } catch (const NumericalFault& fault) {  // the first time step's bound (a particle outside the domain)
-    throw NumericalFault(domain.first_message(fault.found_here, fault.what()), fault.step, fault.particle_id);
-  }
+  start_solver(started, domain, specimen, restart, solver_config);
   SolverT& solver = *started;
+  const bool root = domain.rank() == 0;
   const long first_step = solver.steps();
-  const MaterialModel& model = solver_config.material;
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
-  std::ostream silent(nullptr);
-  std::ostream& out = root ? std::cout : silent;  // messages from rank 0 only
-  if (restart) out << "sphfrac: restarting at step " << first_step << " (t = " << solver.time() << " s)\n";
-  out << "sphfrac: case " << config.name << " on " << backend << " (" << ExecSpace().concurrency() << " threads"
-      << (many ? " on each of " + std::to_string(domain.ranks()) + " processes" : std::string()) << "): "
-      << specimen.solids << " solid + " << specimen.particles_total - specimen.solids << " platen particles, "
-      << flaws << " Weibull flaws, dt = " << solver.dt() << " s" << std::endl;
-  if (const auto& g = specimen.gradient_offsets; g.unknowns > 0)
-    out << "sphfrac: refinement: finest spacing " << specimen.finest_spacing_m << " m; interface gradient offsets at "
-        << g.unknowns << " particles: largest |sum V grad W| h " << g.largest_before << " -> " << g.largest_after
-        << " (" << g.iterations << " CG iterations), anchored particles' sums changed by at most "
-        << g.largest_anchored_change << std::endl;
+  announce(config, specimen, solver, backend, flaws, restart != nullptr);
 
   RunRecord record = restart ? restart->record : RunRecord{};
   record.history = restart ? experiment.adopt(restart->record.history) : experiment.empty_history();
-  auto& history = record.history;
-  auto& snapshots = record.snapshots;
-  // Host buffers allocated once: no allocation in the loop (in MPI builds the owned rows
-  // change with migration, and each output regroups them by id).
-  auto host = create_host_copy(solver.particles());
-  Particles<Kokkos::HostSpace, Dim> gathered;
-  SolverState<Dim> checkpoint_state(host.n_owned);
-  Particles<Kokkos::HostSpace, Dim> peak_host(host.n_owned);
-  // The state at peak stress stays on the device until the end (device-to-device copies of
-  // this process's owned rows).
-  Particles<typename ExecSpace::memory_space, Dim> peak_state(host.n_owned);
-  // A restart's peak state (the block of rows this process read) stays until a new peak.
-  if (restart) peak_state = create_device_copy<typename ExecSpace::memory_space>(restart->peak_state);
-  const std::string& folder = options.output_dir;
-  // This process's rows on the host.
-  auto local_rows = [&]() -> const Particles<Kokkos::HostSpace, Dim>& {
-    if (host.capacity() != solver.particles().capacity()) host = Particles<Kokkos::HostSpace, Dim>(solver.particles().capacity());
-    host.n_owned = solver.particles().n_owned;
-    host.n_total = solver.particles().n_total;
-    copy_fields(host, solver.particles());
-    return host;
-  };
-  auto snapshot = [&] {
-    if (!snapshots.empty() && snapshots.back().step == solver.steps()) return;  // already written
-    const std::string name = snapshot_name(solver.steps());
-    write_whole_snapshot(solver.domain(), folder + "/" + name, local_rows(), model, solver.time(), solver.steps());
-    // Every process keeps the same record (the already-written test above must agree).
-    snapshots.push_back({name, solver.time(), solver.steps(), specimen.particles_total});
-    if (root) write_text_atomically(folder + "/particles.xdmf", xdmf_for<Dim>(snapshots));
-  };
-  long last_checkpoint_step = restart ? first_step : -1;
-  auto checkpoint = [&] {
-    if (solver.steps() == last_checkpoint_step) return;
-    if constexpr (collective_files) {
-      SolverState<Dim> local(solver.particles().n_owned);
-      solver.save_state(local);
-      write_whole_checkpoint(solver.domain(), folder + "/" + checkpoint_name(solver.steps()), options.source, local,
-                             create_host_copy(peak_state), record, flaws);
-    } else {
-      solver.save_state(checkpoint_state);
-      copy_fields(peak_host, peak_state);
-      write_checkpoint(folder + "/" + checkpoint_name(solver.steps()), options.source, checkpoint_state, peak_host,
-                       record, flaws);
-    }
-    if (root) prune_checkpoints(folder, static_cast<int>(config.output.checkpoints_kept), solver.steps());
-    last_checkpoint_step = solver.steps();
-  };
-  // The peak state of this process's owned rows (their number changes with migration).
-  auto keep_peak_state = [&] {
-    const auto& p = solver.particles();
-    if (peak_state.capacity() < p.n_owned) peak_state = Particles<typename ExecSpace::memory_space, Dim>(p.capacity());
-    peak_state.n_owned = peak_state.n_total = p.n_owned;
-    copy_leading_rows(peak_state, p, p.n_owned, field_checkpointed);
-  };
-  // Until a first peak (a history row with positive stress) the record's peak is step 0,
-  // and peak.h5 the initial state.
-  if (!restart) keep_peak_state();
+  History& history = record.history;
+  RunFiles<SolverT, Dim> files(config, options, solver, record, restart, flaws, specimen.particles_total);
   ProgressLine progress(t_start, first_step, specimen.particles_total);
   std::vector<double> row(history.columns().size());  // the next history row
 
@@ -355,8 +385,7 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
       const SolverClock clock{t, solver.steps(), solver.dt(), solver.platen_travel_per_speed(t)};
       experiment.observe(solver.measure(experiment.measurements()), clock, row.data());
       history.append(solver.steps(), row.data());
-      // peak.h5 and the checkpoints read only checkpointed fields: the scratch stays behind.
-      if (experiment.track_peak(record)) keep_peak_state();
+      if (experiment.track_peak(record)) files.keep_peak_state();
     }
     if (history_step) {  // this step's row is the last one now
       const StopState stop = experiment.stop_state(record);
@@ -368,8 +397,8 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
     if (run.end_time_s && solver.time() >= *run.end_time_s) stop_reason = "end time reached";
     if (run.max_steps && solver.steps() >= *run.max_steps) stop_reason = "step limit reached";
     if (!stop_reason.empty()) break;
-    if (snapshot_every > 0 && solver.steps() > 0 && solver.steps() % snapshot_every == 0) snapshot();
-    if (checkpoint_every > 0 && solver.steps() > 0 && solver.steps() % checkpoint_every == 0) checkpoint();
+    if (snapshot_every > 0 && solver.steps() > 0 && solver.steps() % snapshot_every == 0) files.snapshot();
+    if (checkpoint_every > 0 && solver.steps() > 0 && solver.steps() % checkpoint_every == 0) files.checkpoint();
     // Every process stops at the same step, whichever received the signal first.
     if (const int signal = solver.domain().global_max(static_cast<int>(interrupt_signal)); signal != 0) {
       stop_reason = std::string("interrupted by ") + (signal == SIGINT ? "SIGINT" : "SIGTERM");
@@ -383,8 +412,10 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
       // message is that of the lowest process that found one.
       const std::string message = solver.domain().first_message(fault.found_here, fault.what());
       if (root) std::cerr << "sphfrac: " << message << "\n";
-      write_whole_snapshot(solver.domain(), folder + "/blowup.h5", local_rows(), model, solver.time(), solver.steps());
-      if (root) std::cerr << "sphfrac: state at the fault in " << folder << "/blowup.h5; the last checkpoint is before it\n";
+      files.blowup();
+      if (root)
+        std::cerr << "sphfrac: state at the fault in " << options.output_dir
+                  << "/blowup.h5; the last checkpoint is before it\n";
       stop_reason = "numerical fault";
       exit_code = 3;
       break;
@@ -392,17 +423,16 @@ int run_on(const CaseConfig& config, const RunOptions& options, Specimen<Dim>& s
   }
   if (root) progress.finish();
   const double wall_s = seconds_since(t_start);
-  write_whole_snapshot(solver.domain(), folder + "/peak.h5", create_host_copy(peak_state), model, record.peak_time_s(),
-                       record.peak_step());
-  // After a fault, blowup.h5 holds the last state and the last checkpoint stays the one to restart from.
-  if (exit_code != 3) {
-    snapshot();
-    checkpoint();
+  files.peak();
+  if (exit_code != 3) {  // after a fault the last checkpoint stays the one to restart from
+    files.snapshot();
+    files.checkpoint();
   }
-  const auto& cracked = cracked_particles(solver.domain(), local_rows(), gathered);
+  const auto cracked = cracked_particles(solver.domain(), files.local_rows());
   const SummaryFields run_fields = domain_fields(solver.domain(), solver.steps() - first_step,
                                                 solver.particles().n_owned, solver.neighbors().list().total);
   if (!root) return exit_code;
+  const std::string& folder = options.output_dir;
   write_text_atomically(folder + "/history.csv", experiment.history_csv(history));
   const RunTally tally{backend, ExecSpace().concurrency(), flaws, solver.steps(), first_step, restart != nullptr,
                        wall_s, solver.initial_dt(), stop_reason};

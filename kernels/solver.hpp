@@ -61,6 +61,7 @@ struct SolverState {
 template <class ExecSpace, int Dim, class Domain = SerialDomain<ExecSpace, Dim>>
 class Solver {
  public:
+  using execution_space = ExecSpace;
   using memory_space = typename ExecSpace::memory_space;
   using ParticlesT = Particles<memory_space, Dim>;
   using DomainT = Domain;
@@ -131,7 +132,7 @@ class Solver {
     kick<ExecSpace, Dim>(exec_, particles_, 0.5 * dt);
     drift<ExecSpace, Dim>(exec_, particles_, dt);
     if (limits.max_displacement2 > builder_.rebuild_threshold_squared()) {
-      rebuild_neighbors();
+      rebuild_neighbors();  // sends the ghosts every halo field
       // Particles piling up (tensile instability, a collapsed crack face) before a crash.
       const int most_neighbors = domain_.global_max(builder_.list().max_count);
       if (most_neighbors > 4 * initial_max_neighbors_) {
@@ -140,8 +141,9 @@ class Solver {
                         std::to_string(initial_max_neighbors_));
         fault_elsewhere();
       }
+    } else {
+      domain_.template exchange_halo<field_halo_drifted>(particles_);
     }
-    domain_.exchange_halo(particles_);  // positions and velocities after the drift
     with_kernel<Dim>(config_.numerics.kernel, [&](auto kernel) {
       compute_rates<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.numerics, kernel);
     });
@@ -306,13 +308,14 @@ class Solver {
       mark_softening_onsets<ExecSpace, Dim>(exec_, particles_, onset_bins_.bins(), config_.material.drucker_prager);
     update_particles<ExecSpace, Dim>(exec_, particles_, config_.material, config_.numerics, config_.crack_marks,
                                      p_wave_modulus_, {dt, time_ + dt, steps_ + 1});
-    domain_.exchange_halo(particles_);  // the platen pass reads its nearest solid's new state
+    // The platen pass reads its nearest solid's new state, which may be a ghost's.
+    domain_.template exchange_halo<field_halo_particle_pass>(particles_);
     update_platen_particles<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.material, p_wave_modulus_,
                                             config_.contact, config_.platen_face, platen_speed_scale(time_ + dt),
                                             platen_travel_per_speed(time_ + dt));
   }
   void compute_forces() {
-    domain_.exchange_halo(particles_);  // the pair-term rows the particle and platen passes wrote
+    domain_.template exchange_halo<field_halo_platen_pass>(particles_);  // the platen particles' new rows
     with_kernel<Dim>(config_.numerics.kernel, [&](auto kernel) {
       compute_accelerations<ExecSpace, Dim>(exec_, particles_, builder_.list(), config_.numerics, kernel);
     });

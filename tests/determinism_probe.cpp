@@ -113,7 +113,7 @@ std::vector<double> run_case_mpi(const std::string& backend, MpiStart start) {
     if (start != MpiStart::boxes) {
       mine = Particles<Kokkos::HostSpace, 2>((host.n_owned - domain.rank() + domain.ranks() - 1) / domain.ranks());
       for (int k = 0; k < mine.n_owned; ++k)
-        Domain::template copy_row_of<0>(mine, host, k, domain.rank() + k * domain.ranks());
+        copy_row_of<0>(mine, host, k, domain.rank() + k * domain.ranks());
     }
     if (start == MpiStart::lopsided) {
       double middle[2] = {0.0, 0.0};

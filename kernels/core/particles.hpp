@@ -32,9 +32,14 @@ enum class FieldGroup {
 enum FieldFlag : unsigned {
   field_checkpointed = 1u << 0,  // saved in checkpoints, restored on restart
   field_reordered = 1u << 1,     // permuted with its particle (cell-order sorting)
-  field_halo = 1u << 2,          // read at neighbours: copied to ghost particles (MPI issue)
+  field_halo = 1u << 2,          // read at neighbours: copied to the ghost rows at every neighbour rebuild
   field_migrated = 1u << 3,      // travels with a particle that moves to another rank (MPI issue)
   field_positive = 1u << 4,      // > 0 for every particle of any state a run can reach
+  // The halo fields a stage changes between two rebuilds, refreshed in the ghost rows
+  // before the next stage reads them (Solver::step); each carries field_halo too.
+  field_halo_drifted = (1u << 5) | field_halo,      // the kicks and the drift: positions, velocities
+  field_halo_particle_pass = (1u << 6) | field_halo,  // the particle pass: density, material state, pair terms
+  field_halo_platen_pass = (1u << 7) | field_halo,    // the platen pass: platen particles' pair terms, velocities
   // Whatever a run cannot continue without, carried wherever its particle goes.
   field_persistent = field_checkpointed | field_reordered | field_migrated,
 };
@@ -65,46 +70,49 @@ inline constexpr const char* stress_snapshot_name = Dim == 2 ? "stress_xx_yy_xy_
   FIELD(id, int*, state, field_persistent | field_halo, scalar, "id", 0,                                              \
         "identity: survives reordering, keys random flaws")                                                           \
   FIELD(kind, int*, state, field_persistent | field_halo, scalar, "kind", 0, "ParticleKind")                          \
-  FIELD(x, double* [Dim], state, field_persistent | field_halo, spatial_vector, "position_m", 0, "position, m")       \
+  FIELD(x, double* [Dim], state, field_persistent | field_halo_drifted, spatial_vector, "position_m", 0,              \
+        "position, m")                                                                                                \
   FIELD(x_initial, double* [Dim], state, field_persistent | field_halo, spatial_vector, "reference_position_m", 0,    \
         "position at the start of the run, m (strain gauge, cuts, crack analysis)")                                   \
-  FIELD(v, double* [Dim], state, field_persistent | field_halo, spatial_vector, "velocity_m_s", 0, "velocity, m/s")   \
+  FIELD(v, double* [Dim], state, field_persistent | field_halo_drifted | field_halo_platen_pass, spatial_vector,      \
+        "velocity_m_s", 0, "velocity, m/s")                                                                           \
   FIELD(a, double* [Dim], state, field_persistent, none, nullptr, 0,                                                  \
         "acceleration, m/s^2 (kick-drift-kick carries it into the next step)")                                        \
   FIELD(v_prescribed, double*, state, field_persistent, none, nullptr, 0,                                             \
         "boundary particles: normal (loading-axis) velocity, m/s")                                                    \
   FIELD(mass, double*, state, field_persistent | field_halo | field_positive, none, nullptr, 0,                       \
         "kg (per unit thickness in 2-D: kg/m)")                                                                       \
-  FIELD(rho, double*, state, field_persistent | field_halo | field_positive, scalar, "density_kg_m3", 0,             \
-        "density, kg/m^3")                                                                                            \
+  FIELD(rho, double*, state, field_persistent | field_halo_particle_pass | field_positive, scalar,                    \
+        "density_kg_m3", 0, "density, kg/m^3")                                                                        \
   FIELD(drho, double*, scratch, 0, none, nullptr, 0, "density rate (R20), kg/m^3/s")                                  \
   FIELD(volume, double*, scratch, 0, none, nullptr, 0,                                                                \
         "m / rho, m^3 (m^2 in 2-D), of every row, ghosts too: pair pass 1 reads it per neighbour")                    \
-  FIELD(h, double*, state, field_persistent | field_halo | field_positive, scalar, "smoothing_length_m", 0,          \
+  FIELD(h, double*, state, field_persistent | field_halo | field_positive, scalar, "smoothing_length_m", 0,           \
         "smoothing length, m")                                                                                        \
-  FIELD(gradient_offset, double* [Dim], state, field_persistent | field_halo, none, nullptr, 0,                        \
-        "c of the pair gradient grad_a W_ab + (c_a - c_b) W_ab at refinement interfaces (RF1), 1/m")               \
+  FIELD(gradient_offset, double* [Dim], state, field_persistent | field_halo, none, nullptr, 0,                       \
+        "c of the pair gradient grad_a W_ab + (c_a - c_b) W_ab at refinement interfaces (RF1), 1/m")                  \
   FIELD(interface_gradient_sum, double* [Dim], scratch, 0, none, nullptr, 0,                                          \
-        "sum_b m_b G_ab of a particle with a neighbour of another h, else 0 (pair pass 1 for the momentum's "       \
+        "sum_b m_b G_ab of a particle with a neighbour of another h, else 0 (pair pass 1 for the momentum's "         \
         "difference form there, RF3), kg/m^4")                                                                        \
   FIELD(grad_v, double* [Dim][Dim], scratch, 0, none, nullptr, 0, "velocity gradient L (R17), 1/s")                   \
-  FIELD(stress, double* [stress_components<Dim>], state, field_persistent | field_halo, columns,                      \
-        stress_snapshot_name<Dim>, 0,                                                                                 \
-        "undamaged stress, Pa")                                                                                       \
-  FIELD(pair_terms, double* [pair_term_count<Dim>], scratch, field_halo, none, nullptr, 0,                            \
+  FIELD(stress, double* [stress_components<Dim>], state, field_persistent | field_halo_particle_pass, columns,        \
+        stress_snapshot_name<Dim>, 0, "undamaged stress, Pa")                                                         \
+  FIELD(pair_terms, double* [pair_term_count<Dim>], scratch, field_halo_particle_pass | field_halo_platen_pass,       \
+        none, nullptr, 0,                                                                                             \
         "the row the momentum pass reads per neighbour, written by the particle and platen passes: "                  \
         "sigma^D / rho^2 (R37), Gray's R (R40-41), c_l, rho")                                                         \
-  FIELD(plastic_multiplier, double*, state, field_persistent | field_halo, scalar, "plastic_multiplier", 0,           \
-        "accumulated kappa^p (R30)")                                                                                  \
+  FIELD(plastic_multiplier, double*, state, field_persistent | field_halo_particle_pass, scalar,                      \
+        "plastic_multiplier", 0, "accumulated kappa^p (R30)")                                                         \
   FIELD(softening_onset, double*, state, field_persistent, scalar, "softening_onset", 0,                              \
-        "kappa^p at which a nonlocal onset (R47) began the softening (0 = not yet, or a local onset)")               \
-  FIELD(damage_root, double*, state, field_persistent | field_halo, none, nullptr, 0, "D^(1/r) (R35)")                \
+        "kappa^p at which a nonlocal onset (R47) began the softening (0 = not yet, or a local onset)")                \
+  FIELD(damage_root, double*, state, field_persistent | field_halo_particle_pass, none, nullptr, 0,                   \
+        "D^(1/r) (R35)")                                                                                              \
   FIELD(flaw_eps_min, double*, state, field_persistent | field_halo, none, nullptr, 0,                                \
         "weakest flaw activation strain (R32)")                                                                       \
   FIELD(flaw_eps_max, double*, state, field_persistent | field_halo, none, nullptr, 0,                                \
         "strongest flaw activation strain")                                                                           \
   FIELD(flaw_count, int*, state, field_persistent | field_halo, none, nullptr, 0, "n_tot")                            \
-  FIELD(flaw_active, double*, state, field_persistent | field_halo, none, nullptr, 0,                                 \
+  FIELD(flaw_active, double*, state, field_persistent | field_halo_particle_pass, none, nullptr, 0,                   \
         "n_act (R34), non-decreasing; real-valued interpolation")                                                     \
   FIELD(tensile_crack_time, double*, output, field_persistent, scalar, "tensile_crack_time_s", 0,                     \
         "s; when D first crossed the tensile mark (0 = never)")                                                       \
@@ -142,6 +150,14 @@ struct Particles {
   static constexpr FieldInfo field_info[] = {SPHFRAC_PARTICLE_FIELDS(SPHFRAC_FIELD_INFO)};
 #undef SPHFRAC_FIELD_INFO
   static constexpr int field_count = sizeof(field_info) / sizeof(field_info[0]);
+  // Each field's flags under its name, for questions asked at compile time (does a halo
+  // set carry the positions?).
+  struct flags_of {
+#define SPHFRAC_FIELD_FLAGS(name, type, group, flags, form, snapshot_name, initial, meaning) \
+  static constexpr unsigned name = unsigned(flags);
+    SPHFRAC_PARTICLE_FIELDS(SPHFRAC_FIELD_FLAGS)
+#undef SPHFRAC_FIELD_FLAGS
+  };
 
   Particles() = default;
   // n owned particles, no ghosts.
@@ -181,11 +197,6 @@ struct Particles {
   if constexpr (((flags) & Required) == Required) f(name, o.name);
     SPHFRAC_PARTICLE_FIELDS(SPHFRAC_VISIT_FLAGGED_FIELD_PAIR)
 #undef SPHFRAC_VISIT_FLAGGED_FIELD_PAIR
-  }
-  // The fields a ghost row needs: what neighbours read.
-  template <class F>
-  KOKKOS_INLINE_FUNCTION void for_each_halo_field(F&& f) const {
-    for_each_flagged_field<field_halo>(static_cast<F&&>(f));
   }
 
   // Calls f(info, view, other's view) for every pair of corresponding fields of two

@@ -11,8 +11,9 @@
 //    cell size, support + skin) of the bounding box of another process's owned particles
 //    is sent there (tighter than its RCB box, which reaches to the cut or to infinity;
 //    only the processes whose bounds lie within reach of this one's are tested, per
-//    particle); exchange_halo() refreshes
-//    those copies' field_halo fields before each pair pass. Messages are staged through
+//    particle), with every field_halo field; between rebuilds exchange_halo() refreshes
+//    only the fields the last stage changed (field_halo_drifted, ...) before the next
+//    stage reads them. Messages are staged through
 //    host memory (Debian's OpenMPI is not CUDA-aware): pack on the device, one copy to the
 //    host, MPI, one copy back, unpack; built with SPHFRAC_MPI_DEVICE_BUFFERS (CMake option
 //    of that name, for a CUDA-aware MPI), MPI reads and writes the device buffers.
@@ -42,6 +43,7 @@
 
 #include "core/axis_extent.hpp"
 #include "core/row_block.hpp"
+#include "domain/id_block.hpp"
 #include "domain/packed_rows.hpp"
 #include "domain/serial_domain.hpp"
 
@@ -102,18 +104,17 @@ class MpiDomain {
   // rank's rows are one contiguous block of the host mirror.
   using Buffer = Kokkos::View<double**, Kokkos::LayoutRight, memory_space>;
   using HostBuffer = typename Buffer::HostMirror;
+  // A buffer's leading doubles seen as rows of another width (a halo exchange of fewer fields).
+  using Rows = Kokkos::View<double**, Kokkos::LayoutRight, memory_space, Kokkos::MemoryUnmanaged>;
+  using HostRows = Kokkos::View<double**, Kokkos::LayoutRight, Kokkos::HostSpace, Kokkos::MemoryUnmanaged>;
 #ifdef SPHFRAC_MPI_DEVICE_BUFFERS
   static constexpr bool mpi_on_device_buffers = true;
 #else
   static constexpr bool mpi_on_device_buffers = false;
 #endif
-  // Per-particle columns on the host that travel beside a particle's fields (row i with row i).
-  using HostTable = Kokkos::View<double**, Kokkos::LayoutRight, Kokkos::HostSpace>;
-  // Rows regrouped over the processes (regroup_rows), with the columns that travelled beside them.
-  struct Regrouped {
-    HostParticles rows;
-    HostTable extra;
-  };
+  using HostTable = sphfrac::HostTable;
+  using Regrouped = sphfrac::Regrouped<Dim>;  // rows regrouped over the processes (regroup_rows)
+  using IdBlock = sphfrac::IdBlock<Dim>;
 
   explicit MpiDomain(MPI_Comm comm = MPI_COMM_WORLD) : comm_(comm) {
     check_mpi(MPI_Comm_rank(comm_, &rank_), "MPI_Comm_rank");
@@ -142,13 +143,14 @@ class MpiDomain {
   }
   // How often the boxes were cut again since the start.
   int rebalances() const { return rebalances_; }
-  // What the halo exchanges of this process cost so far: their number, the bytes it sent,
+  // What the halo exchanges of this process cost so far: their number, the ghost rows and
+  // bytes it sent,
   // and their wall time in three parts: packing with the copy to the host (the copy waits
   // for the pack kernel), MPI (posting to the last completion), and the copy back with the
   // unpack kernel. Host backends run kernels synchronously, so there the parts are the
   // work itself; on a GPU the unpack is queued, not waited for, and lands in the next kernel.
   struct HaloCost {
-    long long exchanges = 0;
+    long long exchanges = 0, rows_sent = 0;
     double bytes_sent = 0.0, pack_seconds = 0.0, mpi_seconds = 0.0, unpack_seconds = 0.0;
     double seconds() const { return pack_seconds + mpi_seconds + unpack_seconds; }
   };
@@ -262,29 +264,35 @@ class MpiDomain {
     exchange_halo(p);
   }
 
-  // Brings every ghost row's halo fields up to date with its owner.
+  // Brings every ghost row's fields flagged Fields (all halo fields, or the set a stage
+  // changed: field_halo_drifted, ...) up to date with its owner: rows of just those
+  // fields, packed one after another at the start of the halo buffers.
+  template <unsigned Fields = field_halo>
   void exchange_halo(const ParticlesT& p) const {
     if (p.n_total - p.n_owned != ghost_recv_.total())
       throw std::logic_error("MPI domain: the particles have " + std::to_string(p.n_total - p.n_owned) +
                              " ghost rows, the halo plan " + std::to_string(ghost_recv_.total()));
     if (ranks_ == 1) return;
     Kokkos::Timer timer;
+    const int width = packed_row_width(p, Fields);
+    const int sent = ghost_send_.total(), received = ghost_recv_.total();
+    const Rows send(halo_send_.data(), sent, width), recv(halo_recv_.data(), received, width);
     const auto rows = ghost_rows_;
-    const auto send = halo_send_;
     Kokkos::parallel_for(
-        "sphfrac::domain::mpi::pack_halo", Kokkos::RangePolicy<ExecSpace>(0, ghost_send_.total()),
-        KOKKOS_LAMBDA(int s) { pack_row<field_halo>(p, rows(s), send, s); });
+        "sphfrac::domain::mpi::pack_halo", Kokkos::RangePolicy<ExecSpace>(0, sent),
+        KOKKOS_LAMBDA(int s) { pack_row<Fields>(p, rows(s), send, s); });
     halo_cost_->pack_seconds += timer.seconds();
-    exchange(ghost_send_, ghost_recv_, halo_send_, halo_send_host_, halo_recv_host_, halo_recv_, halo_cost_.get());
+    exchange(ghost_send_, ghost_recv_, send, HostRows(halo_send_host_.data(), sent, width),
+             HostRows(halo_recv_host_.data(), received, width), recv, halo_cost_.get());
     timer.reset();
-    const auto recv = halo_recv_;
     const int first = p.n_owned;
     Kokkos::parallel_for(
-        "sphfrac::domain::mpi::unpack_halo", Kokkos::RangePolicy<ExecSpace>(0, ghost_recv_.total()),
-        KOKKOS_LAMBDA(int g) { unpack_row<field_halo>(p, first + g, recv, g); });
+        "sphfrac::domain::mpi::unpack_halo", Kokkos::RangePolicy<ExecSpace>(0, received),
+        KOKKOS_LAMBDA(int g) { unpack_row<Fields>(p, first + g, recv, g); });
     halo_cost_->unpack_seconds += timer.seconds();
     halo_cost_->exchanges += 1;
-    halo_cost_->bytes_sent += static_cast<double>(ghost_send_.total()) * halo_send_.extent(1) * sizeof(double);
+    halo_cost_->rows_sent += sent;
+    halo_cost_->bytes_sent += static_cast<double>(sent) * width * sizeof(double);
   }
 
   template <class T>
@@ -347,15 +355,7 @@ class MpiDomain {
               "MPI_Alltoallv");
     HostParticles unsorted(total_rows);
     for (int i = 0; i < total_rows; ++i) unpack_row<Required>(unsorted, i, received, i);
-    std::vector<int> order(total_rows);
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return unsorted.id(a) < unsorted.id(b); });
-    Regrouped out{HostParticles(total_rows), HostTable("domain::regrouped_extra", columns > 0 ? total_rows : 0, columns)};
-    for (int i = 0; i < total_rows; ++i) {
-      copy_row_of<Required>(out.rows, unsorted, i, order[i]);
-      for (int c = 0; c < columns; ++c) out.extra(i, c) = received(order[i], fields + c);
-    }
-    return out;
+    return sorted_by_id<Required>(unsorted, received, fields);  // the columns after the fields
   }
   // The same without extra columns, by the destination of each row's id.
   template <unsigned Required, class Destination>
@@ -369,47 +369,25 @@ class MpiDomain {
     return regroup_by_id<Required>(local, [root](int) { return root; });
   }
 
-  // This process's block of the ids 0 .. total - 1 of every process's owned rows, for
-  // collective writes: ids [first, first + rows.n_owned), sorted.
-  // `extra` travels beside the rows (Regrouped).
-  struct IdBlock {
-    HostParticles rows;
-    HostTable extra;
-    long long first = 0, total = 0;
-  };
+  // This process's block of the ids of every process's owned rows, for the files
+  // (id_block.hpp); `extra` travels beside the rows.
   template <unsigned Required>
   IdBlock id_block(const HostParticles& local, const HostTable& extra = HostTable()) const {
     IdBlock block;
     block.total = global_sum(static_cast<long long>(local.n_owned));
     const long long total = block.total;
-    for (int i = 0; i < local.n_owned; ++i)
-      if (local.id(i) < 0 || local.id(i) >= total)
-        throw std::logic_error("MPI domain: particle id " + std::to_string(local.id(i)) + " outside 0 .. " +
-                               std::to_string(total - 1) + ": the ids are not one per particle");
+    check_ids_below(local, total, "MPI domain");
     Regrouped regrouped =
         regroup_rows<Required>(local, extra, [&](int i) { return part_holding(local.id(i), total, ranks_); });
     block.rows = std::move(regrouped.rows);
     block.extra = std::move(regrouped.extra);
     block.first = row_block(total, rank_, ranks_).first;
-    // Each id once over all processes: then the block is exactly first, first + 1, ...
-    for (int i = 0; i < block.rows.n_owned; ++i)
-      if (block.rows.id(i) != block.first + i)
-        throw std::logic_error("MPI domain: process " + std::to_string(rank_) + " got ids that are not " +
-                               std::to_string(block.first) + " .. " +
-                               std::to_string(block.first + block.rows.n_owned - 1) + ": an id occurs twice or not at all");
+    check_id_block(block, "MPI domain: process " + std::to_string(rank_));
     return block;
   }
 
   // The steps below are public only because nvcc rejects extended (KOKKOS_LAMBDA) lambdas
   // in private or protected member functions; not an interface.
-
-  // Row `from` of src into row `to` of dst, the fields whose flags include Required.
-  template <unsigned Required, class Dst, class Src>
-  KOKKOS_INLINE_FUNCTION static void copy_row_of(const Dst& dst, const Src& src, int to, int from) {
-    dst.template for_each_flagged_field_with<Required>(src, [&](const auto& out, const auto& in) {
-      for (int k = 0; k < row_components(out); ++k) row_component(out, to, k) = row_component(in, from, k);
-    });
-  }
 
   // The rank whose box holds x (the half-open boxes tile space: exactly one).
   KOKKOS_INLINE_FUNCTION static int owner_of(const Boxes& boxes, const double* x) {
@@ -475,8 +453,8 @@ class MpiDomain {
   // (device): through the host mirrors (staging_for), or MPI on the device buffers
   // themselves (mpi_on_device_buffers). `cost`, if given, gets the copy out (or the wait
   // for the pack kernel) as packing, MPI, and the copy in as unpacking.
-  void exchange(const MessagePlan& send_plan, const MessagePlan& recv_plan, const Buffer& send,
-                const HostBuffer& send_host, const HostBuffer& recv_host, const Buffer& recv,
+  void exchange(const MessagePlan& send_plan, const MessagePlan& recv_plan, const Rows& send,
+                const HostRows& send_host, const HostRows& recv_host, const Rows& recv,
                 HaloCost* cost = nullptr) const {
     Kokkos::Timer timer;
     const auto lap = [&](double HaloCost::*part) {

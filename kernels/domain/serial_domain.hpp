@@ -7,12 +7,15 @@
 // only ghosts are periodic images: along a periodic axis [lo, hi) the particles within
 // the neighbour reach of a face are imaged across the other face, shifted by the period
 // (edges and corners: every combination of shifts). The MPI domain (Zoltan partition,
-// halo and migration of the registry's halo/migrated fields) keeps this interface.
+// halo and migration of the registry's halo/migrated fields) keeps this interface, and
+// both answer the files' questions (id_block.hpp) alike.
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "core/particles.hpp"
 #include "core/readable_number.hpp"
+#include "domain/id_block.hpp"
 
 namespace sphfrac {
 
@@ -75,6 +78,7 @@ class SerialDomain {
  public:
   using memory_space = typename ExecSpace::memory_space;
   using ParticlesT = Particles<memory_space, Dim>;
+  using HostParticles = Particles<Kokkos::HostSpace, Dim>;
 
   SerialDomain() = default;
   explicit SerialDomain(const DomainBounds<Dim>& box, const Periodicity& periodicity = {}) : box_(box) {
@@ -106,6 +110,32 @@ class SerialDomain {
   const HostParticles& partition_shared(const HostParticles& all) const {
     return all;
   }
+  // A restart's share: the rows it read, with their columns (MpiDomain: regrouped by the
+  // boxes Zoltan cuts at the positions `where`).
+  template <unsigned Required, class Positions>
+  Regrouped<Dim> partition_at(const HostParticles& part, const Positions&, const HostTable& extra) const {
+    return {part, extra};
+  }
+  // One process has nothing to balance: MpiDomain's settings, accepted and unused.
+  void set_rebalance_imbalance(double) {}
+  void weigh_by_listed_pairs(double, double) {}
+
+  // The owned rows sorted by id, with the fields flagged Required (MpiDomain: of every
+  // process, on one).
+  template <unsigned Required>
+  HostParticles gather_by_id(const HostParticles& local) const {
+    return sorted_by_id<Required>(local, HostTable()).rows;
+  }
+  // The block of ids the files' rows hold: all of them, sorted (MpiDomain: this process's).
+  template <unsigned Required>
+  IdBlock<Dim> id_block(const HostParticles& local, const HostTable& extra = HostTable()) const {
+    check_ids_below(local, local.n_owned, "serial domain");
+    Regrouped<Dim> sorted = sorted_by_id<Required>(local, extra);
+    IdBlock<Dim> block{std::move(sorted.rows), std::move(sorted.extra), 0, local.n_owned};
+    check_id_block(block, "the serial domain");
+    return block;
+  }
+
   int ghosts() const { return n_ghosts_; }
   // The image code of every row, for the neighbour order (valid until the next update).
   ImageCodes<memory_space, Dim> image_codes() const { return {ghost_image_, first_ghost_, n_ghosts_}; }
@@ -136,8 +166,10 @@ class SerialDomain {
     exchange_halo(p);
   }
 
-  // Brings the ghost rows' field_halo fields up to date with their owners before a pair
-  // pass reads them; positions (x and x_initial) are shifted by the image's periods.
+  // Brings the ghost rows' fields flagged Fields (all halo fields, or the set a stage
+  // changed: field_halo_drifted, ...) up to date with their owners before a pair pass
+  // reads them; positions (x and x_initial) are shifted by the image's periods.
+  template <unsigned Fields = field_halo>
   void exchange_halo(const ParticlesT& p) const {
     if (p.n_total - p.n_owned != n_ghosts_ || (n_ghosts_ > 0 && p.n_owned != first_ghost_))
       throw std::logic_error("the serial domain made " + std::to_string(n_ghosts_) +
@@ -145,17 +177,19 @@ class SerialDomain {
                              std::to_string(p.n_total - p.n_owned) + " after " + std::to_string(p.n_owned) +
                              " owned rows");
     if (n_ghosts_ == 0) return;
+    constexpr bool shift_x = (ParticlesT::flags_of::x & Fields) == Fields;
+    constexpr bool shift_x_initial = (ParticlesT::flags_of::x_initial & Fields) == Fields;
     const int first = first_ghost_;
     const auto owner = ghost_owner_;
     const auto image = ghost_image_;
     const Wrap wrap = wrap_;
     Kokkos::parallel_for(
         "sphfrac::domain::halo", Kokkos::RangePolicy<ExecSpace>(0, n_ghosts_), KOKKOS_LAMBDA(int g) {
-          p.for_each_halo_field([&](const auto& field) { copy_row(field, first + g, owner(g)); });
+          p.template for_each_flagged_field<Fields>([&](const auto& field) { copy_row(field, first + g, owner(g)); });
           for (int d = 0; d < Dim; ++d) {
             const double shift = image_shift<Dim>(image(g), d) * wrap.period(d);
-            p.x(first + g, d) += shift;
-            p.x_initial(first + g, d) += shift;
+            if (shift_x) p.x(first + g, d) += shift;
+            if (shift_x_initial) p.x_initial(first + g, d) += shift;
           }
         });
   }

@@ -160,11 +160,13 @@ TYPED_TEST(Periodic, NeighboursAreTheMinimumImageSet) {
   }
 }
 
-// The halo exchange copies every field flagged field_halo from each ghost's owner (x and
-// x_initial shifted by the image's period) and leaves every other field of the ghost rows
-// alone; the registry decides, so a field added there is covered here.
-TYPED_TEST(Periodic, HaloExchangeCopiesExactlyTheHaloFields) {
-  using Mem = typename TypeParam::memory_space;
+// The halo exchange of a set of fields (every halo field at a rebuild, or what one stage
+// changed: field_halo_drifted, ...) copies exactly the fields flagged so from each ghost's
+// owner (x and x_initial shifted by the image's period) and leaves every other field of
+// the ghost rows alone; the registry decides, so a field added there is covered here.
+template <class ExecSpace, unsigned Fields>
+void expect_exchange_copies_exactly_its_fields() {
+  using Mem = typename ExecSpace::memory_space;
   const int nx = 16, ny = 8;
   const double period = nx * dp;
   const auto lattice = cell_centred_lattice(nx, ny);
@@ -174,12 +176,15 @@ TYPED_TEST(Periodic, HaloExchangeCopiesExactlyTheHaloFields) {
     host.h(k) = lattice.h(k);
     for (int d = 0; d < 2; ++d) host.x(k, d) = lattice.x(k, d);
   }
-  SerialDomain<TypeParam, 2> domain(DomainBounds<2>{{-1.0, -1.0}, {1.0, 1.0}}, periodic_box(nx, ny, true, false));
+  SerialDomain<ExecSpace, 2> domain(DomainBounds<2>{{-1.0, -1.0}, {1.0, 1.0}}, periodic_box(nx, ny, true, false));
   auto p = create_device_copy<Mem>(host);
-  NeighborBuilder<TypeParam, 2> builder(p.n_owned, kappa, 0.2 * dp, Kokkos::View<Segment*, Mem>());
+  NeighborBuilder<ExecSpace, 2> builder(p.n_owned, kappa, 0.2 * dp, Kokkos::View<Segment*, Mem>());
   domain.update_ghosts(p, builder.cell_size(p, domain));
   ASSERT_GT(domain.ghosts(), 2 * ny);
-  // New owned values (positions and h kept), then one exchange.
+  // Each ghost's owner, by the ids the images got; then new owned values (positions and h
+  // kept, ids too), and one exchange.
+  const auto imaged = create_host_copy(p);
+  const auto owner_row = testing::rows_by_id(imaged);
   auto before = create_host_copy(p);
   before.for_each_field([&](const FieldInfo& info, auto& v) {
     if (std::string(info.name) == "x" || std::string(info.name) == "h") return;
@@ -187,30 +192,39 @@ TYPED_TEST(Periodic, HaloExchangeCopiesExactlyTheHaloFields) {
     for (size_t k = 0; k < before.n_owned * row; ++k) v.data()[k] += 7;
   });
   copy_fields(p, before);
-  domain.exchange_halo(p);
+  domain.template exchange_halo<Fields>(p);
   const auto after = create_host_copy(p);
-  const auto owner_row = testing::rows_by_id(after);
-  int checked = 0;
+  int checked = 0, copied = 0;
   after.for_each_field_with(before, [&](const FieldInfo& info, auto& now, auto& was) {
     const size_t row = now.span() / now.extent(0);
     const bool position = std::string(info.name) == "x" || std::string(info.name) == "x_initial";
     for (int g = after.n_owned; g < after.n_total; ++g) {
-      const int o = owner_row.at(after.id(g));
+      const int o = owner_row.at(imaged.id(g));
       for (size_t c = 0; c < row; ++c) {
         const double ghost = now.data()[g * row + c];
-        if (!info.has(field_halo)) {
-          EXPECT_EQ(ghost, was.data()[g * row + c]) << info.name << ": not a halo field, but the exchange wrote it";
+        if (!info.has(Fields)) {
+          EXPECT_EQ(ghost, was.data()[g * row + c]) << info.name << ": not in the set, but the exchange wrote it";
         } else if (position && c == 0) {
           const double owner = now.data()[o * row + c];
           EXPECT_TRUE(ghost == owner + period || ghost == owner - period) << info.name << " of ghost " << g;
+          ++copied;
         } else {
           EXPECT_EQ(ghost, now.data()[o * row + c]) << info.name << " of ghost " << g;
+          ++copied;
         }
         ++checked;
       }
     }
   });
   EXPECT_GT(checked, domain.ghosts() * HostParticles::field_count);
+  EXPECT_GE(copied, domain.ghosts()) << "the set copies no field";
+}
+
+TYPED_TEST(Periodic, HaloExchangeCopiesExactlyTheHaloFields) {
+  expect_exchange_copies_exactly_its_fields<TypeParam, field_halo>();
+  expect_exchange_copies_exactly_its_fields<TypeParam, field_halo_drifted>();
+  expect_exchange_copies_exactly_its_fields<TypeParam, field_halo_particle_pass>();
+  expect_exchange_copies_exactly_its_fields<TypeParam, field_halo_platen_pass>();
 }
 
 // (1, 3-D) A jittered slab periodic along z only (the 3-D issue's geometry): the same
