@@ -17,9 +17,6 @@ namespace sphfrac {
 // Per-particle columns on the host that travel beside a particle's fields (row i with row i).
 using HostTable = Kokkos::View<double**, Kokkos::LayoutRight, Kokkos::HostSpace>;
 
-template <int Dim>
-using HostRowsOf = Particles<Kokkos::HostSpace, Dim>;
-
 // Row `from` of src into row `to` of dst, the fields whose flags include Required.
 template <unsigned Required, class Dst, class Src>
 KOKKOS_INLINE_FUNCTION void copy_row_of(const Dst& dst, const Src& src, int to, int from) {
@@ -36,7 +33,8 @@ struct Regrouped {
 };
 
 // The rows of `in` sorted by id, with the fields flagged Required (the others keep their
-// initial values) and their rows of `extra` (per-row columns of in, or none).
+// initial values) and their rows of `extra` (per-row columns of in from column
+// extra_first_column on, or none).
 template <unsigned Required, int Dim>
 Regrouped<Dim> sorted_by_id(const Particles<Kokkos::HostSpace, Dim>& in, const HostTable& extra, int extra_first_column = 0) {
   const int n = in.n_owned;
