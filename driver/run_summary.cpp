@@ -63,11 +63,13 @@ std::vector<std::pair<std::string, std::string>> crack_summary_fields(const Crac
   };
 }
 
-// The loading's mean strain rate (both platens) and the Grady-Kipp transition rate of the
-// specimen (R49: its loaded width, the static threshold of its volume), null without damage.
+// The loading's nominal strain rate (the experiment's, or both platens' over the loaded
+// height) and the Grady-Kipp transition rate of the specimen (R49: its loaded width, the
+// static threshold of its volume), null without damage.
 template <int Dim>
 std::vector<std::pair<std::string, std::string>> strain_rate_fields(const CaseConfig& config,
-                                                                    const SpecimenLayout& specimen) {
+                                                                    const SpecimenLayout& specimen,
+                                                                    const Experiment& experiment) {
   const auto& m = config.material;
   std::string transition = "null";
   if (m.damage == Damage::grady_kipp) {
@@ -78,8 +80,9 @@ std::vector<std::pair<std::string, std::string>> strain_rate_fields(const CaseCo
     transition = json_number(
         grady_kipp_transition_strain_rate(crack_speed, static_strain, specimen.loaded_width_m, m.weibull_m));
   }
-  return {{"axial_strain_rate_per_s", json_number(2.0 * config.loading.platen_speed_m_s / specimen.loaded_height_m)},
-          {"grady_kipp_transition_strain_rate_per_s", transition}};
+  const auto rate = experiment.nominal_strain_rate().value_or(std::pair<std::string, double>{
+      "axial_strain_rate_per_s", 2.0 * config.loading.platen_speed_m_s / specimen.loaded_height_m});
+  return {{rate.first, json_number(rate.second)}, {"grady_kipp_transition_strain_rate_per_s", transition}};
 }
 
 }  // namespace
@@ -119,7 +122,7 @@ void write_run_summary(const std::string& folder, const CaseConfig& config, cons
       {"particle_steps_per_s", json_number(steps_run * double(specimen.particles_total) / tally.wall_s)},
       {"stop_reason", json_string(tally.stop_reason)},
   };
-  for (const auto& more : {experiment.peak_fields(record), strain_rate_fields<Dim>(config, specimen),
+  for (const auto& more : {experiment.peak_fields(record), strain_rate_fields<Dim>(config, specimen, experiment),
                            experiment.summary_fields(record), run_fields})
     fields.insert(fields.end(), more.begin(), more.end());
   const auto crack_fields = crack_summary_fields(cracks);

@@ -72,6 +72,9 @@ class Experiment {
   // its own (the compression tests share theirs, the beam has its fracture fields).
   virtual SummaryFields peak_fields(const RunRecord& record) const = 0;
   virtual SummaryFields summary_fields(const RunRecord& record) const = 0;
+  // The loading's nominal strain rate, its summary key and value, where it is not the
+  // compression tests' axial one (both platens over the loaded height, 2 v / H).
+  virtual std::optional<std::pair<std::string, double>> nominal_strain_rate() const { return std::nullopt; }
 
  protected:
   explicit Experiment(std::optional<double> stop_after_peak_fraction);

@@ -35,6 +35,11 @@ class ThreePointBending final : public Experiment {
   // The peak load and displacement, the work of fracture, G_F, K_Ic, the geometry, and the
   // columns a load-displacement plot reads.
   SummaryFields summary_fields(const RunRecord& record) const override;
+  // The outer fibre's at mid-span, 6 W v / S^2 (ASTM D790's rate of straining).
+  std::optional<std::pair<std::string, double>> nominal_strain_rate() const override {
+    return std::pair<std::string, double>{"flexural_strain_rate_per_s",
+                                          6.0 * depth_m_ * pin_speed_m_s_ / (span_m_ * span_m_)};
+  }
 
  private:
   double span_m_, depth_m_, notch_depth_m_, thickness_m_, specimen_totals_per_solver_total_, pin_speed_m_s_;
